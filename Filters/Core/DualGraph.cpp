@@ -1,0 +1,204 @@
+#include "DualGraph.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <tuple>
+
+namespace partaware
+{
+
+DualGraph BuildDualGraph(const TriangleMesh& mesh)
+{
+  const int nf = mesh.NumberOfFaces();
+  // (min vertex, max vertex, face) for each of the 3 edges of every face; sorting groups the faces
+  // around each mesh edge. Sort-based: O(F log F), no hash map, deterministic.
+  struct HalfEdge
+  {
+    int a, b, face;
+  };
+  std::vector<HalfEdge> half(static_cast<size_t>(nf) * 3);
+  for (int f = 0; f < nf; ++f)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      int a = mesh.faces(f, k);
+      int b = mesh.faces(f, (k + 1) % 3);
+      if (a > b)
+      {
+        std::swap(a, b);
+      }
+      half[3 * f + k] = { a, b, f };
+    }
+  }
+  std::sort(half.begin(), half.end(), [](const HalfEdge& x, const HalfEdge& y) {
+    return std::tie(x.a, x.b, x.face) < std::tie(y.a, y.b, y.face);
+  });
+
+  struct Edge
+  {
+    int i, j, a, b;
+  };
+  std::vector<Edge> dual;
+  dual.reserve(half.size() / 2 + 1);
+  for (size_t s = 0; s < half.size();)
+  {
+    size_t e = s + 1;
+    while (e < half.size() && half[e].a == half[s].a && half[e].b == half[s].b)
+    {
+      ++e;
+    }
+    if (half[s].a != half[s].b) // a degenerate face with a repeated vertex has a zero-length edge
+    {
+      for (size_t p = s; p < e; ++p)
+      {
+        for (size_t q = p + 1; q < e; ++q)
+        {
+          if (half[p].face != half[q].face)
+          {
+            dual.push_back({ half[p].face, half[q].face, half[s].a, half[s].b });
+          }
+        }
+      }
+    }
+    s = e;
+  }
+  std::sort(dual.begin(), dual.end(), [](const Edge& x, const Edge& y) {
+    return std::tie(x.i, x.j, x.a, x.b) < std::tie(y.i, y.j, y.a, y.b);
+  });
+  // Two faces sharing two mesh edges (a fold) are still one dual edge: keep the first.
+  dual.erase(std::unique(dual.begin(), dual.end(),
+               [](const Edge& x, const Edge& y) { return x.i == y.i && x.j == y.j; }),
+    dual.end());
+
+  DualGraph g;
+  g.numberOfFaces = nf;
+  g.edges.resize(dual.size());
+  g.sharedEdges.resize(dual.size());
+  std::vector<int> degree(nf + 1, 0);
+  for (size_t e = 0; e < dual.size(); ++e)
+  {
+    g.edges[e] = { dual[e].i, dual[e].j };
+    g.sharedEdges[e] = { dual[e].a, dual[e].b };
+    ++degree[dual[e].i];
+    ++degree[dual[e].j];
+  }
+  g.offsets.assign(nf + 1, 0);
+  for (int f = 0; f < nf; ++f)
+  {
+    g.offsets[f + 1] = g.offsets[f] + degree[f];
+  }
+  g.adjacentEdges.resize(g.offsets[nf]);
+  std::vector<int> fill(g.offsets.begin(), g.offsets.end() - 1);
+  for (size_t e = 0; e < dual.size(); ++e)
+  {
+    g.adjacentEdges[fill[dual[e].i]++] = static_cast<int>(e);
+    g.adjacentEdges[fill[dual[e].j]++] = static_cast<int>(e);
+  }
+  return g;
+}
+
+Eigen::VectorXd GeodesicWeights(
+  const TriangleMesh& mesh, const FaceGeometry& geometry, const DualGraph& graph)
+{
+  const int ne = graph.NumberOfEdges();
+  Eigen::VectorXd w(ne);
+#pragma omp parallel for schedule(static)
+  for (int e = 0; e < ne; ++e)
+  {
+    const Eigen::RowVector3d m =
+      0.5 * (mesh.vertices.row(graph.sharedEdges[e][0]) + mesh.vertices.row(graph.sharedEdges[e][1]));
+    w(e) = (geometry.centroids.row(graph.edges[e][0]) - m).norm() +
+      (geometry.centroids.row(graph.edges[e][1]) - m).norm();
+  }
+  return w;
+}
+
+Eigen::VectorXd AngularWeights(const FaceGeometry& geometry, const DualGraph& graph)
+{
+  const int ne = graph.NumberOfEdges();
+  Eigen::VectorXd w(ne);
+#pragma omp parallel for schedule(static)
+  for (int e = 0; e < ne; ++e)
+  {
+    const int i = graph.edges[e][0];
+    const int j = graph.edges[e][1];
+    const Eigen::RowVector3d ni = geometry.normals.row(i);
+    const Eigen::RowVector3d nj = geometry.normals.row(j);
+    const Eigen::RowVector3d d = geometry.centroids.row(j) - geometry.centroids.row(i);
+    // Concave: face j bends towards the outside of face i (and symmetrically i towards j's
+    // outside); the symmetric test n_i.d - n_j.d > 0 makes the weight independent of edge order.
+    const double concavity = ni.dot(d) - nj.dot(d);
+    if (concavity > 1e-12 * d.norm())
+    {
+      const double c = std::max(-1.0, std::min(1.0, ni.dot(nj)));
+      w(e) = std::acos(c) / M_PI;
+    }
+    else
+    {
+      w(e) = 0.0;
+    }
+  }
+  return w;
+}
+
+Eigen::VectorXd NormalizeWeights(const Eigen::VectorXd& weights)
+{
+  if (weights.size() == 0)
+  {
+    return weights;
+  }
+  if (!weights.allFinite())
+  {
+    throw std::invalid_argument("NormalizeWeights: an edge weight is NaN or infinite");
+  }
+  if (weights.minCoeff() < 0.0)
+  {
+    throw std::invalid_argument("NormalizeWeights: an edge weight is negative");
+  }
+  const double mx = weights.maxCoeff();
+  if (mx <= 0.0)
+  {
+    return Eigen::VectorXd::Zero(weights.size());
+  }
+  return weights / mx;
+}
+
+int ConnectedComponents(const DualGraph& graph, std::vector<int>* componentOfFace)
+{
+  const int nf = graph.numberOfFaces;
+  std::vector<int> comp(nf, -1);
+  std::vector<int> stack;
+  int count = 0;
+  for (int s = 0; s < nf; ++s)
+  {
+    if (comp[s] >= 0)
+    {
+      continue;
+    }
+    comp[s] = count;
+    stack.push_back(s);
+    while (!stack.empty())
+    {
+      const int f = stack.back();
+      stack.pop_back();
+      for (int k = graph.offsets[f]; k < graph.offsets[f + 1]; ++k)
+      {
+        const int o = graph.Opposite(graph.adjacentEdges[k], f);
+        if (comp[o] < 0)
+        {
+          comp[o] = count;
+          stack.push_back(o);
+        }
+      }
+    }
+    ++count;
+  }
+  if (componentOfFace)
+  {
+    *componentOfFace = std::move(comp);
+  }
+  return count;
+}
+
+} // namespace partaware

@@ -1,0 +1,47 @@
+// PartAware core: plain triangle-mesh types shared by every algorithm. VTK-free.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace partaware
+{
+
+/// #V by 3 vertex coordinates (row-major so a vtkPoints buffer maps onto it directly).
+using Points = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
+/// #F by 3 vertex indices of triangles, counter-clockwise seen from outside.
+using Triangles = Eigen::Matrix<int, Eigen::Dynamic, 3, Eigen::RowMajor>;
+
+/// A triangle mesh: the only input shape the core accepts.
+struct TriangleMesh
+{
+  Points vertices;
+  Triangles faces;
+
+  int NumberOfVertices() const { return static_cast<int>(vertices.rows()); }
+  int NumberOfFaces() const { return static_cast<int>(faces.rows()); }
+};
+
+/// Per-face geometry derived from a mesh: all #F by 3 (areas #F).
+struct FaceGeometry
+{
+  Points centroids;
+  Points normals; ///< unit outward normals (right-hand rule); zero for degenerate faces
+  Eigen::VectorXd areas;
+};
+
+/// Centroids, unit normals and areas of every face.
+FaceGeometry ComputeFaceGeometry(const TriangleMesh& mesh);
+
+/// Length of the bounding-box diagonal (0 for an empty mesh).
+double BoundingBoxDiagonal(const TriangleMesh& mesh);
+
+/// Checks that the mesh is usable by the algorithms: at least one face, finite coordinates,
+/// vertex indices in range. Returns an empty string when valid, else a readable reason.
+std::string ValidateMesh(const TriangleMesh& mesh);
+
+} // namespace partaware

@@ -1,0 +1,322 @@
+#include "MeshCheck.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+namespace partaware
+{
+namespace
+{
+
+/// Union-find with path halving; a union hangs the larger root under the smaller one, so the
+/// result does not depend on the order of the unions' arguments.
+class DisjointSets
+{
+public:
+  explicit DisjointSets(int n)
+    : Parent(static_cast<std::size_t>(n))
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      this->Parent[i] = i;
+    }
+  }
+
+  int Find(int x)
+  {
+    while (this->Parent[x] != x)
+    {
+      this->Parent[x] = this->Parent[this->Parent[x]];
+      x = this->Parent[x];
+    }
+    return x;
+  }
+
+  void Union(int a, int b)
+  {
+    a = this->Find(a);
+    b = this->Find(b);
+    if (a < b)
+    {
+      this->Parent[b] = a;
+    }
+    else if (b < a)
+    {
+      this->Parent[a] = b;
+    }
+  }
+
+private:
+  std::vector<int> Parent;
+};
+
+/// One directed use of an edge by a face, bucketed under the edge's smaller vertex.
+struct HalfEdge
+{
+  int hi;       ///< larger vertex of the edge
+  int cornerLo; ///< 3 * face + k of the face's corner at the smaller vertex
+  int cornerHi; ///< the same at the larger vertex
+  int third;    ///< the face's third vertex
+  int forward;  ///< 1 when the face goes from the smaller to the larger vertex
+};
+
+template <typename T, typename Less>
+void SortSmallRange(T* begin, T* end, Less less)
+{
+  if (end - begin <= 16)
+  {
+    for (T* i = begin + 1; i < end; ++i)
+    {
+      const T x = *i;
+      T* j = i;
+      while (j > begin && less(x, *(j - 1)))
+      {
+        *j = *(j - 1);
+        --j;
+      }
+      *j = x;
+    }
+  }
+  else
+  {
+    std::sort(begin, end, less);
+  }
+}
+
+} // namespace
+
+MeshReport CheckMesh(const TriangleMesh& mesh, const MeshCheckParameters& parameters)
+{
+  const int nv = mesh.NumberOfVertices();
+  const int nf = mesh.NumberOfFaces();
+  if (nf > std::numeric_limits<int>::max() / 3)
+  {
+    throw std::invalid_argument("CheckMesh: too many faces");
+  }
+  for (int f = 0; f < nf; ++f)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const int v = mesh.faces(f, k);
+      if (v < 0 || v >= nv)
+      {
+        throw std::invalid_argument("CheckMesh: face " + std::to_string(f) +
+          " refers to vertex " + std::to_string(v) + ", outside [0, " + std::to_string(nv) + ")");
+      }
+    }
+  }
+
+  MeshReport r;
+  r.numberOfVertices = nv;
+  r.numberOfFaces = nf;
+
+  // --- vertices: finiteness and bounding box
+  Eigen::RowVector3d lo = Eigen::RowVector3d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::RowVector3d hi = -lo;
+  for (int v = 0; v < nv; ++v)
+  {
+    const Eigen::RowVector3d p = mesh.vertices.row(v);
+    if (!p.allFinite())
+    {
+      ++r.nonFiniteVertices;
+      continue;
+    }
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  r.boundingBoxDiagonal = r.nonFiniteVertices < nv ? (hi - lo).norm() : 0.0;
+  const double areaTolerance =
+    parameters.degenerateAreaTolerance * r.boundingBoxDiagonal * r.boundingBoxDiagonal;
+
+  // --- faces: area, volume, degeneracy, referenced vertices
+  std::vector<char> collapsed(static_cast<std::size_t>(nf), 0);
+  std::vector<char> referenced(static_cast<std::size_t>(nv), 0);
+  std::vector<int> halfEdgesPerVertex(static_cast<std::size_t>(nv) + 1, 0);
+  r.minimumFaceArea = std::numeric_limits<double>::infinity();
+  for (int f = 0; f < nf; ++f)
+  {
+    const int a = mesh.faces(f, 0), b = mesh.faces(f, 1), c = mesh.faces(f, 2);
+    referenced[a] = referenced[b] = referenced[c] = 1;
+    if (a == b || b == c || c == a)
+    {
+      collapsed[f] = 1;
+      ++r.collapsedFaces;
+      ++r.degenerateFaces;
+      continue;
+    }
+    const Eigen::Vector3d pa = mesh.vertices.row(a);
+    const Eigen::Vector3d pb = mesh.vertices.row(b);
+    const Eigen::Vector3d pc = mesh.vertices.row(c);
+    const Eigen::Vector3d n = (pb - pa).cross(pc - pa);
+    const double area = 0.5 * n.norm();
+    r.surfaceArea += area;
+    r.signedVolume += pa.dot(pb.cross(pc)) / 6.0;
+    r.minimumFaceArea = std::min(r.minimumFaceArea, area);
+    if (!(area > areaTolerance)) // NaN areas (non-finite corners) count as degenerate too
+    {
+      ++r.degenerateFaces;
+    }
+    ++halfEdgesPerVertex[std::min(a, b) + 1];
+    ++halfEdgesPerVertex[std::min(b, c) + 1];
+    ++halfEdgesPerVertex[std::min(c, a) + 1];
+  }
+  if (r.collapsedFaces == nf)
+  {
+    r.minimumFaceArea = 0.0;
+  }
+  for (int v = 0; v < nv; ++v)
+  {
+    r.unreferencedVertices += referenced[v] ? 0 : 1;
+  }
+
+  // --- half-edges grouped by (smaller vertex, larger vertex): counting sort + small sorts
+  for (int v = 0; v < nv; ++v)
+  {
+    halfEdgesPerVertex[v + 1] += halfEdgesPerVertex[v];
+  }
+  const std::vector<int>& start = halfEdgesPerVertex; // bucket v: [start[v], start[v+1])
+  std::vector<HalfEdge> halfEdges(static_cast<std::size_t>(start[nv]));
+  {
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    for (int f = 0; f < nf; ++f)
+    {
+      if (collapsed[f])
+      {
+        continue;
+      }
+      for (int k = 0; k < 3; ++k)
+      {
+        const int k1 = k == 2 ? 0 : k + 1;
+        const int a = mesh.faces(f, k), b = mesh.faces(f, k1);
+        const int c = mesh.faces(f, k1 == 2 ? 0 : k1 + 1);
+        halfEdges[fill[std::min(a, b)]++] = a < b
+          ? HalfEdge{ b, 3 * f + k, 3 * f + k1, c, 1 }
+          : HalfEdge{ a, 3 * f + k1, 3 * f + k, c, 0 };
+      }
+    }
+  }
+  // sorted by larger vertex, then third vertex: the faces of an edge are contiguous and, among
+  // them, faces with the same vertex set are adjacent
+  const auto byHi = [](const HalfEdge& x, const HalfEdge& y) {
+    return x.hi < y.hi ||
+      (x.hi == y.hi && (x.third < y.third || (x.third == y.third && x.cornerLo < y.cornerLo)));
+  };
+
+  DisjointSets faceSets(nf);
+  DisjointSets cornerSets(3 * nf); // corner 3f+k is vertex faces(f,k) seen from face f
+  for (int v = 0; v < nv; ++v)
+  {
+    HalfEdge* const bucketBegin = halfEdges.data() + start[v];
+    HalfEdge* const bucketEnd = halfEdges.data() + start[v + 1];
+    SortSmallRange(bucketBegin, bucketEnd, byHi);
+    for (HalfEdge* group = bucketBegin; group < bucketEnd;)
+    {
+      HalfEdge* groupEnd = group + 1;
+      while (groupEnd < bucketEnd && groupEnd->hi == group->hi)
+      {
+        ++groupEnd;
+      }
+      const int uses = static_cast<int>(groupEnd - group);
+      ++r.numberOfEdges;
+      if (uses == 1)
+      {
+        ++r.boundaryEdges;
+      }
+      else if (uses > 2)
+      {
+        ++r.nonManifoldEdges;
+      }
+      else if (group[0].forward == group[1].forward)
+      {
+        ++r.inconsistentEdges;
+      }
+      // join the faces of the edge, and their corners at each end of it. A face repeating the
+      // vertex set of the previous one is a duplicate; it is counted at the edge made of its
+      // two smallest vertices only (third > hi), so once, not at each of its three edges.
+      for (HalfEdge* h = group + 1; h < groupEnd; ++h)
+      {
+        r.duplicateFaces += (h->third > h->hi && h->third == (h - 1)->third) ? 1 : 0;
+        faceSets.Union(group->cornerLo / 3, h->cornerLo / 3);
+        cornerSets.Union(group->cornerLo, h->cornerLo);
+        cornerSets.Union(group->cornerHi, h->cornerHi);
+      }
+      group = groupEnd;
+    }
+  }
+
+  // --- components (over non-collapsed faces) and fans per vertex
+  std::vector<int> fans(static_cast<std::size_t>(nv), 0);
+  for (int f = 0; f < nf; ++f)
+  {
+    if (collapsed[f])
+    {
+      continue;
+    }
+    r.connectedComponents += faceSets.Find(f) == f ? 1 : 0;
+    for (int k = 0; k < 3; ++k)
+    {
+      const int corner = 3 * f + k;
+      if (cornerSets.Find(corner) == corner)
+      {
+        ++fans[mesh.faces(f, k)];
+      }
+    }
+  }
+  int referencedByProperFaces = 0;
+  for (int v = 0; v < nv; ++v)
+  {
+    r.nonManifoldVertices += fans[v] > 1 ? 1 : 0;
+    referencedByProperFaces += fans[v] > 0 ? 1 : 0;
+  }
+  r.eulerCharacteristic = static_cast<long long>(referencedByProperFaces) - r.numberOfEdges +
+    (nf - r.collapsedFaces);
+
+  return r;
+}
+
+std::string FormatReport(const MeshReport& r)
+{
+  std::ostringstream out;
+  const auto line = [&out](const char* label, const std::string& value) {
+    char buffer[64];
+    std::snprintf(buffer, sizeof(buffer), "%-24s", label);
+    out << buffer << value << '\n';
+  };
+  const auto number = [](double x) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof(buffer), "%.6g", x);
+    return std::string(buffer);
+  };
+  const auto yesNo = [](bool b) { return std::string(b ? "yes" : "no"); };
+  line("vertices:", std::to_string(r.numberOfVertices) + " (" +
+      std::to_string(r.unreferencedVertices) + " unreferenced, " +
+      std::to_string(r.nonFiniteVertices) + " non-finite, " +
+      std::to_string(r.nonManifoldVertices) + " non-manifold)");
+  line("faces:", std::to_string(r.numberOfFaces) + " (" + std::to_string(r.degenerateFaces) +
+      " degenerate of which " + std::to_string(r.collapsedFaces) + " with a repeated vertex, " +
+      std::to_string(r.duplicateFaces) + " duplicate)");
+  line("edges:", std::to_string(r.numberOfEdges) + " (" + std::to_string(r.boundaryEdges) +
+      " boundary, " + std::to_string(r.nonManifoldEdges) + " non-manifold, " +
+      std::to_string(r.inconsistentEdges) + " inconsistently oriented)");
+  line("connected components:", std::to_string(r.connectedComponents));
+  line("Euler characteristic:", std::to_string(r.eulerCharacteristic));
+  line("closed:", yesNo(r.IsClosed()));
+  line("manifold:", yesNo(r.IsManifold()));
+  line("consistently oriented:", yesNo(r.inconsistentEdges == 0));
+  line("bounding-box diagonal:", number(r.boundingBoxDiagonal));
+  line("surface area:", number(r.surfaceArea));
+  line("signed volume:", number(r.signedVolume) +
+      (r.IsClosed() && r.signedVolume < 0 ? " (faces point inwards)" : ""));
+  line("smallest face area:", number(r.minimumFaceArea));
+  out << (r.IsCleanClosedManifold()
+      ? "verdict: clean closed manifold mesh, as the part-aware metric assumes\n"
+      : "verdict: NOT a clean closed manifold mesh (see the counts above)\n");
+  return out.str();
+}
+
+} // namespace partaware

@@ -1,0 +1,169 @@
+#include "SegIO.h"
+
+#include <atomic>
+#include <cerrno>
+#include <charconv>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+#include <system_error>
+
+namespace partaware
+{
+
+namespace
+{
+
+bool IsBlank(char c)
+{
+  return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f';
+}
+
+[[noreturn]] void Fail(const std::string& path, long long line, const std::string& reason)
+{
+  std::ostringstream msg;
+  msg << path << ":" << line << ": " << reason;
+  throw std::runtime_error(msg.str());
+}
+
+std::string SystemReason()
+{
+  return errno != 0 ? std::string(std::strerror(errno)) : std::string("unknown error");
+}
+
+} // namespace
+
+std::vector<int> ReadSegFile(const std::string& path, int expectedFaces)
+{
+  if (expectedFaces < -1)
+  {
+    throw std::invalid_argument(
+      "ReadSegFile: expectedFaces must be -1 (any) or a face count, got " +
+      std::to_string(expectedFaces));
+  }
+  errno = 0;
+  std::ifstream in(path, std::ios::in | std::ios::binary);
+  if (!in)
+  {
+    throw std::runtime_error(path + ": cannot open segmentation file (" + SystemReason() + ")");
+  }
+  std::vector<int> labels;
+  if (expectedFaces > 0)
+  {
+    labels.reserve(static_cast<std::size_t>(expectedFaces));
+  }
+  std::string text;
+  long long lineNumber = 0;
+  long long firstBlankLine = 0; // a blank line seen after the last label (0 = none yet)
+  while (std::getline(in, text))
+  {
+    ++lineNumber;
+    std::size_t begin = 0, end = text.size();
+    while (begin < end && IsBlank(text[begin]))
+    {
+      ++begin;
+    }
+    while (end > begin && IsBlank(text[end - 1]))
+    {
+      --end;
+    }
+    if (begin == end)
+    {
+      if (firstBlankLine == 0)
+      {
+        firstBlankLine = lineNumber;
+      }
+      continue;
+    }
+    if (firstBlankLine != 0)
+    {
+      Fail(path, firstBlankLine, "empty line before more labels (one label per face, no gaps)");
+    }
+    const char* first = text.data() + begin;
+    const char* last = text.data() + end;
+    if (*first == '+' && last - first > 1)
+    {
+      ++first;
+    }
+    int value = 0;
+    const auto [ptr, ec] = std::from_chars(first, last, value);
+    if (ec == std::errc::result_out_of_range)
+    {
+      Fail(path, lineNumber, "label \"" + text.substr(begin, end - begin) + "\" is out of int range");
+    }
+    if (ec != std::errc() || ptr != last)
+    {
+      Fail(path, lineNumber,
+        "expected one integer label, got \"" + text.substr(begin, end - begin) + "\"");
+    }
+    if (expectedFaces >= 0 && static_cast<long long>(labels.size()) == expectedFaces)
+    {
+      Fail(path, lineNumber,
+        "more labels than the mesh's " + std::to_string(expectedFaces) + " faces");
+    }
+    labels.push_back(value);
+  }
+  if (in.bad())
+  {
+    Fail(path, lineNumber + 1, "read error (" + SystemReason() + ")");
+  }
+  if (expectedFaces >= 0 && static_cast<long long>(labels.size()) != expectedFaces)
+  {
+    Fail(path, static_cast<long long>(labels.size()) + 1,
+      "file ends after " + std::to_string(labels.size()) + " labels, the mesh has " +
+        std::to_string(expectedFaces) + " faces");
+  }
+  return labels;
+}
+
+void WriteSegFile(const std::string& path, const std::vector<int>& labels)
+{
+  namespace fs = std::filesystem;
+  // A unique name next to the target, so that the final rename stays on one file system.
+  static std::atomic<unsigned> counter{ 0 };
+  std::random_device entropy;
+  std::ostringstream suffix;
+  suffix << ".tmp." << std::hex << entropy() << "." << counter.fetch_add(1);
+  const std::string temporary = path + suffix.str();
+
+  std::string buffer;
+  buffer.reserve(labels.size() * 4);
+  char digits[16];
+  for (const int label : labels)
+  {
+    const auto [ptr, ec] = std::to_chars(digits, digits + sizeof(digits), label);
+    (void)ec; // 16 characters always hold an int
+    buffer.append(digits, ptr);
+    buffer.push_back('\n');
+  }
+
+  errno = 0;
+  std::ofstream out(temporary, std::ios::out | std::ios::binary | std::ios::trunc);
+  if (!out)
+  {
+    throw std::runtime_error(
+      path + ": cannot create temporary file " + temporary + " (" + SystemReason() + ")");
+  }
+  out.write(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+  out.close();
+  std::error_code ignored;
+  if (!out)
+  {
+    const std::string reason = SystemReason();
+    fs::remove(temporary, ignored);
+    throw std::runtime_error(path + ": cannot write segmentation (" + reason + ")");
+  }
+  std::error_code error;
+  fs::rename(temporary, path, error);
+  if (error)
+  {
+    fs::remove(temporary, ignored);
+    throw std::runtime_error(
+      path + ": cannot move the written file into place (" + error.message() + ")");
+  }
+}
+
+} // namespace partaware

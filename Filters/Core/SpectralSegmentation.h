@@ -1,0 +1,194 @@
+// PartAware core: spectral mesh segmentation (Liu & Zhang 2004, as used in paper §5.1) on the
+// distances of any dual-graph metric, with a Nyström approximation for large meshes
+// (Fowlkes, Belongie, Chung, Malik 2004). VTK-free.
+#pragma once
+
+#include "DualGraph.h"
+#include "Mesh.h"
+#include "Progress.h"
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace partaware
+{
+
+/// s by #F, row-major: row l holds the metric distance from landmark face l to every face.
+using LandmarkDistanceMatrix =
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+/// Landmark faces and their distance rows (shared by the spectral and fuzzy methods).
+struct LandmarkDistances
+{
+  /// landmark faces in the order they were chosen (farthest-point order)
+  std::vector<int> landmarks;
+  /// landmarks.size() by #F; kUnreachable between different connected components
+  LandmarkDistanceMatrix distances;
+};
+
+/// Farthest-point sampling of `count` faces in the metric of the dual graph.
+///
+/// Deterministic start: the first landmark is the face farthest from face 0; each next one is
+/// the face whose distance to the landmarks chosen so far is largest (ties: lowest face id).
+/// Faces of another connected component are at infinite distance, so every component gets a
+/// landmark as long as count >= its number of components. The distance to the nearest landmark
+/// is kept up to date by a Dijkstra search from each new landmark that is pruned where the old
+/// distance is already smaller; the pruned region is the new landmark's Voronoi cell, so the
+/// whole sampling costs about ln(count) full Dijkstra searches. Single-threaded.
+/// When count >= #F every face is returned, in id order.
+/// @pre weights.size() == graph.NumberOfEdges(), weights finite and >= 0, count >= 1
+///      (std::invalid_argument otherwise).
+std::vector<int> FarthestPointLandmarks(
+  const DualGraph& graph, const Eigen::VectorXd& weights, int count);
+
+/// Landmarks by FarthestPointLandmarks() and one full Dijkstra row per landmark, computed with
+/// ShortestPaths in an OpenMP loop (one row per iteration, so the result does not depend on the
+/// thread count). Memory: count × #F doubles. Progress is reported between chunks of rows.
+/// @param numberOfThreads 0 = OpenMP default
+LandmarkDistances ComputeLandmarkDistances(const DualGraph& graph, const Eigen::VectorXd& weights,
+  int count, int numberOfThreads = 0, const ProgressCallback& progress = nullptr);
+
+/// Kernel turning a metric distance d into an affinity.
+enum class AffinityKernel
+{
+  /// exp(−d² / (2σ²)): the usual Gaussian affinity of spectral clustering (Ng, Jordan, Weiss)
+  Gaussian,
+  /// exp(−d / σ): the form of Liu & Zhang 2004, who write exp(−d / (2σ²)) with σ the mean
+  /// distance; since their exponent is not scale-free we keep the kernel shape and make the
+  /// scale a length, σ = sigmaScale × mean distance.
+  Exponential
+};
+
+/// Parameters of SpectralSegmentation(); the defaults follow Liu & Zhang 2004 where they say
+/// something and our PSB measurements where they do not.
+struct SpectralSegmentationParameters
+{
+  /// number of parts k; 0 = automatic, from the largest eigengap λ_k − λ_{k+1} with
+  /// k in [2, maxParts] (LZ04 §4)
+  int numberOfParts = 0;
+  /// upper bound of the automatic k (and of the number of eigenvectors computed)
+  int maxParts = 10;
+  /// Nyström sample size s. With #F <= s every face is a landmark and the dense affinity is
+  /// decomposed exactly (cost O(#F³): keep s small enough, the exact path is meant for small
+  /// meshes). Memory O(s · #F).
+  int numberOfLandmarks = 300;
+  AffinityKernel kernel = AffinityKernel::Gaussian;
+  /// σ = sigmaScale × the mean of the finite landmark-to-face distances (LZ04 use the mean
+  /// pairwise distance, i.e. sigmaScale = 1)
+  double sigmaScale = 1.0;
+  /// k-means runs from different k-means++ seeds; the one with the lowest inertia wins
+  int kmeansRestarts = 8;
+  int kmeansMaxIterations = 100;
+  /// seed of the k-means++ initialisations (restart r uses seed + r)
+  unsigned seed = 12345;
+  /// 0 = OpenMP default
+  int numberOfThreads = 0;
+  /// Refine the cluster boundaries by a minimum cut (RefineBoundariesByMinCut) inside the faces
+  /// whose embedding is ambiguous: with d1 <= d2 the distances of a face's embedding to its two
+  /// nearest k-means centres, the face is ambiguous when d2 / (d1 + d2) < 0.5 + refineEpsilon
+  /// (the two-part membership rule of Katz & Tal 2003 applied to the embedding). Capacities are
+  /// BoundaryCutCapacities(convexEta).
+  bool refineBoundaries = true;
+  double refineEpsilon = 0.1;
+  /// faces within this many dual-edge rings of a cluster boundary are also made movable
+  int refineRings = 0;
+  /// η of the cut capacities on convex edges (KT03)
+  double convexEta = 0.2;
+  /// parts smaller than this fraction of the total area are merged into a neighbour
+  double minPartAreaFraction = 0.005;
+};
+
+/// Leading eigenpairs of the normalised affinity N = D^{-1/2} W D^{-1/2}.
+struct SpectralEmbedding
+{
+  /// #F by m eigenvectors (orthonormal columns), eigenvalues in decreasing order
+  Eigen::MatrixXd vectors;
+  Eigen::VectorXd eigenvalues;
+  double sigma = 0.0;
+  /// true when every face was a landmark (dense, no approximation)
+  bool exact = false;
+  /// faces whose Nyström degree estimate was not positive and fell back to the sampled
+  /// row sum (#F / s) Σ_l W(l, f)
+  int degreeFallbacks = 0;
+};
+
+/// The m leading eigenpairs of the normalised affinity from landmark distances.
+///
+/// Exact when every face is a landmark (dense SelfAdjointEigenSolver on #F × #F). Otherwise the
+/// one-shot Nyström method of Fowlkes et al. 2004 (§3, "one-shot"): with C = W(landmarks, all)
+/// (s × #F), A = W(landmarks, landmarks), the full affinity is approximated by Cᵀ A⁺ C; its row
+/// sums d = Cᵀ A⁺ (C 1) normalise C̃ = D_L^{-1/2} C D^{-1/2}; then with Ã = C̃(:, landmarks),
+/// Q = Ã^{-1/2} C̃ C̃ᵀ Ã^{-1/2} = U Λ Uᵀ (s × s) gives orthonormal eigenvectors
+/// V = C̃ᵀ Ã^{-1/2} U Λ^{-1/2} of the approximated N. A⁺ and Ã^{-1/2} are pseudo-inverses that
+/// drop eigenvalues below 1e-10 of the largest: graph-distance kernels are not always positive
+/// definite, and the dropped directions are the ones Nyström cannot extend reliably.
+/// Cost: O(s² #F) for C̃ C̃ᵀ (tiled, OpenMP), O(s³) for the eigensolvers, O(m s #F) for V.
+/// Quality: on our PSB runs the Nyström eigenvectors with s = 300 give segmentations close to
+/// the exact ones (see TestSpectralSegmentation, ExactAndNystromAgree, for a small mesh).
+/// @param m number of eigenpairs wanted (capped by s)
+SpectralEmbedding ComputeSpectralEmbedding(const LandmarkDistances& landmarkDistances,
+  const SpectralSegmentationParameters& params, int m);
+
+/// Number of parts from the largest eigengap: the k in [2, maxParts] maximising
+/// λ_k − λ_{k+1} (1-based, decreasing eigenvalues; ties: the smaller k). Needs at least
+/// maxParts + 1 eigenvalues (fewer: the range is cut to what is there, minimum result 1).
+int EigengapNumberOfParts(const Eigen::VectorXd& eigenvalues, int maxParts);
+
+/// Row-major point set for KMeans (one point per row).
+using PointMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+struct KMeansResult
+{
+  std::vector<int> labels;
+  PointMatrix centers;
+  /// sum of squared distances of the points to their centre
+  double inertia = 0.0;
+};
+
+/// Lloyd k-means (Hamerly-accelerated) with k-means++ seeding (Arthur & Vassilvitskii 2007):
+/// `restarts` runs with seeds seed, seed + 1, …, the lowest inertia wins (ties: the earlier
+/// run). With more than 4096 points the restarts run on every ⌈n/4096⌉-th point and the
+/// winner's centres start one final Lloyd run on all points (the restarts only have to find a
+/// good basin; this keeps k-means at a few tens of ms on 50K faces). Restarts run in parallel,
+/// each one sequentially, so the result does not depend on the thread count. An empty cluster
+/// is re-seeded with the point farthest from its centre.
+/// @pre 1 <= k <= points.rows(), restarts >= 1 (std::invalid_argument otherwise).
+KMeansResult KMeans(const PointMatrix& points, int k, int restarts, unsigned seed,
+  int maxIterations = 100, int numberOfThreads = 0);
+
+/// Result of SpectralSegmentation().
+struct SpectralSegmentationResult
+{
+  /// part id of every face in [0, numberOfParts); every part is edge-connected
+  std::vector<int> labels;
+  /// parts after post-processing (can differ from clusterCount: a cluster split into several
+  /// large pieces gives several parts, a tiny one is merged away)
+  int numberOfParts = 0;
+  /// k given or chosen by the eigengap, used for k-means
+  int clusterCount = 0;
+  /// leading eigenvalues of the normalised affinity (maxParts + 1 of them, or fewer)
+  Eigen::VectorXd eigenvalues;
+  std::vector<int> landmarks;
+  double sigma = 0.0;
+  bool exact = false;
+  /// faces made movable for the boundary cut, and those whose label the cut changed
+  int fuzzyFaces = 0;
+  int refinedFaces = 0;
+};
+
+/// Spectral segmentation of a mesh from the distances of the metric given by `weights`
+/// (Liu & Zhang 2004; paper §5.1): landmark distances → affinity → normalised affinity →
+/// leading k eigenvectors → row-normalised embedding (Ng, Jordan, Weiss) → k-means →
+/// optional minimum-cut refinement of the boundaries → MergeSmallIslands.
+/// @param geometry face areas (island merging) and normals/centroids (cut capacities)
+/// @pre weights.size() == graph.NumberOfEdges(), weights finite and >= 0;
+///      geometry of graph.numberOfFaces >= 1 faces; numberOfParts in [0, #F], maxParts >= 2,
+///      numberOfLandmarks >= 1, sigmaScale > 0, kmeansRestarts >= 1 (std::invalid_argument).
+/// Progress: landmarks 0–0.6, embedding –0.8, k-means –0.95, post-processing –1.
+SpectralSegmentationResult SpectralSegmentation(const DualGraph& graph,
+  const FaceGeometry& geometry, const Eigen::VectorXd& weights,
+  const SpectralSegmentationParameters& params = SpectralSegmentationParameters(),
+  const ProgressCallback& progress = nullptr);
+
+} // namespace partaware

@@ -1,0 +1,255 @@
+// PartAware core: edge weights of the VSI and SDF graphs (paper §4.3).
+#include "VsiWeights.h"
+
+#include <omp.h>
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace partaware
+{
+namespace
+{
+
+int ThreadCount(int requested)
+{
+  return requested > 0 ? requested : omp_get_max_threads();
+}
+
+/// Squared reach differences d_k of the pairs present in both VSIs; returns their number.
+int SquaredDifferences(const float* a, const float* b, int pairs, double* d)
+{
+  int count = 0;
+  for (int k = 0; k < pairs; ++k)
+  {
+    if (!std::isnan(a[k]) && !std::isnan(b[k]))
+    {
+      const double delta = double(a[k]) - double(b[k]);
+      d[count++] = delta * delta;
+    }
+  }
+  return count;
+}
+
+/// The Gaussian-weighted mean of d[0..count) for a fit (mu, sigma); see VsiDifference().
+double WeightedMean(const double* d, int count, double mu, double sigma, double deviations)
+{
+  if (!(sigma > 0.0))
+  {
+    double sum = 0.0;
+    for (int k = 0; k < count; ++k)
+    {
+      sum += d[k];
+    }
+    return sum / count; // = mu when the fit is the edge's own
+  }
+  const double limit = mu + deviations * sigma;
+  const double scale = -0.5 / (sigma * sigma);
+  double weighted = 0.0, weights = 0.0, plain = 0.0;
+  for (int k = 0; k < count; ++k)
+  {
+    plain += d[k];
+    if (d[k] <= limit)
+    {
+      const double w = std::exp(scale * (d[k] - mu) * (d[k] - mu));
+      weighted += w * d[k];
+      weights += w;
+    }
+  }
+  return weights > 0.0 ? weighted / weights : plain / count;
+}
+
+} // namespace
+
+double VsiDifference(const float* reachesI, const float* reachesJ, int pairs,
+  double outlierDeviations, double mu, double sigma)
+{
+  if (pairs < 0 || (pairs > 0 && (!reachesI || !reachesJ)))
+  {
+    throw std::invalid_argument("VsiDifference: invalid reach arrays");
+  }
+  if (!(outlierDeviations >= 0.0))
+  {
+    throw std::invalid_argument("VsiDifference: outlierDeviations must be >= 0");
+  }
+  thread_local std::vector<double> d;
+  d.resize(pairs);
+  const int count = SquaredDifferences(reachesI, reachesJ, pairs, d.data());
+  if (count == 0)
+  {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  if (mu < 0.0 || sigma < 0.0)
+  {
+    double sum = 0.0;
+    for (int k = 0; k < count; ++k)
+    {
+      sum += d[k];
+    }
+    mu = sum / count;
+    double squares = 0.0;
+    for (int k = 0; k < count; ++k)
+    {
+      squares += (d[k] - mu) * (d[k] - mu);
+    }
+    sigma = std::sqrt(squares / count);
+    // Rounding can leave a tiny sigma for equal values: treat sigma below 1e-12 mu as zero.
+    if (sigma <= 1e-12 * mu)
+    {
+      sigma = 0.0;
+    }
+    if (sigma == 0.0)
+    {
+      return mu;
+    }
+  }
+  return WeightedMean(d.data(), count, mu, sigma, outlierDeviations);
+}
+
+Eigen::VectorXd VsiWeights(
+  const ReachMatrix& reaches, const DualGraph& graph, const VsiWeightParameters& parameters)
+{
+  if (reaches.rows() != graph.numberOfFaces)
+  {
+    throw std::invalid_argument("VsiWeights: expected one VSI per face (" +
+      std::to_string(graph.numberOfFaces) + "), got " + std::to_string(reaches.rows()));
+  }
+  if (!(parameters.outlierDeviations >= 0.0))
+  {
+    throw std::invalid_argument("VsiWeights: outlierDeviations must be >= 0");
+  }
+  if (parameters.numberOfThreads < 0)
+  {
+    throw std::invalid_argument("VsiWeights: numberOfThreads must be >= 0");
+  }
+  const int threads = ThreadCount(parameters.numberOfThreads);
+  const int edges = graph.NumberOfEdges();
+  const int pairs = static_cast<int>(reaches.cols());
+  for (const auto& e : graph.edges)
+  {
+    if (e[0] < 0 || e[1] < 0 || e[0] >= graph.numberOfFaces || e[1] >= graph.numberOfFaces)
+    {
+      throw std::invalid_argument("VsiWeights: dual edge with a face index out of range");
+    }
+  }
+
+  double mu = -1.0, sigma = -1.0;
+  if (parameters.fit == VsiGaussianFit::Global)
+  {
+    // Pooled mean and deviation; per-edge partial sums, added in edge order (deterministic).
+    Eigen::VectorXd sums(edges), squares(edges);
+    Eigen::VectorXi counts(edges);
+#pragma omp parallel num_threads(threads)
+    {
+      std::vector<double> d(pairs);
+#pragma omp for schedule(static)
+      for (int e = 0; e < edges; ++e)
+      {
+        const int count = SquaredDifferences(
+          reaches.row(graph.edges[e][0]).data(), reaches.row(graph.edges[e][1]).data(), pairs, d.data());
+        double sum = 0.0;
+        for (int k = 0; k < count; ++k)
+        {
+          sum += d[k];
+        }
+        sums[e] = sum;
+        counts[e] = count;
+      }
+    }
+    double total = 0.0;
+    long long n = 0;
+    for (int e = 0; e < edges; ++e)
+    {
+      total += sums[e];
+      n += counts[e];
+    }
+    if (n > 0)
+    {
+      mu = total / n;
+#pragma omp parallel num_threads(threads)
+      {
+        std::vector<double> d(pairs);
+#pragma omp for schedule(static)
+        for (int e = 0; e < edges; ++e)
+        {
+          const int count = SquaredDifferences(reaches.row(graph.edges[e][0]).data(),
+            reaches.row(graph.edges[e][1]).data(), pairs, d.data());
+          double sum = 0.0;
+          for (int k = 0; k < count; ++k)
+          {
+            sum += (d[k] - mu) * (d[k] - mu);
+          }
+          squares[e] = sum;
+        }
+      }
+      double pooled = 0.0;
+      for (int e = 0; e < edges; ++e)
+      {
+        pooled += squares[e];
+      }
+      sigma = std::sqrt(pooled / n);
+    }
+  }
+
+  if (parameters.fit == VsiGaussianFit::None)
+  {
+    sigma = 0.0; // WeightedMean() with sigma = 0 is the plain mean
+    mu = 0.0;
+  }
+  Eigen::VectorXd weights(edges);
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (int e = 0; e < edges; ++e)
+  {
+    weights[e] = VsiDifference(reaches.row(graph.edges[e][0]).data(),
+      reaches.row(graph.edges[e][1]).data(), pairs, parameters.outlierDeviations, mu, sigma);
+  }
+  // Edges without a usable pair: the mean of the others (summed in edge order).
+  double sum = 0.0;
+  int valid = 0;
+  for (int e = 0; e < edges; ++e)
+  {
+    if (!std::isnan(weights[e]))
+    {
+      sum += weights[e];
+      ++valid;
+    }
+  }
+  const double fallback = valid > 0 ? sum / valid : 0.0;
+  for (int e = 0; e < edges; ++e)
+  {
+    if (std::isnan(weights[e]))
+    {
+      weights[e] = fallback;
+    }
+  }
+  return weights;
+}
+
+Eigen::VectorXd SdfWeights(const Eigen::VectorXd& diameters, const DualGraph& graph)
+{
+  if (diameters.size() != graph.numberOfFaces)
+  {
+    throw std::invalid_argument("SdfWeights: expected one diameter per face (" +
+      std::to_string(graph.numberOfFaces) + "), got " + std::to_string(diameters.size()));
+  }
+  if (!diameters.allFinite())
+  {
+    throw std::invalid_argument("SdfWeights: non-finite diameter");
+  }
+  Eigen::VectorXd weights(graph.NumberOfEdges());
+  for (int e = 0; e < graph.NumberOfEdges(); ++e)
+  {
+    const int i = graph.edges[e][0], j = graph.edges[e][1];
+    if (i < 0 || j < 0 || i >= graph.numberOfFaces || j >= graph.numberOfFaces)
+    {
+      throw std::invalid_argument("SdfWeights: dual edge with a face index out of range");
+    }
+    weights[e] = std::abs(diameters[i] - diameters[j]);
+  }
+  return weights;
+}
+
+} // namespace partaware

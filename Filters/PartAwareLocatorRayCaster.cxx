@@ -1,0 +1,129 @@
+#include "PartAwareLocatorRayCaster.h"
+
+#include <vtkCellArray.h>
+#include <vtkGenericCell.h>
+#include <vtkNew.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkStaticCellLocator.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace partaware
+{
+
+LocatorRayCaster::LocatorRayCaster(vtkPolyData* triangles)
+{
+  if (!triangles)
+  {
+    throw std::invalid_argument("LocatorRayCaster: the input polydata is null");
+  }
+  const vtkIdType numberOfPolys = triangles->GetNumberOfPolys();
+  if (numberOfPolys == 0)
+  {
+    throw std::invalid_argument("LocatorRayCaster: the input has no triangles");
+  }
+  if (triangles->GetNumberOfCells() != numberOfPolys)
+  {
+    throw std::invalid_argument("LocatorRayCaster: the input has verts, lines or strips beside "
+                                "its polygons; face ids would not match cell ids");
+  }
+  if (triangles->GetPolys()->IsHomogeneous() != 3)
+  {
+    throw std::invalid_argument(
+      "LocatorRayCaster: the input polygons are not all triangles (run vtkTriangleFilter first)");
+  }
+  // (vtkPoints bounds skip NaN coordinates, so every point is checked.)
+  vtkPoints* points = triangles->GetPoints();
+  for (vtkIdType i = 0; points && i < points->GetNumberOfPoints(); ++i)
+  {
+    double x[3];
+    points->GetPoint(i, x);
+    if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]))
+    {
+      throw std::invalid_argument(
+        "LocatorRayCaster: point " + std::to_string(i) + " has a non-finite coordinate");
+    }
+  }
+  double bounds[6];
+
+  Mesh = vtkSmartPointer<vtkPolyData>::New();
+  Mesh->ShallowCopy(triangles);
+  // Everything the parallel queries read lazily is built here, on the calling thread: the
+  // polydata's cell map (GetCell), the bounds and the locator itself.
+  Mesh->BuildCells();
+  Mesh->GetBounds(bounds);
+  Locator = vtkSmartPointer<vtkStaticCellLocator>::New();
+  Locator->SetDataSet(Mesh);
+  Locator->BuildLocator();
+  vtkNew<vtkGenericCell> prime;
+  Mesh->GetCell(0, prime);
+
+  const double dx = bounds[1] - bounds[0], dy = bounds[3] - bounds[2], dz = bounds[5] - bounds[4];
+  const double diagonal = std::sqrt(dx * dx + dy * dy + dz * dz);
+  Center[0] = 0.5 * (bounds[0] + bounds[1]);
+  Center[1] = 0.5 * (bounds[2] + bounds[3]);
+  Center[2] = 0.5 * (bounds[4] + bounds[5]);
+  Radius = 0.5 * diagonal;
+  Tolerance = 1e-9 * diagonal;
+}
+
+LocatorRayCaster::~LocatorRayCaster() = default;
+
+void LocatorRayCaster::Intersect(const Ray* rays, RayHit* hits, std::size_t count) const
+{
+  vtkNew<vtkGenericCell> cell; // per-call scratch: IntersectWithLine writes into it
+  const double margin = 1e-6 * Radius + Tolerance;
+  for (std::size_t i = 0; i < count; ++i)
+  {
+    const Ray& ray = rays[i];
+    RayHit& hit = hits[i];
+    hit = RayHit();
+    const double o[3] = { ray.origin[0], ray.origin[1], ray.origin[2] };
+    const double d[3] = { ray.direction[0], ray.direction[1], ray.direction[2] };
+    const double length = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    if (!(length > 0.0) || !std::isfinite(length))
+    {
+      continue; // no direction: a miss
+    }
+    // Past the parameter where the ray leaves the bounding sphere (centre of the box, radius
+    // half its diagonal) it cannot hit the mesh.
+    const double oc[3] = { o[0] - Center[0], o[1] - Center[1], o[2] - Center[2] };
+    const double reach =
+      std::sqrt(oc[0] * oc[0] + oc[1] * oc[1] + oc[2] * oc[2]) + Radius + margin;
+    const double tEnd = std::min(static_cast<double>(ray.tFar), reach / length);
+    const double skip = 2.0 * Tolerance / length + 1e-12 * reach / length;
+    double tStart = ray.tNear;
+    for (int attempt = 0; attempt < 5 && tStart <= tEnd; ++attempt)
+    {
+      double p1[3], p2[3];
+      for (int k = 0; k < 3; ++k)
+      {
+        p1[k] = o[k] + tStart * d[k];
+        p2[k] = o[k] + tEnd * d[k];
+      }
+      double s = 0.0, x[3], pcoords[3];
+      int subId = 0;
+      vtkIdType cellId = -1;
+      if (!Locator->IntersectWithLine(p1, p2, Tolerance, s, x, pcoords, subId, cellId, cell) ||
+        cellId < 0)
+      {
+        break; // miss
+      }
+      const double t = tStart + s * (tEnd - tStart);
+      if (cellId != ray.ignoreFace)
+      {
+        hit.distance = static_cast<float>(t);
+        hit.face = static_cast<int>(cellId);
+        break;
+      }
+      tStart = t + skip * (1 << (2 * attempt)); // past the ignored face, a larger step each time
+    }
+  }
+}
+
+} // namespace partaware

@@ -1,0 +1,64 @@
+// Private glue (not wrapped): the VTK ray-casting backend, a partaware::RayCaster over
+// vtkStaticCellLocator. Always available (no Embree needed); about 20-40x slower than Embree.
+#pragma once
+
+#include "PartAwareFiltersModule.h" // PARTAWAREFILTERS_EXPORT
+#include "RayCaster.h"
+
+#include <vtkSmartPointer.h>
+
+#include <string>
+
+class vtkPolyData;
+class vtkStaticCellLocator;
+
+namespace partaware
+{
+
+/**
+ * @class LocatorRayCaster
+ * @brief partaware::RayCaster answered by vtkStaticCellLocator::IntersectWithLine.
+ *
+ * The locator is built once in the constructor (before any parallel loop, as VTK's SMPTools
+ * guide asks for locators); Intersect() is then thread-safe: every call uses its own
+ * vtkGenericCell, and vtkStaticCellLocator::IntersectWithLine keeps its scratch state local.
+ * (vtkCellLocator is *not* thread-safe this way, which is why the static locator is used.)
+ *
+ * Face f of the caster is cell f of the polydata, i.e. face f of the TriangleMesh built from
+ * the same polydata (PartAwareMeshAdapter), so results are interchangeable with the Embree
+ * backend: same face and, on >= 99.9% of rays, the same distance within 1e-4 relative (Embree
+ * works in single precision, this backend in double on the float ray).
+ *
+ * Choices the interface leaves open:
+ * - A ray is cast as the segment [o + tNear d, o + tEnd d], tEnd = min(tFar, the parameter past
+ *   which the ray has left the mesh's bounding sphere around the box centre); RayHit::distance is
+ *   the ray parameter t (the distance for a unit direction), like the Embree backend.
+ * - ignoreFace: when the locator returns it, the ray is cast again from just past the hit
+ *   (t + 1e-9 diagonal / |d|, at most 4 times); a different face at exactly the same t (a ray
+ *   through an edge of ignoreFace) may then be skipped as well.
+ * - Triangle tolerance: 1e-9 x the bounding-box diagonal (absolute), so a ray through a shared
+ *   edge cannot slip between two triangles by rounding.
+ */
+class PARTAWAREFILTERS_EXPORT LocatorRayCaster : public RayCaster
+{
+public:
+  /// @pre `triangles` holds only triangles in its polys (no verts, lines or strips) and has at
+  ///      least one, with finite coordinates; std::invalid_argument otherwise. The caster keeps a
+  ///      shallow copy: do not modify the points in place while it is in use.
+  explicit LocatorRayCaster(vtkPolyData* triangles);
+  ~LocatorRayCaster() override;
+  LocatorRayCaster(const LocatorRayCaster&) = delete;
+  LocatorRayCaster& operator=(const LocatorRayCaster&) = delete;
+
+  void Intersect(const Ray* rays, RayHit* hits, std::size_t count) const override;
+  std::string Name() const override { return "vtk-static-cell-locator"; }
+
+private:
+  vtkSmartPointer<vtkPolyData> Mesh;
+  vtkSmartPointer<vtkStaticCellLocator> Locator;
+  double Center[3] = { 0.0, 0.0, 0.0 };
+  double Radius = 0.0;    ///< half the bounding-box diagonal
+  double Tolerance = 0.0; ///< triangle tolerance passed to IntersectWithLine
+};
+
+} // namespace partaware

@@ -1,0 +1,178 @@
+#include "PartAwareMeshAdapter.h"
+
+#include <vtkAlgorithm.h>
+#include <vtkCellArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkIdTypeArray.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkTriangleFilter.h>
+
+#include <cmath>
+#include <sstream>
+
+namespace partaware
+{
+namespace vtk
+{
+
+namespace
+{
+bool AllTriangles(vtkPolyData* pd)
+{
+  if (pd->GetNumberOfVerts() > 0 || pd->GetNumberOfLines() > 0 || pd->GetNumberOfStrips() > 0)
+  {
+    return false;
+  }
+  vtkCellArray* polys = pd->GetPolys();
+  const vtkIdType n = polys->GetNumberOfCells();
+  for (vtkIdType c = 0; c < n; ++c)
+  {
+    if (polys->GetCellSize(c) != 3)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+} // namespace
+
+bool ToTriangleMesh(vtkPolyData* input, TriangulatedInput& result, std::string& error)
+{
+  if (!input)
+  {
+    error = "no input mesh";
+    return false;
+  }
+  vtkSmartPointer<vtkPolyData> pd = input;
+  result.warning.clear();
+  if (!AllTriangles(input))
+  {
+    const vtkIdType before = input->GetNumberOfCells();
+    vtkNew<vtkTriangleFilter> tri;
+    tri->SetInputData(input);
+    tri->PassVertsOff();
+    tri->PassLinesOff();
+    tri->Update();
+    pd = tri->GetOutput();
+    std::ostringstream msg;
+    msg << "the input has " << before << " cells that are not all triangles (polygons, strips, "
+        << "vertices or lines); working on its triangulation (" << pd->GetNumberOfPolys()
+        << " triangles, vertices and lines dropped): output cell ids refer to the triangulation";
+    result.warning = msg.str();
+  }
+  const vtkIdType nf = pd->GetNumberOfPolys();
+  if (nf == 0)
+  {
+    error = "the input mesh has no triangles";
+    return false;
+  }
+  const vtkIdType nv = pd->GetNumberOfPoints();
+  result.mesh.vertices.resize(nv, 3);
+  for (vtkIdType v = 0; v < nv; ++v)
+  {
+    double p[3];
+    pd->GetPoint(v, p);
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+    {
+      std::ostringstream msg;
+      msg << "point " << v << " has a non-finite coordinate (NaN or infinity)";
+      error = msg.str();
+      return false;
+    }
+    result.mesh.vertices.row(v) << p[0], p[1], p[2];
+  }
+  result.mesh.faces.resize(nf, 3);
+  vtkCellArray* polys = pd->GetPolys();
+  vtkIdType npts = 0;
+  const vtkIdType* pts = nullptr;
+  vtkIdType f = 0;
+  for (polys->InitTraversal(); polys->GetNextCell(npts, pts); ++f)
+  {
+    result.mesh.faces.row(f) << static_cast<int>(pts[0]), static_cast<int>(pts[1]),
+      static_cast<int>(pts[2]);
+  }
+  result.polyData = pd;
+  error = ValidateMesh(result.mesh);
+  return error.empty();
+}
+
+std::function<bool(double)> MakeProgressCallback(vtkAlgorithm* algorithm, double base, double span)
+{
+  return [algorithm, base, span](double fraction) {
+    algorithm->UpdateProgress(base + span * fraction);
+    return algorithm->GetAbortExecute() == 0;
+  };
+}
+
+vtkSmartPointer<vtkDataArray> ToDataArray(const Eigen::MatrixXd& values, const char* name)
+{
+  auto a = vtkSmartPointer<vtkDoubleArray>::New();
+  a->SetName(name);
+  a->SetNumberOfComponents(static_cast<int>(values.cols()));
+  a->SetNumberOfTuples(values.rows());
+  double* out = a->GetPointer(0);
+  for (Eigen::Index r = 0; r < values.rows(); ++r)
+    for (Eigen::Index c = 0; c < values.cols(); ++c)
+      out[r * values.cols() + c] = values(r, c);
+  return a;
+}
+
+vtkSmartPointer<vtkDataArray> ToDataArray(const std::vector<double>& values, const char* name)
+{
+  auto a = vtkSmartPointer<vtkDoubleArray>::New();
+  a->SetName(name);
+  a->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
+  std::copy(values.begin(), values.end(), a->GetPointer(0));
+  return a;
+}
+
+vtkSmartPointer<vtkDataArray> ToDataArray(const std::vector<int>& values, const char* name)
+{
+  auto a = vtkSmartPointer<vtkIntArray>::New();
+  a->SetName(name);
+  a->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
+  std::copy(values.begin(), values.end(), a->GetPointer(0));
+  return a;
+}
+
+bool FromDataArray(vtkDataArray* array, Eigen::Index rows, Eigen::MatrixXd& values)
+{
+  if (!array || array->GetNumberOfTuples() != rows)
+  {
+    return false;
+  }
+  const int k = array->GetNumberOfComponents();
+  values.resize(rows, k);
+  for (Eigen::Index r = 0; r < rows; ++r)
+    for (int c = 0; c < k; ++c)
+      values(r, c) = array->GetComponent(r, c);
+  return true;
+}
+
+std::vector<double> CellToPointValues(
+  const TriangleMesh& mesh, const Eigen::VectorXd& areas, const std::vector<double>& cellValues)
+{
+  const int nv = mesh.NumberOfVertices();
+  std::vector<double> sum(nv, 0.0), weight(nv, 0.0);
+  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
+  {
+    if (!std::isfinite(cellValues[f]))
+      continue;
+    const double w = areas(f) > 0 ? areas(f) : 1e-300;
+    for (int k = 0; k < 3; ++k)
+    {
+      sum[mesh.faces(f, k)] += w * cellValues[f];
+      weight[mesh.faces(f, k)] += w;
+    }
+  }
+  std::vector<double> out(nv);
+  for (int v = 0; v < nv; ++v)
+    out[v] = weight[v] > 0 ? sum[v] / weight[v] : std::nan("");
+  return out;
+}
+
+} // namespace vtk
+} // namespace partaware

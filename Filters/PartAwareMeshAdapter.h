@@ -1,0 +1,55 @@
+// Private glue (not wrapped): vtkPolyData <-> partaware core types.
+#pragma once
+
+#include "Mesh.h"
+
+#include <vtkSmartPointer.h>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+class vtkAlgorithm;
+class vtkDataArray;
+class vtkPolyData;
+
+namespace partaware
+{
+namespace vtk
+{
+
+/// The triangle mesh a filter works on. When the input holds only triangles in its polys this is
+/// the input itself; otherwise (quads, polygons, strips, or verts/lines beside the polys) it is a
+/// vtkTriangleFilter copy with verts and lines dropped, and `warning` says so. Output cell i is
+/// then face i of `mesh`.
+struct TriangulatedInput
+{
+  vtkSmartPointer<vtkPolyData> polyData;
+  TriangleMesh mesh;
+  std::string warning;
+};
+
+/// Converts the input. Returns false and sets `error` when the input has no triangles or has
+/// NaN/inf coordinates.
+bool ToTriangleMesh(vtkPolyData* input, TriangulatedInput& result, std::string& error);
+
+/// Core progress callback that forwards to algorithm->UpdateProgress(base + span * fraction) and
+/// asks the core to stop when the algorithm's AbortExecute flag is set.
+std::function<bool(double)> MakeProgressCallback(vtkAlgorithm* algorithm, double base = 0.0,
+  double span = 1.0);
+
+/// Copies a #F x k matrix into a new vtkDoubleArray named `name` (k components).
+vtkSmartPointer<vtkDataArray> ToDataArray(const Eigen::MatrixXd& values, const char* name);
+vtkSmartPointer<vtkDataArray> ToDataArray(const std::vector<double>& values, const char* name);
+vtkSmartPointer<vtkDataArray> ToDataArray(const std::vector<int>& values, const char* name);
+
+/// Reads a cell array as a #rows x #components matrix; false when absent or the wrong size.
+bool FromDataArray(vtkDataArray* array, Eigen::Index rows, Eigen::MatrixXd& values);
+
+/// Point values interpolated from cell values: the area-weighted mean of the finite values of
+/// the faces around each vertex (NaN where no incident face has a finite value).
+std::vector<double> CellToPointValues(const TriangleMesh& mesh, const Eigen::VectorXd& areas,
+  const std::vector<double>& cellValues);
+
+} // namespace vtk
+} // namespace partaware

@@ -1,0 +1,34 @@
+#include "PartAwareRayCasterFactory.h"
+
+#include "PartAwareLocatorRayCaster.h"
+
+
+
+namespace partaware
+{
+namespace vtk
+{
+
+std::unique_ptr<RayCaster> MakeRayCaster(
+  int backend, const TriangleMesh& mesh, vtkPolyData* polyData, std::string& note)
+{
+  note.clear();
+  if (backend == BACKEND_EMBREE)
+  {
+    if (HasEmbree())
+    {
+      return CreateRayCaster("embree", mesh);
+    }
+    note = "PartAware was built without Embree: ray casting falls back to vtkStaticCellLocator "
+           "(about 20 times slower)";
+  }
+  return std::unique_ptr<RayCaster>(new LocatorRayCaster(polyData));
+}
+
+const char* BackendName(int backend)
+{
+  return backend == BACKEND_EMBREE ? "Embree" : "VTKLocator";
+}
+
+} // namespace vtk
+} // namespace partaware

@@ -1,0 +1,31 @@
+// Private glue (not wrapped): the ray caster a filter uses, by backend id.
+#pragma once
+
+#include "RayCaster.h"
+
+#include <memory>
+#include <string>
+
+class vtkPolyData;
+
+namespace partaware
+{
+namespace vtk
+{
+
+/// Backend ids shared by every ray-casting filter (the SetRayCastingBackend... helpers).
+enum RayCastingBackend
+{
+  BACKEND_EMBREE = 0,      ///< Embree 3 (default; falls back to VTK, with a warning, when absent)
+  BACKEND_VTK_LOCATOR = 1  ///< vtkStaticCellLocator (always available, ~20x slower)
+};
+
+/// Builds the caster for `mesh` (the triangle mesh; `polyData` is the same mesh as VTK data).
+/// `note` receives a warning when the request could not be honoured (Embree missing).
+std::unique_ptr<RayCaster> MakeRayCaster(
+  int backend, const TriangleMesh& mesh, vtkPolyData* polyData, std::string& note);
+
+const char* BackendName(int backend);
+
+} // namespace vtk
+} // namespace partaware

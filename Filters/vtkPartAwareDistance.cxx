@@ -1,0 +1,207 @@
+#include "vtkPartAwareDistance.h"
+
+#include "PartAwareGraphCache.h"
+
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkIdList.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+
+#include <cmath>
+#include <exception>
+
+vtkStandardNewMacro(vtkPartAwareDistance);
+
+struct vtkPartAwareDistance::Internals
+{
+  partaware::vtk::GraphCache Cache;
+};
+
+vtkPartAwareDistance::vtkPartAwareDistance()
+  : SourceFaces(vtkIdList::New())
+  , Impl(new Internals)
+{
+  this->SourceFaces->InsertNextId(0);
+  this->SetDistanceArrayName("PartAwareDistance");
+  this->SetVolumetricShapeImageArrayName("VolumetricShapeImage");
+  this->SetShapeDiameterArrayName("ShapeDiameter");
+}
+
+vtkPartAwareDistance::~vtkPartAwareDistance()
+{
+  this->SourceFaces->Delete();
+  this->SetDistanceArrayName(nullptr);
+  this->SetVolumetricShapeImageArrayName(nullptr);
+  this->SetShapeDiameterArrayName(nullptr);
+}
+
+void vtkPartAwareDistance::SetWeights(double alpha, double beta, double gamma, double delta)
+{
+  this->SetAlpha(alpha);
+  this->SetBeta(beta);
+  this->SetGamma(gamma);
+  this->SetDelta(delta);
+}
+
+bool vtkPartAwareDistance::SetWeightsToPreset(const char* name)
+{
+  try
+  {
+    const partaware::MetricWeights w = partaware::MetricWeights::Preset(name ? name : "");
+    this->SetWeights(w.geodesic, w.angular, w.vsi, w.sdf);
+    return true;
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< e.what());
+    return false;
+  }
+}
+
+void vtkPartAwareDistance::SetWeightsToSegmentation() { this->SetWeightsToPreset("segmentation"); }
+void vtkPartAwareDistance::SetWeightsToRegistration() { this->SetWeightsToPreset("registration"); }
+void vtkPartAwareDistance::SetWeightsToSampling() { this->SetWeightsToPreset("sampling"); }
+void vtkPartAwareDistance::SetWeightsToRetrieval() { this->SetWeightsToPreset("retrieval"); }
+void vtkPartAwareDistance::SetWeightsToGeodesic() { this->SetWeightsToPreset("geodesic"); }
+void vtkPartAwareDistance::SetWeightsToGeodesicAngular()
+{
+  this->SetWeightsToPreset("geodesic-angular");
+}
+void vtkPartAwareDistance::SetWeightsToShapeDiameter() { this->SetWeightsToPreset("sdf"); }
+
+void vtkPartAwareDistance::SetSourceFace(vtkIdType face)
+{
+  if (this->SourceFaces->GetNumberOfIds() == 1 && this->SourceFaces->GetId(0) == face)
+  {
+    return;
+  }
+  this->SourceFaces->Reset();
+  this->SourceFaces->InsertNextId(face);
+  this->Modified();
+}
+
+void vtkPartAwareDistance::AddSourceFace(vtkIdType face)
+{
+  this->SourceFaces->InsertNextId(face);
+  this->Modified();
+}
+
+void vtkPartAwareDistance::RemoveAllSourceFaces()
+{
+  this->SourceFaces->Reset();
+  this->Modified();
+}
+
+vtkIdType vtkPartAwareDistance::GetNumberOfSourceFaces()
+{
+  return this->SourceFaces->GetNumberOfIds();
+}
+
+vtkIdType vtkPartAwareDistance::GetSourceFace(vtkIdType i)
+{
+  return (i >= 0 && i < this->SourceFaces->GetNumberOfIds()) ? this->SourceFaces->GetId(i) : -1;
+}
+
+int vtkPartAwareDistance::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  this->NumberOfUnreachableFaces = 0;
+  if (!input || input->GetNumberOfCells() == 0)
+  {
+    vtkErrorMacro("The input mesh is empty.");
+    return 0;
+  }
+  partaware::MetricWeights weights;
+  weights.geodesic = this->Alpha;
+  weights.angular = this->Beta;
+  weights.vsi = this->Gamma;
+  weights.sdf = this->Delta;
+  std::string error, warning;
+  partaware::vtk::GraphCache& cache = this->Impl->Cache;
+  if (!cache.Update(input, weights, this->VolumetricShapeImageArrayName,
+        this->ShapeDiameterArrayName, error, warning))
+  {
+    vtkErrorMacro(<< error);
+    return 0;
+  }
+  if (!warning.empty())
+  {
+    vtkWarningMacro(<< warning);
+  }
+  const int nf = cache.Input().mesh.NumberOfFaces();
+  std::vector<int> sources;
+  for (vtkIdType i = 0; i < this->SourceFaces->GetNumberOfIds(); ++i)
+  {
+    const vtkIdType s = this->SourceFaces->GetId(i);
+    if (s < 0 || s >= nf)
+    {
+      vtkErrorMacro("Source face " << s << " is outside [0, " << nf << ").");
+      return 0;
+    }
+    sources.push_back(static_cast<int>(s));
+  }
+  if (sources.empty())
+  {
+    vtkErrorMacro("No source face was given.");
+    return 0;
+  }
+  this->UpdateProgress(0.5);
+  std::vector<double> distance;
+  try
+  {
+    distance = cache.Paths().Distances(sources);
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< e.what());
+    return 0;
+  }
+  for (double d : distance)
+  {
+    this->NumberOfUnreachableFaces += std::isinf(d) ? 1 : 0;
+  }
+  if (this->NumberOfUnreachableFaces > 0)
+  {
+    vtkWarningMacro(<< this->NumberOfUnreachableFaces
+                    << " faces are in no source's connected component: their distance is "
+                       "infinite (the point array is NaN there).");
+  }
+  output->ShallowCopy(cache.Input().polyData);
+  auto cellArray = partaware::vtk::ToDataArray(distance, this->DistanceArrayName);
+  output->GetCellData()->AddArray(cellArray);
+  output->GetCellData()->SetActiveScalars(this->DistanceArrayName);
+  auto pointArray = partaware::vtk::ToDataArray(
+    partaware::vtk::CellToPointValues(cache.Input().mesh, cache.Geometry().areas, distance),
+    this->DistanceArrayName);
+  output->GetPointData()->AddArray(pointArray);
+  output->GetPointData()->SetActiveScalars(this->DistanceArrayName);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkPartAwareDistance::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Alpha: " << this->Alpha << "\n"
+     << indent << "Beta: " << this->Beta << "\n"
+     << indent << "Gamma: " << this->Gamma << "\n"
+     << indent << "Delta: " << this->Delta << "\n"
+     << indent << "SourceFaces:";
+  for (vtkIdType i = 0; i < this->SourceFaces->GetNumberOfIds(); ++i)
+  {
+    os << " " << this->SourceFaces->GetId(i);
+  }
+  os << "\n"
+     << indent << "DistanceArrayName: " << (this->DistanceArrayName ? this->DistanceArrayName : "")
+     << "\n"
+     << indent << "VolumetricShapeImageArrayName: "
+     << (this->VolumetricShapeImageArrayName ? this->VolumetricShapeImageArrayName : "") << "\n"
+     << indent << "ShapeDiameterArrayName: "
+     << (this->ShapeDiameterArrayName ? this->ShapeDiameterArrayName : "") << "\n";
+}

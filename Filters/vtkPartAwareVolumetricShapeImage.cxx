@@ -1,0 +1,187 @@
+#include "vtkPartAwareVolumetricShapeImage.h"
+
+#include "PartAwareMeshAdapter.h"
+#include "PartAwareRayCasterFactory.h"
+#include "VolumetricShapeImage.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkFloatArray.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkObjectFactory.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <exception>
+
+vtkStandardNewMacro(vtkPartAwareVolumetricShapeImage);
+
+vtkPartAwareVolumetricShapeImage::vtkPartAwareVolumetricShapeImage()
+{
+  this->SetNumberOfOutputPorts(2);
+  this->SetReferencePointArrayName("ReferencePoint");
+  this->SetVolumetricShapeImageArrayName("VolumetricShapeImage");
+}
+
+vtkPartAwareVolumetricShapeImage::~vtkPartAwareVolumetricShapeImage()
+{
+  this->SetReferencePointArrayName(nullptr);
+  this->SetVolumetricShapeImageArrayName(nullptr);
+}
+
+int vtkPartAwareVolumetricShapeImage::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  vtkPolyData* raysOutput = vtkPolyData::GetData(outputVector, 1);
+  this->NumberOfOutsidePoints = this->NumberOfMissingReaches = 0;
+  if (!input || input->GetNumberOfCells() == 0)
+  {
+    vtkErrorMacro("The input mesh is empty.");
+    return 0;
+  }
+  if (this->NumberOfDirections % 2 != 0)
+  {
+    vtkErrorMacro("NumberOfDirections must be even (directions come in antipodal pairs), not "
+      << this->NumberOfDirections << ".");
+    return 0;
+  }
+  partaware::vtk::TriangulatedInput mesh;
+  std::string error;
+  if (!partaware::vtk::ToTriangleMesh(input, mesh, error))
+  {
+    vtkErrorMacro(<< error);
+    return 0;
+  }
+  if (!mesh.warning.empty())
+  {
+    vtkErrorMacro("The input is not a triangle mesh; connect the output of "
+                  "vtkPartAwareReferencePoints, whose cells match its reference points.");
+    return 0;
+  }
+  const int nf = mesh.mesh.NumberOfFaces();
+  Eigen::MatrixXd refs;
+  vtkDataArray* refArray = mesh.polyData->GetCellData()->GetArray(this->ReferencePointArrayName);
+  if (!partaware::vtk::FromDataArray(refArray, nf, refs) || refs.cols() != 3)
+  {
+    vtkErrorMacro("The input has no 3-component cell array '"
+      << this->ReferencePointArrayName
+      << "' of reference points; run vtkPartAwareReferencePoints first.");
+    return 0;
+  }
+  if (this->ProbeFace >= nf)
+  {
+    vtkErrorMacro("ProbeFace " << this->ProbeFace << " is outside [0, " << nf << ").");
+    return 0;
+  }
+  partaware::VolumetricShapeImages vsi;
+  try
+  {
+    std::string note;
+    auto caster =
+      partaware::vtk::MakeRayCaster(this->RayCastingBackend, mesh.mesh, mesh.polyData, note);
+    if (!note.empty())
+    {
+      vtkWarningMacro(<< note);
+    }
+    this->UpdateProgress(0.05);
+    partaware::VolumetricShapeImageParameters p;
+    p.numberOfDirections = this->NumberOfDirections;
+    p.subsetCellSize = this->SubsetCellSize;
+    p.interpolationNeighbours = this->InterpolationNeighbours;
+    p.numberOfThreads = this->NumberOfThreads;
+    const partaware::Points points = refs;
+    vsi = partaware::ComputeVolumetricShapeImages(
+      mesh.mesh, points, *caster, p, partaware::vtk::MakeProgressCallback(this, 0.05, 0.95));
+
+    // rays of the probe face, for pictures
+    vtkNew<vtkPoints> rayPoints;
+    vtkNew<vtkCellArray> rayLines;
+    if (this->ProbeFace >= 0)
+    {
+      const int m = static_cast<int>(vsi.directions.rows());
+      std::vector<partaware::Ray> rays(m);
+      std::vector<partaware::RayHit> hits(m);
+      for (int k = 0; k < m; ++k)
+      {
+        for (int c = 0; c < 3; ++c)
+        {
+          rays[k].origin[c] = static_cast<float>(refs(this->ProbeFace, c));
+          rays[k].direction[c] = static_cast<float>(vsi.directions(k, c));
+        }
+      }
+      caster->Intersect(rays.data(), hits.data(), m);
+      const vtkIdType origin = rayPoints->InsertNextPoint(refs.row(this->ProbeFace).data());
+      for (int k = 0; k < m; ++k)
+      {
+        if (hits[k].face < 0)
+          continue;
+        double end[3];
+        for (int c = 0; c < 3; ++c)
+          end[c] = refs(this->ProbeFace, c) + hits[k].distance * vsi.directions(k, c);
+        const vtkIdType seg[2] = { origin, rayPoints->InsertNextPoint(end) };
+        rayLines->InsertNextCell(2, seg);
+      }
+    }
+    raysOutput->SetPoints(rayPoints);
+    raysOutput->SetLines(rayLines);
+  }
+  catch (const partaware::Aborted&)
+  {
+    vtkWarningMacro("Aborted.");
+    return 0;
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< e.what());
+    return 0;
+  }
+  const int pairs = static_cast<int>(vsi.reaches.cols());
+  vtkNew<vtkFloatArray> reaches;
+  reaches->SetName(this->VolumetricShapeImageArrayName);
+  reaches->SetNumberOfComponents(pairs);
+  reaches->SetNumberOfTuples(nf);
+  std::copy(vsi.reaches.data(), vsi.reaches.data() + vsi.reaches.size(), reaches->GetPointer(0));
+  vtkNew<vtkUnsignedCharArray> rayCast, outside;
+  rayCast->SetName("VolumetricShapeImageRayCast");
+  outside->SetName("ReferencePointOutside");
+  rayCast->SetNumberOfTuples(nf);
+  outside->SetNumberOfTuples(nf);
+  for (int f = 0; f < nf; ++f)
+  {
+    rayCast->SetValue(f, vsi.rayCast[f]);
+    outside->SetValue(f, vsi.outside[f]);
+    this->NumberOfOutsidePoints += vsi.outside[f] ? 1 : 0;
+  }
+  this->NumberOfMissingReaches = static_cast<vtkIdType>(vsi.numberOfMissingReaches);
+  if (this->NumberOfOutsidePoints > nf / 100)
+  {
+    vtkWarningMacro(<< this->NumberOfOutsidePoints << " of " << nf
+                    << " reference points lie outside the shape (inverted normals or a mesh "
+                       "that is far from closed?).");
+  }
+  output->ShallowCopy(mesh.polyData);
+  output->GetCellData()->AddArray(reaches);
+  output->GetCellData()->AddArray(rayCast);
+  output->GetCellData()->AddArray(outside);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkPartAwareVolumetricShapeImage::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "NumberOfDirections: " << this->NumberOfDirections << "\n"
+     << indent << "SubsetCellSize: " << this->SubsetCellSize << "\n"
+     << indent << "InterpolationNeighbours: " << this->InterpolationNeighbours << "\n"
+     << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n"
+     << indent << "RayCastingBackend: " << partaware::vtk::BackendName(this->RayCastingBackend)
+     << "\n"
+     << indent << "ProbeFace: " << this->ProbeFace << "\n"
+     << indent << "ReferencePointArrayName: " << this->ReferencePointArrayName << "\n"
+     << indent << "VolumetricShapeImageArrayName: " << this->VolumetricShapeImageArrayName << "\n";
+}

@@ -1,0 +1,12 @@
+# Benchmarks: programs that print tables (never run by ctest). Core-only by default; when the
+# VTK module target PartAware::Filters exists, BenchRayCasting also times the VTK backend.
+add_executable(BenchRayCasting BenchRayCasting.cpp)
+target_link_libraries(BenchRayCasting PRIVATE partaware_core)
+if(TARGET PartAware::Filters)
+  target_link_libraries(BenchRayCasting PRIVATE PartAware::Filters)
+  target_compile_definitions(BenchRayCasting PRIVATE PARTAWARE_BENCH_WITH_VTK=1)
+endif()
+
+# Reference points + VSIs (helper "vsi"): timing, ray-count sensitivity, part-boundary contrast.
+add_executable(BenchMetric BenchMetric.cpp)
+target_link_libraries(BenchMetric PRIVATE partaware_core)

@@ -1,0 +1,14 @@
+# All tests run through ctest: GoogleTest units of the core (Cxx/Core), GoogleTest tests of the
+# VTK filters (Cxx), Python pipelines (Python), and the command-line tool's behaviour (Tool).
+include(GoogleTest)
+find_package(GTest REQUIRED)
+get_filename_component(PARTAWARE_PSB_DIR "${PROJECT_SOURCE_DIR}/../shared/psb" ABSOLUTE)
+set(PARTAWARE_PSB_DIR "${PARTAWARE_PSB_DIR}" CACHE PATH
+  "Princeton Segmentation Benchmark subset (tests that need it skip when it is absent)")
+set(PARTAWARE_DATA_DIR "${PROJECT_SOURCE_DIR}/Data")
+set(PARTAWARE_BASELINE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/Data/Baseline")
+
+add_subdirectory(Cxx/Core)
+add_subdirectory(Cxx)
+add_subdirectory(Python)
+add_subdirectory(Tool)

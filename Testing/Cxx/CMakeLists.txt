@@ -1,0 +1,16 @@
+# GoogleTest tests of the VTK filters. Add one with partaware_add_filter_test(TestName).
+function(partaware_add_filter_test name)
+  add_executable(${name} ${name}.cxx)
+  target_link_libraries(${name} PRIVATE partaware_tool_support PartAware::Filters partaware_core
+    GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    PARTAWARE_DATA_DIR="${PARTAWARE_DATA_DIR}"
+    PARTAWARE_BASELINE_DIR="${PARTAWARE_BASELINE_DIR}")
+  vtk_module_autoinit(TARGETS ${name} MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle
+    VTK::RenderingFreeType)
+  gtest_discover_tests(${name} TEST_PREFIX "Filters." DISCOVERY_TIMEOUT 120
+    PROPERTIES ENVIRONMENT "PARTAWARE_PSB_DIR=${PARTAWARE_PSB_DIR}")
+endfunction()
+
+partaware_add_filter_test(TestPartAwareOFFReader)
+partaware_add_filter_test(TestPartAwareDistance)

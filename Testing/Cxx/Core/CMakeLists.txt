@@ -1,0 +1,27 @@
+# GoogleTest units of the VTK-free core (no VTK needed: also built by the standalone core build).
+# Add a test file here with partaware_add_core_test(TestName) for TestName.cpp.
+function(partaware_add_core_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE partaware_core GTest::gtest GTest::gtest_main)
+  gtest_discover_tests(${name} TEST_PREFIX "Core." DISCOVERY_TIMEOUT 120
+    PROPERTIES ENVIRONMENT "PARTAWARE_PSB_DIR=${PARTAWARE_PSB_DIR}")
+endfunction()
+include(GoogleTest)
+if(NOT DEFINED PARTAWARE_PSB_DIR)
+  get_filename_component(PARTAWARE_PSB_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../../../../shared/psb" ABSOLUTE)
+endif()
+
+partaware_add_core_test(TestDualGraph)
+partaware_add_core_test(TestShortestPaths)
+partaware_add_core_test(TestSegmentationPostProcessing)
+partaware_add_core_test(TestSpectralSegmentation)
+partaware_add_core_test(TestFuzzySegmentation)
+partaware_add_core_test(TestOffIO)
+partaware_add_core_test(TestMeshCheck)
+get_filename_component(_partaware_data_dir "${CMAKE_CURRENT_SOURCE_DIR}/../../../Data" ABSOLUTE)
+target_compile_definitions(TestMeshCheck PRIVATE PARTAWARE_DATA_DIR="${_partaware_data_dir}")
+partaware_add_core_test(TestReferencePoints)
+partaware_add_core_test(TestSegmentationEvaluation)
+partaware_add_core_test(TestVolumetricShapeImage)
+partaware_add_core_test(TestRayCaster)
+partaware_add_core_test(TestVsiWeights)

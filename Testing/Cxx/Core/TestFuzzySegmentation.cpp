@@ -1,0 +1,326 @@
+// Fuzzy clustering with minimum-cut boundaries (Katz & Tal 2003): the dumbbell split at its
+// neck with a fuzzy region around it, memberships, automatic k, disjoint components,
+// determinism; a PSB check.
+#include "DualGraph.h"
+#include "FuzzySegmentation.h"
+#include "Mesh.h"
+#include "OffIO.h"
+#include "PartAwareMetric.h"
+#include "SegIO.h"
+#include "SegmentationEvaluation.h"
+#include "ShortestPaths.h"
+#include "TestMeshes.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+using namespace partaware;
+
+// The dumbbell helpers are the same as in TestSpectralSegmentation.cpp.
+namespace
+{
+
+/// Dumbbell: two spheres of radius R joined by a cylinder (the neck) of radius rn and length
+/// `neck`, as a closed surface of revolution about z; the spheres' centres are at
+/// z = ±(neck / 2 + sqrt(R² − rn²)), the neck spans |z| <= neck / 2 and meets the spheres in
+/// two concave creases. `spacing` is the step along the profile, `segments` around the axis.
+TriangleMesh MakeDumbbell(int segments, double spacing, double R = 1.0, double rn = 0.3,
+  double neck = 1.0)
+{
+  const double h = std::sqrt(R * R - rn * rn);
+  const double zc = neck / 2 + h;
+  const double phiJ = std::acos(rn / R);
+  std::vector<Eigen::Vector2d> profile; // (r, z) of every ring, poles excluded
+  const int n1 = static_cast<int>(std::ceil(R * (phiJ + M_PI / 2) / spacing));
+  for (int k = 1; k <= n1; ++k)
+  {
+    const double phi = -M_PI / 2 + (phiJ + M_PI / 2) * k / n1;
+    profile.emplace_back(R * std::cos(phi), -zc + R * std::sin(phi));
+  }
+  const int n2 = static_cast<int>(std::ceil(neck / spacing));
+  for (int k = 1; k < n2; ++k)
+    profile.emplace_back(rn, -neck / 2 + neck * k / n2);
+  for (int k = 0; k < n1; ++k)
+  {
+    const double phi = -phiJ + (phiJ + M_PI / 2) * k / n1;
+    profile.emplace_back(R * std::cos(phi), zc + R * std::sin(phi));
+  }
+  const int rings = static_cast<int>(profile.size());
+  TriangleMesh m;
+  m.vertices.resize(rings * segments + 2, 3);
+  for (int i = 0; i < rings; ++i)
+    for (int k = 0; k < segments; ++k)
+    {
+      const double t = 2 * M_PI * k / segments;
+      m.vertices.row(i * segments + k) << profile[i](0) * std::cos(t), profile[i](0) * std::sin(t),
+        profile[i](1);
+    }
+  const int south = rings * segments, north = south + 1;
+  m.vertices.row(south) << 0, 0, -zc - R;
+  m.vertices.row(north) << 0, 0, zc + R;
+  std::vector<std::array<int, 3>> f;
+  for (int k = 0; k < segments; ++k)
+  {
+    const int k1 = (k + 1) % segments;
+    f.push_back({ south, k1, k });
+    for (int i = 0; i + 1 < rings; ++i)
+    {
+      const int a = i * segments + k, b = i * segments + k1;
+      const int c = (i + 1) * segments + k1, d = (i + 1) * segments + k;
+      f.push_back({ a, b, c });
+      f.push_back({ a, c, d });
+    }
+    f.push_back({ north, (rings - 1) * segments + k, (rings - 1) * segments + k1 });
+  }
+  m.faces.resize(f.size(), 3);
+  for (size_t i = 0; i < f.size(); ++i)
+    m.faces.row(i) << f[i][0], f[i][1], f[i][2];
+  return m;
+}
+
+struct Prepared
+{
+  TriangleMesh mesh;
+  DualGraph graph;
+  FaceGeometry geometry;
+  Eigen::VectorXd weights;
+};
+
+/// Geodesic-angular weights (the KT03 / LZ04 surface metric) of a mesh.
+Prepared Prepare(TriangleMesh mesh)
+{
+  Prepared p;
+  p.mesh = std::move(mesh);
+  p.graph = BuildDualGraph(p.mesh);
+  p.geometry = ComputeFaceGeometry(p.mesh);
+  p.weights = BlendEdgeWeights(SurfaceEdgeWeights(p.mesh, p.geometry, p.graph),
+    MetricWeights::Preset("geodesic-angular"));
+  return p;
+}
+
+TriangleMesh TwoSpheres()
+{
+  const TriangleMesh a = test::MakeIcosphere(2), b = test::MakeIcosphere(2, 0.7);
+  TriangleMesh m;
+  m.vertices.resize(a.NumberOfVertices() + b.NumberOfVertices(), 3);
+  m.vertices << a.vertices, (b.vertices.rowwise() + Eigen::RowVector3d(4, 0, 0));
+  m.faces.resize(a.NumberOfFaces() + b.NumberOfFaces(), 3);
+  m.faces << a.faces, (b.faces.array() + a.NumberOfVertices()).matrix();
+  return m;
+}
+
+/// Checks that the dumbbell is cut in its neck: all faces of one sphere (|z| beyond the creases
+/// by `margin`) in one part, all of the other sphere in another.
+void ExpectSplitAtNeck(const Prepared& p, const std::vector<int>& labels, double margin)
+{
+  std::set<int> low, high;
+  for (int f = 0; f < p.mesh.NumberOfFaces(); ++f)
+  {
+    const double z = p.geometry.centroids(f, 2);
+    if (z < -0.5 - margin)
+      low.insert(labels[f]);
+    if (z > 0.5 + margin)
+      high.insert(labels[f]);
+  }
+  ASSERT_EQ(low.size(), 1u);
+  ASSERT_EQ(high.size(), 1u);
+  EXPECT_NE(*low.begin(), *high.begin());
+}
+
+} // namespace
+
+TEST(FuzzySegmentation, DumbbellSplitsAtTheNeckWithAFuzzyRegionAroundIt)
+{
+  const Prepared p = Prepare(MakeDumbbell(32, 0.1));
+  const int nf = p.mesh.NumberOfFaces();
+  FuzzySegmentationParameters params;
+  params.numberOfParts = 2;
+  const FuzzySegmentationResult r = FuzzySegmentation(p.graph, p.geometry, p.weights, params);
+  ASSERT_EQ(r.clusterCount, 2);
+  EXPECT_EQ(r.numberOfParts, 2);
+  ExpectSplitAtNeck(p, r.labels, 0.0);
+  // one representative in each bell
+  ASSERT_EQ(r.representatives.size(), 2u);
+  EXPECT_LT(p.geometry.centroids(r.representatives[0], 2) * p.geometry.centroids(r.representatives[1], 2), 0.0);
+  // memberships: #F x k, rows sum to 1, largest on the representative's own bell
+  ASSERT_EQ(r.memberships.rows(), nf);
+  ASSERT_EQ(r.memberships.cols(), 2);
+  for (int f = 0; f < nf; ++f)
+    ASSERT_NEAR(r.memberships.row(f).sum(), 1.0, 1e-12);
+  const int lowRep = p.geometry.centroids(r.representatives[0], 2) < 0 ? 0 : 1;
+  for (int f = 0; f < nf; ++f)
+  {
+    const double z = p.geometry.centroids(f, 2);
+    if (z < -1.0)
+      EXPECT_GT(r.memberships(f, lowRep), 0.5 + params.epsilon);
+    if (z > 1.0)
+      EXPECT_LT(r.memberships(f, lowRep), 0.5 - params.epsilon);
+  }
+  // the fuzzy region is a band that contains the neck's middle and is not the whole mesh
+  ASSERT_EQ(static_cast<int>(r.fuzzyMask.size()), nf);
+  int count = 0;
+  double area = 0.0;
+  for (int f = 0; f < nf; ++f)
+  {
+    if (r.fuzzyMask[f])
+    {
+      ++count;
+      area += p.geometry.areas(f);
+      EXPECT_LT(std::abs(p.geometry.centroids(f, 2)), 1.5);
+    }
+    if (std::abs(p.geometry.centroids(f, 2)) < 0.05)
+      EXPECT_TRUE(r.fuzzyMask[f]) << "face " << f;
+  }
+  EXPECT_EQ(count, r.fuzzyFaces);
+  EXPECT_NEAR(area / p.geometry.areas.sum(), r.fuzzyAreaFraction, 1e-12);
+  EXPECT_GT(r.fuzzyAreaFraction, 0.0);
+  EXPECT_LT(r.fuzzyAreaFraction, 0.5);
+  // every face outside the fuzzy region keeps its most probable cluster
+  for (int f = 0; f < nf; ++f)
+  {
+    if (!r.fuzzyMask[f])
+    {
+      int best;
+      r.memberships.row(f).maxCoeff(&best);
+      EXPECT_EQ(r.partCluster[r.labels[f]], best);
+    }
+  }
+}
+
+TEST(FuzzySegmentation, TheCutFollowsACrease)
+{
+  // With a narrow fuzzy band the cut could only land at the neck's middle; a wide band that
+  // reaches a crease lets the minimum cut move there (a concave ring of cheap edges).
+  const Prepared p = Prepare(MakeDumbbell(32, 0.1));
+  FuzzySegmentationParameters params;
+  params.numberOfParts = 2;
+  params.epsilon = 0.3;
+  const FuzzySegmentationResult r = FuzzySegmentation(p.graph, p.geometry, p.weights, params);
+  ExpectSplitAtNeck(p, r.labels, 0.0);
+  // boundary edges all at one crease: |z| of the shared edge = 0.5
+  int boundary = 0;
+  for (int e = 0; e < p.graph.NumberOfEdges(); ++e)
+  {
+    const auto& fe = p.graph.edges[e];
+    if (r.labels[fe[0]] == r.labels[fe[1]])
+      continue;
+    ++boundary;
+    const auto& se = p.graph.sharedEdges[e];
+    EXPECT_NEAR(std::abs(p.mesh.vertices(se[0], 2)), 0.5, 1e-9);
+    EXPECT_NEAR(std::abs(p.mesh.vertices(se[1], 2)), 0.5, 1e-9);
+  }
+  EXPECT_EQ(boundary, 32); // one ring of the 32 segments
+  EXPECT_GT(r.refinedFaces, 0);
+}
+
+TEST(FuzzySegmentation, AutomaticNumberOfPartsIsTwoOnTheDumbbell)
+{
+  const Prepared p = Prepare(MakeDumbbell(32, 0.1));
+  const FuzzySegmentationResult r = FuzzySegmentation(p.graph, p.geometry, p.weights);
+  EXPECT_EQ(r.clusterCount, 2);
+  ExpectSplitAtNeck(p, r.labels, 0.0);
+}
+
+TEST(FuzzySegmentation, DisjointSpheresAreTheTwoParts)
+{
+  const Prepared p = Prepare(TwoSpheres());
+  const int first = test::MakeIcosphere(2).NumberOfFaces();
+  for (int k : { 0, 2 })
+  {
+    FuzzySegmentationParameters params;
+    params.numberOfParts = k;
+    params.numberOfLandmarks = 100;
+    const FuzzySegmentationResult r = FuzzySegmentation(p.graph, p.geometry, p.weights, params);
+    EXPECT_EQ(r.clusterCount, 2);
+    ASSERT_EQ(r.numberOfParts, 2);
+    EXPECT_EQ(r.fuzzyFaces, 0); // other component: membership exactly 0
+    for (int f = 0; f < p.mesh.NumberOfFaces(); ++f)
+      ASSERT_EQ(r.labels[f], r.labels[0] == 0 ? (f < first ? 0 : 1) : (f < first ? 1 : 0));
+  }
+}
+
+TEST(FuzzySegmentation, DeterministicAndIndependentOfThreadCount)
+{
+  const Prepared p = Prepare(MakeDumbbell(24, 0.12));
+  FuzzySegmentationParameters params;
+  params.numberOfParts = 3;
+  params.numberOfLandmarks = 120;
+  params.numberOfThreads = 1;
+  const FuzzySegmentationResult one = FuzzySegmentation(p.graph, p.geometry, p.weights, params);
+  params.numberOfThreads = 2;
+  const FuzzySegmentationResult two = FuzzySegmentation(p.graph, p.geometry, p.weights, params);
+  const FuzzySegmentationResult again = FuzzySegmentation(p.graph, p.geometry, p.weights, params);
+  EXPECT_EQ(one.labels, two.labels);
+  EXPECT_EQ(two.labels, again.labels);
+  EXPECT_EQ(one.representatives, two.representatives);
+  EXPECT_EQ(one.fuzzyMask, two.fuzzyMask);
+  EXPECT_TRUE(one.memberships == two.memberships); // bitwise
+}
+
+TEST(FuzzySegmentation, RejectsBadInputAndHonoursAbort)
+{
+  const Prepared p = Prepare(MakeDumbbell(10, 0.3));
+  FuzzySegmentationParameters params;
+  params.epsilon = 0.7;
+  EXPECT_THROW(FuzzySegmentation(p.graph, p.geometry, p.weights, params), std::invalid_argument);
+  params = FuzzySegmentationParameters();
+  params.maxParts = 1;
+  EXPECT_THROW(FuzzySegmentation(p.graph, p.geometry, p.weights, params), std::invalid_argument);
+  params = FuzzySegmentationParameters();
+  params.numberOfParts = -1;
+  EXPECT_THROW(FuzzySegmentation(p.graph, p.geometry, p.weights, params), std::invalid_argument);
+  EXPECT_THROW(FuzzySegmentation(p.graph, p.geometry, Eigen::VectorXd::Zero(2)), std::invalid_argument);
+  FaceGeometry wrong = p.geometry;
+  wrong.areas.resize(3);
+  EXPECT_THROW(FuzzySegmentation(p.graph, wrong, p.weights), std::invalid_argument);
+  EXPECT_THROW(FuzzySegmentation(p.graph, p.geometry, p.weights, FuzzySegmentationParameters(),
+                 [](double t) { return t < 0.5; }),
+    Aborted);
+}
+
+// Quick check on the benchmark's first model (skipped without the data): geodesic-angular
+// weights, k from nseg-by-model.txt; prints timing, the fuzzy region and the Rand Index error.
+TEST(FuzzySegmentation, PsbModelOne)
+{
+  const char* dir = std::getenv("PARTAWARE_PSB_DIR");
+  if (!dir || !std::filesystem::exists(std::filesystem::path(dir) / "off" / "1.off"))
+  {
+    GTEST_SKIP() << "PARTAWARE_PSB_DIR not set or without off/1.off";
+  }
+  const std::filesystem::path psb(dir);
+  const Triangulation tri = TriangulatePolygons(ReadOffFile((psb / "off" / "1.off").string()));
+  std::ifstream nseg(psb / "nseg-by-model.txt");
+  int k = 0;
+  nseg >> k;
+  ASSERT_GE(k, 1);
+  std::vector<std::vector<int>> humans;
+  for (int i = 0;; ++i)
+  {
+    const auto path = psb / "seg" / "1" / ("1_" + std::to_string(i) + ".seg");
+    if (!std::filesystem::exists(path))
+      break;
+    humans.push_back(ReadSegFile(path.string(), tri.mesh.NumberOfFaces()));
+  }
+  ASSERT_FALSE(humans.empty());
+  const Prepared p = Prepare(tri.mesh);
+  FuzzySegmentationParameters params;
+  params.numberOfParts = k;
+  const auto t0 = std::chrono::steady_clock::now();
+  const FuzzySegmentationResult r = FuzzySegmentation(p.graph, p.geometry, p.weights, params);
+  const auto t1 = std::chrono::steady_clock::now();
+  const SegmentationScores scores = EvaluateAgainstReferences(tri.mesh, r.labels, humans);
+  std::printf("PSB 1: %d faces, k = %d, parts = %d, iterations = %d\n", tri.mesh.NumberOfFaces(),
+    k, r.numberOfParts, r.iterations);
+  std::printf("  fuzzy region %d faces (%.1f%% of the area), %d faces moved by the cut\n",
+    r.fuzzyFaces, 100.0 * r.fuzzyAreaFraction, r.refinedFaces);
+  std::printf("  fuzzy segmentation %.0f ms, Rand Index error %.4f (vs %zu humans)\n",
+    std::chrono::duration<double, std::milli>(t1 - t0).count(), scores.randIndexError,
+    humans.size());
+  EXPECT_GE(r.numberOfParts, 2);
+  EXPECT_LT(scores.randIndexError, 0.5);
+}

@@ -1,0 +1,124 @@
+// Small meshes built in code for the core unit tests (shared by several Test*.cpp).
+#pragma once
+
+#include "Mesh.h"
+
+#include <cmath>
+#include <map>
+#include <utility>
+#include <vector>
+
+namespace partaware
+{
+namespace test
+{
+
+/// Square [0,size]^2 in the z = 0 plane, n x n cells, each cut along alternating diagonals
+/// ("union-jack" pattern, which keeps dual-graph paths close to straight in every direction).
+inline TriangleMesh MakeGrid(int n, double size = 1.0)
+{
+  TriangleMesh m;
+  m.vertices.resize((n + 1) * (n + 1), 3);
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i)
+      m.vertices.row(j * (n + 1) + i) << size * i / n, size * j / n, 0.0;
+  m.faces.resize(2 * n * n, 3);
+  int f = 0;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i)
+    {
+      const int a = j * (n + 1) + i, b = a + 1, c = a + n + 1, d = c + 1;
+      if ((i + j) % 2 == 0)
+      {
+        m.faces.row(f++) << a, b, d;
+        m.faces.row(f++) << a, d, c;
+      }
+      else
+      {
+        m.faces.row(f++) << a, b, c;
+        m.faces.row(f++) << b, d, c;
+      }
+    }
+  return m;
+}
+
+/// Icosphere of the given radius: 20 * 4^levels faces, outward normals.
+inline TriangleMesh MakeIcosphere(int levels, double radius = 1.0)
+{
+  const double t = (1.0 + std::sqrt(5.0)) / 2.0;
+  std::vector<Eigen::Vector3d> v = { { -1, t, 0 }, { 1, t, 0 }, { -1, -t, 0 }, { 1, -t, 0 },
+    { 0, -1, t }, { 0, 1, t }, { 0, -1, -t }, { 0, 1, -t }, { t, 0, -1 }, { t, 0, 1 },
+    { -t, 0, -1 }, { -t, 0, 1 } };
+  std::vector<std::array<int, 3>> f = { { 0, 11, 5 }, { 0, 5, 1 }, { 0, 1, 7 }, { 0, 7, 10 },
+    { 0, 10, 11 }, { 1, 5, 9 }, { 5, 11, 4 }, { 11, 10, 2 }, { 10, 7, 6 }, { 7, 1, 8 },
+    { 3, 9, 4 }, { 3, 4, 2 }, { 3, 2, 6 }, { 3, 6, 8 }, { 3, 8, 9 }, { 4, 9, 5 }, { 2, 4, 11 },
+    { 6, 2, 10 }, { 8, 6, 7 }, { 9, 8, 1 } };
+  for (auto& p : v)
+    p.normalize();
+  for (int l = 0; l < levels; ++l)
+  {
+    std::map<std::pair<int, int>, int> mid;
+    auto midpoint = [&](int a, int b) {
+      auto key = std::make_pair(std::min(a, b), std::max(a, b));
+      auto it = mid.find(key);
+      if (it != mid.end())
+        return it->second;
+      v.push_back((v[a] + v[b]).normalized());
+      return mid[key] = static_cast<int>(v.size()) - 1;
+    };
+    std::vector<std::array<int, 3>> g;
+    for (auto& tri : f)
+    {
+      const int a = midpoint(tri[0], tri[1]), b = midpoint(tri[1], tri[2]),
+                c = midpoint(tri[2], tri[0]);
+      g.push_back({ tri[0], a, c });
+      g.push_back({ tri[1], b, a });
+      g.push_back({ tri[2], c, b });
+      g.push_back({ a, b, c });
+    }
+    f.swap(g);
+  }
+  TriangleMesh m;
+  m.vertices.resize(v.size(), 3);
+  for (size_t i = 0; i < v.size(); ++i)
+    m.vertices.row(i) = radius * v[i].transpose();
+  m.faces.resize(f.size(), 3);
+  for (size_t i = 0; i < f.size(); ++i)
+    m.faces.row(i) << f[i][0], f[i][1], f[i][2];
+  return m;
+}
+
+/// An "L" made of two unit-width strips folded at a right angle along the line x = 0, z = 0:
+/// strip A in the plane z = 0 (x in [0,1]), strip B in the plane x = 0 (z in [0,1]), both
+/// y in [0,1], n cells per side. Normals point to the +z / +x side (the inside of the L's
+/// corner), so the crease x = z = 0 is concave seen from the normals' side.
+inline TriangleMesh MakeLFold(int n)
+{
+  TriangleMesh m;
+  const int row = n + 1;
+  // vertices of the path x: 1 -> 0 then z: 0 -> 1 (2n+1 samples) times y (n+1 samples)
+  const int cols = 2 * n + 1;
+  m.vertices.resize(cols * row, 3);
+  for (int j = 0; j <= n; ++j)
+    for (int c = 0; c < cols; ++c)
+    {
+      const double s = static_cast<double>(c) / n; // arclength
+      const double x = s <= 1.0 ? 1.0 - s : 0.0;
+      const double z = s <= 1.0 ? 0.0 : s - 1.0;
+      m.vertices.row(j * cols + c) << x, static_cast<double>(j) / n, z;
+    }
+  m.faces.resize(2 * (cols - 1) * n, 3);
+  int f = 0;
+  for (int j = 0; j < n; ++j)
+    for (int c = 0; c + 1 < cols; ++c)
+    {
+      const int a = j * cols + c, b = a + 1, d = a + cols, e = d + 1;
+      // orientation chosen so that strip A (z = 0) has normal +z
+      m.faces.row(f++) << a, d, b;
+      m.faces.row(f++) << b, d, e;
+    }
+  return m;
+}
+
+} // namespace test
+} // namespace partaware

@@ -1,0 +1,605 @@
+// Tests of the core ray casters (RayCaster.h): analytic hits on a unit cube and an icosphere,
+// misses, ignoreFace exclusion, 1 vs 2 OpenMP threads, and a brute-force comparison
+// (Möller–Trumbore in double over every triangle) on random rays. Every Embree query mode and
+// self-hit policy is run through the same checks.
+#include "RayCaster.h"
+
+#include <gtest/gtest.h>
+
+#include <omp.h>
+
+#include <array>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <random>
+#include <stdexcept>
+#include <string>
+#include <tuple>
+#include <vector>
+
+namespace
+{
+using partaware::EmbreeQueryMode;
+using partaware::EmbreeRayCasterParameters;
+using partaware::EmbreeSelfHitPolicy;
+using partaware::Ray;
+using partaware::RayCaster;
+using partaware::RayHit;
+using partaware::TriangleMesh;
+using Vec = Eigen::Vector3d;
+
+constexpr float kInf = std::numeric_limits<float>::infinity();
+
+/// Unit cube [0,1]^3, 12 triangles, counter-clockwise seen from outside.
+TriangleMesh UnitCube()
+{
+  TriangleMesh m;
+  m.vertices.resize(8, 3);
+  for (int i = 0; i < 8; ++i)
+  {
+    m.vertices.row(i) << (i & 1), (i >> 1) & 1, (i >> 2) & 1;
+  }
+  m.faces.resize(12, 3);
+  m.faces << 0, 2, 3, 0, 3, 1, // z = 0
+    4, 5, 7, 4, 7, 6,          // z = 1
+    0, 1, 5, 0, 5, 4,          // y = 0
+    2, 6, 7, 2, 7, 3,          // y = 1
+    0, 4, 6, 0, 6, 2,          // x = 0
+    1, 3, 7, 1, 7, 5;          // x = 1
+  return m;
+}
+
+/// Icosahedron subdivided `levels` times (each triangle into 4), vertices on the unit sphere.
+TriangleMesh Icosphere(int levels)
+{
+  const double t = (1.0 + std::sqrt(5.0)) / 2.0;
+  std::vector<Vec> v = { { -1, t, 0 }, { 1, t, 0 }, { -1, -t, 0 }, { 1, -t, 0 }, { 0, -1, t },
+    { 0, 1, t }, { 0, -1, -t }, { 0, 1, -t }, { t, 0, -1 }, { t, 0, 1 }, { -t, 0, -1 },
+    { -t, 0, 1 } };
+  std::vector<std::array<int, 3>> f = { { 0, 11, 5 }, { 0, 5, 1 }, { 0, 1, 7 }, { 0, 7, 10 },
+    { 0, 10, 11 }, { 1, 5, 9 }, { 5, 11, 4 }, { 11, 10, 2 }, { 10, 7, 6 }, { 7, 1, 8 },
+    { 3, 9, 4 }, { 3, 4, 2 }, { 3, 2, 6 }, { 3, 6, 8 }, { 3, 8, 9 }, { 4, 9, 5 }, { 2, 4, 11 },
+    { 6, 2, 10 }, { 8, 6, 7 }, { 9, 8, 1 } };
+  for (Vec& p : v)
+  {
+    p.normalize();
+  }
+  for (int level = 0; level < levels; ++level)
+  {
+    std::map<std::pair<int, int>, int> midpoint;
+    auto mid = [&](int a, int b) {
+      const auto key = std::make_pair(std::min(a, b), std::max(a, b));
+      const auto it = midpoint.find(key);
+      if (it != midpoint.end())
+      {
+        return it->second;
+      }
+      v.push_back((v[a] + v[b]).normalized());
+      return midpoint[key] = static_cast<int>(v.size()) - 1;
+    };
+    std::vector<std::array<int, 3>> next;
+    for (const auto& tri : f)
+    {
+      const int ab = mid(tri[0], tri[1]), bc = mid(tri[1], tri[2]), ca = mid(tri[2], tri[0]);
+      next.push_back({ tri[0], ab, ca });
+      next.push_back({ tri[1], bc, ab });
+      next.push_back({ tri[2], ca, bc });
+      next.push_back({ ab, bc, ca });
+    }
+    f.swap(next);
+  }
+  TriangleMesh m;
+  m.vertices.resize(static_cast<int>(v.size()), 3);
+  for (int i = 0; i < static_cast<int>(v.size()); ++i)
+  {
+    m.vertices.row(i) = v[i];
+  }
+  m.faces.resize(static_cast<int>(f.size()), 3);
+  for (int i = 0; i < static_cast<int>(f.size()); ++i)
+  {
+    m.faces.row(i) << f[i][0], f[i][1], f[i][2];
+  }
+  return m;
+}
+
+Ray MakeRay(const Vec& origin, const Vec& direction, int ignoreFace = -1, float tNear = 0.0f,
+  float tFar = kInf)
+{
+  const Vec d = direction.normalized();
+  Ray r;
+  for (int k = 0; k < 3; ++k)
+  {
+    r.origin[k] = static_cast<float>(origin[k]);
+    r.direction[k] = static_cast<float>(d[k]);
+  }
+  r.ignoreFace = ignoreFace;
+  r.tNear = tNear;
+  r.tFar = tFar;
+  return r;
+}
+
+/// Möller–Trumbore in double: parameter t of the hit of the ray with triangle f, or +inf.
+double TriangleHit(const TriangleMesh& m, int f, const Ray& ray)
+{
+  const Vec o(ray.origin[0], ray.origin[1], ray.origin[2]);
+  const Vec d(ray.direction[0], ray.direction[1], ray.direction[2]);
+  const Vec a = m.vertices.row(m.faces(f, 0)), b = m.vertices.row(m.faces(f, 1)),
+            c = m.vertices.row(m.faces(f, 2));
+  const Vec e1 = b - a, e2 = c - a, p = d.cross(e2);
+  const double det = e1.dot(p);
+  if (std::abs(det) < 1e-300)
+  {
+    return std::numeric_limits<double>::infinity();
+  }
+  const Vec s = o - a;
+  const double u = s.dot(p) / det;
+  const Vec q = s.cross(e1);
+  const double v = d.dot(q) / det;
+  const double t = e2.dot(q) / det;
+  if (u < 0.0 || v < 0.0 || u + v > 1.0)
+  {
+    return std::numeric_limits<double>::infinity();
+  }
+  return t;
+}
+
+/// Nearest hit over all triangles in [tNear, tFar], skipping ignoreFace.
+RayHit BruteForce(const TriangleMesh& m, const Ray& ray)
+{
+  double best = std::numeric_limits<double>::infinity();
+  int face = -1;
+  for (int f = 0; f < m.NumberOfFaces(); ++f)
+  {
+    if (f == ray.ignoreFace)
+    {
+      continue;
+    }
+    const double t = TriangleHit(m, f, ray);
+    if (t >= ray.tNear && t <= ray.tFar && t < best)
+    {
+      best = t;
+      face = f;
+    }
+  }
+  RayHit h;
+  h.face = face;
+  h.distance = face < 0 ? kInf : static_cast<float>(best);
+  return h;
+}
+
+RayHit Cast(const RayCaster& caster, const Ray& ray)
+{
+  RayHit h;
+  caster.Intersect(&ray, &h, 1);
+  return h;
+}
+
+/// Casts all rays on `threads` OpenMP threads, in batches of 37 (not a multiple of any packet
+/// width, so partial packets are exercised).
+std::vector<RayHit> CastAll(const RayCaster& caster, const std::vector<Ray>& rays, int threads)
+{
+  std::vector<RayHit> hits(rays.size());
+  const long batch = 37;
+  const long batches = (static_cast<long>(rays.size()) + batch - 1) / batch;
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
+  for (long b = 0; b < batches; ++b)
+  {
+    const long begin = b * batch;
+    const long n = std::min(batch, static_cast<long>(rays.size()) - begin);
+    caster.Intersect(rays.data() + begin, hits.data() + begin, static_cast<std::size_t>(n));
+  }
+  return hits;
+}
+
+/// True when every vertex of face f has coordinate `axis` equal to `value`.
+bool FaceOnPlane(const TriangleMesh& m, int f, int axis, double value)
+{
+  for (int k = 0; k < 3; ++k)
+  {
+    if (m.vertices(m.faces(f, k), axis) != value)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+Vec Centroid(const TriangleMesh& m, int f)
+{
+  return (Vec(m.vertices.row(m.faces(f, 0))) + Vec(m.vertices.row(m.faces(f, 1))) +
+           Vec(m.vertices.row(m.faces(f, 2)))) /
+    3.0;
+}
+
+Vec Normal(const TriangleMesh& m, int f)
+{
+  const Vec a = m.vertices.row(m.faces(f, 0)), b = m.vertices.row(m.faces(f, 1)),
+            c = m.vertices.row(m.faces(f, 2));
+  return (b - a).cross(c - a).normalized();
+}
+
+Vec RandomUnit(std::mt19937& rng)
+{
+  std::normal_distribution<double> g;
+  Vec v;
+  do
+  {
+    v = Vec(g(rng), g(rng), g(rng));
+  } while (v.norm() < 1e-6);
+  return v.normalized();
+}
+
+//------------------------------------------------------------------------------------------------
+// Factory and input validation (need only the default configuration).
+
+TEST(RayCaster, FactoryKnowsEmbreeOnlyWhenBuiltWithIt)
+{
+  const TriangleMesh cube = UnitCube();
+  EXPECT_EQ(partaware::CreateRayCaster("no-such-backend", cube), nullptr);
+  const auto caster = partaware::CreateRayCaster("embree", cube);
+  if (!partaware::HasEmbree())
+  {
+    EXPECT_EQ(caster, nullptr);
+    GTEST_SKIP() << "core built without Embree";
+  }
+  ASSERT_NE(caster, nullptr);
+  EXPECT_EQ(caster->Name(), "embree");
+}
+
+TEST(RayCaster, InvalidMeshesThrowInvalidArgument)
+{
+  if (!partaware::HasEmbree())
+  {
+    GTEST_SKIP() << "core built without Embree";
+  }
+  EXPECT_THROW(partaware::CreateRayCaster("embree", TriangleMesh()), std::invalid_argument);
+  TriangleMesh badIndex = UnitCube();
+  badIndex.faces(3, 1) = 8;
+  EXPECT_THROW(partaware::CreateRayCaster("embree", badIndex), std::invalid_argument);
+  TriangleMesh nan = UnitCube();
+  nan.vertices(2, 0) = std::nan("");
+  EXPECT_THROW(partaware::CreateRayCaster("embree", nan), std::invalid_argument);
+  TriangleMesh tooBigForFloat = UnitCube();
+  tooBigForFloat.vertices(5, 2) = 1e39;
+  EXPECT_THROW(partaware::CreateRayCaster("embree", tooBigForFloat), std::invalid_argument);
+}
+
+TEST(RayCaster, EmbreeErrorsBecomeExceptions)
+{
+  if (!partaware::HasEmbree())
+  {
+    GTEST_SKIP() << "core built without Embree";
+  }
+  EmbreeRayCasterParameters p;
+  p.deviceConfig = "verbose=not-a-number"; // rtcNewDevice rejects this configuration
+  try
+  {
+    partaware::CreateEmbreeRayCaster(UnitCube(), p);
+    FAIL() << "expected std::runtime_error";
+  }
+  catch (const std::runtime_error& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("rtcNewDevice"), std::string::npos) << e.what();
+  }
+}
+
+TEST(RayCaster, EmptyBatchIsANoOp)
+{
+  if (!partaware::HasEmbree())
+  {
+    GTEST_SKIP() << "core built without Embree";
+  }
+  const auto caster = partaware::CreateRayCaster("embree", UnitCube());
+  caster->Intersect(nullptr, nullptr, 0);
+}
+
+TEST(RayCaster, RefinedDistancesAreExactForShortHitsFarFromTheOrigin)
+{
+  if (!partaware::HasEmbree())
+  {
+    GTEST_SKIP() << "core built without Embree";
+  }
+  // A slab 1e-3 thick at coordinates ~1000: the vertices of its top (z = 1000.001) round to
+  // float with an error of ~2.3e-5, i.e. 2.3% of the thickness. A ray leaving the bottom
+  // (z = 1000, exact in float) upwards, ignoring its own face, must report the thickness.
+  const double h = 1e-3;
+  TriangleMesh slab;
+  slab.vertices.resize(8, 3);
+  slab.vertices << 1000, 1000, 1000, 1001, 1000, 1000, 1001, 1001, 1000, 1000, 1001, 1000, //
+    1000, 1000, 1000 + h, 1001, 1000, 1000 + h, 1001, 1001, 1000 + h, 1000, 1001, 1000 + h;
+  slab.faces.resize(4, 3);
+  slab.faces << 0, 2, 1, 0, 3, 2, 4, 5, 6, 4, 6, 7;
+  const Ray up = MakeRay(Vec(1000.25, 1000.75, 1000.0), Vec(0, 0, 1), 1);
+  ASSERT_EQ(static_cast<double>(up.origin[2]), 1000.0);
+
+  EmbreeRayCasterParameters refined;
+  const RayHit exact = Cast(*partaware::CreateEmbreeRayCaster(slab, refined), up);
+  ASSERT_GE(exact.face, 2);
+  EXPECT_NEAR(exact.distance, h, 1e-6 * h);
+
+  EmbreeRayCasterParameters raw;
+  raw.refineDistances = false;
+  const RayHit single = Cast(*partaware::CreateEmbreeRayCaster(slab, raw), up);
+  ASSERT_GE(single.face, 2);
+  EXPECT_GT(std::abs(single.distance - h), 1e-3 * h) << "float vertices should show here";
+}
+
+//------------------------------------------------------------------------------------------------
+// Behaviour, for every query mode x self-hit policy x robust flag.
+
+using Config = std::tuple<EmbreeQueryMode, EmbreeSelfHitPolicy, bool>;
+
+class EmbreeRayCasterTest : public ::testing::TestWithParam<Config>
+{
+protected:
+  void SetUp() override
+  {
+    if (!partaware::HasEmbree())
+    {
+      GTEST_SKIP() << "core built without Embree";
+    }
+  }
+
+  std::unique_ptr<RayCaster> Make(const TriangleMesh& mesh) const
+  {
+    EmbreeRayCasterParameters p;
+    p.mode = std::get<0>(GetParam());
+    p.selfHit = std::get<1>(GetParam());
+    p.robust = std::get<2>(GetParam());
+    auto caster = partaware::CreateEmbreeRayCaster(mesh, p);
+    EXPECT_NE(caster, nullptr);
+    return caster;
+  }
+};
+
+TEST_P(EmbreeRayCasterTest, CubeAnalyticDistances)
+{
+  const TriangleMesh cube = UnitCube();
+  const auto caster = Make(cube);
+  const Vec center(0.5, 0.5, 0.5);
+  std::vector<Ray> rays;
+  std::vector<std::pair<int, double>> expectedPlane; // (axis, value)
+  std::vector<double> expectedT;
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    for (int sign : { -1, 1 })
+    {
+      Vec d = Vec::Zero();
+      d[axis] = sign;
+      rays.push_back(MakeRay(center, d));
+      expectedPlane.emplace_back(axis, sign > 0 ? 1.0 : 0.0);
+      expectedT.push_back(0.5);
+    }
+  }
+  // Oblique ray from the centre towards x = 1: t = 0.5 / d_x.
+  const Vec oblique = Vec(1.0, 0.5, 0.25).normalized();
+  rays.push_back(MakeRay(center, oblique));
+  expectedPlane.emplace_back(0, 1.0);
+  expectedT.push_back(0.5 / oblique.x());
+  // From outside, below the cube, straight up: enters through z = 0 after 2.
+  rays.push_back(MakeRay(Vec(0.3, 0.6, -2.0), Vec(0, 0, 1)));
+  expectedPlane.emplace_back(2, 0.0);
+  expectedT.push_back(2.0);
+  // From outside along a diagonal of the x = 0 side (ray through the face interior).
+  const Vec towards = Vec(0.0, 0.25, 0.7) - Vec(-1.0, 0.0, 0.0);
+  rays.push_back(MakeRay(Vec(-1.0, 0.0, 0.0), towards));
+  expectedPlane.emplace_back(0, 0.0);
+  expectedT.push_back(towards.norm());
+
+  const std::vector<RayHit> hits = CastAll(*caster, rays, 1);
+  for (std::size_t i = 0; i < rays.size(); ++i)
+  {
+    ASSERT_GE(hits[i].face, 0) << "ray " << i;
+    ASSERT_LT(hits[i].face, cube.NumberOfFaces());
+    EXPECT_TRUE(FaceOnPlane(cube, hits[i].face, expectedPlane[i].first, expectedPlane[i].second))
+      << "ray " << i << " hit face " << hits[i].face;
+    EXPECT_NEAR(hits[i].distance, expectedT[i], 1e-6 * expectedT[i]) << "ray " << i;
+  }
+}
+
+TEST_P(EmbreeRayCasterTest, MissesReportNoFaceAndInfiniteDistance)
+{
+  const TriangleMesh cube = UnitCube();
+  const auto caster = Make(cube);
+  const std::vector<Ray> rays = {
+    MakeRay(Vec(0.5, 0.5, -1.0), Vec(0, 0, -1)),            // pointing away
+    MakeRay(Vec(2.0, 2.0, 2.0), Vec(1, 0, 0)),              // passes beside
+    MakeRay(Vec(0.5, 0.5, -1.0), Vec(0, 0, 1), -1, 0, 0.9f), // tFar before the cube
+    MakeRay(Vec(0.5, 0.5, -1.0), Vec(0, 0, 1), -1, 2.1f),    // tNear past the far side
+    MakeRay(Vec(0.5, 0.5, 0.5), Vec(1, 0, 0), -1, 0, 0.49f), // inside, tFar short of the wall
+  };
+  for (const RayHit& h : CastAll(*caster, rays, 1))
+  {
+    EXPECT_EQ(h.face, -1);
+    EXPECT_EQ(h.distance, kInf);
+  }
+  // tNear between the two walls: only the far wall (z = 1, at t = 2) is in range.
+  const RayHit far = Cast(*caster, MakeRay(Vec(0.5, 0.5, -1.0), Vec(0, 0, 1), -1, 1.5f));
+  ASSERT_GE(far.face, 0);
+  EXPECT_TRUE(FaceOnPlane(cube, far.face, 2, 1.0));
+  EXPECT_NEAR(far.distance, 2.0, 1e-6);
+}
+
+TEST_P(EmbreeRayCasterTest, IgnoreFaceIsNeverReported)
+{
+  const TriangleMesh cube = UnitCube();
+  const auto caster = Make(cube);
+  // A ray through the bottom wall: ignoring the triangle it enters by gives the top wall.
+  const Ray up = MakeRay(Vec(0.3, 0.6, -2.0), Vec(0, 0, 1));
+  const RayHit entry = Cast(*caster, up);
+  ASSERT_GE(entry.face, 0);
+  Ray skip = up;
+  skip.ignoreFace = entry.face;
+  const RayHit exit = Cast(*caster, skip);
+  ASSERT_GE(exit.face, 0);
+  EXPECT_TRUE(FaceOnPlane(cube, exit.face, 2, 1.0));
+  EXPECT_NEAR(exit.distance, 3.0, 1e-6);
+
+  // SDF-style rays leaving every face from its centroid, inward, tNear = 0: the face itself is
+  // at t ~ 0 and must be skipped; the opposite wall is at 1.
+  std::vector<Ray> rays;
+  for (int f = 0; f < cube.NumberOfFaces(); ++f)
+  {
+    rays.push_back(MakeRay(Centroid(cube, f), -Normal(cube, f), f));
+  }
+  const std::vector<RayHit> hits = CastAll(*caster, rays, 1);
+  for (int f = 0; f < cube.NumberOfFaces(); ++f)
+  {
+    ASSERT_GE(hits[f].face, 0) << "face " << f;
+    EXPECT_NE(hits[f].face, f);
+    EXPECT_NEAR(hits[f].distance, 1.0, 1e-6) << "face " << f;
+    EXPECT_NEAR(Normal(cube, hits[f].face).dot(Normal(cube, f)), -1.0, 1e-12) << "face " << f;
+  }
+}
+
+TEST_P(EmbreeRayCasterTest, IcosphereAnalyticDistances)
+{
+  const TriangleMesh sphere = Icosphere(3); // 1280 faces
+  const auto caster = Make(sphere);
+  // From the centre towards each face centroid: that face, at |centroid|.
+  std::vector<Ray> rays;
+  for (int f = 0; f < sphere.NumberOfFaces(); ++f)
+  {
+    rays.push_back(MakeRay(Vec::Zero(), Centroid(sphere, f)));
+  }
+  std::vector<RayHit> hits = CastAll(*caster, rays, 1);
+  for (int f = 0; f < sphere.NumberOfFaces(); ++f)
+  {
+    EXPECT_EQ(hits[f].face, f);
+    EXPECT_NEAR(hits[f].distance, Centroid(sphere, f).norm(), 1e-6) << "face " << f;
+  }
+  // From the centre towards each vertex: distance 1 (the vertex lies on the sphere). Every such
+  // ray passes exactly through a vertex shared by 5 or 6 faces: the robust (watertight) mode
+  // must hit one of them; the fast mode lets some rays slip through, which is why robust is the
+  // default.
+  rays.clear();
+  for (int v = 0; v < sphere.NumberOfVertices(); ++v)
+  {
+    rays.push_back(MakeRay(Vec::Zero(), sphere.vertices.row(v)));
+  }
+  hits = CastAll(*caster, rays, 1);
+  const bool robust = std::get<2>(GetParam());
+  int leaks = 0;
+  for (int v = 0; v < sphere.NumberOfVertices(); ++v)
+  {
+    if (hits[v].face < 0)
+    {
+      ++leaks;
+      EXPECT_FALSE(robust) << "robust mode leaked through vertex " << v;
+      continue;
+    }
+    EXPECT_NEAR(hits[v].distance, 1.0, 1e-6) << "vertex " << v;
+    const auto row = sphere.faces.row(hits[v].face);
+    EXPECT_TRUE(row(0) == v || row(1) == v || row(2) == v) << "vertex " << v;
+  }
+  // (Measured here: 30 of the 642 vertex rays leak in the fast mode with single rays, 95 with
+  // packets or streams; none in the robust mode.)
+  RecordProperty("VertexRayLeaks", leaks);
+}
+
+TEST_P(EmbreeRayCasterTest, OneAndTwoThreadsGiveIdenticalHits)
+{
+  const TriangleMesh sphere = Icosphere(4);
+  const auto caster = Make(sphere);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> radius(0.0, 0.9);
+  std::vector<Ray> rays;
+  for (int i = 0; i < 20000; ++i)
+  {
+    const int f = static_cast<int>(rng() % sphere.NumberOfFaces());
+    if (i % 2 == 0) // SDF-like: from a face centroid, into the sphere, ignoring the face
+    {
+      rays.push_back(MakeRay(Centroid(sphere, f), -Normal(sphere, f) + 0.5 * RandomUnit(rng), f));
+    }
+    else // VSI-like: from an interior point, any direction
+    {
+      rays.push_back(MakeRay(radius(rng) * RandomUnit(rng), RandomUnit(rng)));
+    }
+  }
+  const std::vector<RayHit> one = CastAll(*caster, rays, 1);
+  const std::vector<RayHit> two = CastAll(*caster, rays, 2);
+  for (std::size_t i = 0; i < rays.size(); ++i)
+  {
+    ASSERT_EQ(one[i].face, two[i].face) << "ray " << i;
+    ASSERT_EQ(one[i].distance, two[i].distance) << "ray " << i;
+  }
+}
+
+TEST_P(EmbreeRayCasterTest, AgreesWithBruteForceOnRandomRays)
+{
+  const TriangleMesh sphere = Icosphere(4); // 5120 faces
+  const auto caster = Make(sphere);
+  std::mt19937 rng(12345);
+  std::uniform_real_distribution<double> radius(0.0, 0.95);
+  std::vector<Ray> rays;
+  std::vector<bool> mustHit;
+  for (int i = 0; i < 6000; ++i)
+  {
+    const int kind = i % 3;
+    if (kind == 0) // interior origin: a closed mesh must be hit (no leak through edges)
+    {
+      rays.push_back(MakeRay(radius(rng) * RandomUnit(rng), RandomUnit(rng)));
+      mustHit.push_back(true);
+    }
+    else if (kind == 1) // exterior origin, random direction (many misses, some grazing)
+    {
+      rays.push_back(MakeRay(2.0 * RandomUnit(rng), RandomUnit(rng)));
+      mustHit.push_back(false);
+    }
+    else // from a face centroid with ignoreFace, into the sphere
+    {
+      const int f = static_cast<int>(rng() % sphere.NumberOfFaces());
+      rays.push_back(MakeRay(Centroid(sphere, f), -Normal(sphere, f) + 0.7 * RandomUnit(rng), f));
+      mustHit.push_back(true);
+    }
+  }
+  const std::vector<RayHit> hits = CastAll(*caster, rays, 2);
+  int agree = 0;
+  for (std::size_t i = 0; i < rays.size(); ++i)
+  {
+    const RayHit expected = BruteForce(sphere, rays[i]);
+    const RayHit& got = hits[i];
+    ASSERT_NE(got.face, rays[i].ignoreFace >= 0 ? rays[i].ignoreFace : -2) << "ray " << i;
+    if (mustHit[i])
+    {
+      ASSERT_GE(got.face, 0) << "ray " << i << " leaked out of the closed sphere";
+    }
+    if (expected.face < 0 || got.face < 0)
+    {
+      agree += (expected.face < 0 && got.face < 0);
+      continue;
+    }
+    // Hit distances always agree (single vs double precision); the face may differ only when
+    // the ray passes through an edge or vertex, where both faces are at the same distance.
+    EXPECT_NEAR(got.distance, expected.distance, 1e-5 * std::max(1.0f, expected.distance))
+      << "ray " << i;
+    if (got.face == expected.face)
+    {
+      ++agree;
+    }
+    else
+    {
+      EXPECT_NEAR(TriangleHit(sphere, got.face, rays[i]), expected.distance, 1e-5) << "ray " << i;
+    }
+  }
+  EXPECT_GE(agree, static_cast<int>(0.999 * rays.size()));
+}
+
+std::string ConfigName(const ::testing::TestParamInfo<Config>& info)
+{
+  static const char* modes[] = { "Single", "Packet4", "Packet8", "Packet16", "Stream" };
+  std::string name = modes[static_cast<int>(std::get<0>(info.param))];
+  name += std::get<1>(info.param) == EmbreeSelfHitPolicy::Recast ? "Recast" : "Filter";
+  name += std::get<2>(info.param) ? "Robust" : "Fast";
+  return name;
+}
+
+INSTANTIATE_TEST_SUITE_P(AllConfigurations, EmbreeRayCasterTest,
+  ::testing::Combine(::testing::Values(EmbreeQueryMode::Single, EmbreeQueryMode::Packet4,
+                       EmbreeQueryMode::Packet8, EmbreeQueryMode::Packet16, EmbreeQueryMode::Stream),
+    ::testing::Values(EmbreeSelfHitPolicy::Recast, EmbreeSelfHitPolicy::Filter),
+    ::testing::Bool()),
+  ConfigName);
+
+} // namespace

@@ -1,0 +1,645 @@
+// Unit tests of ReferencePoints.h: shape diameter, reference points, nearest neighbours.
+#include "DualGraph.h"
+#include "Mesh.h"
+#include "OffIO.h"
+#include "RayCaster.h"
+#include "ReferencePoints.h"
+
+#include <array>
+
+#include "TestMeshes.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <functional>
+#include <map>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace
+{
+using namespace partaware;
+
+constexpr double kPi = 3.14159265358979323846;
+
+/// Reference backend: every ray against every triangle (Moeller-Trumbore in double precision).
+class BruteForceCaster final : public RayCaster
+{
+public:
+  explicit BruteForceCaster(const TriangleMesh& mesh)
+    : Mesh(mesh)
+  {
+  }
+  void Intersect(const Ray* rays, RayHit* hits, std::size_t count) const override
+  {
+    for (std::size_t r = 0; r < count; ++r)
+    {
+      const Eigen::Vector3d o(rays[r].origin[0], rays[r].origin[1], rays[r].origin[2]);
+      const Eigen::Vector3d d(rays[r].direction[0], rays[r].direction[1], rays[r].direction[2]);
+      double best = rays[r].tFar;
+      int face = -1;
+      for (int f = 0; f < Mesh.NumberOfFaces(); ++f)
+      {
+        if (f == rays[r].ignoreFace)
+        {
+          continue;
+        }
+        const Eigen::Vector3d a = Mesh.vertices.row(Mesh.faces(f, 0)).transpose();
+        const Eigen::Vector3d e1 = Mesh.vertices.row(Mesh.faces(f, 1)).transpose() - a;
+        const Eigen::Vector3d e2 = Mesh.vertices.row(Mesh.faces(f, 2)).transpose() - a;
+        const Eigen::Vector3d p = d.cross(e2);
+        const double det = e1.dot(p);
+        if (std::abs(det) < 1e-300)
+        {
+          continue;
+        }
+        const Eigen::Vector3d s = o - a;
+        const double u = s.dot(p) / det;
+        const Eigen::Vector3d q = s.cross(e1);
+        const double v = d.dot(q) / det;
+        const double t = e2.dot(q) / det;
+        if (u >= 0 && v >= 0 && u + v <= 1 && t >= rays[r].tNear && t <= best)
+        {
+          best = t;
+          face = f;
+        }
+      }
+      hits[r].face = face;
+      hits[r].distance = face >= 0 ? static_cast<float>(best) : std::numeric_limits<float>::infinity();
+    }
+  }
+  std::string Name() const override { return "brute-force"; }
+
+private:
+  const TriangleMesh& Mesh;
+};
+
+/// Embree when the core has it, else the brute-force caster.
+std::unique_ptr<RayCaster> MakeCaster(const TriangleMesh& mesh)
+{
+  if (auto caster = CreateRayCaster("embree", mesh))
+  {
+    return caster;
+  }
+  return std::make_unique<BruteForceCaster>(mesh);
+}
+
+/// Closed cylinder of radius r around the z axis, z in [0, length], `segments` around,
+/// `rings` bands along the axis, fan caps; outward normals.
+TriangleMesh MakeClosedCylinder(double r, double length, int segments, int rings)
+{
+  TriangleMesh m;
+  const int ringVertices = segments * (rings + 1);
+  m.vertices.resize(ringVertices + 2, 3);
+  for (int j = 0; j <= rings; ++j)
+  {
+    for (int i = 0; i < segments; ++i)
+    {
+      const double a = 2.0 * kPi * i / segments;
+      m.vertices.row(j * segments + i) << r * std::cos(a), r * std::sin(a), length * j / rings;
+    }
+  }
+  m.vertices.row(ringVertices) << 0, 0, 0;
+  m.vertices.row(ringVertices + 1) << 0, 0, length;
+  m.faces.resize(2 * segments * rings + 2 * segments, 3);
+  int f = 0;
+  for (int j = 0; j < rings; ++j)
+  {
+    for (int i = 0; i < segments; ++i)
+    {
+      const int a = j * segments + i, b = j * segments + (i + 1) % segments;
+      const int c = a + segments, d = b + segments;
+      m.faces.row(f++) << a, b, d;
+      m.faces.row(f++) << a, d, c;
+    }
+  }
+  for (int i = 0; i < segments; ++i)
+  {
+    const int a = i, b = (i + 1) % segments;
+    m.faces.row(f++) << ringVertices, b, a; // bottom, normal -z
+    m.faces.row(f++) << ringVertices + 1, rings * segments + a, rings * segments + b; // top
+  }
+  return m;
+}
+
+/// Closed surface of a union of unit voxels (i, j, k) for which solid() is true, i, j, k in
+/// [lo, hi), scaled by h: every voxel face between a solid and an empty voxel becomes two
+/// triangles with an outward normal. Manifold for unions of boxes that touch along faces.
+TriangleMesh MakeVoxelSurface(
+  const std::function<bool(int, int, int)>& solid, std::array<int, 3> lo, std::array<int, 3> hi, double h)
+{
+  std::map<std::array<int, 3>, int> index;
+  std::vector<Eigen::Vector3d> vertices;
+  std::vector<std::array<int, 3>> faces;
+  auto vertex = [&](int i, int j, int k) {
+    const std::array<int, 3> key{ i, j, k };
+    auto it = index.find(key);
+    if (it != index.end())
+    {
+      return it->second;
+    }
+    vertices.emplace_back(h * i, h * j, h * k);
+    return index[key] = static_cast<int>(vertices.size()) - 1;
+  };
+  auto inside = [&](int i, int j, int k) {
+    return i >= lo[0] && i < hi[0] && j >= lo[1] && j < hi[1] && k >= lo[2] && k < hi[2] &&
+      solid(i, j, k);
+  };
+  for (int i = lo[0]; i < hi[0]; ++i)
+    for (int j = lo[1]; j < hi[1]; ++j)
+      for (int k = lo[2]; k < hi[2]; ++k)
+      {
+        if (!inside(i, j, k))
+        {
+          continue;
+        }
+        for (int axis = 0; axis < 3; ++axis)
+        {
+          for (int side = 0; side < 2; ++side)
+          {
+            std::array<int, 3> n{ i, j, k };
+            n[axis] += side ? 1 : -1;
+            if (inside(n[0], n[1], n[2]))
+            {
+              continue;
+            }
+            // The face square: corners in the plane axis = (side ? +1 : 0), counter-clockwise
+            // seen from outside.
+            const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+            std::array<std::array<int, 3>, 4> c;
+            const int corner[4][2] = { { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 } };
+            for (int q = 0; q < 4; ++q)
+            {
+              std::array<int, 3> p{ i, j, k };
+              p[axis] += side;
+              p[u] += corner[q][0];
+              p[v] += corner[q][1];
+              c[q] = p;
+            }
+            int id[4];
+            for (int q = 0; q < 4; ++q)
+            {
+              id[q] = vertex(c[q][0], c[q][1], c[q][2]);
+            }
+            // (u, v, axis) is right-handed: corners 0,1,2,3 are counter-clockwise seen from
+            // +axis, so they face outwards on side 1 and must be reversed on side 0.
+            if (side)
+            {
+              faces.push_back({ id[0], id[1], id[2] });
+              faces.push_back({ id[0], id[2], id[3] });
+            }
+            else
+            {
+              faces.push_back({ id[0], id[2], id[1] });
+              faces.push_back({ id[0], id[3], id[2] });
+            }
+          }
+        }
+      }
+  TriangleMesh m;
+  m.vertices.resize(vertices.size(), 3);
+  for (std::size_t i = 0; i < vertices.size(); ++i)
+  {
+    m.vertices.row(i) = vertices[i].transpose();
+  }
+  m.faces.resize(faces.size(), 3);
+  for (std::size_t i = 0; i < faces.size(); ++i)
+  {
+    m.faces.row(i) << faces[i][0], faces[i][1], faces[i][2];
+  }
+  return m;
+}
+
+/// T shape: bar x in [-2, 2], z in [2, 3] on a stem x in [-0.5, 0.5], z in [0, 2]; y in
+/// [-0.5, 0.5]; cells of 0.1.
+TriangleMesh MakeTShape()
+{
+  return MakeVoxelSurface(
+    [](int i, int, int k) { return k >= 20 || (i >= -5 && i < 5); }, { -20, -5, 0 }, { 20, 5, 30 },
+    0.1);
+}
+
+/// Point-in-mesh by ray parity: crossings of a ray in a fixed, axis-skew direction.
+bool Inside(const RayCaster& caster, const Eigen::Vector3d& p, double step)
+{
+  const Eigen::Vector3d d = Eigen::Vector3d(0.5377, 0.3013, 0.7875).normalized();
+  Ray ray;
+  for (int c = 0; c < 3; ++c)
+  {
+    ray.origin[c] = static_cast<float>(p[c]);
+    ray.direction[c] = static_cast<float>(d[c]);
+  }
+  int crossings = 0;
+  for (int guard = 0; guard < 10000; ++guard)
+  {
+    RayHit hit;
+    caster.Intersect(&ray, &hit, 1);
+    if (hit.face < 0)
+    {
+      break;
+    }
+    ++crossings;
+    ray.tNear = hit.distance + static_cast<float>(step);
+  }
+  return crossings % 2 == 1;
+}
+
+double InsideFraction(const TriangleMesh& mesh, const RayCaster& caster, const Points& points)
+{
+  const double step = 1e-5 * BoundingBoxDiagonal(mesh);
+  int inside = 0;
+  for (int i = 0; i < points.rows(); ++i)
+  {
+    inside += Inside(caster, points.row(i).transpose(), step) ? 1 : 0;
+  }
+  return double(inside) / points.rows();
+}
+
+struct Pipeline
+{
+  TriangleMesh mesh;
+  FaceGeometry geometry;
+  DualGraph graph;
+  std::unique_ptr<RayCaster> caster;
+  explicit Pipeline(TriangleMesh m)
+    : mesh(std::move(m))
+    , geometry(ComputeFaceGeometry(mesh))
+    , graph(BuildDualGraph(mesh))
+    , caster(MakeCaster(mesh))
+  {
+  }
+  ReferencePoints Run(const ReferencePointParameters& p = {}) const
+  {
+    return ComputeReferencePoints(mesh, geometry, graph, *caster, p);
+  }
+};
+
+// ---- cone directions ---------------------------------------------------------------------------
+
+TEST(ConeDirections, AxisRingsAndAngles)
+{
+  for (const int n : { 1, 7, 19, 31, 37, 61, 121 })
+  {
+    const Points d = ConeDirections(n, 80.0);
+    ASSERT_EQ(d.rows(), n);
+    EXPECT_EQ(d(0, 2), 1.0);
+    double largest = 0.0;
+    for (int i = 0; i < n; ++i)
+    {
+      EXPECT_NEAR(d.row(i).norm(), 1.0, 1e-12);
+      largest = std::max(largest, std::acos(std::min(1.0, d(i, 2))));
+    }
+    if (n > 1)
+    {
+      // the outer ring lies on the cone of half-angle 40 degrees, no ray outside it
+      EXPECT_NEAR(largest * 180.0 / kPi, 40.0, 1e-9) << n;
+    }
+  }
+  // Hexagonal packing: 31 = 1 + 5 + 10 + 15 on three rings, 19 = 1 + 6 + 12 on two.
+  const Points d = ConeDirections(19, 80.0);
+  int ring1 = 0, ring2 = 0;
+  for (int i = 1; i < 19; ++i)
+  {
+    const double angle = std::acos(d(i, 2)) * 180.0 / kPi;
+    ring1 += std::abs(angle - 20.0) < 1e-9;
+    ring2 += std::abs(angle - 40.0) < 1e-9;
+  }
+  EXPECT_EQ(ring1, 6);
+  EXPECT_EQ(ring2, 12);
+  EXPECT_THROW(ConeDirections(0, 80.0), std::invalid_argument);
+  EXPECT_THROW(ConeDirections(10, 180.0), std::invalid_argument);
+}
+
+// ---- nearest neighbours ------------------------------------------------------------------------
+
+TEST(NearestNeighbours, MatchesBruteForceIncludingTies)
+{
+  // A lattice (many exact ties) plus random points.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Points data(5 * 5 * 5 + 300, 3);
+  int row = 0;
+  for (int i = 0; i < 5; ++i)
+    for (int j = 0; j < 5; ++j)
+      for (int k = 0; k < 5; ++k)
+        data.row(row++) << 0.25 * i, 0.25 * j, 0.25 * k;
+  for (; row < data.rows(); ++row)
+  {
+    data.row(row) << u(rng), u(rng), u(rng);
+  }
+  const int k = 9;
+  const auto knn = NearestNeighbours(data, data, k, true, 2);
+  ASSERT_EQ(knn.rows(), data.rows());
+  ASSERT_EQ(knn.cols(), k);
+  for (int q = 0; q < data.rows(); ++q)
+  {
+    std::vector<std::pair<double, int>> all;
+    for (int i = 0; i < data.rows(); ++i)
+    {
+      if (i != q)
+      {
+        all.emplace_back((data.row(i) - data.row(q)).squaredNorm(), i);
+      }
+    }
+    std::sort(all.begin(), all.end());
+    for (int j = 0; j < k; ++j)
+    {
+      ASSERT_EQ(knn(q, j), all[j].second) << "query " << q << " rank " << j;
+    }
+  }
+  // Other query set, without skipping, fewer candidates than k.
+  Points few(3, 3);
+  few << 0, 0, 0, 1, 0, 0, 2, 0, 0;
+  Points queries(1, 3);
+  queries << 1.9, 0, 0;
+  const auto padded = NearestNeighbours(few, queries, 5, false);
+  EXPECT_EQ(padded(0, 0), 2);
+  EXPECT_EQ(padded(0, 1), 1);
+  EXPECT_EQ(padded(0, 2), 0);
+  EXPECT_EQ(padded(0, 3), -1);
+  EXPECT_EQ(padded(0, 4), -1);
+}
+
+// ---- shape diameter and reference points --------------------------------------------------------
+
+TEST(ReferencePoints, LongCylinderDiameterAndAxis)
+{
+  const double r = 1.0, length = 12.0;
+  const Pipeline p(MakeClosedCylinder(r, length, 64, 96));
+  const ReferencePoints result = p.Run();
+  ASSERT_EQ(result.diameters.size(), p.mesh.NumberOfFaces());
+  int checked = 0;
+  for (int f = 0; f < p.mesh.NumberOfFaces(); ++f)
+  {
+    const double z = p.geometry.centroids(f, 2);
+    if (std::abs(p.geometry.normals(f, 2)) > 0.5 || z < 2.0 * r || z > length - 2.0 * r)
+    {
+      continue; // caps and their neighbourhood
+    }
+    ++checked;
+    // the inscribed polygon's diameter across flats is 2 r cos(pi/64) = 0.9988 * 2r
+    EXPECT_NEAR(result.diameters[f], 2.0 * r, 0.02 * 2.0 * r) << "face " << f;
+    const double axisDistance = result.points.row(f).head<2>().norm();
+    EXPECT_LT(axisDistance, 0.03 * r) << "face " << f;
+    EXPECT_LT(result.rawPoints.row(f).head<2>().norm(), 0.03 * r) << "face " << f;
+    EXPECT_EQ(result.missedRays[f], 0);
+    EXPECT_EQ(result.allRaysMissed[f], 0);
+  }
+  EXPECT_GT(checked, 64 * 96);
+}
+
+TEST(ReferencePoints, SphereMapsToItsCentre)
+{
+  const double r = 2.0;
+  const Pipeline p(test::MakeIcosphere(4, r));
+  const ReferencePoints result = p.Run();
+  for (int f = 0; f < p.mesh.NumberOfFaces(); ++f)
+  {
+    // chord at angle theta through a sphere is 2R cos(theta): every ray gives d = 2R (up to
+    // the faceting: centroids lie slightly inside the sphere)
+    EXPECT_NEAR(result.diameters[f], 2.0 * r, 0.01 * 2.0 * r);
+    EXPECT_LT(result.points.row(f).norm(), 0.02 * r);
+  }
+  EXPECT_EQ(result.numberOfClampedPoints, 0);
+}
+
+TEST(ReferencePoints, SlabFacesReachTheMidPlane)
+{
+  // Slab 4 x 4 x 1 (cells 0.1). A face of the 4 x 4 sides sees the opposite side at distance 1
+  // along -n; a cone ray at theta <= 40 degrees reaches it after a horizontal run of
+  // tan(theta) <= 0.84, so faces farther than 0.84 from the side walls have d = 1 exactly
+  // (every ray gives 1 / cos(theta) / cos(theta) >= 1, the axis ray 1), and r at z = 0.5.
+  const Pipeline p(
+    MakeVoxelSurface([](int, int, int) { return true; }, { 0, 0, 0 }, { 40, 40, 10 }, 0.1));
+  ReferencePointParameters params;
+  params.smoothingIterations = 0;
+  const ReferencePoints result = p.Run(params);
+  int checked = 0;
+  for (int f = 0; f < p.mesh.NumberOfFaces(); ++f)
+  {
+    const Eigen::RowVector3d c = p.geometry.centroids.row(f);
+    if (std::abs(p.geometry.normals(f, 2)) > 0.5 && std::abs(c.x() - 2.0) < 1.0 &&
+      std::abs(c.y() - 2.0) < 1.0)
+    {
+      ++checked;
+      EXPECT_NEAR(result.diameters[f], 1.0, 1e-5);
+      EXPECT_NEAR(result.points(f, 2), 0.5, 1e-5);
+      EXPECT_NEAR(result.points(f, 0), c.x(), 1e-12);
+    }
+  }
+  EXPECT_EQ(checked, 2 * 2 * 20 * 20);
+}
+
+TEST(ReferencePoints, AtLeast99PercentInsideClosedMeshes)
+{
+  const std::vector<std::pair<std::string, TriangleMesh>> meshes = { { "cylinder",
+                                                                       MakeClosedCylinder(1.0, 8.0, 48, 64) },
+    { "sphere", test::MakeIcosphere(3, 1.0) },
+    { "box", MakeVoxelSurface([](int, int, int) { return true; }, { 0, 0, 0 }, { 30, 10, 5 }, 0.1) },
+    { "T", MakeTShape() } };
+  for (const auto& named : meshes)
+  {
+    const Pipeline p(named.second);
+    const ReferencePoints result = p.Run();
+    const double fraction = InsideFraction(p.mesh, *p.caster, result.points);
+    EXPECT_GE(fraction, 0.99) << named.first;
+    EXPECT_GE(InsideFraction(p.mesh, *p.caster, result.rawPoints), 0.99) << named.first;
+  }
+}
+
+TEST(ReferencePoints, AtLeast99PercentInsidePsbMeshes)
+{
+  const char* dir = std::getenv("PARTAWARE_PSB_DIR");
+  if (!dir || !HasEmbree())
+  {
+    GTEST_SKIP() << "needs PARTAWARE_PSB_DIR and Embree";
+  }
+  int tested = 0;
+  for (const char* name : { "1", "21", "121", "381" })
+  {
+    const std::string path = std::string(dir) + "/off/" + name + ".off";
+    TriangleMesh mesh;
+    try
+    {
+      mesh = TriangulatePolygons(ReadOffFile(path)).mesh;
+    }
+    catch (const std::exception&)
+    {
+      continue;
+    }
+    const Pipeline p(mesh);
+    const ReferencePoints result = p.Run();
+    const double fraction = InsideFraction(p.mesh, *p.caster, result.points);
+    EXPECT_GE(fraction, 0.99) << path;
+    ++tested;
+  }
+  if (tested == 0)
+  {
+    GTEST_SKIP() << "PSB meshes not found in " << dir;
+  }
+}
+
+TEST(ReferencePoints, AgreesWithBruteForceCaster)
+{
+  if (!HasEmbree())
+  {
+    GTEST_SKIP() << "built without Embree";
+  }
+  const TriangleMesh mesh = MakeClosedCylinder(0.7, 3.0, 16, 12);
+  const Pipeline p(mesh);
+  const BruteForceCaster brute(p.mesh);
+  const ReferencePoints a = p.Run();
+  const ReferencePoints b = ComputeReferencePoints(p.mesh, p.geometry, p.graph, brute, {});
+  for (int f = 0; f < p.mesh.NumberOfFaces(); ++f)
+  {
+    EXPECT_NEAR(a.diameters[f], b.diameters[f], 1e-4 * b.diameters[f] + 1e-6);
+    EXPECT_LT((a.points.row(f) - b.points.row(f)).norm(), 1e-4);
+    EXPECT_EQ(a.missedRays[f], b.missedRays[f]);
+  }
+}
+
+TEST(ReferencePoints, SmoothingParameters)
+{
+  const Pipeline p(MakeClosedCylinder(1.0, 6.0, 32, 32));
+  ReferencePointParameters none;
+  none.smoothingIterations = 0;
+  const ReferencePoints raw = p.Run(none);
+  EXPECT_EQ(raw.points, raw.rawPoints); // no smoothing: points are the raw points
+  ReferencePointParameters zeroWeight;
+  zeroWeight.smoothingWeight = 0.0;
+  EXPECT_EQ(p.Run(zeroWeight).points, raw.rawPoints);
+  // Smoothing never changes the diameters and moves points (the caps' points are not on the
+  // axis, so the default smoothing moves some).
+  const ReferencePoints smooth = p.Run();
+  EXPECT_EQ(smooth.diameters, raw.diameters);
+  EXPECT_GT((smooth.points - smooth.rawPoints).rowwise().norm().maxCoeff(), 1e-3);
+}
+
+TEST(ReferencePoints, DegenerateFaceTakesNeighbourMedian)
+{
+  TriangleMesh mesh = test::MakeIcosphere(3, 1.0);
+  // collapse face 0: its third vertex onto its first (exactly zero normal)
+  const int a = mesh.faces(0, 0), c = mesh.faces(0, 2);
+  mesh.vertices.row(c) = mesh.vertices.row(a);
+  const Pipeline p(mesh);
+  ASSERT_EQ(p.geometry.normals.row(0).norm(), 0.0);
+  const ReferencePoints result = p.Run();
+  EXPECT_EQ(result.allRaysMissed[0], 1);
+  EXPECT_EQ(result.missedRays[0], ReferencePointParameters().numberOfRays);
+  // The face across the collapsed edge is degenerate too; face 0 takes the median of the
+  // neighbours that have hits (two here: their mean).
+  std::vector<double> values;
+  for (int e = p.graph.offsets[0]; e < p.graph.offsets[1]; ++e)
+  {
+    const int g = p.graph.Opposite(p.graph.adjacentEdges[e], 0);
+    if (!result.allRaysMissed[g])
+    {
+      values.push_back(result.diameters[g]);
+    }
+  }
+  ASSERT_EQ(values.size(), 2u);
+  EXPECT_DOUBLE_EQ(result.diameters[0], 0.5 * (values[0] + values[1]));
+  EXPECT_NEAR(result.diameters[0], 2.0, 0.1);
+  // and the other degenerate face, filled in the same round, likewise from its neighbours
+  EXPECT_EQ(std::count(result.allRaysMissed.begin(), result.allRaysMissed.end(), 1), 2);
+}
+
+TEST(ReferencePoints, OpenSheetHasNoHits)
+{
+  const Pipeline p(test::MakeGrid(6));
+  const ReferencePoints result = p.Run();
+  for (int f = 0; f < p.mesh.NumberOfFaces(); ++f)
+  {
+    EXPECT_EQ(result.allRaysMissed[f], 1);
+    EXPECT_EQ(result.diameters[f], 0.0);
+    EXPECT_EQ(result.points.row(f), p.geometry.centroids.row(f)); // r = c, not smoothed
+  }
+}
+
+TEST(ReferencePoints, InvertedNormalsRejectEveryHit)
+{
+  // Outward normals are a precondition: with all faces flipped, every ray leaves the sphere
+  // and hits nothing, and hits of the outer side of a face are rejected.
+  TriangleMesh mesh = test::MakeIcosphere(2, 1.0);
+  mesh.faces.col(1).swap(mesh.faces.col(2));
+  const Pipeline p(mesh);
+  const ReferencePoints result = p.Run();
+  EXPECT_EQ(result.missedRays.minCoeff(), ReferencePointParameters().numberOfRays);
+}
+
+TEST(ReferencePoints, ThreadIndependentAndDeterministic)
+{
+  const Pipeline p(MakeTShape());
+  ReferencePointParameters one, two;
+  one.numberOfThreads = 1;
+  two.numberOfThreads = 2;
+  const ReferencePoints a = p.Run(one);
+  const ReferencePoints b = p.Run(two);
+  const ReferencePoints c = p.Run(two);
+  EXPECT_EQ(a.diameters, b.diameters);
+  EXPECT_EQ(a.rawPoints, b.rawPoints);
+  EXPECT_EQ(a.points, b.points);
+  EXPECT_EQ(a.missedRays, b.missedRays);
+  EXPECT_EQ(a.numberOfClampedPoints, b.numberOfClampedPoints);
+  EXPECT_EQ(b.points, c.points);
+  EXPECT_EQ(b.diameters, c.diameters);
+}
+
+TEST(ReferencePoints, ProgressAndAbort)
+{
+  const Pipeline p(MakeClosedCylinder(1.0, 4.0, 32, 32));
+  std::vector<double> fractions;
+  ComputeReferencePoints(p.mesh, p.geometry, p.graph, *p.caster, {}, [&](double f) {
+    fractions.push_back(f);
+    return true;
+  });
+  ASSERT_GE(fractions.size(), 3u);
+  EXPECT_EQ(fractions.front(), 0.0);
+  EXPECT_EQ(fractions.back(), 1.0);
+  EXPECT_TRUE(std::is_sorted(fractions.begin(), fractions.end()));
+  int calls = 0;
+  EXPECT_THROW(ComputeReferencePoints(p.mesh, p.geometry, p.graph, *p.caster, {},
+                 [&](double) { return ++calls < 3; }),
+    Aborted);
+}
+
+TEST(ReferencePoints, InvalidInput)
+{
+  const Pipeline p(test::MakeIcosphere(1, 1.0));
+  auto run = [&](const ReferencePointParameters& params) {
+    return ComputeReferencePoints(p.mesh, p.geometry, p.graph, *p.caster, params);
+  };
+  ReferencePointParameters bad;
+  bad.coneOpeningAngleDegrees = 0.0;
+  EXPECT_THROW(run(bad), std::invalid_argument);
+  bad = {};
+  bad.numberOfRays = 0;
+  EXPECT_THROW(run(bad), std::invalid_argument);
+  bad = {};
+  bad.smoothingWeight = 1.5;
+  EXPECT_THROW(run(bad), std::invalid_argument);
+  bad = {};
+  bad.smoothingIterations = -1;
+  EXPECT_THROW(run(bad), std::invalid_argument);
+  bad = {};
+  bad.euclideanNeighbours = -2;
+  EXPECT_THROW(run(bad), std::invalid_argument);
+  bad = {};
+  bad.numberOfThreads = -1;
+  EXPECT_THROW(run(bad), std::invalid_argument);
+  const FaceGeometry other = ComputeFaceGeometry(test::MakeIcosphere(2, 1.0));
+  EXPECT_THROW(ComputeReferencePoints(p.mesh, other, p.graph, *p.caster, {}), std::invalid_argument);
+  const DualGraph otherGraph = BuildDualGraph(test::MakeIcosphere(2, 1.0));
+  EXPECT_THROW(
+    ComputeReferencePoints(p.mesh, p.geometry, otherGraph, *p.caster, {}), std::invalid_argument);
+  TriangleMesh empty;
+  EXPECT_THROW(ComputeReferencePoints(empty, FaceGeometry(), DualGraph(), *p.caster, {}),
+    std::invalid_argument);
+}
+
+} // namespace

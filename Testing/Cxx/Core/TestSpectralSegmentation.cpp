@@ -1,0 +1,495 @@
+// Spectral segmentation (Liu & Zhang 2004 with Nyström): landmarks, embedding, k-means, the
+// dumbbell split at its neck, disjoint components, exact vs Nyström, determinism; a PSB check.
+#include "DualGraph.h"
+#include "Mesh.h"
+#include "OffIO.h"
+#include "PartAwareMetric.h"
+#include "SegIO.h"
+#include "SegmentationEvaluation.h"
+#include "ShortestPaths.h"
+#include "SpectralSegmentation.h"
+#include "TestMeshes.h"
+
+#include <Eigen/Eigenvalues>
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <set>
+
+using namespace partaware;
+
+namespace
+{
+
+/// Dumbbell: two spheres of radius R joined by a cylinder (the neck) of radius rn and length
+/// `neck`, as a closed surface of revolution about z; the spheres' centres are at
+/// z = ±(neck / 2 + sqrt(R² − rn²)), the neck spans |z| <= neck / 2 and meets the spheres in
+/// two concave creases. `spacing` is the step along the profile, `segments` around the axis.
+TriangleMesh MakeDumbbell(int segments, double spacing, double R = 1.0, double rn = 0.3,
+  double neck = 1.0)
+{
+  const double h = std::sqrt(R * R - rn * rn);
+  const double zc = neck / 2 + h;
+  const double phiJ = std::acos(rn / R);
+  std::vector<Eigen::Vector2d> profile; // (r, z) of every ring, poles excluded
+  const int n1 = static_cast<int>(std::ceil(R * (phiJ + M_PI / 2) / spacing));
+  for (int k = 1; k <= n1; ++k)
+  {
+    const double phi = -M_PI / 2 + (phiJ + M_PI / 2) * k / n1;
+    profile.emplace_back(R * std::cos(phi), -zc + R * std::sin(phi));
+  }
+  const int n2 = static_cast<int>(std::ceil(neck / spacing));
+  for (int k = 1; k < n2; ++k)
+    profile.emplace_back(rn, -neck / 2 + neck * k / n2);
+  for (int k = 0; k < n1; ++k)
+  {
+    const double phi = -phiJ + (phiJ + M_PI / 2) * k / n1;
+    profile.emplace_back(R * std::cos(phi), zc + R * std::sin(phi));
+  }
+  const int rings = static_cast<int>(profile.size());
+  TriangleMesh m;
+  m.vertices.resize(rings * segments + 2, 3);
+  for (int i = 0; i < rings; ++i)
+    for (int k = 0; k < segments; ++k)
+    {
+      const double t = 2 * M_PI * k / segments;
+      m.vertices.row(i * segments + k) << profile[i](0) * std::cos(t), profile[i](0) * std::sin(t),
+        profile[i](1);
+    }
+  const int south = rings * segments, north = south + 1;
+  m.vertices.row(south) << 0, 0, -zc - R;
+  m.vertices.row(north) << 0, 0, zc + R;
+  std::vector<std::array<int, 3>> f;
+  for (int k = 0; k < segments; ++k)
+  {
+    const int k1 = (k + 1) % segments;
+    f.push_back({ south, k1, k });
+    for (int i = 0; i + 1 < rings; ++i)
+    {
+      const int a = i * segments + k, b = i * segments + k1;
+      const int c = (i + 1) * segments + k1, d = (i + 1) * segments + k;
+      f.push_back({ a, b, c });
+      f.push_back({ a, c, d });
+    }
+    f.push_back({ north, (rings - 1) * segments + k, (rings - 1) * segments + k1 });
+  }
+  m.faces.resize(f.size(), 3);
+  for (size_t i = 0; i < f.size(); ++i)
+    m.faces.row(i) << f[i][0], f[i][1], f[i][2];
+  return m;
+}
+
+double SignedVolume(const TriangleMesh& m)
+{
+  double v = 0;
+  for (int f = 0; f < m.NumberOfFaces(); ++f)
+    v += m.vertices.row(m.faces(f, 0))
+           .dot(m.vertices.row(m.faces(f, 1)).cross(m.vertices.row(m.faces(f, 2)))) /
+      6.0;
+  return v;
+}
+
+struct Prepared
+{
+  TriangleMesh mesh;
+  DualGraph graph;
+  FaceGeometry geometry;
+  Eigen::VectorXd weights;
+};
+
+/// Geodesic-angular weights (the KT03 / LZ04 surface metric) of a mesh.
+Prepared Prepare(TriangleMesh mesh)
+{
+  Prepared p;
+  p.mesh = std::move(mesh);
+  p.graph = BuildDualGraph(p.mesh);
+  p.geometry = ComputeFaceGeometry(p.mesh);
+  p.weights = BlendEdgeWeights(SurfaceEdgeWeights(p.mesh, p.geometry, p.graph),
+    MetricWeights::Preset("geodesic-angular"));
+  return p;
+}
+
+TriangleMesh TwoSpheres()
+{
+  const TriangleMesh a = test::MakeIcosphere(2), b = test::MakeIcosphere(2, 0.7);
+  TriangleMesh m;
+  m.vertices.resize(a.NumberOfVertices() + b.NumberOfVertices(), 3);
+  m.vertices << a.vertices, (b.vertices.rowwise() + Eigen::RowVector3d(4, 0, 0));
+  m.faces.resize(a.NumberOfFaces() + b.NumberOfFaces(), 3);
+  m.faces << a.faces, (b.faces.array() + a.NumberOfVertices()).matrix();
+  return m;
+}
+
+/// Rand index between two labellings (fraction of face pairs on which they agree).
+double RandIndex(const std::vector<int>& x, const std::vector<int>& y)
+{
+  std::map<std::pair<int, int>, double> joint;
+  std::map<int, double> a, b;
+  for (size_t i = 0; i < x.size(); ++i)
+  {
+    joint[{ x[i], y[i] }] += 1;
+    a[x[i]] += 1;
+    b[y[i]] += 1;
+  }
+  const auto pairs = [](double n) { return n * (n - 1) / 2; };
+  double sa = 0, sb = 0, sj = 0;
+  for (auto& [k, n] : a)
+    sa += pairs(n);
+  for (auto& [k, n] : b)
+    sb += pairs(n);
+  for (auto& [k, n] : joint)
+    sj += pairs(n);
+  return 1.0 - (sa + sb - 2 * sj) / pairs(static_cast<double>(x.size()));
+}
+
+/// Checks that the dumbbell is cut in its neck: all faces of one sphere (|z| beyond the creases
+/// by `margin`) in one part, all of the other sphere in another.
+void ExpectSplitAtNeck(const Prepared& p, const std::vector<int>& labels, double margin)
+{
+  std::set<int> low, high;
+  for (int f = 0; f < p.mesh.NumberOfFaces(); ++f)
+  {
+    const double z = p.geometry.centroids(f, 2);
+    if (z < -0.5 - margin)
+      low.insert(labels[f]);
+    if (z > 0.5 + margin)
+      high.insert(labels[f]);
+  }
+  ASSERT_EQ(low.size(), 1u);
+  ASSERT_EQ(high.size(), 1u);
+  EXPECT_NE(*low.begin(), *high.begin());
+}
+
+} // namespace
+
+TEST(SpectralSegmentation, DumbbellMeshIsClosedAndOutward)
+{
+  const TriangleMesh m = MakeDumbbell(24, 0.12);
+  EXPECT_EQ(ValidateMesh(m), "");
+  EXPECT_GT(SignedVolume(m), 0.0);
+  const DualGraph g = BuildDualGraph(m);
+  EXPECT_EQ(g.NumberOfEdges(), 3 * m.NumberOfFaces() / 2); // closed manifold
+}
+
+TEST(SpectralSegmentation, FarthestPointLandmarksMatchBruteForce)
+{
+  TriangleMesh mesh = test::MakeGrid(14);
+  std::mt19937 rng(2);
+  std::uniform_real_distribution<double> jitter(-0.02, 0.02);
+  for (int v = 0; v < mesh.NumberOfVertices(); ++v)
+    mesh.vertices.row(v) += Eigen::RowVector3d(jitter(rng), jitter(rng), jitter(rng));
+  const Prepared p = Prepare(mesh);
+  const int count = 25;
+  const std::vector<int> landmarks = FarthestPointLandmarks(p.graph, p.weights, count);
+  ASSERT_EQ(static_cast<int>(landmarks.size()), count);
+
+  const ShortestPaths sp(p.graph, p.weights);
+  const std::vector<double> d0 = sp.Distances({ 0 });
+  std::vector<int> expected = { static_cast<int>(
+    std::max_element(d0.begin(), d0.end()) - d0.begin()) };
+  std::vector<double> nearest = sp.Distances({ expected[0] });
+  while (static_cast<int>(expected.size()) < count)
+  {
+    const int next = static_cast<int>(std::max_element(nearest.begin(), nearest.end()) - nearest.begin());
+    expected.push_back(next);
+    const std::vector<double> d = sp.Distances({ next });
+    for (size_t f = 0; f < d.size(); ++f)
+      nearest[f] = std::min(nearest[f], d[f]);
+  }
+  EXPECT_EQ(landmarks, expected);
+  // count >= #F: every face, in order
+  const std::vector<int> all = FarthestPointLandmarks(p.graph, p.weights, 100000);
+  ASSERT_EQ(static_cast<int>(all.size()), p.mesh.NumberOfFaces());
+  for (int f = 0; f < p.mesh.NumberOfFaces(); ++f)
+    EXPECT_EQ(all[f], f);
+  EXPECT_THROW(FarthestPointLandmarks(p.graph, p.weights, 0), std::invalid_argument);
+}
+
+TEST(SpectralSegmentation, LandmarkDistanceRowsAreDijkstraRows)
+{
+  const Prepared p = Prepare(MakeDumbbell(12, 0.25));
+  const LandmarkDistances ld = ComputeLandmarkDistances(p.graph, p.weights, 20, 2);
+  const ShortestPaths sp(p.graph, p.weights);
+  ASSERT_EQ(ld.distances.rows(), 20);
+  for (int l = 0; l < 20; ++l)
+  {
+    const std::vector<double> d = sp.Distances({ ld.landmarks[l] });
+    for (int f = 0; f < p.mesh.NumberOfFaces(); ++f)
+      ASSERT_EQ(ld.distances(l, f), d[f]);
+  }
+}
+
+TEST(SpectralSegmentation, ExactEmbeddingMatchesDenseEigenDecomposition)
+{
+  const Prepared p = Prepare(MakeDumbbell(10, 0.3));
+  const int nf = p.mesh.NumberOfFaces();
+  SpectralSegmentationParameters params;
+  params.numberOfLandmarks = nf;
+  const LandmarkDistances ld = ComputeLandmarkDistances(p.graph, p.weights, nf);
+  const SpectralEmbedding e = ComputeSpectralEmbedding(ld, params, 5);
+  ASSERT_TRUE(e.exact);
+
+  const ShortestPaths sp(p.graph, p.weights);
+  Eigen::MatrixXd d(nf, nf);
+  for (int i = 0; i < nf; ++i)
+  {
+    const std::vector<double> row = sp.Distances({ i });
+    for (int j = 0; j < nf; ++j)
+      d(i, j) = row[j];
+  }
+  const double sigma = d.mean();
+  EXPECT_NEAR(e.sigma, sigma, 1e-9 * sigma);
+  const Eigen::MatrixXd w = (-d.array().square() / (2 * sigma * sigma)).exp().matrix();
+  const Eigen::VectorXd isd = w.rowwise().sum().array().rsqrt();
+  const Eigen::MatrixXd n = isd.asDiagonal() * w * isd.asDiagonal();
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(n);
+  for (int i = 0; i < 5; ++i)
+  {
+    EXPECT_NEAR(e.eigenvalues(i), eig.eigenvalues()(nf - 1 - i), 1e-9);
+    // Eigenvectors up to sign, where the eigenvalue is simple (the rotational symmetry of the
+    // dumbbell makes some of them double); else the same eigenspace.
+    const Eigen::VectorXd v = e.vectors.col(i);
+    Eigen::MatrixXd space(nf, 0);
+    for (int j = 0; j < nf; ++j)
+      if (std::abs(eig.eigenvalues()(j) - e.eigenvalues(i)) < 1e-7)
+      {
+        space.conservativeResize(nf, space.cols() + 1);
+        space.col(space.cols() - 1) = eig.eigenvectors().col(j);
+      }
+    ASSERT_GE(space.cols(), 1);
+    EXPECT_NEAR((space.transpose() * v).norm(), 1.0, 1e-6) << "eigenvector " << i;
+  }
+  EXPECT_NEAR(e.eigenvalues(0), 1.0, 1e-9); // the normalised affinity's top eigenvalue
+}
+
+TEST(SpectralSegmentation, NystromVectorsAreOrthonormalAndCloseToExact)
+{
+  const Prepared p = Prepare(MakeDumbbell(12, 0.25));
+  const int nf = p.mesh.NumberOfFaces();
+  SpectralSegmentationParameters params;
+  const LandmarkDistances all = ComputeLandmarkDistances(p.graph, p.weights, nf);
+  const LandmarkDistances some = ComputeLandmarkDistances(p.graph, p.weights, 60);
+  const SpectralEmbedding exact = ComputeSpectralEmbedding(all, params, 4);
+  const SpectralEmbedding nys = ComputeSpectralEmbedding(some, params, 4);
+  ASSERT_TRUE(exact.exact);
+  ASSERT_FALSE(nys.exact);
+  const Eigen::MatrixXd gram = nys.vectors.transpose() * nys.vectors;
+  EXPECT_LT((gram - Eigen::MatrixXd::Identity(4, 4)).cwiseAbs().maxCoeff(), 1e-8);
+  for (int i = 0; i < 3; ++i)
+    EXPECT_NEAR(nys.eigenvalues(i), exact.eigenvalues(i), 0.02) << "eigenvalue " << i;
+  // The Fiedler vector (the one that separates the two bells) agrees.
+  EXPECT_GT(std::abs(nys.vectors.col(1).dot(exact.vectors.col(1))), 0.98);
+}
+
+TEST(SpectralSegmentation, ExactAndNystromAgree)
+{
+  const Prepared p = Prepare(MakeDumbbell(12, 0.25));
+  SpectralSegmentationParameters params;
+  params.numberOfParts = 2;
+  params.numberOfLandmarks = p.mesh.NumberOfFaces();
+  const SpectralSegmentationResult exact = SpectralSegmentation(p.graph, p.geometry, p.weights, params);
+  params.numberOfLandmarks = 60;
+  const SpectralSegmentationResult nys = SpectralSegmentation(p.graph, p.geometry, p.weights, params);
+  EXPECT_TRUE(exact.exact);
+  EXPECT_FALSE(nys.exact);
+  // The neck itself is a tie on this symmetric shape (a cut at either crease costs the same),
+  // so compare the two bells.
+  std::vector<int> a, b;
+  for (int f = 0; f < p.mesh.NumberOfFaces(); ++f)
+    if (std::abs(p.geometry.centroids(f, 2)) > 0.5)
+    {
+      a.push_back(exact.labels[f]);
+      b.push_back(nys.labels[f]);
+    }
+  EXPECT_EQ(RandIndex(a, b), 1.0);
+  ExpectSplitAtNeck(p, exact.labels, 0.0);
+  ExpectSplitAtNeck(p, nys.labels, 0.0);
+}
+
+TEST(SpectralSegmentation, DumbbellSplitsAtTheNeck)
+{
+  const Prepared p = Prepare(MakeDumbbell(32, 0.1));
+  SpectralSegmentationParameters params;
+  params.numberOfParts = 2;
+  const SpectralSegmentationResult r = SpectralSegmentation(p.graph, p.geometry, p.weights, params);
+  EXPECT_EQ(r.clusterCount, 2);
+  EXPECT_EQ(r.numberOfParts, 2);
+  EXPECT_FALSE(r.exact);
+  ExpectSplitAtNeck(p, r.labels, 0.0);
+  // Without the cut refinement the split is still in the neck region.
+  params.refineBoundaries = false;
+  const SpectralSegmentationResult plain = SpectralSegmentation(p.graph, p.geometry, p.weights, params);
+  EXPECT_EQ(plain.refinedFaces, 0);
+  ExpectSplitAtNeck(p, plain.labels, 0.0);
+}
+
+TEST(SpectralSegmentation, AutomaticNumberOfPartsIsTwoOnTheDumbbell)
+{
+  const Prepared p = Prepare(MakeDumbbell(32, 0.1));
+  const SpectralSegmentationResult r = SpectralSegmentation(p.graph, p.geometry, p.weights);
+  EXPECT_EQ(r.clusterCount, 2);
+  ASSERT_EQ(r.eigenvalues.size(), 11);
+  EXPECT_EQ(EigengapNumberOfParts(r.eigenvalues, 10), 2);
+  ExpectSplitAtNeck(p, r.labels, 0.0);
+  for (int i = 1; i < r.eigenvalues.size(); ++i)
+    EXPECT_LE(r.eigenvalues(i), r.eigenvalues(i - 1));
+}
+
+TEST(SpectralSegmentation, DisjointSpheresAreTheTwoParts)
+{
+  const Prepared p = Prepare(TwoSpheres());
+  const int first = test::MakeIcosphere(2).NumberOfFaces();
+  for (int k : { 0, 2 })
+  {
+    SpectralSegmentationParameters params;
+    params.numberOfParts = k;
+    params.numberOfLandmarks = 100;
+    const SpectralSegmentationResult r = SpectralSegmentation(p.graph, p.geometry, p.weights, params);
+    EXPECT_EQ(r.clusterCount, 2);
+    ASSERT_EQ(r.numberOfParts, 2);
+    EXPECT_NEAR(r.eigenvalues(1), 1.0, 1e-6); // two components: eigenvalue 1 twice
+    for (int f = 0; f < p.mesh.NumberOfFaces(); ++f)
+      ASSERT_EQ(r.labels[f], r.labels[0] == 0 ? (f < first ? 0 : 1) : (f < first ? 1 : 0));
+  }
+}
+
+TEST(SpectralSegmentation, DeterministicAndIndependentOfThreadCount)
+{
+  const Prepared p = Prepare(MakeDumbbell(24, 0.12));
+  SpectralSegmentationParameters params;
+  params.numberOfParts = 3;
+  params.numberOfLandmarks = 120;
+  params.numberOfThreads = 1;
+  const SpectralSegmentationResult one = SpectralSegmentation(p.graph, p.geometry, p.weights, params);
+  params.numberOfThreads = 2;
+  const SpectralSegmentationResult two = SpectralSegmentation(p.graph, p.geometry, p.weights, params);
+  const SpectralSegmentationResult again = SpectralSegmentation(p.graph, p.geometry, p.weights, params);
+  EXPECT_EQ(one.labels, two.labels);
+  EXPECT_EQ(two.labels, again.labels);
+  EXPECT_EQ(one.landmarks, two.landmarks);
+  ASSERT_EQ(one.eigenvalues.size(), two.eigenvalues.size());
+  for (int i = 0; i < one.eigenvalues.size(); ++i)
+    EXPECT_EQ(one.eigenvalues(i), two.eigenvalues(i)); // bitwise
+  EXPECT_EQ(one.sigma, two.sigma);
+}
+
+TEST(SpectralSegmentation, KMeansFindsSeparatedBlobs)
+{
+  std::mt19937 rng(1);
+  std::normal_distribution<double> noise(0.0, 0.1);
+  const int per = 200;
+  PointMatrix x(3 * per, 2);
+  const double cx[3] = { 0, 3, 0 }, cy[3] = { 0, 0, 3 };
+  for (int c = 0; c < 3; ++c)
+    for (int i = 0; i < per; ++i)
+      x.row(c * per + i) << cx[c] + noise(rng), cy[c] + noise(rng);
+  const KMeansResult r = KMeans(x, 3, 5, 42, 100, 2);
+  for (int c = 0; c < 3; ++c)
+    for (int i = 0; i < per; ++i)
+      EXPECT_EQ(r.labels[c * per + i], r.labels[c * per]);
+  EXPECT_NE(r.labels[0], r.labels[per]);
+  EXPECT_NE(r.labels[0], r.labels[2 * per]);
+  EXPECT_NE(r.labels[per], r.labels[2 * per]);
+  double inertia = 0;
+  for (int i = 0; i < x.rows(); ++i)
+    inertia += (x.row(i) - r.centers.row(r.labels[i])).squaredNorm();
+  EXPECT_NEAR(r.inertia, inertia, 1e-9);
+  for (unsigned s = 42; s < 47; ++s)
+    EXPECT_LE(r.inertia, KMeans(x, 3, 1, s, 100, 1).inertia + 1e-12); // the best restart wins
+  const KMeansResult single = KMeans(x, 3, 5, 42, 100, 1);
+  EXPECT_EQ(single.labels, r.labels);
+  EXPECT_THROW(KMeans(x, 0, 1, 0), std::invalid_argument);
+  EXPECT_THROW(KMeans(x, 3, 0, 0), std::invalid_argument);
+}
+
+TEST(SpectralSegmentation, EigengapPicksTheLargestGap)
+{
+  Eigen::VectorXd ev(8);
+  ev << 1.0, 0.99, 0.97, 0.5, 0.45, 0.4, 0.1, 0.05;
+  EXPECT_EQ(EigengapNumberOfParts(ev, 7), 3);
+  EXPECT_EQ(EigengapNumberOfParts(ev, 2), 2);
+  Eigen::VectorXd late(6);
+  late << 1.0, 0.9, 0.8, 0.7, 0.1, 0.05;
+  EXPECT_EQ(EigengapNumberOfParts(late, 5), 4);
+}
+
+TEST(SpectralSegmentation, RejectsBadInputAndHonoursAbort)
+{
+  const Prepared p = Prepare(MakeDumbbell(10, 0.3));
+  SpectralSegmentationParameters params;
+  params.maxParts = 1;
+  EXPECT_THROW(SpectralSegmentation(p.graph, p.geometry, p.weights, params), std::invalid_argument);
+  params = SpectralSegmentationParameters();
+  params.sigmaScale = 0.0;
+  EXPECT_THROW(SpectralSegmentation(p.graph, p.geometry, p.weights, params), std::invalid_argument);
+  params = SpectralSegmentationParameters();
+  params.numberOfParts = p.mesh.NumberOfFaces() + 1;
+  EXPECT_THROW(SpectralSegmentation(p.graph, p.geometry, p.weights, params), std::invalid_argument);
+  EXPECT_THROW(SpectralSegmentation(p.graph, p.geometry, Eigen::VectorXd::Ones(3)),
+    std::invalid_argument);
+  Eigen::VectorXd negative = p.weights;
+  negative(0) = -1;
+  EXPECT_THROW(SpectralSegmentation(p.graph, p.geometry, negative), std::invalid_argument);
+
+  std::vector<double> seen;
+  const SpectralSegmentationResult r = SpectralSegmentation(p.graph, p.geometry, p.weights,
+    SpectralSegmentationParameters(), [&](double t) {
+      seen.push_back(t);
+      return true;
+    });
+  ASSERT_FALSE(seen.empty());
+  EXPECT_TRUE(std::is_sorted(seen.begin(), seen.end()));
+  EXPECT_DOUBLE_EQ(seen.back(), 1.0);
+  EXPECT_THROW(SpectralSegmentation(p.graph, p.geometry, p.weights,
+                 SpectralSegmentationParameters(), [](double t) { return t < 0.3; }),
+    Aborted);
+}
+
+// Quick check on the benchmark's first model (skipped without the data): geodesic-angular
+// weights, k from nseg-by-model.txt; prints timing and the Rand Index error vs the humans.
+TEST(SpectralSegmentation, PsbModelOne)
+{
+  const char* dir = std::getenv("PARTAWARE_PSB_DIR");
+  if (!dir || !std::filesystem::exists(std::filesystem::path(dir) / "off" / "1.off"))
+  {
+    GTEST_SKIP() << "PARTAWARE_PSB_DIR not set or without off/1.off";
+  }
+  const std::filesystem::path psb(dir);
+  const Triangulation tri = TriangulatePolygons(ReadOffFile((psb / "off" / "1.off").string()));
+  std::ifstream nseg(psb / "nseg-by-model.txt");
+  int k = 0;
+  nseg >> k;
+  ASSERT_GE(k, 1);
+  std::vector<std::vector<int>> humans;
+  for (int i = 0;; ++i)
+  {
+    const auto path = psb / "seg" / "1" / ("1_" + std::to_string(i) + ".seg");
+    if (!std::filesystem::exists(path))
+      break;
+    humans.push_back(ReadSegFile(path.string(), tri.mesh.NumberOfFaces()));
+  }
+  ASSERT_FALSE(humans.empty());
+
+  const auto t0 = std::chrono::steady_clock::now();
+  const Prepared p = Prepare(tri.mesh);
+  const auto t1 = std::chrono::steady_clock::now();
+  SpectralSegmentationParameters params;
+  params.numberOfParts = k;
+  const SpectralSegmentationResult r = SpectralSegmentation(p.graph, p.geometry, p.weights, params);
+  const auto t2 = std::chrono::steady_clock::now();
+  const SegmentationScores scores = EvaluateAgainstReferences(tri.mesh, r.labels, humans);
+  const auto ms = [](auto a, auto b) {
+    return std::chrono::duration<double, std::milli>(b - a).count();
+  };
+  std::printf("PSB 1: %d faces, k = %d, parts = %d, fuzzy = %d, refined = %d\n",
+    tri.mesh.NumberOfFaces(), k, r.numberOfParts, r.fuzzyFaces, r.refinedFaces);
+  std::printf("  weights %.0f ms, spectral segmentation %.0f ms, Rand Index error %.4f "
+              "(vs %zu humans)\n",
+    ms(t0, t1), ms(t1, t2), scores.randIndexError, humans.size());
+  EXPECT_GE(r.numberOfParts, 2);
+  EXPECT_LT(scores.randIndexError, 0.5);
+}

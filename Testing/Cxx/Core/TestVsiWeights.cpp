@@ -1,0 +1,332 @@
+// Unit tests of VsiWeights.h: the VSI difference, VSI and SDF edge weights, and the T shape's
+// flat part boundary through the whole reference point -> VSI -> weight chain.
+#include "DualGraph.h"
+#include "Mesh.h"
+#include "RayCaster.h"
+#include "ReferencePoints.h"
+#include "VolumetricShapeImage.h"
+#include "VsiWeights.h"
+
+#include <array>
+
+#include "TestMeshes.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <map>
+#include <numeric>
+#include <vector>
+
+namespace
+{
+using namespace partaware;
+
+const float kNaN = std::numeric_limits<float>::quiet_NaN();
+
+/// Two faces (0 and 1) joined by one dual edge, as VsiWeights() sees them.
+DualGraph TwoFaceGraph()
+{
+  DualGraph g;
+  g.numberOfFaces = 2;
+  g.edges = { { 0, 1 } };
+  g.sharedEdges = { { 0, 1 } };
+  g.offsets = { 0, 1, 2 };
+  g.adjacentEdges = { 0, 0 };
+  return g;
+}
+
+ReachMatrix Rows(const std::vector<std::vector<float>>& rows)
+{
+  ReachMatrix m(rows.size(), rows[0].size());
+  for (std::size_t i = 0; i < rows.size(); ++i)
+  {
+    for (std::size_t k = 0; k < rows[i].size(); ++k)
+    {
+      m(i, k) = rows[i][k];
+    }
+  }
+  return m;
+}
+
+// ---- the VSI difference ------------------------------------------------------------------------
+
+TEST(VsiDifference, IdenticalImagesGiveZero)
+{
+  const std::vector<float> a = { 1.0f, 2.5f, 0.25f, 7.0f, 3.0f, kNaN };
+  EXPECT_EQ(VsiDifference(a.data(), a.data(), 6), 0.0);
+  const ReachMatrix m = Rows({ a, a });
+  const Eigen::VectorXd w = VsiWeights(m, TwoFaceGraph());
+  ASSERT_EQ(w.size(), 1);
+  EXPECT_EQ(w[0], 0.0);
+}
+
+TEST(VsiDifference, HandComputedGaussianWeighting)
+{
+  // Reach differences 0, 1, 2 -> d = 0, 1, 4: mu = 5/3, sigma^2 = 26/9 (population),
+  // mu + 2 sigma = 5.07 keeps all three; (d - mu)^2 / (2 sigma^2) = (25/9, 4/9, 49/9) * 9/52.
+  const std::vector<float> a = { 3.0f, 3.0f, 3.0f };
+  const std::vector<float> b = { 3.0f, 2.0f, 5.0f };
+  const double w0 = std::exp(-25.0 / 52.0), w1 = std::exp(-4.0 / 52.0),
+               w2 = std::exp(-49.0 / 52.0);
+  const double expected = (0.0 * w0 + 1.0 * w1 + 4.0 * w2) / (w0 + w1 + w2); // = 1.2848
+  EXPECT_NEAR(VsiDifference(a.data(), b.data(), 3), expected, 1e-12);
+  EXPECT_NEAR(expected, 1.2848, 1e-4);
+  // symmetric
+  EXPECT_NEAR(VsiDifference(b.data(), a.data(), 3), expected, 1e-12);
+}
+
+TEST(VsiDifference, OutlierAboveTwoDeviationsIsIgnored)
+{
+  // Seven differences of 1 and one of 7: d = 1 (x7), 49. mu = 7, sigma^2 = (7*36 + 42^2)/8
+  // = 252, mu + 2 sigma = 38.7 < 49: the outlier gets weight 0, the rest equal weights, so
+  // diff = 1 exactly, where the plain mean would be 7.
+  std::vector<float> a(8, 2.0f), b(8, 3.0f);
+  b[5] = 9.0f;
+  EXPECT_DOUBLE_EQ(VsiDifference(a.data(), b.data(), 8), 1.0);
+  // With a looser cut (3 deviations: 54.6 > 49) the outlier counts with its Gaussian weight.
+  const double sigma = std::sqrt(252.0);
+  const double wIn = std::exp(-36.0 / (2 * 252.0)), wOut = std::exp(-42.0 * 42.0 / (2 * 252.0));
+  EXPECT_NEAR(VsiDifference(a.data(), b.data(), 8, 3.0), (7 * wIn + 49 * wOut) / (7 * wIn + wOut), 1e-12);
+  (void)sigma;
+}
+
+TEST(VsiDifference, ConstantDifferencesAndMissingPairs)
+{
+  // sigma = 0: every d_k = 4, the result is mu = 4.
+  const std::vector<float> a = { 1.0f, 2.0f, 3.0f, 4.0f };
+  const std::vector<float> b = { 3.0f, 0.0f, 5.0f, 2.0f };
+  EXPECT_DOUBLE_EQ(VsiDifference(a.data(), b.data(), 4), 4.0);
+  // pairs missing on either side are skipped: only k = 0 and 3 remain (d = 4, 0)
+  const std::vector<float> c = { 1.0f, kNaN, 3.0f, 4.0f };
+  const std::vector<float> d = { 3.0f, 0.0f, kNaN, 4.0f };
+  // d = (4, 0): mu = 2, sigma = 2, limit 6; both weights exp(-4/8): mean 2
+  EXPECT_DOUBLE_EQ(VsiDifference(c.data(), d.data(), 4), 2.0);
+  // nothing in common: NaN
+  const std::vector<float> e = { kNaN, 1.0f, kNaN, kNaN };
+  const std::vector<float> f = { 1.0f, kNaN, kNaN, kNaN };
+  EXPECT_TRUE(std::isnan(VsiDifference(e.data(), f.data(), 4)));
+  EXPECT_THROW(VsiDifference(a.data(), b.data(), 4, -1.0), std::invalid_argument);
+}
+
+TEST(VsiWeights, EdgesWithoutCommonPairsGetTheMeanWeight)
+{
+  // faces 0-1-2-3 in a path; face 3 has no reach in common with face 2.
+  DualGraph g;
+  g.numberOfFaces = 4;
+  g.edges = { { 0, 1 }, { 1, 2 }, { 2, 3 } };
+  g.sharedEdges = { { 0, 1 }, { 1, 2 }, { 2, 3 } };
+  g.offsets = { 0, 1, 3, 5, 6 };
+  g.adjacentEdges = { 0, 0, 1, 1, 2, 2 };
+  const ReachMatrix m = Rows({ { 1, 1 }, { 3, 3 }, { 4, kNaN }, { kNaN, 2 } });
+  const Eigen::VectorXd w = VsiWeights(m, g);
+  EXPECT_DOUBLE_EQ(w[0], 4.0);
+  EXPECT_DOUBLE_EQ(w[1], 1.0);
+  EXPECT_DOUBLE_EQ(w[2], 2.5); // mean of 4 and 1
+  // no usable edge at all: 0
+  const ReachMatrix none = Rows({ { kNaN }, { kNaN }, { kNaN }, { kNaN } });
+  EXPECT_EQ(VsiWeights(none, g), Eigen::VectorXd::Zero(3));
+  EXPECT_THROW(VsiWeights(Rows({ { 1 }, { 2 } }), g), std::invalid_argument);
+}
+
+TEST(VsiWeights, GlobalFitUsesPooledStatistics)
+{
+  DualGraph g;
+  g.numberOfFaces = 3;
+  g.edges = { { 0, 1 }, { 1, 2 } };
+  g.sharedEdges = { { 0, 1 }, { 1, 2 } };
+  g.offsets = { 0, 1, 3, 4 };
+  g.adjacentEdges = { 0, 0, 1, 1 };
+  // edge 0: differences (1, 1, 1) -> d = (1, 1, 1); edge 1: (0, 0, 3) -> d = (0, 0, 9)
+  const ReachMatrix m = Rows({ { 0, 0, 0 }, { 1, 1, 1 }, { 1, 1, 4 } });
+  VsiWeightParameters global;
+  global.fit = VsiGaussianFit::Global;
+  const Eigen::VectorXd w = VsiWeights(m, g, global);
+  // pooled d = (1, 1, 1, 0, 0, 9): mu = 2, sigma^2 = (3*1 + 2*4 + 49)/6 = 10, limit 8.32:
+  // edge 0 keeps its three equal values -> 1; edge 1 drops 9 and keeps the two zeros -> 0.
+  EXPECT_DOUBLE_EQ(w[0], 1.0);
+  EXPECT_DOUBLE_EQ(w[1], 0.0);
+  // per edge: edge 0 is constant -> 1; edge 1: mu = 3, sigma^2 = 18, limit 11.5 keeps 9:
+  const Eigen::VectorXd p = VsiWeights(m, g);
+  EXPECT_DOUBLE_EQ(p[0], 1.0);
+  const double w0 = std::exp(-9.0 / 36.0), w9 = std::exp(-36.0 / 36.0);
+  EXPECT_NEAR(p[1], 9.0 * w9 / (2 * w0 + w9), 1e-12);
+}
+
+TEST(SdfWeights, AbsoluteDiameterDifferences)
+{
+  DualGraph g;
+  g.numberOfFaces = 3;
+  g.edges = { { 0, 1 }, { 0, 2 } };
+  g.sharedEdges = { { 0, 1 }, { 0, 2 } };
+  g.offsets = { 0, 2, 3, 4 };
+  g.adjacentEdges = { 0, 1, 0, 1 };
+  Eigen::VectorXd d(3);
+  d << 1.0, 3.5, 0.25;
+  const Eigen::VectorXd w = SdfWeights(d, g);
+  EXPECT_DOUBLE_EQ(w[0], 2.5);
+  EXPECT_DOUBLE_EQ(w[1], 0.75);
+  EXPECT_THROW(SdfWeights(Eigen::VectorXd::Zero(2), g), std::invalid_argument);
+  d[1] = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(SdfWeights(d, g), std::invalid_argument);
+}
+
+// ---- the T shape -------------------------------------------------------------------------------
+
+/// Closed surface of a union of voxels (i, j, k) in [lo, hi) for which solid() holds, scale h,
+/// two triangles per voxel face, outward normals.
+TriangleMesh MakeVoxelSurface(const std::function<bool(int, int, int)>& solid,
+  std::array<int, 3> lo, std::array<int, 3> hi, double h)
+{
+  std::map<std::array<int, 3>, int> index;
+  std::vector<Eigen::Vector3d> vertices;
+  std::vector<std::array<int, 3>> faces;
+  auto vertex = [&](const std::array<int, 3>& p) {
+    auto it = index.find(p);
+    if (it != index.end())
+    {
+      return it->second;
+    }
+    vertices.emplace_back(h * p[0], h * p[1], h * p[2]);
+    return index[p] = static_cast<int>(vertices.size()) - 1;
+  };
+  auto inside = [&](const std::array<int, 3>& p) {
+    for (int c = 0; c < 3; ++c)
+    {
+      if (p[c] < lo[c] || p[c] >= hi[c])
+      {
+        return false;
+      }
+    }
+    return solid(p[0], p[1], p[2]);
+  };
+  const int corner[4][2] = { { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 } };
+  for (int i = lo[0]; i < hi[0]; ++i)
+    for (int j = lo[1]; j < hi[1]; ++j)
+      for (int k = lo[2]; k < hi[2]; ++k)
+      {
+        if (!inside({ i, j, k }))
+        {
+          continue;
+        }
+        for (int axis = 0; axis < 3; ++axis)
+        {
+          for (int side = 0; side < 2; ++side)
+          {
+            std::array<int, 3> n{ i, j, k };
+            n[axis] += side ? 1 : -1;
+            if (inside(n))
+            {
+              continue;
+            }
+            const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+            int id[4];
+            for (int q = 0; q < 4; ++q)
+            {
+              std::array<int, 3> p{ i, j, k };
+              p[axis] += side;
+              p[u] += corner[q][0];
+              p[v] += corner[q][1];
+              id[q] = vertex(p);
+            }
+            if (side)
+            {
+              faces.push_back({ id[0], id[1], id[2] });
+              faces.push_back({ id[0], id[2], id[3] });
+            }
+            else
+            {
+              faces.push_back({ id[0], id[2], id[1] });
+              faces.push_back({ id[0], id[3], id[2] });
+            }
+          }
+        }
+      }
+  TriangleMesh m;
+  m.vertices.resize(vertices.size(), 3);
+  for (std::size_t i = 0; i < vertices.size(); ++i)
+  {
+    m.vertices.row(i) = vertices[i].transpose();
+  }
+  m.faces.resize(faces.size(), 3);
+  for (std::size_t i = 0; i < faces.size(); ++i)
+  {
+    m.faces.row(i) << faces[i][0], faces[i][1], faces[i][2];
+  }
+  return m;
+}
+
+TEST(VsiWeights, TShapeFlatPartBoundary)
+{
+  if (!HasEmbree())
+  {
+    GTEST_SKIP() << "needs the Embree backend (about 0.7M rays)";
+  }
+  // Bar x in [-2, 2], z in [2, 3] on a stem x in [-0.5, 0.5], z in [0, 2], depth y in
+  // [-0.5, 0.5], cells of 0.1. The front and back faces (y = +-0.5) are one plane across the
+  // junction: there the part boundary z = 2, |x| < 0.5 is flat.
+  const TriangleMesh mesh = MakeVoxelSurface(
+    [](int i, int, int k) { return k >= 20 || (i >= -5 && i < 5); }, { -20, -5, 0 }, { 20, 5, 30 },
+    0.1);
+  const FaceGeometry geometry = ComputeFaceGeometry(mesh);
+  const DualGraph graph = BuildDualGraph(mesh);
+  const auto caster = CreateRayCaster("embree", mesh);
+  const ReferencePoints references = ComputeReferencePoints(mesh, geometry, graph, *caster, {});
+  const VolumetricShapeImages vsi =
+    ComputeVolumetricShapeImages(mesh, references.points, *caster, {});
+  const Eigen::VectorXd perEdge = VsiWeights(vsi.reaches, graph);
+  VsiWeightParameters globalFit;
+  globalFit.fit = VsiGaussianFit::Global;
+  const Eigen::VectorXd global = VsiWeights(vsi.reaches, graph, globalFit);
+  const Eigen::VectorXd angular = AngularWeights(geometry, graph);
+
+  std::vector<int> boundary, inside;
+  for (int e = 0; e < graph.NumberOfEdges(); ++e)
+  {
+    const int i = graph.edges[e][0], j = graph.edges[e][1];
+    const Eigen::RowVector3d a = mesh.vertices.row(graph.sharedEdges[e][0]);
+    const Eigen::RowVector3d b = mesh.vertices.row(graph.sharedEdges[e][1]);
+    const bool front = std::abs(geometry.normals(i, 1)) > 0.9 && std::abs(geometry.normals(j, 1)) > 0.9;
+    if (front && std::abs(a.z() - 2.0) < 1e-9 && std::abs(b.z() - 2.0) < 1e-9 &&
+      std::max(std::abs(a.x()), std::abs(b.x())) <= 0.5 + 1e-9)
+    {
+      boundary.push_back(e);
+      continue;
+    }
+    // inside a part: both faces at least 1 (one stem width) away from the junction block
+    auto farFromJunction = [&](int f) {
+      const Eigen::RowVector3d c = geometry.centroids.row(f);
+      return c.z() < 1.0 || std::abs(c.x()) > 1.5;
+    };
+    if (farFromJunction(i) && farFromJunction(j))
+    {
+      inside.push_back(e);
+    }
+  }
+  ASSERT_EQ(boundary.size(), 20u); // 10 mesh edges on the front plane, 10 on the back
+  auto mean = [](const Eigen::VectorXd& w, const std::vector<int>& set) {
+    double s = 0.0;
+    for (const int e : set)
+    {
+      s += w[e];
+    }
+    return s / set.size();
+  };
+  for (const int e : boundary)
+  {
+    EXPECT_EQ(angular[e], 0.0) << "the boundary is flat";
+  }
+  const double ratio = mean(perEdge, boundary) / mean(perEdge, inside);
+  const double globalRatio = mean(global, boundary) / mean(global, inside);
+  std::printf("T shape: %d faces, %d boundary / %d inside edges; per-edge fit: boundary mean "
+              "%.4g, inside mean %.4g, ratio %.1f; global fit: ratio %.1f; angular on boundary "
+              "%.3g\n",
+    mesh.NumberOfFaces(), int(boundary.size()), int(inside.size()), mean(perEdge, boundary),
+    mean(perEdge, inside), ratio, globalRatio, mean(angular, boundary));
+  EXPECT_GT(ratio, 10.0);
+}
+
+} // namespace

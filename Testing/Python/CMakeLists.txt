@@ -1,0 +1,12 @@
+# Python pipelines, run with the interpreter that sees python3-vtk9 and the build tree's package.
+set(PARTAWARE_PYTHON /usr/bin/python3 CACHE FILEPATH "Python interpreter for the Python tests")
+set(_pythonpath "${CMAKE_BINARY_DIR}/${PARTAWARE_PYTHON_DESTINATION}")
+function(partaware_add_python_test name)
+  add_test(NAME Python.${name}
+    COMMAND ${PARTAWARE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/${name}.py ${ARGN})
+  set_tests_properties(Python.${name} PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${_pythonpath};PARTAWARE_DATA_DIR=${PARTAWARE_DATA_DIR};PARTAWARE_PSB_DIR=${PARTAWARE_PSB_DIR};PARTAWARE_BASELINE_DIR=${PARTAWARE_BASELINE_DIR}"
+    SKIP_RETURN_CODE 77)
+endfunction()
+
+partaware_add_python_test(TestPythonDistancePipeline)

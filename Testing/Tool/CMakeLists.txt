@@ -1,0 +1,4 @@
+# The command-line tool's behaviour: exit codes, messages, outputs.
+add_test(NAME Tool.ExitCodesAndOutputs
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/TestToolExitCodes.sh $<TARGET_FILE:partaware>
+    ${PARTAWARE_DATA_DIR} ${PARTAWARE_PSB_DIR})

@@ -1,0 +1,86 @@
+#!/usr/bin/env bash
+# Usage: TestToolExitCodes.sh PARTAWARE DATA_DIR PSB_DIR
+# Runs the tool on good and bad input and checks exit codes, messages and that nothing is
+# written on failure.
+set -u
+tool=$1
+data=$2
+psb=$3
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+pass=0
+fail=0
+
+# expect CODE DESCRIPTION -- COMMAND...   (stderr of the command is kept in $tmp/err)
+expect() {
+  local want=$1 what=$2
+  shift 3
+  "$@" >"$tmp/out" 2>"$tmp/err"
+  local got=$?
+  if [ "$got" -eq "$want" ]; then
+    pass=$((pass + 1))
+  else
+    fail=$((fail + 1))
+    echo "FAIL: $what: exit $got, expected $want"
+    sed 's/^/    /' "$tmp/err" | head -5
+  fi
+}
+# expect_text PATTERN DESCRIPTION: the last command's stderr+stdout contains PATTERN
+expect_text() {
+  if grep -q -- "$1" "$tmp/err" "$tmp/out"; then
+    pass=$((pass + 1))
+  else
+    fail=$((fail + 1))
+    echo "FAIL: $2: no '$1' in the output"
+    sed 's/^/    /' "$tmp/err" | head -5
+  fi
+}
+expect_absent() {
+  if [ -e "$1" ]; then
+    fail=$((fail + 1))
+    echo "FAIL: $2: $1 was written"
+  else
+    pass=$((pass + 1))
+  fi
+}
+
+t="$data/t_shape.off"
+expect 0 "help" -- "$tool" --help
+expect_text "Commands:" "help lists the commands"
+expect 2 "no command" -- "$tool"
+expect 2 "unknown command" -- "$tool" frobnicate
+expect_text "unknown command" "unknown command message"
+expect 0 "info" -- "$tool" info "$t"
+expect_text "connected components:   1" "info counts components"
+expect 1 "info of a missing file" -- "$tool" info "$tmp/none.off"
+expect_text "no such file" "missing file message"
+expect 2 "unknown option" -- "$tool" distance "$t" --source 0 --out "$tmp/a.vtp" --frob
+expect_text "unknown option --frob" "unknown option message"
+expect 2 "source not a number" -- "$tool" distance "$t" --source abc --out "$tmp/a.vtp"
+expect 1 "source out of range" -- "$tool" distance "$t" --source 99999999 --metric geodesic --out "$tmp/a.vtp"
+expect_text "outside" "bad source message"
+expect_absent "$tmp/a.vtp" "no output after a failure"
+expect 2 "weights not summing to 1" -- "$tool" distance "$t" --source 0 --alpha 0.5 --beta 0.2 --out "$tmp/a.vtp"
+expect_text "sum to 1" "weights message"
+expect 2 "negative weight" -- "$tool" distance "$t" --source 0 --alpha 1.5 --beta -0.5 --out "$tmp/a.vtp"
+expect 1 "output folder missing" -- "$tool" distance "$t" --source 0 --metric geodesic --out "$tmp/nofolder/a.vtp"
+expect_text "does not exist" "missing folder message"
+cp "$t" "$tmp/in.off"
+expect 1 "refuses to overwrite its input" -- "$tool" distance "$tmp/in.off" --source 0 --metric geodesic --out "$tmp/in.off"
+cmp -s "$t" "$tmp/in.off" && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: input changed"; }
+printf 'OFF\n3 1 0\n0 0 0\n1 0 0\n' >"$tmp/trunc.off"
+expect 1 "truncated OFF" -- "$tool" info "$tmp/trunc.off"
+expect_text "trunc.off" "error names the file"
+: >"$tmp/empty.off"
+expect 1 "empty file" -- "$tool" info "$tmp/empty.off"
+expect 0 "geodesic distance" -- "$tool" distance "$t" --source 0,10 --metric geodesic --out "$tmp/g.vtp" --quiet
+[ -s "$tmp/g.vtp" ] && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: no g.vtp"; }
+ls "$tmp" | grep -q partaware-tmp && { fail=$((fail + 1)); echo "FAIL: temporary file left"; } || pass=$((pass + 1))
+expect 0 "part-aware distance" -- "$tool" distance "$t" --source 0 --out "$tmp/p.vtp" --threads 2
+expect_text "unreachable faces: 0" "part-aware distance output"
+for c in info distance reference-points segment evaluate render; do
+  expect 0 "$c --help" -- "$tool" $c --help
+done
+
+echo "$pass passed, $fail failed"
+[ "$fail" -eq 0 ]

@@ -1,0 +1,23 @@
+# The `partaware` command-line tool (build/bin/partaware) and its support library, which the
+# examples and tests also use (mesh I/O by extension, safe writes, off-screen pictures).
+add_library(partaware_tool_support STATIC
+  PartAwareIO.cxx
+  PartAwareRender.cxx
+  PartAwarePipeline.cxx
+  PartAwareCommands.cxx
+  PartAwareCommandsRender.cxx
+  PartAwareCommandsSegment.cxx)
+target_include_directories(partaware_tool_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(partaware_tool_support PRIVATE PARTAWARE_VERSION="${PROJECT_VERSION}")
+target_link_libraries(partaware_tool_support PUBLIC
+  PartAware::Filters partaware_core
+  VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersSources
+  VTK::IOCore VTK::IOLegacy VTK::IOXML VTK::IOPLY VTK::IOGeometry VTK::IOImage
+  VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingAnnotation
+  VTK::RenderingFreeType)
+
+add_executable(partaware partaware.cxx)
+target_link_libraries(partaware PRIVATE partaware_tool_support)
+vtk_module_autoinit(TARGETS partaware partaware_tool_support
+  MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType)
+install(TARGETS partaware RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,35 @@
+// Mesh and segmentation files for the command-line tool and the examples: reader chosen by
+// extension, writers that write to a temporary file and rename it over the target.
+#pragma once
+
+#include <vtkSmartPointer.h>
+
+#include <string>
+#include <vector>
+
+class vtkPolyData;
+
+namespace partaware
+{
+namespace tool
+{
+
+/// Reads .off (vtkPartAwareOFFReader), .ply, .obj, .stl, .vtp, .vtk (legacy polydata).
+/// Throws std::runtime_error with a readable message (unknown extension, missing file, reader
+/// error, empty mesh).
+vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path);
+
+/// Writes .vtp, .vtk, .ply, .stl or .off, to "<path>.partaware-tmp" first and then renames it.
+/// Refuses (std::runtime_error) to overwrite `protectedPath` (the input) and to write into a
+/// missing folder.
+void WriteMesh(vtkPolyData* mesh, const std::string& path, const std::string& protectedPath = "");
+
+/// Lower-case extension without the dot ("" when none).
+std::string Extension(const std::string& path);
+
+/// Throws when `path` cannot be created (its folder is missing) or is the same file as
+/// `protectedPath`. Called before any long computation so bad output paths fail fast.
+void CheckOutputPath(const std::string& path, const std::string& protectedPath = "");
+
+} // namespace tool
+} // namespace partaware

@@ -1,0 +1,71 @@
+// The metric part of the tool's pipelines: reading the metric options and chaining
+// vtkPartAwareReferencePoints -> vtkPartAwareVolumetricShapeImage in front of the filters that
+// need them.
+#pragma once
+
+#include "PartAwareCommands.h"
+#include "PartAwareRender.h"
+
+#include "Mesh.h"
+#include "PartAwareMetric.h"
+
+#include <vtkSmartPointer.h>
+
+#include <set>
+#include <string>
+#include <vector>
+
+class vtkAlgorithmOutput;
+class vtkPolyData;
+#include "vtkPartAwareReferencePoints.h"
+#include "vtkPartAwareVolumetricShapeImage.h"
+#include <vtkTrivialProducer.h>
+
+namespace partaware
+{
+namespace tool
+{
+
+struct MetricSettings
+{
+  MetricWeights weights;
+  std::string name = "part-aware"; ///< preset name or "custom"
+  int threads = 0;
+  int backend = 0;
+  int rays = 31;
+  int smoothing = 3;
+  int directions = 100;
+  double subset = 0.0;
+};
+
+/// Help text of the metric options (shared by distance, segment, ...).
+std::string MetricOptionsHelp(const std::string& defaultMetric = "part-aware");
+void AddMetricOptions(std::set<std::string>& valued);
+MetricSettings ParseMetricOptions(const Arguments& args, const std::string& defaultMetric = "part-aware");
+RenderOptions ParseRenderOptions(const Arguments& args);
+int ParseBackend(const std::string& name);
+
+/// Source of the mesh with the arrays the metric needs.
+class MetricPipeline
+{
+public:
+  MetricPipeline(vtkPolyData* input, const MetricSettings& settings, PipelineMonitor& monitor);
+  ~MetricPipeline();
+  vtkAlgorithmOutput* Output();
+  vtkPartAwareReferencePoints* ReferencePoints() { return this->Refs; }
+
+private:
+  vtkSmartPointer<vtkTrivialProducer> Producer;
+  vtkSmartPointer<vtkPartAwareReferencePoints> Refs;
+  vtkSmartPointer<vtkPartAwareVolumetricShapeImage> Vsi;
+};
+
+/// Points at the centroids of the given faces (for source dots in pictures).
+vtkSmartPointer<vtkPolyData> FaceCentroids(vtkPolyData* mesh, const std::vector<int>& faces);
+
+/// The triangle mesh of `pd` for `info` (no validation, so broken meshes can be reported);
+/// returns the number of cells that were not triangles (triangulated).
+int ToTriangleMeshForInfo(vtkPolyData* pd, TriangleMesh& mesh);
+
+} // namespace tool
+} // namespace partaware

@@ -1,0 +1,377 @@
+#include "PartAwareRender.h"
+
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkCellData.h>
+#include <vtkContourFilter.h>
+#include <vtkDataArray.h>
+#include <vtkFeatureEdges.h>
+#include <vtkLookupTable.h>
+#include <vtkMath.h>
+#include <vtkNew.h>
+#include <vtkPNGWriter.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkSphereSource.h>
+#include <vtkGlyph3DMapper.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
+#include <vtkThreshold.h>
+#include <vtkWindowToImageFilter.h>
+#include <vtkIntArray.h>
+#include <vtkGeometryFilter.h>
+#include <vtkIdList.h>
+#include <vtkCellArray.h>
+#include <vtkPoints.h>
+
+#include <cmath>
+#include <filesystem>
+#include <stdexcept>
+
+namespace partaware
+{
+namespace tool
+{
+
+namespace
+{
+
+/// Distinct colours for segment labels (Glasbey-like, fixed order).
+const double kLabelColors[][3] = { { 0.90, 0.10, 0.10 }, { 0.10, 0.45, 0.85 },
+  { 0.15, 0.70, 0.20 }, { 0.95, 0.60, 0.05 }, { 0.60, 0.20, 0.75 }, { 0.00, 0.75, 0.75 },
+  { 0.95, 0.85, 0.10 }, { 0.55, 0.35, 0.15 }, { 0.95, 0.45, 0.70 }, { 0.45, 0.45, 0.45 },
+  { 0.60, 0.85, 0.35 }, { 0.10, 0.20, 0.50 }, { 0.85, 0.55, 0.45 }, { 0.40, 0.75, 0.95 },
+  { 0.50, 0.00, 0.20 }, { 0.75, 0.75, 0.25 } };
+constexpr int kNumLabelColors = sizeof(kLabelColors) / sizeof(kLabelColors[0]);
+
+void ViewDirection(const std::string& view, double dir[3], double up[3])
+{
+  up[0] = 0;
+  up[1] = 1;
+  up[2] = 0;
+  if (view == "iso")
+  {
+    dir[0] = 1;
+    dir[1] = 0.6;
+    dir[2] = 1.4;
+  }
+  else if (view == "x" || view == "-x")
+  {
+    dir[0] = view[0] == '-' ? -1 : 1;
+    dir[1] = dir[2] = 0;
+  }
+  else if (view == "y" || view == "-y")
+  {
+    dir[1] = view[0] == '-' ? -1 : 1;
+    dir[0] = dir[2] = 0;
+    up[1] = 0;
+    up[2] = 1;
+  }
+  else if (view == "z" || view == "-z")
+  {
+    dir[2] = view[0] == '-' ? -1 : 1;
+    dir[0] = dir[1] = 0;
+  }
+  else
+  {
+    throw std::runtime_error("unknown view '" + view + "' (known: iso, x, -x, y, -y, z, -z)");
+  }
+  vtkMath::Normalize(dir);
+}
+
+/// Black lines along the edges between faces of different labels.
+vtkSmartPointer<vtkPolyData> LabelBoundaries(vtkPolyData* mesh, vtkDataArray* labels)
+{
+  auto lines = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkCellArray> cells;
+  mesh->BuildLinks();
+  vtkNew<vtkIdList> neighbours;
+  const vtkIdType nc = mesh->GetNumberOfCells();
+  for (vtkIdType c = 0; c < nc; ++c)
+  {
+    vtkIdType npts;
+    const vtkIdType* pts;
+    mesh->GetCellPoints(c, npts, pts);
+    for (vtkIdType k = 0; k < npts; ++k)
+    {
+      const vtkIdType a = pts[k], b = pts[(k + 1) % npts];
+      mesh->GetCellEdgeNeighbors(c, a, b, neighbours);
+      for (vtkIdType n = 0; n < neighbours->GetNumberOfIds(); ++n)
+      {
+        const vtkIdType o = neighbours->GetId(n);
+        if (o > c && labels->GetTuple1(o) != labels->GetTuple1(c))
+        {
+          const vtkIdType seg[2] = { a, b };
+          cells->InsertNextCell(2, seg);
+        }
+      }
+    }
+  }
+  lines->SetPoints(mesh->GetPoints());
+  lines->SetLines(cells);
+  return lines;
+}
+
+void AddPanel(vtkRenderer* renderer, const RenderPanel& panel, const RenderOptions& options)
+{
+  vtkPolyData* mesh = panel.mesh;
+  if (!mesh)
+  {
+    throw std::runtime_error("a picture panel has no mesh");
+  }
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(mesh);
+  mapper->ScalarVisibilityOff();
+  vtkNew<vtkActor> surface;
+  surface->SetMapper(mapper);
+  surface->GetProperty()->SetColor(0.85, 0.85, 0.85);
+  surface->GetProperty()->SetAmbient(0.25);
+  surface->GetProperty()->SetDiffuse(0.75);
+  if (options.surfaceOpacityForPoints && panel.points)
+  {
+    surface->GetProperty()->SetOpacity(0.25);
+  }
+  renderer->AddActor(surface);
+
+  if (panel.mode == RenderPanel::Mode::ScalarField)
+  {
+    vtkDataArray* cellField = mesh->GetCellData()->GetArray(panel.arrayName.c_str());
+    vtkDataArray* pointField = mesh->GetPointData()->GetArray(panel.arrayName.c_str());
+    if (!cellField && !pointField)
+    {
+      throw std::runtime_error("no array '" + panel.arrayName + "' to colour by");
+    }
+    double range[2] = { 0, 0 };
+    vtkDataArray* field = pointField ? pointField : cellField;
+    // the range over finite values (unreachable faces are infinite)
+    range[0] = VTK_DOUBLE_MAX;
+    range[1] = -VTK_DOUBLE_MAX;
+    for (vtkIdType i = 0; i < field->GetNumberOfTuples(); ++i)
+    {
+      const double v = field->GetTuple1(i);
+      if (std::isfinite(v))
+      {
+        range[0] = std::min(range[0], v);
+        range[1] = std::max(range[1], v);
+      }
+    }
+    if (range[0] > range[1])
+    {
+      range[0] = 0;
+      range[1] = 1;
+    }
+    if (range[1] <= range[0])
+    {
+      range[1] = range[0] + 1;
+    }
+    vtkNew<vtkLookupTable> lut;
+    lut->SetHueRange(0.6667, 0.0); // blue (small) -> red (large), linear in hue
+    lut->SetSaturationRange(1, 1);
+    lut->SetValueRange(1, 1);
+    lut->SetNumberOfTableValues(256);
+    lut->SetNanColor(0.3, 0.3, 0.3, 1.0);
+    lut->SetTableRange(range);
+    lut->Build();
+    mapper->SetLookupTable(lut);
+    mapper->SetScalarRange(range);
+    mapper->ScalarVisibilityOn();
+    mapper->SetColorModeToMapScalars();
+    if (pointField)
+    {
+      mapper->SetScalarModeToUsePointFieldData();
+    }
+    else
+    {
+      mapper->SetScalarModeToUseCellFieldData();
+    }
+    mapper->SelectColorArray(panel.arrayName.c_str());
+    if (pointField && panel.contours > 0)
+    {
+      vtkNew<vtkPolyData> copy;
+      copy->ShallowCopy(mesh);
+      copy->GetPointData()->SetActiveScalars(panel.arrayName.c_str());
+      vtkNew<vtkContourFilter> contour;
+      contour->SetInputData(copy);
+      // 10 iso-values sampled up to the maximum distance (paper Fig. 1): max * k / (n + 1)
+      contour->SetNumberOfContours(panel.contours);
+      for (int k = 0; k < panel.contours; ++k)
+      {
+        contour->SetValue(k, range[0] + (range[1] - range[0]) * (k + 1) / (panel.contours + 1));
+      }
+      vtkNew<vtkPolyDataMapper> cmapper;
+      cmapper->SetInputConnection(contour->GetOutputPort());
+      cmapper->ScalarVisibilityOff();
+      vtkNew<vtkActor> lines;
+      lines->SetMapper(cmapper);
+      lines->GetProperty()->SetColor(0, 0, 0);
+      lines->GetProperty()->SetLineWidth(2.0);
+      lines->GetProperty()->SetLighting(false);
+      renderer->AddActor(lines);
+    }
+  }
+  else if (panel.mode == RenderPanel::Mode::Labels)
+  {
+    vtkDataArray* labels = mesh->GetCellData()->GetArray(panel.arrayName.c_str());
+    if (!labels)
+    {
+      throw std::runtime_error("no cell array '" + panel.arrayName + "' of labels");
+    }
+    vtkNew<vtkLookupTable> lut;
+    lut->SetNumberOfTableValues(kNumLabelColors);
+    for (int k = 0; k < kNumLabelColors; ++k)
+    {
+      lut->SetTableValue(k, kLabelColors[k][0], kLabelColors[k][1], kLabelColors[k][2], 1.0);
+    }
+    lut->SetTableRange(0, kNumLabelColors - 1);
+    lut->IndexedLookupOff();
+    // labels modulo the palette size, as a separate array so the input is left alone
+    vtkNew<vtkIntArray> colourIndex;
+    colourIndex->SetName("PartAwareLabelColour");
+    colourIndex->SetNumberOfTuples(labels->GetNumberOfTuples());
+    for (vtkIdType i = 0; i < labels->GetNumberOfTuples(); ++i)
+    {
+      const long l = static_cast<long>(labels->GetTuple1(i));
+      colourIndex->SetValue(i, static_cast<int>(((l % kNumLabelColors) + kNumLabelColors) % kNumLabelColors));
+    }
+    vtkNew<vtkPolyData> copy;
+    copy->ShallowCopy(mesh);
+    copy->GetCellData()->AddArray(colourIndex);
+    mapper->SetInputData(copy);
+    mapper->SetLookupTable(lut);
+    mapper->SetScalarRange(0, kNumLabelColors - 1);
+    mapper->ScalarVisibilityOn();
+    mapper->SetScalarModeToUseCellFieldData();
+    mapper->SelectColorArray("PartAwareLabelColour");
+    mapper->SetColorModeToMapScalars();
+    vtkNew<vtkPolyDataMapper> bmapper;
+    bmapper->SetInputData(LabelBoundaries(mesh, labels));
+    bmapper->ScalarVisibilityOff();
+    vtkNew<vtkActor> boundary;
+    boundary->SetMapper(bmapper);
+    boundary->GetProperty()->SetColor(0, 0, 0);
+    boundary->GetProperty()->SetLineWidth(2.5);
+    boundary->GetProperty()->SetLighting(false);
+    renderer->AddActor(boundary);
+  }
+
+  if (panel.points && panel.points->GetNumberOfPoints() > 0)
+  {
+    double b[6];
+    mesh->GetBounds(b);
+    const double diag =
+      std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
+    vtkNew<vtkSphereSource> sphere;
+    sphere->SetRadius(diag * (panel.points->GetNumberOfPoints() > 2000 ? 0.0025 : 0.006));
+    sphere->SetThetaResolution(8);
+    sphere->SetPhiResolution(6);
+    vtkNew<vtkGlyph3DMapper> glyphs;
+    glyphs->SetInputData(panel.points);
+    glyphs->SetSourceConnection(sphere->GetOutputPort());
+    glyphs->ScalingOff();
+    glyphs->ScalarVisibilityOff();
+    vtkNew<vtkActor> dots;
+    dots->SetMapper(glyphs);
+    dots->GetProperty()->SetColor(panel.pointColor[0], panel.pointColor[1], panel.pointColor[2]);
+    renderer->AddActor(dots);
+  }
+  if (!panel.title.empty())
+  {
+    vtkNew<vtkTextActor> text;
+    text->SetInput(panel.title.c_str());
+    text->GetTextProperty()->SetColor(0, 0, 0);
+    text->GetTextProperty()->SetFontSize(std::max(12, options.height / 32));
+    text->SetDisplayPosition(10, 10);
+    renderer->AddActor2D(text);
+  }
+}
+
+} // namespace
+
+void RenderToPng(
+  const std::vector<RenderPanel>& panels, const RenderOptions& options, const std::string& path)
+{
+  if (panels.empty())
+  {
+    throw std::runtime_error("nothing to render");
+  }
+  if (options.width < 16 || options.height < 16 || options.width > 8192 || options.height > 8192)
+  {
+    throw std::runtime_error("picture size must be within 16..8192 pixels");
+  }
+  double dir[3], up[3];
+  ViewDirection(options.view, dir, up);
+
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(0);
+  const int n = static_cast<int>(panels.size());
+  window->SetSize(options.width * n, options.height);
+  // one camera for all panels, framed on the union of the bounds
+  double bounds[6] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX,
+    VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+  for (const RenderPanel& p : panels)
+  {
+    double b[6];
+    p.mesh->GetBounds(b);
+    for (int k = 0; k < 3; ++k)
+    {
+      bounds[2 * k] = std::min(bounds[2 * k], b[2 * k]);
+      bounds[2 * k + 1] = std::max(bounds[2 * k + 1], b[2 * k + 1]);
+    }
+  }
+  double center[3], radius = 0;
+  for (int k = 0; k < 3; ++k)
+  {
+    center[k] = 0.5 * (bounds[2 * k] + bounds[2 * k + 1]);
+    radius += 0.25 * (bounds[2 * k + 1] - bounds[2 * k]) * (bounds[2 * k + 1] - bounds[2 * k]);
+  }
+  radius = std::sqrt(radius);
+  vtkNew<vtkCamera> camera;
+  const double viewAngle = 30.0;
+  const double distance = radius / std::sin(vtkMath::RadiansFromDegrees(viewAngle / 2)) * 1.02;
+  camera->SetFocalPoint(center);
+  camera->SetPosition(center[0] + distance * dir[0], center[1] + distance * dir[1],
+    center[2] + distance * dir[2]);
+  camera->SetViewUp(up);
+  camera->SetViewAngle(viewAngle);
+  camera->SetClippingRange(distance - 2 * radius > 0 ? distance - 2 * radius : distance * 0.01,
+    distance + 2 * radius);
+
+  for (int i = 0; i < n; ++i)
+  {
+    vtkNew<vtkRenderer> renderer;
+    renderer->SetViewport(static_cast<double>(i) / n, 0, static_cast<double>(i + 1) / n, 1);
+    renderer->SetBackground(1, 1, 1);
+    renderer->SetActiveCamera(camera);
+    AddPanel(renderer, panels[i], options);
+    window->AddRenderer(renderer);
+  }
+  window->Render();
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->ReadFrontBufferOff();
+  grab->Update();
+  const std::string tmp = path + ".partaware-tmp.png";
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetInputConnection(grab->GetOutputPort());
+  writer->SetFileName(tmp.c_str());
+  writer->Write();
+  std::error_code ec;
+  if (writer->GetErrorCode() != 0 || !std::filesystem::exists(tmp, ec))
+  {
+    std::filesystem::remove(tmp, ec);
+    throw std::runtime_error(path + ": cannot write the picture");
+  }
+  std::filesystem::rename(tmp, path, ec);
+  if (ec)
+  {
+    throw std::runtime_error(path + ": cannot rename the temporary picture (" + ec.message() + ")");
+  }
+}
+
+} // namespace tool
+} // namespace partaware

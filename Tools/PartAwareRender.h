@@ -1,0 +1,60 @@
+// Off-screen pictures of PartAware results (the tool's --png and `render`, the examples).
+//
+// Colours follow the paper (§3): scalar fields by linear interpolation of the hue, blue for small
+// values, red for large (HSL hue 240° -> 0° at full saturation and lightness 0.5, which is the
+// same ramp as HSV hue 0.667 -> 0 at full saturation and value); 10 iso-contours from 0 up to the
+// maximum (Fig. 1) drawn as black lines from the point-interpolated field; segments in distinct
+// colours with their boundaries in black; points (reference points, sources, samples) as dots.
+//
+// Camera (fixed and documented): orthographic-free perspective view of the bounding box from the
+// direction `view` (default "iso" = (1, 0.6, 1.4) normalised, view-up +y; "x", "y", "z", "-x",
+// "-y", "-z" look along that axis towards the centre), zoomed so the bounding sphere fills the
+// panel, white background, no multisampling, fixed size. Each panel of a side-by-side picture uses
+// the same camera.
+#pragma once
+
+#include <vtkSmartPointer.h>
+
+#include <string>
+#include <vector>
+
+class vtkPolyData;
+
+namespace partaware
+{
+namespace tool
+{
+
+struct RenderPanel
+{
+  enum class Mode
+  {
+    Plain,       ///< grey surface
+    ScalarField, ///< hue ramp of a cell or point array + iso-contours
+    Labels       ///< distinct colour per integer label + boundaries
+  };
+  vtkSmartPointer<vtkPolyData> mesh;
+  Mode mode = Mode::Plain;
+  std::string arrayName;        ///< the field or label array (cell data preferred)
+  int contours = 10;            ///< ScalarField: iso-contours from 0 to the maximum (0 = none)
+  vtkSmartPointer<vtkPolyData> points; ///< optional dots drawn over the surface
+  double pointColor[3] = { 0.1, 0.2, 0.9 };
+  std::string title;
+};
+
+struct RenderOptions
+{
+  int width = 800;  ///< of each panel, in pixels
+  int height = 800;
+  std::string view = "iso";
+  bool surfaceOpacityForPoints = false; ///< draw the surface translucent so inner dots show
+};
+
+/// Renders the panels side by side into a PNG at `path` (written to a temporary file, then
+/// renamed). Needs an X display (run under xvfb-run -a where there is none). Throws
+/// std::runtime_error on a bad view name, an unknown array, or a write failure.
+void RenderToPng(const std::vector<RenderPanel>& panels, const RenderOptions& options,
+  const std::string& path);
+
+} // namespace tool
+} // namespace partaware

@@ -1,0 +1,76 @@
+#!/usr/bin/env bash
+# PartAware developer script: the README's two commands.
+#   ./dev.sh demo    install what is missing, build, run the main job on a bundled mesh -> out/
+#   ./dev.sh test    install what is missing, build, run every test (ctest)
+#   ./dev.sh build   install what is missing and build only
+#   ./dev.sh deps    install the Debian packages only
+# Environment: BUILD_DIR (default build), JOBS (default nproc), BUILD_TYPE (default Release),
+#   CMAKE_ARGS (extra configure arguments).
+set -euo pipefail
+cd "$(dirname "$0")"
+ROOT=$(pwd)
+BUILD_DIR=${BUILD_DIR:-build}
+JOBS=${JOBS:-$(nproc)}
+BUILD_TYPE=${BUILD_TYPE:-Release}
+
+# Debian 12 packages: compilers and build tools, VTK 9.1 with Python, Eigen, Boost.Graph,
+# GoogleTest, Embree (fast ray casting), Xvfb (rendering without a display), CGAL (benchmark
+# comparison only), clang + compiler-rt (fuzzing and sanitizers).
+PACKAGES=(build-essential cmake g++ libvtk9-dev python3-vtk9 libeigen3-dev libboost-graph-dev
+  libgtest-dev libembree-dev xvfb xauth libcgal-dev libgmp-dev libmpfr-dev clang
+  libclang-rt-14-dev)
+
+deps() {
+  local missing=()
+  for p in "${PACKAGES[@]}"; do
+    dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")
+  done
+  if [ ${#missing[@]} -eq 0 ]; then
+    return 0
+  fi
+  echo "dev.sh: installing ${missing[*]}"
+  local SUDO=""
+  if [ "$(id -u)" -ne 0 ]; then SUDO=sudo; fi
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+}
+
+build() {
+  deps
+  cmake -S "$ROOT" -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE="$BUILD_TYPE" \
+    -DPython3_EXECUTABLE=/usr/bin/python3 ${CMAKE_ARGS:-}
+  cmake --build "$BUILD_DIR" -j "$JOBS"
+}
+
+# Run a command with an X server: directly when DISPLAY is set, else under xvfb-run.
+with_display() {
+  if [ -n "${DISPLAY:-}" ]; then
+    "$@"
+  else
+    xvfb-run -a -s "-screen 0 1920x1080x24" "$@"
+  fi
+}
+
+demo() {
+  build
+  mkdir -p out
+  local tool="$BUILD_DIR/bin/partaware"
+  "$tool" info Data/t_shape.off
+  with_display "$tool" distance Data/t_shape.off --source 0 --metric segmentation \
+    --out out/t_shape_distance.vtp --png out/t_shape_distance.png
+  echo "dev.sh: results in out/"
+}
+
+run_tests() {
+  build
+  cd "$BUILD_DIR"
+  with_display ctest --output-on-failure -j "$JOBS" ${CTEST_ARGS:-}
+}
+
+case "${1:-}" in
+  deps) deps ;;
+  build) build ;;
+  demo) demo ;;
+  test) run_tests ;;
+  *) echo "usage: ./dev.sh demo|test|build|deps" >&2; exit 2 ;;
+esac
