@@ -1,9 +1,11 @@
 # The VTK module PartAware::Filters: thin vtkPolyDataAlgorithm subclasses over partaware_core.
 set(classes
   vtkPartAwareOFFReader
+  vtkPartAwareMetricFilter
   vtkPartAwareReferencePoints
   vtkPartAwareVolumetricShapeImage
   vtkPartAwareDistance
+  vtkPartAwareSegmentation
 )
 set(private_sources
   PartAwareMeshAdapter.cxx

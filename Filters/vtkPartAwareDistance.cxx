@@ -16,62 +16,18 @@
 
 vtkStandardNewMacro(vtkPartAwareDistance);
 
-struct vtkPartAwareDistance::Internals
-{
-  partaware::vtk::GraphCache Cache;
-};
-
 vtkPartAwareDistance::vtkPartAwareDistance()
   : SourceFaces(vtkIdList::New())
-  , Impl(new Internals)
 {
   this->SourceFaces->InsertNextId(0);
   this->SetDistanceArrayName("PartAwareDistance");
-  this->SetVolumetricShapeImageArrayName("VolumetricShapeImage");
-  this->SetShapeDiameterArrayName("ShapeDiameter");
 }
 
 vtkPartAwareDistance::~vtkPartAwareDistance()
 {
   this->SourceFaces->Delete();
   this->SetDistanceArrayName(nullptr);
-  this->SetVolumetricShapeImageArrayName(nullptr);
-  this->SetShapeDiameterArrayName(nullptr);
 }
-
-void vtkPartAwareDistance::SetWeights(double alpha, double beta, double gamma, double delta)
-{
-  this->SetAlpha(alpha);
-  this->SetBeta(beta);
-  this->SetGamma(gamma);
-  this->SetDelta(delta);
-}
-
-bool vtkPartAwareDistance::SetWeightsToPreset(const char* name)
-{
-  try
-  {
-    const partaware::MetricWeights w = partaware::MetricWeights::Preset(name ? name : "");
-    this->SetWeights(w.geodesic, w.angular, w.vsi, w.sdf);
-    return true;
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorMacro(<< e.what());
-    return false;
-  }
-}
-
-void vtkPartAwareDistance::SetWeightsToSegmentation() { this->SetWeightsToPreset("segmentation"); }
-void vtkPartAwareDistance::SetWeightsToRegistration() { this->SetWeightsToPreset("registration"); }
-void vtkPartAwareDistance::SetWeightsToSampling() { this->SetWeightsToPreset("sampling"); }
-void vtkPartAwareDistance::SetWeightsToRetrieval() { this->SetWeightsToPreset("retrieval"); }
-void vtkPartAwareDistance::SetWeightsToGeodesic() { this->SetWeightsToPreset("geodesic"); }
-void vtkPartAwareDistance::SetWeightsToGeodesicAngular()
-{
-  this->SetWeightsToPreset("geodesic-angular");
-}
-void vtkPartAwareDistance::SetWeightsToShapeDiameter() { this->SetWeightsToPreset("sdf"); }
 
 void vtkPartAwareDistance::SetSourceFace(vtkIdType face)
 {
@@ -112,28 +68,11 @@ int vtkPartAwareDistance::RequestData(
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   this->NumberOfUnreachableFaces = 0;
-  if (!input || input->GetNumberOfCells() == 0)
+  if (!this->UpdateMetricGraph(input))
   {
-    vtkErrorMacro("The input mesh is empty.");
     return 0;
   }
-  partaware::MetricWeights weights;
-  weights.geodesic = this->Alpha;
-  weights.angular = this->Beta;
-  weights.vsi = this->Gamma;
-  weights.sdf = this->Delta;
-  std::string error, warning;
-  partaware::vtk::GraphCache& cache = this->Impl->Cache;
-  if (!cache.Update(input, weights, this->VolumetricShapeImageArrayName,
-        this->ShapeDiameterArrayName, error, warning))
-  {
-    vtkErrorMacro(<< error);
-    return 0;
-  }
-  if (!warning.empty())
-  {
-    vtkWarningMacro(<< warning);
-  }
+  partaware::vtk::GraphCache& cache = this->Graph();
   const int nf = cache.Input().mesh.NumberOfFaces();
   std::vector<int> sources;
   for (vtkIdType i = 0; i < this->SourceFaces->GetNumberOfIds(); ++i)
@@ -188,20 +127,12 @@ int vtkPartAwareDistance::RequestData(
 void vtkPartAwareDistance::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Alpha: " << this->Alpha << "\n"
-     << indent << "Beta: " << this->Beta << "\n"
-     << indent << "Gamma: " << this->Gamma << "\n"
-     << indent << "Delta: " << this->Delta << "\n"
-     << indent << "SourceFaces:";
+  os << indent << "SourceFaces:";
   for (vtkIdType i = 0; i < this->SourceFaces->GetNumberOfIds(); ++i)
   {
     os << " " << this->SourceFaces->GetId(i);
   }
   os << "\n"
      << indent << "DistanceArrayName: " << (this->DistanceArrayName ? this->DistanceArrayName : "")
-     << "\n"
-     << indent << "VolumetricShapeImageArrayName: "
-     << (this->VolumetricShapeImageArrayName ? this->VolumetricShapeImageArrayName : "") << "\n"
-     << indent << "ShapeDiameterArrayName: "
-     << (this->ShapeDiameterArrayName ? this->ShapeDiameterArrayName : "") << "\n";
+     << "\n";
 }

@@ -20,6 +20,9 @@
  * The weights must lie in [0, 1] and sum to 1; the default is the paper's segmentation setting
  * (0.01, 0.195, 0.795, 0). A non-zero Gamma (Delta) without the VSI (SDF) array is an error.
  *
+ * The weights (Alpha, Beta, Gamma, Delta, the presets) and input array names are those of
+ * vtkPartAwareMetricFilter.
+ *
  * Input: a vtkPolyData triangle mesh with outward normals (consistently oriented), ideally
  * closed and manifold. Non-triangle cells are triangulated with a warning (cell ids then refer
  * to the triangulation). Faces in other connected components than every source get an infinite
@@ -40,72 +43,16 @@
 #define vtkPartAwareDistance_h
 
 #include "PartAwareFiltersModule.h" // For export macro
-#include "vtkPolyDataAlgorithm.h"
-
-#include <memory> // For std::unique_ptr
+#include "vtkPartAwareMetricFilter.h"
 
 class vtkIdList;
 
-class PARTAWAREFILTERS_EXPORT vtkPartAwareDistance : public vtkPolyDataAlgorithm
+class PARTAWAREFILTERS_EXPORT vtkPartAwareDistance : public vtkPartAwareMetricFilter
 {
 public:
   static vtkPartAwareDistance* New();
-  vtkTypeMacro(vtkPartAwareDistance, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkPartAwareDistance, vtkPartAwareMetricFilter);
   void PrintSelf(ostream& os, vtkIndent indent) override;
-
-  ///@{
-  /**
-   * Weight of the geodesic graph (alpha). Range [0, 1]; default 0.01.
-   */
-  vtkSetClampMacro(Alpha, double, 0.0, 1.0);
-  vtkGetMacro(Alpha, double);
-  ///@}
-
-  ///@{
-  /**
-   * Weight of the angular graph (beta). Range [0, 1]; default 0.195.
-   */
-  vtkSetClampMacro(Beta, double, 0.0, 1.0);
-  vtkGetMacro(Beta, double);
-  ///@}
-
-  ///@{
-  /**
-   * Weight of the VSI graph (gamma). Range [0, 1]; default 0.795.
-   */
-  vtkSetClampMacro(Gamma, double, 0.0, 1.0);
-  vtkGetMacro(Gamma, double);
-  ///@}
-
-  ///@{
-  /**
-   * Weight of the SDF graph (delta, Fig. 7's SDF distance). Range [0, 1]; default 0.
-   */
-  vtkSetClampMacro(Delta, double, 0.0, 1.0);
-  vtkGetMacro(Delta, double);
-  ///@}
-
-  /**
-   * Set (Alpha, Beta, Gamma, Delta) at once.
-   */
-  void SetWeights(double alpha, double beta, double gamma, double delta = 0.0);
-
-  ///@{
-  /**
-   * The paper's settings and the surface-only baselines (see partaware::MetricWeights::Preset):
-   * segmentation (0.01, 0.195, 0.795), registration (0.1, 0, 0.9), sampling (0.01, 0, 0.99),
-   * retrieval (0.02, 0, 0.98), geodesic (1, 0, 0), geodesic-angular (0.2, 0.8, 0), SDF (delta 1).
-   */
-  void SetWeightsToSegmentation();
-  void SetWeightsToRegistration();
-  void SetWeightsToSampling();
-  void SetWeightsToRetrieval();
-  void SetWeightsToGeodesic();
-  void SetWeightsToGeodesicAngular();
-  void SetWeightsToShapeDiameter();
-  /** By name ("segmentation", "registration", ...); returns false for an unknown name. */
-  bool SetWeightsToPreset(const char* name);
-  ///@}
 
   ///@{
   /**
@@ -126,23 +73,6 @@ public:
   vtkGetStringMacro(DistanceArrayName);
   ///@}
 
-  ///@{
-  /**
-   * Name of the input cell array of VSI reaches (m/2 components). Default
-   * "VolumetricShapeImage".
-   */
-  vtkSetStringMacro(VolumetricShapeImageArrayName);
-  vtkGetStringMacro(VolumetricShapeImageArrayName);
-  ///@}
-
-  ///@{
-  /**
-   * Name of the input cell array of shape diameters. Default "ShapeDiameter".
-   */
-  vtkSetStringMacro(ShapeDiameterArrayName);
-  vtkGetStringMacro(ShapeDiameterArrayName);
-  ///@}
-
   /**
    * Faces with an infinite distance (in no source's connected component) after the last update.
    */
@@ -154,22 +84,13 @@ protected:
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  double Alpha = 0.01;
-  double Beta = 0.195;
-  double Gamma = 0.795;
-  double Delta = 0.0;
   vtkIdList* SourceFaces;
   char* DistanceArrayName = nullptr;
-  char* VolumetricShapeImageArrayName = nullptr;
-  char* ShapeDiameterArrayName = nullptr;
   vtkIdType NumberOfUnreachableFaces = 0;
 
 private:
   vtkPartAwareDistance(const vtkPartAwareDistance&) = delete;
   void operator=(const vtkPartAwareDistance&) = delete;
-
-  struct Internals;
-  std::unique_ptr<Internals> Impl;
 };
 
 #endif

@@ -456,12 +456,13 @@ Options:
   --png FILE          also write a picture: hue-coloured field (blue small), 10 iso-contours
   --size WxH          picture size in pixels (default 800x800)
   --view V            camera direction: iso (default), x, -x, y, -y, z, -z
+  --up A              view-up axis x, y (default) or z
 )";
   help += MetricOptionsHelp();
   help += R"(  --quiet             no progress line
 Exit status: 0 success, 1 failure (unreadable mesh, bad source id, missing folder...), 2 usage.
 )";
-  std::set<std::string> valued = { "source", "out", "png", "size", "view" };
+  std::set<std::string> valued = { "source", "out", "png", "size", "view", "up" };
   AddMetricOptions(valued);
   Arguments args(argc, argv, 2, valued, { "help", "quiet" });
   if (args.Has("help"))
@@ -545,7 +546,7 @@ Required:
 Options:
   --points FILE       the reference points as a point set (.vtp)
   --png FILE          picture of the reference points inside the translucent surface (Fig. 6)
-  --size WxH, --view V  picture size and camera (see `partaware distance --help`)
+  --size WxH, --view V, --up A  picture size and camera (see `partaware render --help`)
   --rays N            rays per face (default 31, range 1..1000)
   --cone DEG          full cone opening angle in degrees (default 80, range 1..179)
   --smoothing N       Laplacian smoothing passes (default 3, range 0..100)
@@ -555,7 +556,7 @@ Options:
   --quiet             no progress line
 )";
   Arguments args(argc, argv, 2,
-    { "out", "points", "png", "size", "view", "rays", "cone", "smoothing", "neighbours",
+    { "out", "points", "png", "size", "view", "up", "rays", "cone", "smoothing", "neighbours",
       "threads", "backend" },
     { "help", "quiet" });
   if (args.Has("help"))

@@ -35,11 +35,12 @@ Options:
   --titles T1,T2,...  a caption per panel
   --size WxH          size of each panel in pixels (default 800x800)
   --view V            camera direction: iso (default: from (1, 0.6, 1.4)), x, -x, y, -y, z, -z;
-                      the camera looks at the centre of the bounding box, view-up +y (+z for y
-                      views), framed on the bounding sphere, 30 degree view angle
+                      the camera looks at the centre of each mesh's bounding box, framed on its
+                      bounding sphere, 30 degree view angle
+  --up A              view-up axis: x, y (default) or z
 Rendering is off-screen but needs an X display: run under `xvfb-run -a` where there is none.
 )";
-  Arguments args(argc, argv, 2, { "out", "array", "labels", "seg", "titles", "size", "view", "contours" },
+  Arguments args(argc, argv, 2, { "out", "array", "labels", "seg", "titles", "size", "view", "up", "contours" },
     { "help" });
   if (args.Has("help"))
   {

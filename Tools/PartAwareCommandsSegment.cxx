@@ -8,6 +8,12 @@
 #include "SegIO.h"
 #include "SegmentationEvaluation.h"
 
+#include "vtkPartAwareSegmentation.h"
+
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+
+#include <vtkNew.h>
 #include <vtkPolyData.h>
 
 #include <cmath>
@@ -18,6 +24,115 @@ namespace partaware
 {
 namespace tool
 {
+
+int CommandSegment(int argc, char** argv)
+{
+  std::string help = R"(Usage: partaware segment MESH --seg OUT.seg [options]
+
+Cuts MESH into parts (paper §5.1) and writes one part id per line, in the mesh's face order (the
+Princeton Segmentation Benchmark's .seg format).
+
+Options:
+  --parts K           number of parts (default 0 = automatic, within [2, --max-parts])
+  --max-parts K       upper bound of the automatic choice (default 10)
+  --method M          spectral (default: Liu & Zhang 2004, Nyström, k-means, minimum-cut
+                      refinement of the boundaries) or fuzzy (Katz & Tal 2003: fuzzy
+                      memberships, minimum cut inside the fuzzy region)
+  --landmarks S       landmark faces for Nyström / fuzzy representatives (default 300)
+  --sigma X           spectral affinity width as a multiple of the mean distance (default 1)
+  --no-refine         spectral: skip the minimum-cut boundary refinement
+  --epsilon E         fuzzy: fuzzy-region width (default 0.05)
+  --out FILE          the mesh with the cell array PartId (and PartMembership, FuzzyRegion for
+                      the fuzzy method)
+  --png FILE          picture of the parts in distinct colours with their boundaries
+  --size WxH, --view V, --up A   picture size and camera (see partaware render --help)
+  --quiet             no progress line
+)";
+  help += MetricOptionsHelp("part-aware");
+  help += R"(
+Exit status: 0 success, 1 failure (unreadable mesh, K larger than the number of faces, missing
+output folder...), 2 usage error.
+)";
+  std::set<std::string> valued = { "seg", "out", "png", "size", "view", "up", "parts",
+    "max-parts", "method", "landmarks", "sigma", "epsilon" };
+  AddMetricOptions(valued);
+  Arguments args(argc, argv, 2, valued, { "help", "quiet", "no-refine" });
+  if (args.Has("help"))
+  {
+    std::cout << help;
+    return 0;
+  }
+  if (args.Positional().size() != 1)
+    throw UsageError("segment takes exactly one MESH");
+  if (!args.Has("seg") && !args.Has("out") && !args.Has("png"))
+    throw UsageError("give at least one of --seg, --out, --png");
+  const std::string meshPath = args.Positional()[0];
+  const MetricSettings metric = ParseMetricOptions(args, "part-aware");
+  const RenderOptions render = ParseRenderOptions(args);
+  const std::string method = args.Get("method", "spectral");
+  if (method != "spectral" && method != "fuzzy")
+    throw UsageError("--method must be spectral or fuzzy");
+  for (const char* o : { "seg", "out", "png" })
+    if (args.Has(o))
+      CheckOutputPath(args.Get(o), meshPath);
+
+  vtkSmartPointer<vtkPolyData> input = ReadMesh(meshPath);
+  PipelineMonitor monitor(args.Has("quiet"));
+  MetricPipeline pipeline(input, metric, monitor);
+  vtkNew<vtkPartAwareSegmentation> seg;
+  seg->SetInputConnection(pipeline.Output());
+  seg->SetWeights(
+    metric.weights.geodesic, metric.weights.angular, metric.weights.vsi, metric.weights.sdf);
+  seg->SetMethod(method == "spectral" ? vtkPartAwareSegmentation::SPECTRAL
+                                      : vtkPartAwareSegmentation::FUZZY);
+  seg->SetNumberOfParts(args.GetInt("parts", 0, 0, 256));
+  seg->SetMaxParts(args.GetInt("max-parts", 10, 2, 256));
+  seg->SetNumberOfLandmarks(args.GetInt("landmarks", 300, 1, 100000));
+  seg->SetSigmaScale(args.GetDouble("sigma", 1.0, 0.001, 100.0));
+  seg->SetRefineBoundaries(!args.Has("no-refine"));
+  seg->SetFuzzyEpsilon(args.GetDouble("epsilon", 0.05, 0.0, 0.5));
+  seg->SetNumberOfThreads(metric.threads);
+  monitor.Watch(seg, "segmentation");
+  seg->Update();
+  monitor.EndLine();
+  monitor.ThrowIfFailed();
+  vtkPolyData* out = seg->GetOutput();
+  vtkDataArray* ids = out->GetCellData()->GetArray("PartId");
+  if (!ids || ids->GetNumberOfTuples() != input->GetNumberOfCells())
+    throw std::runtime_error(
+      "the segmentation refers to a triangulation of the mesh, not to its faces; .seg output "
+      "needs a triangle mesh");
+  std::vector<int> labels(ids->GetNumberOfTuples());
+  for (vtkIdType i = 0; i < ids->GetNumberOfTuples(); ++i)
+    labels[i] = static_cast<int>(ids->GetTuple1(i));
+  std::cout << "faces: " << labels.size() << "\nparts: " << seg->GetNumberOfPartsFound()
+            << "\nmethod: " << method << "\nmetric: " << metric.name << " (alpha "
+            << metric.weights.geodesic << " beta " << metric.weights.angular << " gamma "
+            << metric.weights.vsi << " delta " << metric.weights.sdf << ")\n";
+  if (method == "fuzzy")
+    std::cout << "fuzzy region: " << seg->GetNumberOfFuzzyFaces() << " faces, "
+              << 100.0 * seg->GetFuzzyAreaFraction() << "% of the area\n";
+  if (args.Has("seg"))
+  {
+    WriteSegFile(args.Get("seg"), labels);
+    std::cout << "wrote: " << args.Get("seg") << "\n";
+  }
+  if (args.Has("out"))
+  {
+    WriteMesh(out, args.Get("out"), meshPath);
+    std::cout << "wrote: " << args.Get("out") << "\n";
+  }
+  if (args.Has("png"))
+  {
+    RenderPanel panel;
+    panel.mesh = out;
+    panel.mode = RenderPanel::Mode::Labels;
+    panel.arrayName = "PartId";
+    RenderToPng({ panel }, render, args.Get("png"));
+    std::cout << "wrote: " << args.Get("png") << "\n";
+  }
+  return 0;
+}
 
 int CommandEvaluate(int argc, char** argv)
 {
@@ -100,14 +215,3 @@ Exit status: 0 success, 1 unreadable files or a .seg whose line count is not the
 
 } // namespace tool
 } // namespace partaware
-
-namespace partaware
-{
-namespace tool
-{
-int CommandSegment(int, char**)
-{
-  throw std::runtime_error("segment: under construction");
-}
-}
-}

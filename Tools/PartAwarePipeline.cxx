@@ -114,6 +114,9 @@ RenderOptions ParseRenderOptions(const Arguments& args)
     r.height = h;
   }
   r.view = args.Get("view", "iso");
+  r.up = args.Get("up", "y");
+  if (r.up != "x" && r.up != "y" && r.up != "z")
+    throw UsageError("--up must be x, y or z");
   const std::set<std::string> views = { "iso", "x", "-x", "y", "-y", "z", "-z" };
   if (!views.count(r.view))
     throw UsageError("--view must be one of iso, x, -x, y, -y, z, -z");

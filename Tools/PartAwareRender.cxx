@@ -284,7 +284,8 @@ void AddPanel(vtkRenderer* renderer, const RenderPanel& panel, const RenderOptio
     text->SetInput(panel.title.c_str());
     text->GetTextProperty()->SetColor(0, 0, 0);
     text->GetTextProperty()->SetFontSize(std::max(12, options.height / 32));
-    text->SetDisplayPosition(10, 10);
+    text->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+    text->GetPositionCoordinate()->SetValue(0.02, 0.02);
     renderer->AddActor2D(text);
   }
 }
@@ -304,45 +305,52 @@ void RenderToPng(
   }
   double dir[3], up[3];
   ViewDirection(options.view, dir, up);
+  if (options.up == "x" || options.up == "y" || options.up == "z")
+  {
+    up[0] = options.up == "x";
+    up[1] = options.up == "y";
+    up[2] = options.up == "z";
+    if (std::abs(vtkMath::Dot(up, dir)) > 0.99)
+    {
+      // looking along the up axis: take the next axis as up
+      const double u0 = up[0];
+      up[0] = up[2];
+      up[2] = up[1];
+      up[1] = u0;
+    }
+  }
+  else if (!options.up.empty())
+  {
+    throw std::runtime_error("unknown up axis '" + options.up + "' (known: x, y, z)");
+  }
 
   vtkNew<vtkRenderWindow> window;
   window->SetOffScreenRendering(1);
   window->SetMultiSamples(0);
   const int n = static_cast<int>(panels.size());
   window->SetSize(options.width * n, options.height);
-  // one camera for all panels, framed on the union of the bounds
-  double bounds[6] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX,
-    VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
-  for (const RenderPanel& p : panels)
-  {
-    double b[6];
-    p.mesh->GetBounds(b);
-    for (int k = 0; k < 3; ++k)
-    {
-      bounds[2 * k] = std::min(bounds[2 * k], b[2 * k]);
-      bounds[2 * k + 1] = std::max(bounds[2 * k + 1], b[2 * k + 1]);
-    }
-  }
-  double center[3], radius = 0;
-  for (int k = 0; k < 3; ++k)
-  {
-    center[k] = 0.5 * (bounds[2 * k] + bounds[2 * k + 1]);
-    radius += 0.25 * (bounds[2 * k + 1] - bounds[2 * k]) * (bounds[2 * k + 1] - bounds[2 * k]);
-  }
-  radius = std::sqrt(radius);
-  vtkNew<vtkCamera> camera;
-  const double viewAngle = 30.0;
-  const double distance = radius / std::sin(vtkMath::RadiansFromDegrees(viewAngle / 2)) * 1.02;
-  camera->SetFocalPoint(center);
-  camera->SetPosition(center[0] + distance * dir[0], center[1] + distance * dir[1],
-    center[2] + distance * dir[2]);
-  camera->SetViewUp(up);
-  camera->SetViewAngle(viewAngle);
-  camera->SetClippingRange(distance - 2 * radius > 0 ? distance - 2 * radius : distance * 0.01,
-    distance + 2 * radius);
-
   for (int i = 0; i < n; ++i)
   {
+    // each panel's camera frames its own mesh's bounding sphere from the same direction
+    double b[6];
+    panels[i].mesh->GetBounds(b);
+    double center[3], radius = 0;
+    for (int k = 0; k < 3; ++k)
+    {
+      center[k] = 0.5 * (b[2 * k] + b[2 * k + 1]);
+      radius += 0.25 * (b[2 * k + 1] - b[2 * k]) * (b[2 * k + 1] - b[2 * k]);
+    }
+    radius = std::max(std::sqrt(radius), 1e-12);
+    vtkNew<vtkCamera> camera;
+    const double viewAngle = 30.0;
+    const double distance = radius / std::sin(vtkMath::RadiansFromDegrees(viewAngle / 2)) * 1.02;
+    camera->SetFocalPoint(center);
+    camera->SetPosition(center[0] + distance * dir[0], center[1] + distance * dir[1],
+      center[2] + distance * dir[2]);
+    camera->SetViewUp(up);
+    camera->SetViewAngle(viewAngle);
+    camera->OrthogonalizeViewUp();
+    camera->SetClippingRange(std::max(distance - 2 * radius, distance * 0.01), distance + 2 * radius);
     vtkNew<vtkRenderer> renderer;
     renderer->SetViewport(static_cast<double>(i) / n, 0, static_cast<double>(i + 1) / n, 1);
     renderer->SetBackground(1, 1, 1);

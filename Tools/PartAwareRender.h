@@ -7,10 +7,10 @@
 // colours with their boundaries in black; points (reference points, sources, samples) as dots.
 //
 // Camera (fixed and documented): orthographic-free perspective view of the bounding box from the
-// direction `view` (default "iso" = (1, 0.6, 1.4) normalised, view-up +y; "x", "y", "z", "-x",
-// "-y", "-z" look along that axis towards the centre), zoomed so the bounding sphere fills the
-// panel, white background, no multisampling, fixed size. Each panel of a side-by-side picture uses
-// the same camera.
+// direction `view` (default "iso" = (1, 0.6, 1.4) normalised; "x", "y", "z", "-x", "-y", "-z"
+// look along that axis towards the centre) with view-up `up` (default +y), zoomed so the mesh's
+// bounding sphere fills the panel (30° view angle), white background, no multisampling, fixed
+// size. Each panel of a side-by-side picture uses the same direction, framed on its own mesh.
 #pragma once
 
 #include <vtkSmartPointer.h>
@@ -47,6 +47,7 @@ struct RenderOptions
   int width = 800;  ///< of each panel, in pixels
   int height = 800;
   std::string view = "iso";
+  std::string up = "y"; ///< view-up axis: x, y or z (the bundled T and snake are z-up)
   bool surfaceOpacityForPoints = false; ///< draw the surface translucent so inner dots show
 };
 

@@ -44,8 +44,9 @@
 // Deviations (all invisible on the closed, connected, manifold PSB meshes except the first,
 // which is below 1e-4 relative there):
 //  - Rand Index: the reference divides by F * ((F-1)/2) with INTEGER division (F*(F-2)/2 for
-//    even F), a bug that inflates the error by (F-1)/(F-2) on even face counts (~1e-4 relative
-//    on PSB meshes, 17% on an 8-face test strip). This file divides by the true pair count
+//    even F), a bug that inflates the error by (F-1)/(F-2) on even face counts. Closed
+//    triangle meshes always have an even F: 2e-5 to 3e-4 relative on the PSB meshes (3.3K to
+//    51K faces), 17% on the 8-face test strip. This file divides by the true pair count
 //    F(F-1)/2, i.e. implements the paper's definition. A single-face mesh gives 0 (no pairs).
 //  - Cut Discrepancy on meshes with several connected components: a cut vertex that cannot
 //    reach any cut of the other segmentation is left out of the mean (the reference adds
@@ -121,8 +122,9 @@ struct PreparedSegmentation
 
 /// Per-mesh data shared by all comparisons on one mesh: face adjacency across mesh edges
 /// (component splitting, cut edges), the vertex-edge graph with edge lengths (cut distances),
-/// face areas, total area and avgRadius. Built once in O(F * vertex valence), without sorting
-/// (about 5x faster than BuildDualGraph); Prepare() and Compare() are const and thread-safe.
+/// face areas, total area and avgRadius. Built once in O(F * vertex valence) from vertex-face
+/// incidence, without a global sort (14 ms CPU in all for the 51K-face PSB 284, where
+/// BuildDualGraph alone takes 20 ms). Prepare() and Compare() are const and thread-safe.
 class SegmentationEvaluator
 {
 public:

@@ -599,10 +599,9 @@ SpectralEmbedding ComputeSpectralEmbedding(const LandmarkDistances& landmarkDist
   an = 0.5 * (an + an.transpose());
   const Eigen::MatrixXd anInvSqrt = SymmetricPseudoInversePower(an, -0.5);
 
-  // G = C̃ C̃ᵀ by fixed 64 x 64 tiles of the upper triangle (thread-count independent), in
-  // single precision: it is the O(s² #F) step, and float halves it; G only enters Q, whose
-  // leading eigenvectors move by ~1e-6 (relative float rounding of sums of #F positive terms).
-  const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> cf = c.cast<float>();
+  // G = C̃ C̃ᵀ by fixed 64 x 64 tiles of the upper triangle (thread-count independent). Kept in
+  // double precision: Ã^{-1/2} amplifies the rounding of G by 1 / (smallest kept eigenvalue of
+  // Ã), and a float G left the Nyström vectors orthonormal only to ~1e-3.
   Eigen::MatrixXd g(s, s);
   const int bs = 64;
   const int nb = (s + bs - 1) / bs;
@@ -619,9 +618,8 @@ SpectralEmbedding ComputeSpectralEmbedding(const LandmarkDistances& landmarkDist
   {
     const int i0 = blocks[b].first * bs, i1 = std::min(s, i0 + bs);
     const int j0 = blocks[b].second * bs, j1 = std::min(s, j0 + bs);
-    const Eigen::MatrixXf blockF =
-      cf.middleRows(i0, i1 - i0) * cf.middleRows(j0, j1 - j0).transpose();
-    const Eigen::MatrixXd block = blockF.cast<double>();
+    const Eigen::MatrixXd block =
+      c.middleRows(i0, i1 - i0) * c.middleRows(j0, j1 - j0).transpose();
     g.block(i0, j0, i1 - i0, j1 - j0) = block;
     if (j0 != i0)
     {

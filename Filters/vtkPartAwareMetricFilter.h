@@ -1,0 +1,143 @@
+/**
+ * @class   vtkPartAwareMetricFilter
+ * @brief   abstract base of the filters that measure distances with the part-aware metric
+ *
+ * Holds what vtkPartAwareDistance, vtkPartAwareSegmentation and vtkPartAwareSampling share: the
+ * blend weights of paper eq. 3,
+ *
+ *   w(e) = Alpha * geodesic(e) + Beta * angular(e) + Gamma * vsi(e) + Delta * sdf(e),
+ *
+ * each term linearly normalised to [0, 1] by dividing by its maximum (partaware::NormalizeWeights),
+ * and the names of the input arrays the VSI and SDF terms are read from. The weights lie in
+ * [0, 1] and must sum to 1 (checked at update time); the default is the paper's segmentation
+ * setting (0.01, 0.195, 0.795, 0). The terms:
+ * - geodesic(e) = |c_i - m_e| + |c_j - m_e| (face centroids, shared-edge midpoint; §3);
+ * - angular(e)  = acos(n_i . n_j) / pi on concave edges, 0 on convex ones (§3);
+ * - vsi(e)      = the VSI difference of the two faces (§4.3, see partaware::VsiWeights) from the
+ *                 cell array VolumetricShapeImageArrayName (vtkPartAwareVolumetricShapeImage);
+ * - sdf(e)      = |sdf_i - sdf_j|, the SDF distance of Fig. 7, from the cell array
+ *                 ShapeDiameterArrayName (vtkPartAwareReferencePoints).
+ * A non-zero Gamma (Delta) without its array is an error.
+ *
+ * The dual graph and the per-term weights are cached on the input's MTime; the blended graph is
+ * rebuilt only when the weights change.
+ *
+ * @sa vtkPartAwareDistance vtkPartAwareSegmentation
+ */
+#ifndef vtkPartAwareMetricFilter_h
+#define vtkPartAwareMetricFilter_h
+
+#include "PartAwareFiltersModule.h" // For export macro
+#include "vtkPolyDataAlgorithm.h"
+
+#include <memory> // For std::unique_ptr
+
+namespace partaware
+{
+namespace vtk
+{
+class GraphCache;
+}
+}
+
+class PARTAWAREFILTERS_EXPORT vtkPartAwareMetricFilter : public vtkPolyDataAlgorithm
+{
+public:
+  vtkTypeMacro(vtkPartAwareMetricFilter, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * Weight of the geodesic graph (alpha). Range [0, 1]; default 0.01.
+   */
+  vtkSetClampMacro(Alpha, double, 0.0, 1.0);
+  vtkGetMacro(Alpha, double);
+  ///@}
+
+  ///@{
+  /**
+   * Weight of the angular graph (beta). Range [0, 1]; default 0.195.
+   */
+  vtkSetClampMacro(Beta, double, 0.0, 1.0);
+  vtkGetMacro(Beta, double);
+  ///@}
+
+  ///@{
+  /**
+   * Weight of the VSI graph (gamma). Range [0, 1]; default 0.795.
+   */
+  vtkSetClampMacro(Gamma, double, 0.0, 1.0);
+  vtkGetMacro(Gamma, double);
+  ///@}
+
+  ///@{
+  /**
+   * Weight of the SDF graph (delta, Fig. 7's SDF distance). Range [0, 1]; default 0.
+   */
+  vtkSetClampMacro(Delta, double, 0.0, 1.0);
+  vtkGetMacro(Delta, double);
+  ///@}
+
+  /**
+   * Set (Alpha, Beta, Gamma, Delta) at once.
+   */
+  void SetWeights(double alpha, double beta, double gamma, double delta = 0.0);
+
+  ///@{
+  /**
+   * The paper's settings and the surface-only baselines (partaware::MetricWeights::Preset):
+   * segmentation (0.01, 0.195, 0.795), registration (0.1, 0, 0.9), sampling (0.01, 0, 0.99),
+   * retrieval (0.02, 0, 0.98), geodesic (1, 0, 0), geodesic-angular (0.2, 0.8, 0), shape
+   * diameter (delta 1).
+   */
+  void SetWeightsToSegmentation();
+  void SetWeightsToRegistration();
+  void SetWeightsToSampling();
+  void SetWeightsToRetrieval();
+  void SetWeightsToGeodesic();
+  void SetWeightsToGeodesicAngular();
+  void SetWeightsToShapeDiameter();
+  /** By name ("segmentation", "registration", ...); false (and an error) for an unknown name. */
+  bool SetWeightsToPreset(const char* name);
+  ///@}
+
+  ///@{
+  /**
+   * Name of the input cell array of VSI reaches (m/2 components). Default
+   * "VolumetricShapeImage".
+   */
+  vtkSetStringMacro(VolumetricShapeImageArrayName);
+  vtkGetStringMacro(VolumetricShapeImageArrayName);
+  ///@}
+
+  ///@{
+  /**
+   * Name of the input cell array of shape diameters. Default "ShapeDiameter".
+   */
+  vtkSetStringMacro(ShapeDiameterArrayName);
+  vtkGetStringMacro(ShapeDiameterArrayName);
+  ///@}
+
+protected:
+  vtkPartAwareMetricFilter();
+  ~vtkPartAwareMetricFilter() override;
+
+  /// Brings the metric graph up to date for `input`; false after a vtkErrorMacro.
+  bool UpdateMetricGraph(vtkPolyData* input);
+  partaware::vtk::GraphCache& Graph();
+
+  double Alpha = 0.01;
+  double Beta = 0.195;
+  double Gamma = 0.795;
+  double Delta = 0.0;
+  char* VolumetricShapeImageArrayName = nullptr;
+  char* ShapeDiameterArrayName = nullptr;
+
+private:
+  vtkPartAwareMetricFilter(const vtkPartAwareMetricFilter&) = delete;
+  void operator=(const vtkPartAwareMetricFilter&) = delete;
+
+  std::unique_ptr<partaware::vtk::GraphCache> Cache;
+};
+
+#endif
