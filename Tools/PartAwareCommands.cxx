@@ -448,8 +448,9 @@ metric w = alpha*geodesic + beta*angular + gamma*VSI + delta*SDF (paper eq. 3; e
 normalised to [0,1] by its maximum). With gamma > 0 the reference points and volumetric shape
 images are computed first (ray casting); with delta > 0 the shape diameter.
 
-Required:
+Required (one of):
   --source F[,F...]   source face ids (0-based, in the mesh's face order)
+  --source-near X,Y,Z the face whose centroid is nearest to the point (X, Y, Z)
   --out FILE          output mesh with the cell and point array "PartAwareDistance"
                       (.vtp .vtk .ply .stl .off; .vtp keeps the arrays)
 Options:
@@ -462,7 +463,7 @@ Options:
   help += R"(  --quiet             no progress line
 Exit status: 0 success, 1 failure (unreadable mesh, bad source id, missing folder...), 2 usage.
 )";
-  std::set<std::string> valued = { "source", "out", "png", "size", "view", "up" };
+  std::set<std::string> valued = { "source", "source-near", "out", "png", "size", "view", "up" };
   AddMetricOptions(valued);
   Arguments args(argc, argv, 2, valued, { "help", "quiet" });
   if (args.Has("help"))
@@ -472,13 +473,21 @@ Exit status: 0 success, 1 failure (unreadable mesh, bad source id, missing folde
   }
   if (args.Positional().size() != 1)
     throw UsageError("distance takes exactly one MESH");
-  if (!args.Has("source"))
-    throw UsageError("--source is required");
+  if (args.Has("source") == args.Has("source-near"))
+    throw UsageError("give one of --source and --source-near");
   if (!args.Has("out"))
     throw UsageError("--out is required");
   const std::string meshPath = args.Positional()[0];
-  const std::vector<int> sources = args.GetIntList("source");
-  if (sources.empty())
+  std::vector<int> sources = args.GetIntList("source");
+  double near[3] = { 0, 0, 0 };
+  if (args.Has("source-near"))
+  {
+    char extra = 0;
+    if (std::sscanf(args.Get("source-near").c_str(), "%lf,%lf,%lf%c", &near[0], &near[1],
+          &near[2], &extra) != 3)
+      throw UsageError("--source-near needs X,Y,Z");
+  }
+  else if (sources.empty())
     throw UsageError("--source needs at least one face id");
   const MetricSettings metric = ParseMetricOptions(args);
   RenderOptions render = ParseRenderOptions(args);
@@ -487,6 +496,8 @@ Exit status: 0 success, 1 failure (unreadable mesh, bad source id, missing folde
     CheckOutputPath(args.Get("png"), meshPath);
 
   vtkSmartPointer<vtkPolyData> input = ReadMesh(meshPath);
+  if (args.Has("source-near"))
+    sources = { NearestFace(input, near) };
   PipelineMonitor monitor(args.Has("quiet"));
   MetricPipeline pipeline(input, metric, monitor);
   vtkNew<vtkPartAwareDistance> distance;

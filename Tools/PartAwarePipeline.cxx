@@ -5,6 +5,7 @@
 
 #include <vtkAlgorithmOutput.h>
 #include <vtkCellArray.h>
+#include <vtkMath.h>
 #include <vtkNew.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -32,8 +33,8 @@ std::string MetricOptionsHelp(const std::string& defaultMetric)
                         geodesic-angular           alpha 0.2   beta 0.8
                         sdf                        delta 1 (SDF distance, Fig. 7)
   --alpha A --beta B --gamma C --delta D
-                      explicit weights in [0,1] summing to 1 (given ones override the preset;
-                      when any is given, all four default to 0)
+                      explicit weights in [0,1] summing to 1, instead of --metric (the ones
+                      not given are 0)
   --threads N         OpenMP threads (default 0 = all cores; results do not depend on it)
   --backend B         ray casting: embree (default) or vtk (vtkStaticCellLocator)
   --rays N            reference-point rays per face (default 31)
@@ -187,6 +188,35 @@ vtkSmartPointer<vtkPolyData> FaceCentroids(vtkPolyData* mesh, const std::vector<
   out->SetPoints(pts);
   out->SetVerts(verts);
   return out;
+}
+
+int NearestFace(vtkPolyData* mesh, const double point[3])
+{
+  int best = -1;
+  double bestDistance = 0;
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  {
+    vtkIdType npts;
+    const vtkIdType* ids;
+    mesh->GetCellPoints(c, npts, ids);
+    if (npts == 0)
+      continue;
+    double centroid[3] = { 0, 0, 0 };
+    for (vtkIdType k = 0; k < npts; ++k)
+    {
+      double p[3];
+      mesh->GetPoint(ids[k], p);
+      for (int d = 0; d < 3; ++d)
+        centroid[d] += p[d] / npts;
+    }
+    const double d2 = vtkMath::Distance2BetweenPoints(centroid, point);
+    if (best < 0 || d2 < bestDistance)
+    {
+      best = static_cast<int>(c);
+      bestDistance = d2;
+    }
+  }
+  return best;
 }
 
 int ToTriangleMeshForInfo(vtkPolyData* pd, TriangleMesh& mesh)

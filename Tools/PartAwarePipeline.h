@@ -63,6 +63,9 @@ private:
 /// Points at the centroids of the given faces (for source dots in pictures).
 vtkSmartPointer<vtkPolyData> FaceCentroids(vtkPolyData* mesh, const std::vector<int>& faces);
 
+/// The cell whose centroid is nearest to `point` (-1 for a mesh without cells).
+int NearestFace(vtkPolyData* mesh, const double point[3]);
+
 /// The triangle mesh of `pd` for `info` (no validation, so broken meshes can be reported);
 /// returns the number of cells that were not triangles (triangulated).
 int ToTriangleMeshForInfo(vtkPolyData* pd, TriangleMesh& mesh);

@@ -33,9 +33,12 @@ struct ReferencePointParameters
   int numberOfRays = 31;
 
   /// Laplacian smoothing passes over the reference points, >= 0 (paper §4.2: "smoothed using
-  /// Laplacian smoothing"; the number is not given). 3 removes the ray-sampling noise without
-  /// visibly shrinking thin parts.
-  int smoothingIterations = 3;
+  /// Laplacian smoothing"; the number is not given). Chosen by the part-boundary contrast of the
+  /// resulting VSI weights on 8 PSB meshes (ROC AUC of edges between human segments against
+  /// edges inside segments, BenchMetric --contrast): 0 passes 0.831, 3: 0.848, 5: 0.851,
+  /// 10: 0.854, 20: 0.858 (angular weights: 0.754). 10 is near the plateau; more passes
+  /// keep gaining a little but start to pull the points of thin parts together.
+  int smoothingIterations = 10;
 
   /// Laplacian step lambda in [0, 1]: r <- (1 - lambda) r + lambda * mean(neighbours).
   double smoothingWeight = 0.5;
