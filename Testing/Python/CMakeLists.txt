@@ -10,3 +10,14 @@ function(partaware_add_python_test name)
 endfunction()
 
 partaware_add_python_test(TestPythonDistancePipeline)
+
+# The examples run as tests (in a scratch folder) and their outputs are checked.
+function(partaware_add_example_test name script)
+  add_test(NAME Python.Example.${name}
+    COMMAND ${PARTAWARE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/RunExample.py
+      ${PROJECT_SOURCE_DIR}/Examples/Python/${script} ${ARGN})
+  set_tests_properties(Python.Example.${name} PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${_pythonpath};PARTAWARE_DATA_DIR=${PARTAWARE_DATA_DIR}")
+endfunction()
+partaware_add_example_test(Distance part_aware_distance.py)
+partaware_add_example_test(Segmentation part_aware_segmentation.py)
