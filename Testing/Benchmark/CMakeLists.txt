@@ -10,3 +10,7 @@ endif()
 # Reference points + VSIs (helper "vsi"): timing, ray-count sensitivity, part-boundary contrast.
 add_executable(BenchMetric BenchMetric.cpp)
 target_link_libraries(BenchMetric PRIVATE partaware_core)
+
+# Segmentation scored on the Princeton Segmentation Benchmark subset (lead).
+add_executable(BenchSegmentation BenchSegmentation.cpp)
+target_link_libraries(BenchSegmentation PRIVATE partaware_core)

@@ -1,0 +1,344 @@
+// Segmentation on the Princeton Segmentation Benchmark subset: segments every mesh with the
+// benchmark's k (nseg-by-model.txt), scores it against every human segmentation with the
+// benchmark's metrics, and prints per-category and overall tables (markdown) for each
+// configuration, the per-category wins of the first configuration over the second, and a split
+// report (parameters chosen on the first two models of each category, scored on the other two,
+// and the reverse).
+//
+//   BenchSegmentation PSB_DIR [--configs C1;C2;...] [--models 1,2,...] [--csv FILE] [--split]
+//
+// A configuration is NAME=METHOD/ALPHA/BETA/GAMMA/SIGMA/LANDMARKS/REFINE, METHOD spectral|fuzzy,
+// REFINE 0|1. Without --configs: the part-aware metric (paper weights) and the tuned
+// geodesic-angular baseline (0.2, 0.8), spectral. The metric's ray casting runs once per mesh and
+// is shared by all configurations.
+#include "DualGraph.h"
+#include "FuzzySegmentation.h"
+#include "OffIO.h"
+#include "PartAwareMetric.h"
+#include "RayCaster.h"
+#include "ReferencePoints.h"
+#include "SegIO.h"
+#include "SegmentationEvaluation.h"
+#include "SpectralSegmentation.h"
+#include "VolumetricShapeImage.h"
+#include "VsiWeights.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+using namespace partaware;
+
+namespace
+{
+struct Config
+{
+  std::string name;
+  std::string method = "spectral";
+  MetricWeights weights;
+  double sigma = 1.0;
+  int landmarks = 300;
+  bool refine = true;
+};
+
+Config ParseConfig(const std::string& text)
+{
+  Config c;
+  const size_t eq = text.find('=');
+  if (eq == std::string::npos)
+    throw std::invalid_argument("config needs NAME=...: " + text);
+  c.name = text.substr(0, eq);
+  std::vector<std::string> f;
+  std::stringstream ss(text.substr(eq + 1));
+  std::string item;
+  while (std::getline(ss, item, '/'))
+    f.push_back(item);
+  if (f.size() != 7)
+    throw std::invalid_argument("config needs 7 fields: " + text);
+  c.method = f[0];
+  c.weights.geodesic = std::stod(f[1]);
+  c.weights.angular = std::stod(f[2]);
+  c.weights.vsi = std::stod(f[3]);
+  c.weights.sdf = 0;
+  c.sigma = std::stod(f[4]);
+  c.landmarks = std::stoi(f[5]);
+  c.refine = f[6] == "1";
+  const std::string invalid = c.weights.Validate();
+  if (!invalid.empty())
+    throw std::invalid_argument(c.name + ": " + invalid);
+  return c;
+}
+
+const char* kCategories[] = { "Human", "Cup", "Glasses", "Airplane", "Ant", "Chair", "Octopus",
+  "Table", "Teddy", "Hand", "Plier", "Fish", "Bird", "(none)", "Armadillo", "Bust", "Mech",
+  "Bearing", "Vase", "FourLeg" };
+
+struct Row
+{
+  int model;
+  std::string category;
+  SegmentationScores scores;
+  double seconds; // segmentation only
+  int parts;
+};
+
+double Now()
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+struct Mean
+{
+  double ri = 0, cd = 0, hd = 0, gce = 0, lce = 0, sec = 0;
+  int n = 0, ncd = 0;
+  void Add(const Row& r)
+  {
+    ri += r.scores.randIndexError;
+    hd += r.scores.hammingDistance;
+    gce += r.scores.globalConsistencyError;
+    lce += r.scores.localConsistencyError;
+    sec += r.seconds;
+    if (r.scores.hasCutDiscrepancy)
+    {
+      cd += r.scores.cutDiscrepancy;
+      ++ncd;
+    }
+    ++n;
+  }
+  double RI() const { return n ? ri / n : NAN; }
+};
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  if (argc < 2)
+  {
+    std::fprintf(stderr, "usage: %s PSB_DIR [--configs C1;C2] [--models 1,2] [--csv F] [--split]\n", argv[0]);
+    return 2;
+  }
+  const std::string psb = argv[1];
+  std::vector<Config> configs;
+  std::vector<int> models;
+  std::string csvPath;
+  bool split = false;
+  for (int i = 2; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    if (a == "--configs" && i + 1 < argc)
+    {
+      std::stringstream ss(argv[++i]);
+      std::string item;
+      while (std::getline(ss, item, ';'))
+        if (!item.empty())
+          configs.push_back(ParseConfig(item));
+    }
+    else if (a == "--models" && i + 1 < argc)
+    {
+      std::stringstream ss(argv[++i]);
+      std::string item;
+      while (std::getline(ss, item, ','))
+        models.push_back(std::stoi(item));
+    }
+    else if (a == "--csv" && i + 1 < argc)
+      csvPath = argv[++i];
+    else if (a == "--split")
+      split = true;
+    else
+    {
+      std::fprintf(stderr, "unknown argument %s\n", a.c_str());
+      return 2;
+    }
+  }
+  if (configs.empty())
+  {
+    configs.push_back(ParseConfig("part-aware=spectral/0.01/0.195/0.795/1/300/1"));
+    configs.push_back(ParseConfig("geodesic-angular=spectral/0.2/0.8/0/1/300/1"));
+  }
+  std::vector<int> nseg;
+  {
+    std::ifstream in(psb + "/nseg-by-model.txt");
+    int k;
+    while (in >> k)
+      nseg.push_back(k);
+  }
+  if (models.empty())
+  {
+    for (const auto& e : fs::directory_iterator(psb + "/off"))
+      if (e.path().extension() == ".off")
+        models.push_back(std::stoi(e.path().stem().string()));
+    std::sort(models.begin(), models.end());
+  }
+  std::map<std::string, std::vector<Row>> rows;
+  double metricSeconds = 0;
+  std::ofstream csv;
+  if (!csvPath.empty())
+  {
+    csv.open(csvPath);
+    csv << "config,model,category,parts,ri,cd,hd,gce,lce,seconds\n";
+  }
+  for (int model : models)
+  {
+    const std::string category = kCategories[(model - 1) / 20];
+    const std::string id = std::to_string(model);
+    const TriangleMesh mesh = TriangulatePolygons(ReadOffFile(psb + "/off/" + id + ".off")).mesh;
+    std::vector<std::vector<int>> references;
+    for (const auto& e : fs::directory_iterator(psb + "/seg/" + id))
+      if (e.path().extension() == ".seg")
+        references.push_back(ReadSegFile(e.path().string(), mesh.NumberOfFaces()));
+    const int k = nseg.at(model - 1);
+
+    const double t0 = Now();
+    const FaceGeometry geometry = ComputeFaceGeometry(mesh);
+    const DualGraph graph = BuildDualGraph(mesh);
+    EdgeWeightSet terms = SurfaceEdgeWeights(mesh, geometry, graph);
+    bool needVsi = false;
+    for (const Config& c : configs)
+      needVsi = needVsi || c.weights.vsi > 0;
+    if (needVsi)
+    {
+      const auto caster = CreateRayCaster("embree", mesh);
+      const ReferencePoints refs =
+        ComputeReferencePoints(mesh, geometry, graph, *caster, ReferencePointParameters());
+      const VolumetricShapeImages vsi = ComputeVolumetricShapeImages(
+        mesh, refs.points, *caster, VolumetricShapeImageParameters());
+      terms.vsi = NormalizeWeights(VsiWeights(vsi.reaches, graph));
+    }
+    const double metricTime = Now() - t0;
+    metricSeconds += metricTime;
+    for (const Config& c : configs)
+    {
+      const Eigen::VectorXd w = BlendEdgeWeights(terms, c.weights);
+      const double s0 = Now();
+      std::vector<int> labels;
+      int parts = 0;
+      if (c.method == "spectral")
+      {
+        SpectralSegmentationParameters p;
+        p.numberOfParts = k;
+        p.numberOfLandmarks = c.landmarks;
+        p.sigmaScale = c.sigma;
+        p.refineBoundaries = c.refine;
+        const SpectralSegmentationResult r = SpectralSegmentation(graph, geometry, w, p);
+        labels = r.labels;
+        parts = r.numberOfParts;
+      }
+      else
+      {
+        FuzzySegmentationParameters p;
+        p.numberOfParts = k;
+        p.numberOfLandmarks = c.landmarks;
+        const FuzzySegmentationResult r = FuzzySegmentation(graph, geometry, w, p);
+        labels = r.labels;
+        parts = r.numberOfParts;
+      }
+      const double seconds = Now() - s0 + (c.weights.vsi > 0 ? metricTime : 0.0);
+      Row row{ model, category, EvaluateAgainstReferences(mesh, labels, references), seconds, parts };
+      rows[c.name].push_back(row);
+      std::fprintf(stderr, "%-20s model %3d (%s, %d faces, k %d): parts %d, RI %.4f, %.2f s\n",
+        c.name.c_str(), model, category.c_str(), mesh.NumberOfFaces(), k, parts,
+        row.scores.randIndexError, seconds);
+      if (csv)
+        csv << c.name << "," << model << "," << category << "," << parts << ","
+            << row.scores.randIndexError << ","
+            << (row.scores.hasCutDiscrepancy ? row.scores.cutDiscrepancy : NAN) << ","
+            << row.scores.hammingDistance << "," << row.scores.globalConsistencyError << ","
+            << row.scores.localConsistencyError << "," << seconds << "\n";
+    }
+  }
+
+  // per category and overall
+  std::vector<std::string> categories;
+  for (int model : models)
+  {
+    const std::string c = kCategories[(model - 1) / 20];
+    if (std::find(categories.begin(), categories.end(), c) == categories.end())
+      categories.push_back(c);
+  }
+  for (const Config& c : configs)
+  {
+    std::printf("\n### %s (%s, alpha %.3g beta %.3g gamma %.3g, sigma %.3g, %d landmarks, refine %d)\n\n",
+      c.name.c_str(), c.method.c_str(), c.weights.geodesic, c.weights.angular, c.weights.vsi,
+      c.sigma, c.landmarks, c.refine ? 1 : 0);
+    std::printf("| category | models | RI | CD | HD | GCE | LCE | s/mesh |\n|---|---|---|---|---|---|---|---|\n");
+    Mean all;
+    for (const std::string& cat : categories)
+    {
+      Mean m;
+      for (const Row& r : rows[c.name])
+        if (r.category == cat)
+        {
+          m.Add(r);
+          all.Add(r);
+        }
+      std::printf("| %s | %d | %.3f | %.3f | %.3f | %.3f | %.3f | %.2f |\n", cat.c_str(), m.n,
+        m.RI(), m.ncd ? m.cd / m.ncd : NAN, m.hd / m.n, m.gce / m.n, m.lce / m.n, m.sec / m.n);
+    }
+    std::printf("| **all** | %d | **%.3f** | %.3f | %.3f | %.3f | %.3f | %.2f |\n", all.n, all.RI(),
+      all.ncd ? all.cd / all.ncd : NAN, all.hd / all.n, all.gce / all.n, all.lce / all.n,
+      all.sec / all.n);
+    int onePiece = 0;
+    for (const Row& r : rows[c.name])
+      onePiece += r.parts <= 1 ? 1 : 0;
+    std::printf("\nmeshes left in one piece: %d\n", onePiece);
+  }
+  if (configs.size() >= 2)
+  {
+    int wins = 0;
+    for (const std::string& cat : categories)
+    {
+      Mean a, b;
+      for (const Row& r : rows[configs[0].name])
+        if (r.category == cat)
+          a.Add(r);
+      for (const Row& r : rows[configs[1].name])
+        if (r.category == cat)
+          b.Add(r);
+      wins += a.RI() < b.RI() ? 1 : 0;
+    }
+    std::printf("\n%s has the lower RI in %d of %zu categories against %s\n",
+      configs[0].name.c_str(), wins, categories.size(), configs[1].name.c_str());
+  }
+  if (split)
+  {
+    // rank of a model inside its category: 0..3 in this subset
+    auto half = [](int model) { return ((model - 1) % 20) < 2 ? 0 : 1; };
+    std::printf("\n### Split: choose the configuration on one half, score on the other\n\n");
+    std::printf("| family | tuned on | chosen | RI on tuning half | RI on held-out half |\n|---|---|---|---|---|\n");
+    for (const std::string family : { "part-aware", "geodesic-angular" })
+      for (int tune = 0; tune < 2; ++tune)
+      {
+        std::string best;
+        double bestRI = 1e9, heldOut = NAN;
+        for (const Config& c : configs)
+        {
+          if (c.name.rfind(family, 0) != 0)
+            continue;
+          Mean t, h;
+          for (const Row& r : rows[c.name])
+            (half(r.model) == tune ? t : h).Add(r);
+          if (t.RI() < bestRI)
+          {
+            bestRI = t.RI();
+            best = c.name;
+            heldOut = h.RI();
+          }
+        }
+        if (!best.empty())
+          std::printf("| %s | %s | %s | %.3f | %.3f |\n", family.c_str(),
+            tune == 0 ? "models 1-2 of each category" : "models 3-4 of each category",
+            best.c_str(), bestRI, heldOut);
+      }
+  }
+  std::printf("\nmetric (reference points + VSIs + weights), total: %.1f s over %zu meshes\n",
+    metricSeconds, models.size());
+  return 0;
+}
