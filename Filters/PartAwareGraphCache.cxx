@@ -45,6 +45,10 @@ bool GraphCache::Update(vtkPolyData* input, const MetricWeights& weights,
       this->InputTime = input->GetMTime();
     }
     warning = this->Mesh.warning;
+    if (!this->Mesh.qualityWarning.empty())
+    {
+      warning += (warning.empty() ? "" : "; ") + this->Mesh.qualityWarning;
+    }
     if (this->Components > 1)
     {
       std::ostringstream msg;

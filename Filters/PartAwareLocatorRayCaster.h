@@ -1,5 +1,6 @@
 // Private glue (not wrapped): the VTK ray-casting backend, a partaware::RayCaster over
-// vtkStaticCellLocator. Always available (no Embree needed); about 20-40x slower than Embree.
+// vtkStaticCellLocator. Always available (no Embree needed); 23-40x slower than Embree per core
+// (70K-190K rays/s on PSB 1/281/284, Testing/Benchmark/BenchRayCasting.cpp).
 #pragma once
 
 #include "PartAwareFiltersModule.h" // PARTAWAREFILTERS_EXPORT
@@ -34,8 +35,8 @@ namespace partaware
  *   which the ray has left the mesh's bounding sphere around the box centre); RayHit::distance is
  *   the ray parameter t (the distance for a unit direction), like the Embree backend.
  * - ignoreFace: when the locator returns it, the ray is cast again from just past the hit
- *   (t + 1e-9 diagonal / |d|, at most 4 times); a different face at exactly the same t (a ray
- *   through an edge of ignoreFace) may then be skipped as well.
+ *   (t + 2e-9 diagonal / |d|, the step growing 4x per attempt, at most 5 casts); a different
+ *   face at exactly the same t (a ray through an edge of ignoreFace) may then be skipped too.
  * - Triangle tolerance: 1e-9 x the bounding-box diagonal (absolute), so a ray through a shared
  *   edge cannot slip between two triangles by rounding.
  */

@@ -1,5 +1,7 @@
 #include "PartAwareMeshAdapter.h"
 
+#include "MeshCheck.h"
+
 #include <vtkAlgorithm.h>
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
@@ -96,7 +98,28 @@ bool ToTriangleMesh(vtkPolyData* input, TriangulatedInput& result, std::string& 
   }
   result.polyData = pd;
   error = ValidateMesh(result.mesh);
-  return error.empty();
+  if (!error.empty())
+  {
+    return false;
+  }
+  const MeshReport report = CheckMesh(result.mesh);
+  std::ostringstream q;
+  auto add = [&q](const std::string& text) { q << (q.tellp() > 0 ? "; " : "") << text; };
+  if (report.boundaryEdges > 0)
+    add("the mesh is open (" + std::to_string(report.boundaryEdges) +
+      " boundary edges): rays that leave through the holes are ignored");
+  if (report.nonManifoldEdges > 0)
+    add(std::to_string(report.nonManifoldEdges) +
+      " non-manifold edges (shared by more than two faces): all their faces are joined");
+  if (report.degenerateFaces > 0)
+    add(std::to_string(report.degenerateFaces) + " degenerate (zero-area or collapsed) faces");
+  if (report.duplicateFaces > 0)
+    add(std::to_string(report.duplicateFaces) + " duplicate faces");
+  if (report.inconsistentEdges > 0)
+    add(std::to_string(report.inconsistentEdges) +
+      " inconsistently oriented edges (normals must point outwards consistently)");
+  result.qualityWarning = q.str();
+  return true;
 }
 
 std::function<bool(double)> MakeProgressCallback(vtkAlgorithm* algorithm, double base, double span)

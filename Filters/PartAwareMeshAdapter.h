@@ -26,10 +26,14 @@ struct TriangulatedInput
 {
   vtkSmartPointer<vtkPolyData> polyData;
   TriangleMesh mesh;
-  std::string warning;
+  std::string warning;        ///< set when the input had to be triangulated
+  std::string qualityWarning; ///< open, non-manifold, degenerate, duplicate or mis-oriented faces
 };
 
-/// Converts the input. Returns false and sets `error` when the input has no triangles or has
+/// Converts the input and checks it (partaware::CheckMesh): `qualityWarning` lists what the
+/// algorithms tolerate but the user should know (boundary edges: rays through the holes are
+/// ignored; non-manifold edges; zero-area, collapsed or duplicate faces; inconsistent
+/// orientation; several components are reported by the metric filters). Returns false and sets `error` when the input has no triangles or has
 /// NaN/inf coordinates.
 bool ToTriangleMesh(vtkPolyData* input, TriangulatedInput& result, std::string& error);
 

@@ -10,7 +10,8 @@
  * each term linearly normalised to [0, 1] by dividing by its maximum (partaware::NormalizeWeights),
  * and the names of the input arrays the VSI and SDF terms are read from. The weights lie in
  * [0, 1] and must sum to 1 (checked at update time); the default is the paper's segmentation
- * setting (0.01, 0.195, 0.795, 0). The terms:
+ * setting (0.01, 0.195, 0.795, 0). Out-of-range weights are not clamped: the update fails with
+ * an error naming the weight, so a wrong blend never passes silently. The terms:
  * - geodesic(e) = |c_i - m_e| + |c_j - m_e| (face centroids, shared-edge midpoint; §3);
  * - angular(e)  = acos(n_i . n_j) / pi on concave edges, 0 on convex ones (§3);
  * - vsi(e)      = the VSI difference of the two faces (§4.3, see partaware::VsiWeights) from the
@@ -48,33 +49,33 @@ public:
 
   ///@{
   /**
-   * Weight of the geodesic graph (alpha). Range [0, 1]; default 0.01.
+   * Weight of the geodesic graph (alpha). Range [0, 1] (checked at update); default 0.01.
    */
-  vtkSetClampMacro(Alpha, double, 0.0, 1.0);
+  vtkSetMacro(Alpha, double);
   vtkGetMacro(Alpha, double);
   ///@}
 
   ///@{
   /**
-   * Weight of the angular graph (beta). Range [0, 1]; default 0.195.
+   * Weight of the angular graph (beta). Range [0, 1] (checked at update); default 0.195.
    */
-  vtkSetClampMacro(Beta, double, 0.0, 1.0);
+  vtkSetMacro(Beta, double);
   vtkGetMacro(Beta, double);
   ///@}
 
   ///@{
   /**
-   * Weight of the VSI graph (gamma). Range [0, 1]; default 0.795.
+   * Weight of the VSI graph (gamma). Range [0, 1] (checked at update); default 0.795.
    */
-  vtkSetClampMacro(Gamma, double, 0.0, 1.0);
+  vtkSetMacro(Gamma, double);
   vtkGetMacro(Gamma, double);
   ///@}
 
   ///@{
   /**
-   * Weight of the SDF graph (delta, Fig. 7's SDF distance). Range [0, 1]; default 0.
+   * Weight of the SDF graph (delta, Fig. 7's SDF distance). Range [0, 1] (checked at update); default 0.
    */
-  vtkSetClampMacro(Delta, double, 0.0, 1.0);
+  vtkSetMacro(Delta, double);
   vtkGetMacro(Delta, double);
   ///@}
 

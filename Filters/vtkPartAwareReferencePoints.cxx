@@ -56,6 +56,10 @@ int vtkPartAwareReferencePoints::RequestData(
   {
     vtkWarningMacro(<< mesh.warning);
   }
+  if (!mesh.qualityWarning.empty())
+  {
+    vtkWarningMacro(<< mesh.qualityWarning);
+  }
   partaware::ReferencePoints result;
   try
   {

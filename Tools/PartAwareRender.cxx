@@ -116,7 +116,8 @@ vtkSmartPointer<vtkPolyData> LabelBoundaries(vtkPolyData* mesh, vtkDataArray* la
   return lines;
 }
 
-void AddPanel(vtkRenderer* renderer, const RenderPanel& panel, const RenderOptions& options)
+void AddPanel(vtkRenderer* renderer, const RenderPanel& panel, const RenderOptions& options,
+  const LookupOverride& lutOverride)
 {
   vtkPolyData* mesh = panel.mesh;
   if (!mesh)
@@ -169,7 +170,7 @@ void AddPanel(vtkRenderer* renderer, const RenderPanel& panel, const RenderOptio
       range[1] = range[0] + 1;
     }
     vtkNew<vtkLookupTable> lut;
-    lut->SetHueRange(0.6667, 0.0); // blue (small) -> red (large), linear in hue
+    lut->SetHueRange(lutOverride.hueStart, lutOverride.hueEnd); // blue (small) -> red (large)
     lut->SetSaturationRange(1, 1);
     lut->SetValueRange(1, 1);
     lut->SetNumberOfTableValues(256);
@@ -292,8 +293,8 @@ void AddPanel(vtkRenderer* renderer, const RenderPanel& panel, const RenderOptio
 
 } // namespace
 
-void RenderToPng(
-  const std::vector<RenderPanel>& panels, const RenderOptions& options, const std::string& path)
+vtkSmartPointer<vtkRenderWindow> BuildRenderWindow(
+  const std::vector<RenderPanel>& panels, const RenderOptions& options, const LookupOverride& lut)
 {
   if (panels.empty())
   {
@@ -324,7 +325,7 @@ void RenderToPng(
     throw std::runtime_error("unknown up axis '" + options.up + "' (known: x, y, z)");
   }
 
-  vtkNew<vtkRenderWindow> window;
+  auto window = vtkSmartPointer<vtkRenderWindow>::New();
   window->SetOffScreenRendering(1);
   window->SetMultiSamples(0);
   const int n = static_cast<int>(panels.size());
@@ -355,10 +356,17 @@ void RenderToPng(
     renderer->SetViewport(static_cast<double>(i) / n, 0, static_cast<double>(i + 1) / n, 1);
     renderer->SetBackground(1, 1, 1);
     renderer->SetActiveCamera(camera);
-    AddPanel(renderer, panels[i], options);
+    AddPanel(renderer, panels[i], options, lut);
     window->AddRenderer(renderer);
   }
   window->Render();
+  return window;
+}
+
+void RenderToPng(
+  const std::vector<RenderPanel>& panels, const RenderOptions& options, const std::string& path)
+{
+  vtkSmartPointer<vtkRenderWindow> window = BuildRenderWindow(panels, options);
   vtkNew<vtkWindowToImageFilter> grab;
   grab->SetInput(window);
   grab->ReadFrontBufferOff();

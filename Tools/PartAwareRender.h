@@ -19,6 +19,7 @@
 #include <vector>
 
 class vtkPolyData;
+class vtkRenderWindow;
 
 namespace partaware
 {
@@ -50,6 +51,19 @@ struct RenderOptions
   std::string up = "y"; ///< view-up axis: x, y or z (the bundled T and snake are z-up)
   bool surfaceOpacityForPoints = false; ///< draw the surface translucent so inner dots show
 };
+
+/// The hue ramp of scalar fields; only tests change it (to show that an image test catches a
+/// wrong colour map).
+struct LookupOverride
+{
+  double hueStart = 0.6667; ///< blue, for the smallest value
+  double hueEnd = 0.0;      ///< red, for the largest
+};
+
+/// The off-screen render window with the panels side by side, rendered once (for image tests:
+/// hand it to vtkTesting). Needs an X display.
+vtkSmartPointer<vtkRenderWindow> BuildRenderWindow(const std::vector<RenderPanel>& panels,
+  const RenderOptions& options, const LookupOverride& lut = LookupOverride());
 
 /// Renders the panels side by side into a PNG at `path` (written to a temporary file, then
 /// renamed). Needs an X display (run under xvfb-run -a where there is none). Throws

@@ -118,9 +118,18 @@ TEST(PartAwareDistance, BadParametersAndMissingArraysAreErrors)
     g->Update();
     EXPECT_TRUE(events.HasError());
   }
-  EXPECT_FALSE(f->SetWeightsToPreset("no-such-metric"));
-  f->SetAlpha(-3); // clamped by the Set macro
-  EXPECT_EQ(f->GetAlpha(), 0.0);
+  {
+    EventCatcher events(f);
+    EXPECT_FALSE(f->SetWeightsToPreset("no-such-metric"));
+    EXPECT_TRUE(events.HasError());
+  }
+  {
+    // out-of-range weights are an error at update time, never clamped into a valid blend
+    f->SetWeights(1.5, -0.5, 0.0, 0.0);
+    EventCatcher events(f);
+    f->Update();
+    EXPECT_NE(events.errors.find("outside [0, 1]"), std::string::npos) << events.errors;
+  }
 }
 
 TEST(PartAwareDistance, DisconnectedComponentsAreUnreachable)

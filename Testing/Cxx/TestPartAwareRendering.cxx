@@ -1,0 +1,149 @@
+// Regression image tests: the pictures the tool and the examples make (distance field with
+// iso-contours, segmentation with boundaries, reference points), compared with baselines in
+// Testing/Data/Baseline by vtkTesting (fixed camera and size, multisampling off). A deliberately
+// wrong colour map must fail the comparison, which shows the test can fail.
+//
+// Missing baselines are written when PARTAWARE_UPDATE_BASELINES=1 (then the test fails once, so
+// a new baseline is never accepted silently).
+#include "PartAwareIO.h"
+#include "PartAwareRender.h"
+
+#include "vtkPartAwareDistance.h"
+#include "vtkPartAwareReferencePoints.h"
+#include "vtkPartAwareSegmentation.h"
+
+#include <vtkNew.h>
+#include <vtkPNGWriter.h>
+#include <vtkPolyData.h>
+#include <vtkRenderWindow.h>
+#include <vtkTesting.h>
+#include <vtkWindowToImageFilter.h>
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+namespace fs = std::filesystem;
+using namespace partaware::tool;
+
+namespace
+{
+const std::string kBaselines = PARTAWARE_BASELINE_DIR;
+
+vtkSmartPointer<vtkPolyData> TShape()
+{
+  return ReadMesh(std::string(PARTAWARE_DATA_DIR) + "/t_shape.off");
+}
+
+RenderOptions Options()
+{
+  RenderOptions o;
+  o.width = 300;
+  o.height = 300;
+  o.view = "-y";
+  o.up = "z";
+  return o;
+}
+
+/// vtkTesting's verdict for the window against Baseline/<name>.png.
+int Compare(vtkRenderWindow* window, const std::string& name, double threshold = 10.0)
+{
+  const std::string baseline = kBaselines + "/" + name + ".png";
+  if (!fs::exists(baseline))
+  {
+    if (std::getenv("PARTAWARE_UPDATE_BASELINES"))
+    {
+      fs::create_directories(kBaselines);
+      vtkNew<vtkWindowToImageFilter> grab;
+      grab->SetInput(window);
+      grab->ReadFrontBufferOff();
+      vtkNew<vtkPNGWriter> w;
+      w->SetInputConnection(grab->GetOutputPort());
+      w->SetFileName(baseline.c_str());
+      w->Write();
+      ADD_FAILURE() << "wrote the missing baseline " << baseline << "; check it and rerun";
+    }
+    else
+    {
+      ADD_FAILURE() << "missing baseline " << baseline
+                    << " (set PARTAWARE_UPDATE_BASELINES=1 to write it)";
+    }
+    return vtkTesting::FAILED;
+  }
+  vtkNew<vtkTesting> testing;
+  testing->AddArgument("-V");
+  testing->AddArgument(baseline.c_str());
+  testing->AddArgument("-T");
+  testing->AddArgument(fs::temp_directory_path().c_str());
+  testing->SetRenderWindow(window);
+  return testing->RegressionTest(threshold);
+}
+
+RenderPanel DistancePanel()
+{
+  vtkNew<vtkPartAwareDistance> distance;
+  distance->SetInputData(TShape());
+  distance->SetWeightsToGeodesicAngular();
+  distance->SetSourceFace(48); // low on the post's front (see dev.sh demo)
+  distance->Update();
+  RenderPanel p;
+  p.mesh = distance->GetOutput();
+  p.mode = RenderPanel::Mode::ScalarField;
+  p.arrayName = "PartAwareDistance";
+  return p;
+}
+} // namespace
+
+TEST(PartAwareRendering, DistanceFieldWithIsoContours)
+{
+  auto window = BuildRenderWindow({ DistancePanel() }, Options());
+  EXPECT_EQ(Compare(window, "TestPartAwareRendering_Distance"), vtkTesting::PASSED);
+}
+
+TEST(PartAwareRendering, AWrongColourMapFails)
+{
+  LookupOverride reversed;
+  reversed.hueStart = 0.0; // red for small values: the paper's convention reversed
+  reversed.hueEnd = 0.6667;
+  auto window = BuildRenderWindow({ DistancePanel() }, Options(), reversed);
+  const std::string baseline = kBaselines + "/TestPartAwareRendering_Distance.png";
+  ASSERT_TRUE(fs::exists(baseline));
+  vtkNew<vtkTesting> testing;
+  testing->AddArgument("-V");
+  testing->AddArgument(baseline.c_str());
+  testing->AddArgument("-T");
+  testing->AddArgument(fs::temp_directory_path().c_str());
+  testing->SetRenderWindow(window);
+  EXPECT_EQ(testing->RegressionTest(10.0), vtkTesting::FAILED);
+}
+
+TEST(PartAwareRendering, SegmentationWithBoundaries)
+{
+  vtkNew<vtkPartAwareSegmentation> seg;
+  seg->SetInputData(TShape());
+  seg->SetWeightsToGeodesicAngular();
+  seg->SetNumberOfParts(2);
+  seg->Update();
+  ASSERT_EQ(seg->GetNumberOfPartsFound(), 2);
+  RenderPanel p;
+  p.mesh = seg->GetOutput();
+  p.mode = RenderPanel::Mode::Labels;
+  p.arrayName = "PartId";
+  auto window = BuildRenderWindow({ p }, Options());
+  EXPECT_EQ(Compare(window, "TestPartAwareRendering_Segmentation"), vtkTesting::PASSED);
+}
+
+TEST(PartAwareRendering, ReferencePoints)
+{
+  vtkNew<vtkPartAwareReferencePoints> refs;
+  refs->SetInputData(TShape());
+  refs->Update();
+  RenderPanel p;
+  p.mesh = refs->GetOutput(0);
+  p.points = refs->GetOutput(1);
+  RenderOptions o = Options();
+  o.surfaceOpacityForPoints = true;
+  auto window = BuildRenderWindow({ p }, o);
+  EXPECT_EQ(Compare(window, "TestPartAwareRendering_ReferencePoints"), vtkTesting::PASSED);
+}
