@@ -14,3 +14,10 @@ target_link_libraries(BenchMetric PRIVATE partaware_core)
 # Segmentation scored on the Princeton Segmentation Benchmark subset (lead).
 add_executable(BenchSegmentation BenchSegmentation.cpp)
 target_link_libraries(BenchSegmentation PRIVATE partaware_core)
+
+# PartAware's SDF against CGAL's sdf_values, when CGAL is installed (libcgal-dev).
+find_package(CGAL QUIET)
+if(CGAL_FOUND)
+  add_executable(BenchShapeDiameter BenchShapeDiameter.cpp)
+  target_link_libraries(BenchShapeDiameter PRIVATE partaware_core CGAL::CGAL)
+endif()
