@@ -15,8 +15,8 @@ namespace vtk
 {
 
 bool GraphCache::Update(vtkPolyData* input, const MetricWeights& weights,
-  const std::string& vsiArrayName, const std::string& sdfArrayName, std::string& error,
-  std::string& warning)
+  const std::string& vsiArrayName, const std::string& sdfArrayName, int vsiWeighting,
+  std::string& error, std::string& warning)
 {
   error.clear();
   warning.clear();
@@ -59,7 +59,8 @@ bool GraphCache::Update(vtkPolyData* input, const MetricWeights& weights,
     vtkPolyData* mesh = this->Mesh.polyData;
     const Eigen::Index nf = this->Mesh.mesh.NumberOfFaces();
 
-    if (weights.vsi > 0 && (!this->HasVsi || this->VsiName != vsiArrayName))
+    if (weights.vsi > 0 &&
+      (!this->HasVsi || this->VsiName != vsiArrayName || this->VsiWeighting != vsiWeighting))
     {
       Eigen::MatrixXd reaches;
       if (!FromDataArray(mesh->GetCellData()->GetArray(vsiArrayName.c_str()), nf, reaches))
@@ -71,7 +72,11 @@ bool GraphCache::Update(vtkPolyData* input, const MetricWeights& weights,
           "to 0";
         return false;
       }
-      this->Weights.vsi = NormalizeWeights(VsiWeights(reaches.cast<float>(), this->Dual));
+      VsiWeightParameters vp;
+      vp.fit = vsiWeighting == 1 ? VsiGaussianFit::Global
+                                 : (vsiWeighting == 2 ? VsiGaussianFit::None : VsiGaussianFit::PerEdge);
+      this->Weights.vsi = NormalizeWeights(VsiWeights(reaches.cast<float>(), this->Dual, vp));
+      this->VsiWeighting = vsiWeighting;
       this->HasVsi = true;
       this->VsiName = vsiArrayName;
       this->HasBlend = false;

@@ -30,7 +30,7 @@ public:
   /// `error` set (invalid mesh, invalid weights, a missing VSI/SDF array); `warning` receives a
   /// note for the caller to emit (triangulation, several components), possibly empty.
   bool Update(vtkPolyData* input, const MetricWeights& weights, const std::string& vsiArrayName,
-    const std::string& sdfArrayName, std::string& error, std::string& warning);
+    const std::string& sdfArrayName, int vsiWeighting, std::string& error, std::string& warning);
 
   const TriangulatedInput& Input() const { return this->Mesh; }
   const FaceGeometry& Geometry() const { return this->Faces; }
@@ -50,6 +50,7 @@ private:
   int Components = 0;
   std::string VsiName, SdfName;
   bool HasVsi = false, HasSdf = false;
+  int VsiWeighting = 0;
   MetricWeights BlendKey;
   bool HasBlend = false;
   Eigen::VectorXd Blended;

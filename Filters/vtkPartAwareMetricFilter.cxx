@@ -72,7 +72,7 @@ bool vtkPartAwareMetricFilter::UpdateMetricGraph(vtkPolyData* input)
   weights.sdf = this->Delta;
   std::string error, warning;
   if (!this->Cache->Update(input, weights, this->VolumetricShapeImageArrayName,
-        this->ShapeDiameterArrayName, error, warning))
+        this->ShapeDiameterArrayName, this->VsiWeighting, error, warning))
   {
     vtkErrorMacro(<< error);
     return false;
@@ -91,6 +91,7 @@ void vtkPartAwareMetricFilter::PrintSelf(ostream& os, vtkIndent indent)
      << indent << "Beta: " << this->Beta << "\n"
      << indent << "Gamma: " << this->Gamma << "\n"
      << indent << "Delta: " << this->Delta << "\n"
+     << indent << "VsiWeighting: " << this->VsiWeighting << "\n"
      << indent << "VolumetricShapeImageArrayName: "
      << (this->VolumetricShapeImageArrayName ? this->VolumetricShapeImageArrayName : "") << "\n"
      << indent << "ShapeDiameterArrayName: "

@@ -119,6 +119,20 @@ public:
   vtkGetStringMacro(ShapeDiameterArrayName);
   ///@}
 
+  ///@{
+  /**
+   * How the VSI difference of a dual edge weights its direction pairs (paper §4.3, see
+   * partaware::VsiWeights): 0 = a Gaussian fitted to the edge's own squared reach differences,
+   * outliers above mean + 2 sigma dropped (default, the paper's reading); 1 = one Gaussian fitted
+   * to all edges; 2 = no weighting (plain mean).
+   */
+  vtkSetClampMacro(VsiWeighting, int, 0, 2);
+  vtkGetMacro(VsiWeighting, int);
+  void SetVsiWeightingToPerEdge() { this->SetVsiWeighting(0); }
+  void SetVsiWeightingToGlobal() { this->SetVsiWeighting(1); }
+  void SetVsiWeightingToNone() { this->SetVsiWeighting(2); }
+  ///@}
+
 protected:
   vtkPartAwareMetricFilter();
   ~vtkPartAwareMetricFilter() override;
@@ -131,6 +145,7 @@ protected:
   double Beta = 0.195;
   double Gamma = 0.795;
   double Delta = 0.0;
+  int VsiWeighting = 0;
   char* VolumetricShapeImageArrayName = nullptr;
   char* ShapeDiameterArrayName = nullptr;
 

@@ -79,6 +79,7 @@ int vtkPartAwareReferencePoints::RequestData(
     p.smoothingIterations = this->SmoothingIterations;
     p.smoothingWeight = this->SmoothingWeight;
     p.euclideanNeighbours = this->EuclideanNeighbours;
+    p.euclideanRadius = this->EuclideanRadius;
     p.keepVisible = this->KeepVisible;
     p.numberOfThreads = this->NumberOfThreads;
     result = partaware::ComputeReferencePoints(mesh.mesh, geometry, graph, *caster, p,
@@ -159,6 +160,7 @@ void vtkPartAwareReferencePoints::PrintSelf(ostream& os, vtkIndent indent)
      << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n"
      << indent << "SmoothingWeight: " << this->SmoothingWeight << "\n"
      << indent << "EuclideanNeighbours: " << this->EuclideanNeighbours << "\n"
+     << indent << "EuclideanRadius: " << this->EuclideanRadius << "\n"
      << indent << "KeepVisible: " << this->KeepVisible << "\n"
      << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n"
      << indent << "RayCastingBackend: " << partaware::vtk::BackendName(this->RayCastingBackend)

@@ -7,8 +7,8 @@
  * d_i = min_k |l_k| / cos(theta_k) (Shapira et al.'s SDF as used by Liu et al.), and the reference
  * point r_i = c_i - d_i/2 n_i, the centre of the inscribed sphere touching c_i, lies near the
  * medial sheet. The points are then Laplacian-smoothed (SmoothingIterations passes of weight
- * SmoothingWeight) over a graph joining adjacent faces and the EuclideanNeighbours nearest
- * reference points. Rays that miss are ignored, so open meshes work; faces whose rays all miss
+ * SmoothingWeight) over a graph joining adjacent faces and, optionally, the EuclideanNeighbours
+ * nearest reference points. Rays that miss are ignored, so open meshes work; faces whose rays all miss
  * are flagged and get the median diameter of their neighbours. See partaware::ReferencePointParameters
  * for every detail and choice.
  *
@@ -62,9 +62,11 @@ public:
 
   ///@{
   /**
-   * Laplacian smoothing passes. Range [0, 100]; default 3.
+   * Laplacian smoothing passes. Range [0, 1000]; default 20 (the paper gives no number; 20
+   * separated human part boundaries best on the benchmark, see
+   * partaware::ReferencePointParameters).
    */
-  vtkSetClampMacro(SmoothingIterations, int, 0, 100);
+  vtkSetClampMacro(SmoothingIterations, int, 0, 1000);
   vtkGetMacro(SmoothingIterations, int);
   ///@}
 
@@ -78,11 +80,22 @@ public:
 
   ///@{
   /**
-   * Nearest reference points joined to each face's smoothing neighbourhood. Range [0, 64];
-   * default 8.
+   * Nearest reference points joined to each face's smoothing neighbourhood (the paper's "close
+   * Euclidean neighbours"). Range [0, 64]; default 0: measured on the benchmark, joining them
+   * mixes the reference points of different parts where the parts meet (see
+   * partaware::ReferencePointParameters).
    */
   vtkSetClampMacro(EuclideanNeighbours, int, 0, 64);
   vtkGetMacro(EuclideanNeighbours, int);
+  ///@}
+
+  ///@{
+  /**
+   * With EuclideanNeighbours > 0: only neighbours closer than EuclideanRadius x d_i are joined;
+   * 0 = no limit. Range [0, 100]; default 0.
+   */
+  vtkSetClampMacro(EuclideanRadius, double, 0.0, 100.0);
+  vtkGetMacro(EuclideanRadius, double);
   ///@}
 
   ///@{
@@ -138,9 +151,10 @@ protected:
 
   double ConeOpeningAngle = 80.0;
   int NumberOfRays = 31;
-  int SmoothingIterations = 3;
+  int SmoothingIterations = 20;
   double SmoothingWeight = 0.5;
-  int EuclideanNeighbours = 8;
+  int EuclideanNeighbours = 0;
+  double EuclideanRadius = 0.0;
   bool KeepVisible = true;
   int NumberOfThreads = 0;
   int RayCastingBackend = 0;

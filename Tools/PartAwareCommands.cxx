@@ -560,8 +560,8 @@ Options:
   --size WxH, --view V, --up A  picture size and camera (see `partaware render --help`)
   --rays N            rays per face (default 31, range 1..1000)
   --cone DEG          full cone opening angle in degrees (default 80, range 1..179)
-  --smoothing N       Laplacian smoothing passes (default 3, range 0..100)
-  --neighbours K      Euclidean neighbours joined for smoothing (default 8, range 0..64)
+  --smoothing N       Laplacian smoothing passes (default 20, range 0..1000)
+  --neighbours K      Euclidean neighbours joined for smoothing (default 0, range 0..64)
   --threads N         OpenMP threads (default 0 = all cores)
   --backend B         ray casting: embree (default) or vtk (vtkStaticCellLocator)
   --quiet             no progress line
@@ -592,8 +592,8 @@ Options:
   refs->SetInputData(input);
   refs->SetNumberOfRays(args.GetInt("rays", 31, 1, 1000));
   refs->SetConeOpeningAngle(args.GetDouble("cone", 80, 1, 179));
-  refs->SetSmoothingIterations(args.GetInt("smoothing", 3, 0, 100));
-  refs->SetEuclideanNeighbours(args.GetInt("neighbours", 8, 0, 64));
+  refs->SetSmoothingIterations(args.GetInt("smoothing", 20, 0, 1000));
+  refs->SetEuclideanNeighbours(args.GetInt("neighbours", 0, 0, 64));
   refs->SetNumberOfThreads(args.GetInt("threads", 0, 0, 1024));
   refs->SetRayCastingBackend(ParseBackend(args.Get("backend", "embree")));
   monitor.Watch(refs, "reference points");

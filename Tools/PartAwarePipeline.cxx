@@ -38,7 +38,7 @@ std::string MetricOptionsHelp(const std::string& defaultMetric)
   --threads N         OpenMP threads (default 0 = all cores; results do not depend on it)
   --backend B         ray casting: embree (default) or vtk (vtkStaticCellLocator)
   --rays N            reference-point rays per face (default 31)
-  --smoothing N       reference-point smoothing passes (default 3)
+  --smoothing N       reference-point smoothing passes (default 20)
   --directions M      VSI ray directions, even (default 100)
   --vsi-subset S      ray-cast VSIs for one reference point per grid cell of size S (fraction of
                       the bounding-box diagonal) and interpolate the rest (default 0 = all)
@@ -91,7 +91,7 @@ MetricSettings ParseMetricOptions(const Arguments& args, const std::string& defa
   s.threads = args.GetInt("threads", 0, 0, 1024);
   s.backend = ParseBackend(args.Get("backend", "embree"));
   s.rays = args.GetInt("rays", 31, 1, 1000);
-  s.smoothing = args.GetInt("smoothing", 3, 0, 100);
+  s.smoothing = args.GetInt("smoothing", 20, 0, 1000);
   s.directions = args.GetInt("directions", 100, 2, 2000);
   if (s.directions % 2)
     throw UsageError("--directions must be even (antipodal pairs)");

@@ -33,7 +33,7 @@ struct MetricSettings
   int threads = 0;
   int backend = 0;
   int rays = 31;
-  int smoothing = 3;
+  int smoothing = 20;
   int directions = 100;
   double subset = 0.0;
 };

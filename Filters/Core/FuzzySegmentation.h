@@ -26,8 +26,14 @@ struct FuzzySegmentationParameters
   /// candidates costs s Dijkstra runs instead of one per iteration and candidate, and places
   /// each representative to within about one landmark spacing of the true minimiser.
   int numberOfLandmarks = 300;
-  /// representative updates (KT03 iterate until the representatives stop moving)
-  int maxIterations = 20;
+  /// Representative updates of KT03 §4.2 (rep_j ← argmin Σ_f P_f(j) d(f, rep)), until the
+  /// representatives stop moving or this many rounds ran. Default 0: on the 76 PSB models with
+  /// the part-aware metric the updates raised the Rand Index error from 0.159 (max-min
+  /// representatives kept) to 0.290 (and to 0.184 with hard memberships). With 1/d memberships
+  /// every face, also those of other parts, pulls a representative, so it drifts from the
+  /// part's extremity towards the part boundaries (on a dumbbell both representatives end on
+  /// the neck creases), and the memberships then vary around the boundary instead of across it.
+  int maxIterations = 0;
   /// A face is crisp when p1 / (p1 + p2) > 0.5 + epsilon with p1 >= p2 its two largest
   /// memberships, else fuzzy between its two most probable parts. For k = 2 this is KT03's
   /// rule P > 0.5 + ε; normalising by the two largest keeps it meaningful for k > 2, where
@@ -74,8 +80,9 @@ struct FuzzySegmentationResult
 ///    (the first representative is the candidate farthest from it), so that k = 2 gives two
 ///    mutually far faces as in KT03's binary case and a shape with a central neck (dumbbell) is
 ///    not given a representative in the neck;
-/// 2. iterate: memberships P_f(j) ∝ 1 / d(f, rep_j); rep_j ← the candidate minimising
-///    Σ_f P_f(j) d(f, rep) (KT03 §4.2), until the representatives stop changing;
+/// 2. memberships P_f(j) ∝ 1 / d(f, rep_j) (KT03 §4.2); with maxIterations > 0, KT03's
+///    update rep_j ← the candidate minimising Σ_f P_f(j) d(f, rep) is iterated until the
+///    representatives stop changing (off by default, see maxIterations);
 /// 3. faces with p1 / (p1 + p2) > 0.5 + ε are crisp, the others form the fuzzy region;
 /// 4. the fuzzy region is split by minimum cuts with BoundaryCutCapacities()
 ///    (RefineBoundariesByMinCut, KT03 §4.3);

@@ -203,6 +203,12 @@ private:
   EmbreeErrorLog Errors; // address must stay fixed: Embree holds a pointer to it
   /// Per face: unit normal (x, y, z) and plane offset n . a, in double (refineDistances only).
   std::vector<std::array<double, 4>> Planes;
+  /// Hits closer than this are refined in double (0 when refineDistances is off): 1% of the
+  /// largest |coordinate| M. Embree's t carries an absolute error of about FLT_EPSILON * M from
+  /// the float vertices, so farther hits are already within ~1.2e-5 relative, and the refinement
+  /// (a random access into Planes, ~15% of the ray time on 50K faces when done for every hit)
+  /// is paid only by the few short hits.
+  float RefineBelow = 0.0f;
   RTCDevice Device = nullptr;
   RTCScene Scene = nullptr;
 };
@@ -217,7 +223,8 @@ EmbreeRayCaster::EmbreeRayCaster(
     throw std::invalid_argument("Embree ray caster: " + invalid);
   }
 
-  Device = rtcNewDevice(Parameters.deviceConfig.empty() ? nullptr : Parameters.deviceConfig.c_str());
+  Device =
+    rtcNewDevice(Parameters.deviceConfig.empty() ? nullptr : Parameters.deviceConfig.c_str());
   if (!Device)
   {
     throw std::runtime_error(std::string("Embree: rtcNewDevice(\"") + Parameters.deviceConfig +
@@ -249,7 +256,8 @@ EmbreeRayCaster::EmbreeRayCaster(
     auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geometry,
       RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), static_cast<size_t>(nv)));
     auto* indices = static_cast<unsigned int*>(rtcSetNewGeometryBuffer(geometry,
-      RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned int), static_cast<size_t>(nf)));
+      RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned int),
+      static_cast<size_t>(nf)));
     if (!vertices || !indices)
     {
       ThrowIfError("allocating the geometry buffers");
@@ -288,6 +296,7 @@ EmbreeRayCaster::EmbreeRayCaster(
         n = length > 0.0 ? Eigen::Vector3d(n / length) : Eigen::Vector3d::Zero();
         Planes[f] = { n.x(), n.y(), n.z(), n.dot(a) };
       }
+      RefineBelow = static_cast<float>(0.01 * mesh.vertices.cwiseAbs().maxCoeff());
     }
     rtcCommitGeometry(geometry);
     rtcAttachGeometry(Scene, geometry); // geometry id 0
@@ -335,15 +344,14 @@ void EmbreeRayCaster::Finish(const Ray& ray, unsigned int primID, float t, RayHi
 {
   if (Parameters.selfHit == EmbreeSelfHitPolicy::Recast && ray.ignoreFace >= 0)
   {
-    // Re-cast from just past the ignored face. Embree accepts hits with tnear < t, and its
-    // intersection of one ray with one triangle is deterministic, so moving tnear to the next
-    // float above t skips exactly that face. The step grows in case a later attempt lands on the
-    // same face again (it cannot for a planar triangle; the guard only bounds the loop).
+    // Re-cast from just past the ignored face. Embree accepts hits with tnear <= t and its
+    // intersection of one ray with one triangle is deterministic, so moving tnear above t skips
+    // exactly that face. The first re-cast starts at the next float above t, but at least at
+    // FLT_MIN: a self-hit at t = -0 is common, and a denormal tnear would be flushed back to 0
+    // by the FTZ/DAZ mode set in Intersect(). The step then grows, in case a later attempt lands
+    // on the same face again (it cannot for a planar triangle; the guard only bounds the loop).
     // Consequence: a different face at *exactly* the same t (the ray through a shared edge of
     // ignoreFace) is skipped too; the Filter policy does not have this edge case.
-    // The first re-cast starts at the next float above t but at least at FLT_MIN: Embree accepts
-    // t == tnear (a self-hit at t = -0 is common), and a denormal tnear would be flushed to 0 by
-    // the FTZ/DAZ mode set in Intersect().
     float step = std::numeric_limits<float>::min();
     for (int attempt = 0; attempt < 4 && primID == static_cast<unsigned int>(ray.ignoreFace);
          ++attempt)
@@ -370,7 +378,7 @@ void EmbreeRayCaster::Finish(const Ray& ray, unsigned int primID, float t, RayHi
   }
   else
   {
-    hit.distance = Parameters.refineDistances ? RefinedDistance(ray, primID, t) : t;
+    hit.distance = t < RefineBelow ? RefinedDistance(ray, primID, t) : t;
     hit.face = static_cast<int>(primID);
   }
 }
@@ -388,7 +396,8 @@ float EmbreeRayCaster::RefinedDistance(const Ray& ray, unsigned int primID, floa
     return t;
   }
   const double no = plane[0] * ray.origin[0] + plane[1] * ray.origin[1] + plane[2] * ray.origin[2];
-  return static_cast<float>((plane[3] - no) / nd);
+  // Embree found the hit inside [tNear, tFar]; keep the refined value there too.
+  return std::min(std::max(static_cast<float>((plane[3] - no) / nd), ray.tNear), ray.tFar);
 }
 
 void EmbreeRayCaster::IntersectSingle(const Ray* rays, RayHit* hits, std::size_t count) const
@@ -406,7 +415,8 @@ void EmbreeRayCaster::IntersectSingle(const Ray* rays, RayHit* hits, std::size_t
     RTCRayHit rh;
     FillRay(rays[i], rh);
     rtcIntersect1(Scene, rays[i].ignoreFace >= 0 ? &filtered : &context, &rh);
-    Finish(rays[i], rh.hit.geomID == RTC_INVALID_GEOMETRY_ID ? RTC_INVALID_GEOMETRY_ID : rh.hit.primID,
+    Finish(rays[i],
+      rh.hit.geomID == RTC_INVALID_GEOMETRY_ID ? RTC_INVALID_GEOMETRY_ID : rh.hit.primID,
       rh.ray.tfar, hits[i]);
   }
 }

@@ -61,7 +61,7 @@ enum class EmbreeQueryMode
   Packet4,  ///< rtcIntersect4 on consecutive groups of 4 rays
   Packet8,  ///< rtcIntersect8 on consecutive groups of 8 rays
   Packet16, ///< rtcIntersect16 on consecutive groups of 16 rays
-  Stream    ///< rtcIntersect1M on the whole batch (Embree regroups the rays itself)
+  Stream    ///< rtcIntersect1M on chunks of 64 rays (Embree regroups the rays itself)
 };
 
 /// How the Embree backend keeps Ray::ignoreFace out of the results.
@@ -76,20 +76,29 @@ enum class EmbreeSelfHitPolicy
   Filter
 };
 
-/// Options of the Embree backend. The defaults are the fastest combination measured on the
-/// SDF-cone and VSI workloads (Testing/Benchmark/BenchRayCasting.cpp).
+/// Options of the Embree backend. The defaults are the fastest watertight combination measured
+/// on the SDF-cone and VSI workloads (Testing/Benchmark/BenchRayCasting.cpp, PSB 1/281/284):
+/// single rays beat 4/8/16-wide packets and rtcIntersect1M streams by 20-115% on both workloads
+/// (the VSI directions diverge, and the 30 cone rays of a face are not coherent enough), and
+/// Filter beats Recast by ~20% on SDF rays (half of them see their own face at t ~ 0 when
+/// tNear = 0) at equal VSI speed.
 struct EmbreeRayCasterParameters
 {
   EmbreeQueryMode mode = EmbreeQueryMode::Single;
   EmbreeSelfHitPolicy selfHit = EmbreeSelfHitPolicy::Filter;
-  /// RTC_SCENE_FLAG_ROBUST: robust traversal that avoids rays slipping through shared edges of
-  /// neighbouring triangles. A ray leaking out of a closed mesh ruins an SDF or VSI sample, so it
-  /// is on by default.
+  /// RTC_SCENE_FLAG_ROBUST: watertight triangle tests (Embree's triangle4v/Pluecker kernels) and
+  /// conservative box tests, so no ray slips between triangles sharing an edge or vertex. Off,
+  /// Embree uses faster Moeller tests and a spatial-split BVH: ~20% more rays/s but a ~5x slower
+  /// build (52 ms instead of 10 ms on 50K faces), and rays leak: 30 of 642 rays aimed
+  /// at the vertices of an icosphere (95 with packets), 1 VSI ray per million on PSB 281 with
+  /// packets. A leaked ray ruins an SDF or VSI sample, so it is on by default.
   bool robust = true;
-  /// Recompute the distance of every hit in double precision against the plane of the hit face
-  /// (from the double-precision mesh). Embree's own t carries the rounding of the vertices to
-  /// float (~1e-7 x the coordinates, absolute), which dominates for very short hits; refined,
-  /// the distance is exact for the (float) ray, as a double-precision backend would give.
+  /// Recompute short hits in double precision against the plane of the hit face (from the
+  /// double-precision mesh). Embree's own t carries the rounding of the vertices to float, an
+  /// absolute error of ~1e-7 x the largest coordinate M, which dominates for short hits (an SDF
+  /// ray across a thin part or a fold: 0.3% off at t = 2e-6 on PSB 284). Hits closer than
+  /// 0.01 M are refined, so every distance is within ~1.2e-5 relative of the double-precision
+  /// answer for the (float) ray, at almost no cost (only short hits pay).
   bool refineDistances = true;
   /// Extra rtcNewDevice configuration string (e.g. "threads=2"); empty for Embree's defaults.
   std::string deviceConfig;

@@ -5,7 +5,9 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <numeric>
 #include <queue>
@@ -23,8 +25,9 @@ constexpr double kPi = 3.14159265358979323846;
 /// Faces per unit of parallel work: 64 faces x 31 rays = ~2000 rays per Intersect() call, large
 /// enough for the backend to batch and small enough to balance two threads.
 constexpr int kFacesPerChunk = 64;
-/// Progress is reported (from the calling thread) between this many blocks of chunks.
-constexpr int kProgressBlocks = 32;
+/// Progress is reported (from the calling thread) between this many blocks of chunks (each
+/// block ends with an OpenMP barrier, so not many more).
+constexpr int kProgressBlocks = 16;
 
 int ThreadCount(int requested)
 {
@@ -33,9 +36,8 @@ int ThreadCount(int requested)
 
 void CheckParameters(const ReferencePointParameters& p)
 {
-  auto fail = [](const std::string& what) {
-    throw std::invalid_argument("ComputeReferencePoints: " + what);
-  };
+  auto fail = [](const std::string& what)
+  { throw std::invalid_argument("ComputeReferencePoints: " + what); };
   if (!(p.coneOpeningAngleDegrees > 0.0 && p.coneOpeningAngleDegrees < 180.0))
   {
     fail("coneOpeningAngleDegrees must lie in (0, 180), got " +
@@ -56,6 +58,10 @@ void CheckParameters(const ReferencePointParameters& p)
   if (p.euclideanNeighbours < 0)
   {
     fail("euclideanNeighbours must be >= 0, got " + std::to_string(p.euclideanNeighbours));
+  }
+  if (!(p.euclideanRadius >= 0.0) || !std::isfinite(p.euclideanRadius))
+  {
+    fail("euclideanRadius must be finite and >= 0, got " + std::to_string(p.euclideanRadius));
   }
   if (!(p.relativeRayOffset > 0.0 && p.relativeRayOffset < 0.1))
   {
@@ -92,11 +98,33 @@ void ParallelChunks(int count, int chunkSize, int threads, const ProgressCallbac
   {
     const int first = static_cast<int>(static_cast<long long>(chunks) * block / blocks);
     const int last = static_cast<int>(static_cast<long long>(chunks) * (block + 1) / blocks);
+    // An exception must not leave an OpenMP region: keep the first one, rethrow it here.
+    std::exception_ptr error;
+    std::atomic<bool> failed(false);
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
     for (int chunk = first; chunk < last; ++chunk)
     {
-      const int begin = chunk * chunkSize;
-      body(begin, std::min(count, begin + chunkSize));
+      if (failed.load(std::memory_order_relaxed))
+      {
+        continue;
+      }
+      try
+      {
+        const int begin = chunk * chunkSize;
+        body(begin, std::min(count, begin + chunkSize));
+      }
+      catch (...)
+      {
+#pragma omp critical(partaware_reference_points_error)
+        if (!failed.exchange(true))
+        {
+          error = std::current_exception();
+        }
+      }
+    }
+    if (error)
+    {
+      std::rethrow_exception(error);
     }
     ReportProgress(
       progress, progressBegin + (progressEnd - progressBegin) * (block + 1) / double(blocks));
@@ -120,10 +148,20 @@ public:
       Nodes.reserve(2 * Order.size() / kLeafSize + 2);
       Build(0, static_cast<int>(Order.size()));
     }
+    // Leaf points stored contiguously in tree order (cache-friendly scans).
+    Sorted.resize(Order.size(), 3);
+    for (std::size_t i = 0; i < Order.size(); ++i)
+    {
+      Sorted.row(i) = Data.row(Order[i]);
+    }
   }
 
+  /// The data indices in tree order: spatially coherent, a good order to run queries in.
+  const std::vector<int>& TreeOrder() const { return Order; }
+
   /// The k nearest data rows to q, nearest first, ties by lower index, skipping row `skip`.
-  void Query(const Eigen::Vector3d& q, int k, int skip, std::vector<std::pair<double, int>>& best) const
+  void Query(
+    const Eigen::Vector3d& q, int k, int skip, std::vector<std::pair<double, int>>& best) const
   {
     best.clear();
     if (Nodes.empty() || k <= 0)
@@ -137,8 +175,8 @@ private:
   static constexpr int kLeafSize = 8;
   struct Node
   {
-    int begin, end;     // range in Order
-    int left = -1;      // child nodes (-1 for a leaf)
+    int begin, end; // range in Order
+    int left = -1;  // child nodes (-1 for a leaf)
     int right = -1;
     int axis = 0;
     double split = 0.0; // points of `left` have coordinate <= split, `right` >= split
@@ -164,7 +202,8 @@ private:
     const int mid = begin + (end - begin) / 2;
     // Deterministic median: order by (coordinate, index).
     std::nth_element(Order.begin() + begin, Order.begin() + mid, Order.begin() + end,
-      [&](int a, int b) {
+      [&](int a, int b)
+      {
         const double ca = Data(a, axis), cb = Data(b, axis);
         return ca < cb || (ca == cb && a < b);
       });
@@ -198,7 +237,7 @@ private:
           continue;
         }
         const std::pair<double, int> candidate(
-          (Data.row(index).transpose() - q).squaredNorm(), index);
+          (Sorted.row(i).transpose() - q).squaredNorm(), index);
         if (static_cast<int>(best.size()) < k || Better(candidate, best.back()))
         {
           auto at = std::upper_bound(best.begin(), best.end(), candidate, Better);
@@ -225,6 +264,7 @@ private:
   const Points& Data;
   std::vector<int> Order;
   std::vector<Node> Nodes;
+  Points Sorted;
 };
 
 // ---- steps of ComputeReferencePoints -----------------------------------------------------------
@@ -278,7 +318,8 @@ std::vector<std::uint8_t> FillMissingDiameters(
       diameters[fv.first] = fv.second;
       unknown[fv.first] = 0;
     }
-    pending.erase(std::remove_if(pending.begin(), pending.end(), [&](int f) { return !unknown[f]; }),
+    pending.erase(
+      std::remove_if(pending.begin(), pending.end(), [&](int f) { return !unknown[f]; }),
       pending.end());
   }
   return unknown;
@@ -287,8 +328,8 @@ std::vector<std::uint8_t> FillMissingDiameters(
 /// CSR neighbourhood used for smoothing: dual-graph neighbours plus the k nearest raw points,
 /// without duplicates, faces in `excluded` neither smoothed nor used as neighbours.
 void SmoothingGraph(const DualGraph& graph, const Points& rawPoints,
-  const std::vector<std::uint8_t>& excluded, int k, int threads, std::vector<int>& offsets,
-  std::vector<int>& neighbours)
+  const Eigen::VectorXd& diameters, const std::vector<std::uint8_t>& excluded, int k, double radius,
+  int threads, std::vector<int>& offsets, std::vector<int>& neighbours)
 {
   const int faces = graph.numberOfFaces;
   std::vector<int> used;
@@ -324,9 +365,11 @@ void SmoothingGraph(const DualGraph& graph, const Points& rawPoints,
         list.push_back(g);
       }
     }
+    const double limit = radius * diameters[f];
     for (int j = 0; j < knn.cols(); ++j)
     {
-      if (knn(i, j) >= 0)
+      if (knn(i, j) >= 0 &&
+        (radius <= 0.0 || (rawPoints.row(used[knn(i, j)]) - rawPoints.row(f)).norm() <= limit))
       {
         list.push_back(used[knn(i, j)]);
       }
@@ -427,13 +470,17 @@ Eigen::Matrix<int, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> NearestNeigh
   }
   const KdTree tree(data);
   const int threads = ThreadCount(numberOfThreads);
+  const bool sameRows = queries.rows() == data.rows();
 #pragma omp parallel num_threads(threads)
   {
     std::vector<std::pair<double, int>> best;
     best.reserve(k + 1);
 #pragma omp for schedule(static)
-    for (int q = 0; q < static_cast<int>(queries.rows()); ++q)
+    for (int i = 0; i < static_cast<int>(queries.rows()); ++i)
     {
+      // With queries == data (same row count), visiting them in tree order keeps consecutive
+      // queries close in space; each result row depends on its query only.
+      const int q = sameRows ? tree.TreeOrder()[i] : i;
       tree.Query(queries.row(q).transpose(), k, skipSameIndex ? q : -1, best);
       for (std::size_t j = 0; j < best.size(); ++j)
       {
@@ -484,10 +531,11 @@ ReferencePoints ComputeReferencePoints(const TriangleMesh& mesh, const FaceGeome
   ReportProgress(progress, 0.0);
   {
     ParallelChunks(faces, kFacesPerChunk, threads, progress, 0.0, castShare,
-      [&](int begin, int end) {
+      [&](int begin, int end)
+      {
         thread_local std::vector<Ray> rays;
         thread_local std::vector<RayHit> hits;
-        thread_local std::vector<std::pair<int, int>> rayOf; // (face, cone ray)
+        thread_local std::vector<std::pair<int, int>> rayOf;             // (face, cone ray)
         thread_local std::vector<std::array<Eigen::Vector3d, 3>> frames; // (b1, b2, n)
         rays.clear();
         rayOf.clear();
@@ -560,8 +608,8 @@ ReferencePoints ComputeReferencePoints(const TriangleMesh& mesh, const FaceGeome
   const std::vector<std::uint8_t> unknown = FillMissingDiameters(graph, missed, result.diameters);
 
   // 3. Raw reference points r_i = c_i - 0.5 d_i n_i.
-  result.rawPoints = geometry.centroids - 0.5 * (geometry.normals.array().colwise() *
-                                                  result.diameters.array()).matrix();
+  result.rawPoints = geometry.centroids -
+    0.5 * (geometry.normals.array().colwise() * result.diameters.array()).matrix();
 
   // 4. Laplacian smoothing over dual-graph + Euclidean neighbours (Jacobi passes: every point
   //    moves from the previous pass's positions, so the face order does not matter).
@@ -569,13 +617,15 @@ ReferencePoints ComputeReferencePoints(const TriangleMesh& mesh, const FaceGeome
   if (smooth)
   {
     std::vector<int> offsets, neighbours;
-    SmoothingGraph(graph, result.rawPoints, unknown, parameters.euclideanNeighbours, threads,
-      offsets, neighbours);
+    SmoothingGraph(graph, result.rawPoints, result.diameters, unknown,
+      parameters.euclideanNeighbours, parameters.euclideanRadius, threads, offsets, neighbours);
     Points next = result.points;
     const double lambda = parameters.smoothingWeight;
+    // A pass costs ~#F * 4 multiply-adds: not worth a barrier per pass on small meshes.
+    const bool parallelPasses = faces >= 200000;
     for (int iteration = 0; iteration < parameters.smoothingIterations; ++iteration)
     {
-#pragma omp parallel for schedule(static) num_threads(threads)
+#pragma omp parallel for schedule(static) num_threads(threads) if (parallelPasses)
       for (int f = 0; f < faces; ++f)
       {
         const int count = offsets[f + 1] - offsets[f];
@@ -602,7 +652,8 @@ ReferencePoints ComputeReferencePoints(const TriangleMesh& mesh, const FaceGeome
   {
     std::vector<std::uint8_t> clamped(faces, 0);
     ParallelChunks(faces, 4 * kFacesPerChunk, threads, progress, castShare + 0.05, 1.0,
-      [&](int begin, int end) {
+      [&](int begin, int end)
+      {
         thread_local std::vector<Ray> rays;
         thread_local std::vector<RayHit> hits;
         thread_local std::vector<int> rayFace;
@@ -652,7 +703,8 @@ ReferencePoints ComputeReferencePoints(const TriangleMesh& mesh, const FaceGeome
           if (hit.face >= 0 && std::isfinite(hit.distance) && hit.distance < rayLength[r])
           {
             const int f = rayFace[r];
-            const Eigen::Vector3d u(rays[r].direction[0], rays[r].direction[1], rays[r].direction[2]);
+            const Eigen::Vector3d u(
+              rays[r].direction[0], rays[r].direction[1], rays[r].direction[2]);
             result.points.row(f) =
               geometry.centroids.row(f) + 0.5 * hit.distance * u.normalized().transpose();
             clamped[f] = 1;

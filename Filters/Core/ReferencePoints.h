@@ -28,17 +28,25 @@ struct ReferencePointParameters
   /// remainder), so ray spacing is about the same along and across rings; ring j is rotated by
   /// half a step against ring j-1. Default 31 = 1 + 5 + 10 + 15 (Shapira et al. use 30). The
   /// SDF is a minimum, which is decided by the outer rings, so rings (rather than a spiral) keep
-  /// it isotropic. In our measurements on PSB meshes 121 rays change the diameter by a median
-  /// of < 0.5 % (see the report of TestReferencePoints / BenchMetric).
+  /// it isotropic. Measured against 121 rays (BenchMetric --sensitivity, PSB 1, 121, 284): the
+  /// diameters change by a median of 0.5-0.9 % (90th percentile 1.7-3.3 %) with 31 rays,
+  /// 0.8-1.4 % (2.5-5 %) with 19 and 3-5 % (10-15 %) with 7; the part-boundary contrast of the
+  /// VSI weights (see smoothingIterations; 10 passes, k = 8) is the same for 19, 31 and 61
+  /// rays (0.855, 0.854, 0.855; with k = 0: 0.884 for 19, 0.885 for 31). 19 rays would save
+  /// 40 % of this stage; 31 keeps the SDF itself (SdfWeights) closer to converged.
   int numberOfRays = 31;
 
   /// Laplacian smoothing passes over the reference points, >= 0 (paper §4.2: "smoothed using
-  /// Laplacian smoothing"; the number is not given). Chosen by the part-boundary contrast of the
-  /// resulting VSI weights on 8 PSB meshes (ROC AUC of edges between human segments against
-  /// edges inside segments, BenchMetric --contrast): 0 passes 0.831, 3: 0.848, 5: 0.851,
-  /// 10: 0.854, 20: 0.858 (angular weights: 0.754). 10 is near the plateau; more passes
-  /// keep gaining a little but start to pull the points of thin parts together.
-  int smoothingIterations = 10;
+  /// Laplacian smoothing"; the number is not given). Chosen, with euclideanNeighbours, by the
+  /// part-boundary contrast of the resulting VSI weights: the ROC AUC of the weights of dual
+  /// edges between the segments of the first human segmentation against edges inside segments
+  /// (BenchMetric --contrast; angular weights score 0.754). With no Euclidean neighbours, on PSB
+  /// 1 21 81 121 181 201 281 381: 5 passes 0.872, 10: 0.885, 20: 0.892, 40: 0.900, 80: 0.901;
+  /// on the held-out PSB 2 22 82 122 182 202 282 382: 10: 0.901, 20: 0.909. 20 is where the
+  /// gain flattens while the mean boundary/inside weight ratio is still high (it falls beyond,
+  /// e.g. PSB 121: 21 at 20 passes, 16 at 40, 12 at 80). Passes are counted in dual-graph
+  /// steps, so the smoothing radius shrinks on denser meshes.
+  int smoothingIterations = 20;
 
   /// Laplacian step lambda in [0, 1]: r <- (1 - lambda) r + lambda * mean(neighbours).
   double smoothingWeight = 0.5;
@@ -46,10 +54,20 @@ struct ReferencePointParameters
   /// Number k >= 0 of nearest raw reference points (Euclidean, excluding the point itself)
   /// added to the smoothing neighbourhood of each face, besides its dual-graph neighbours. The
   /// paper joins reference points that are "close Euclidean neighbors" without saying how
-  /// close; k nearest adapts to the mesh density where a radius would not. Their purpose: the
-  /// faces on the two sides of a thin part have close reference points but are far apart on
-  /// the surface, and smoothing them together collapses the two noisy sheets onto one.
-  int euclideanNeighbours = 8;
+  /// close; their purpose is to smooth the reference points of the two sides of a thin part
+  /// together. Measured (same contrast as above, 10 passes): k = 0: 0.885, k = 8: 0.854,
+  /// k = 16: 0.847, k = 8 limited to 0.1 d_i: 0.865; on the held-out set 20 passes with
+  /// k = 0 give 0.909 against 0.866 for 3 passes with k = 8. Euclidean neighbours mix the
+  /// reference points of different parts where their medial sheets meet (at every junction),
+  /// which blurs exactly the VSI change the metric looks for. Default 0, i.e. off; set k > 0
+  /// (and optionally euclideanRadius) for the paper's neighbourhood graph. (On the synthetic T
+  /// shape of TestVsiWeights k = 8 does better, 4.1 against 2.7 boundary/inside ratio at 10
+  /// passes: its box parts have no neighbouring parts to mix with.)
+  int euclideanNeighbours = 0;
+
+  /// Radius limit of the Euclidean neighbours as a fraction of the face's diameter d_i (>= 0;
+  /// 0 = no limit): of the k nearest, only those within euclideanRadius * d_i are used.
+  double euclideanRadius = 0.0;
 
   /// After smoothing, a reference point r_i that is not visible from its face (the segment from
   /// the centroid c_i to r_i crosses the surface at distance t < |r_i - c_i|, or r_i lies on the

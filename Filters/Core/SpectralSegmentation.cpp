@@ -69,16 +69,22 @@ double Uniform01(std::mt19937_64& rng)
 }
 
 /// Pseudo-inverse square root (power = -0.5) or pseudo-inverse (power = -1) of a symmetric
-/// matrix; eigenvalues below 1e-10 of the largest (and negative ones) are dropped.
+/// matrix, keeping only the eigenvalues above max(1e-10 λ_max, |λ_min|). A Gaussian of graph
+/// distances is not positive definite: on PSB meshes A has ~100 of 300 eigenvalues below zero,
+/// down to −2 % of λ_max. Positive eigenvalues smaller than the most negative one are as much
+/// noise as signal, and inverting them made the Nyström eigenvalues of N exceed 1 (up to 10 at
+/// σ = 0.15 mean distance); dropping them keeps N's spectrum in [−1, 1].
 Eigen::MatrixXd SymmetricPseudoInversePower(const Eigen::MatrixXd& m, double power)
 {
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(m);
   const Eigen::VectorXd& values = eig.eigenvalues();
   const double largest = values.size() > 0 ? values.maxCoeff() : 0.0;
+  const double smallest = values.size() > 0 ? values.minCoeff() : 0.0;
+  const double cutoff = std::max(1e-10 * largest, -smallest);
   Eigen::VectorXd scaled = Eigen::VectorXd::Zero(values.size());
   for (int i = 0; i < values.size(); ++i)
   {
-    if (largest > 0.0 && values(i) > 1e-10 * largest)
+    if (largest > 0.0 && values(i) > cutoff)
     {
       scaled(i) = std::pow(values(i), power);
     }
@@ -495,113 +501,16 @@ LandmarkDistances ComputeLandmarkDistances(const DualGraph& graph, const Eigen::
   return result;
 }
 
-SpectralEmbedding ComputeSpectralEmbedding(const LandmarkDistances& landmarkDistances,
-  const SpectralSegmentationParameters& params, int m)
+namespace
 {
-  const EigenSequentialScope sequentialEigen;
-  const std::vector<int>& landmarks = landmarkDistances.landmarks;
-  const int s = static_cast<int>(landmarks.size());
-  const int nf = static_cast<int>(landmarkDistances.distances.cols());
-  if (s < 1 || landmarkDistances.distances.rows() != s)
-  {
-    throw std::invalid_argument("ComputeSpectralEmbedding: no landmark distances");
-  }
-  const int threads = ThreadCount(params.numberOfThreads);
-  SpectralEmbedding out;
-  m = std::max(1, std::min(m, s));
 
-  const double mean = MeanFiniteDistance(landmarkDistances.distances, threads);
-  out.sigma = params.sigmaScale * (mean > 0.0 ? mean : 1.0);
-  LandmarkDistanceMatrix c = landmarkDistances.distances; // becomes the affinity, s x #F
-  ApplyKernel(c, params.kernel, out.sigma, threads);
-
-  if (s == nf)
-  {
-    // Exact: every face is a landmark, in id order, so c is the full affinity matrix W.
-    out.exact = true;
-    const Eigen::VectorXd d = c.rowwise().sum();
-    const Eigen::VectorXd isd = d.array().rsqrt();
-    const Eigen::MatrixXd n = isd.asDiagonal() * Eigen::MatrixXd(c) * isd.asDiagonal();
-    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(0.5 * (n + n.transpose()));
-    out.eigenvalues = eig.eigenvalues().tail(m).reverse();
-    out.vectors = eig.eigenvectors().rightCols(m).rowwise().reverse();
-    return out;
-  }
-
-  // Nyström, one-shot (Fowlkes et al. 2004). A = W(landmarks, landmarks).
-  Eigen::MatrixXd a(s, s);
-  for (int i = 0; i < s; ++i)
-  {
-    for (int j = 0; j < s; ++j)
-    {
-      a(i, j) = c(i, landmarks[j]);
-    }
-  }
-  a = 0.5 * (a + a.transpose());
-
-  // Approximate degrees d = Cᵀ A⁺ (C 1).
-  Eigen::VectorXd rowSums(s);
-  for (int i = 0; i < s; ++i)
-  {
-    rowSums(i) = c.row(i).sum();
-  }
-  const Eigen::VectorXd x = SymmetricPseudoInversePower(a, -1.0) * rowSums;
-  Eigen::VectorXd degree(nf);
-  const int tile = 1024;
-  const int nTiles = (nf + tile - 1) / tile;
-#pragma omp parallel for schedule(static) num_threads(threads)
-  for (int t = 0; t < nTiles; ++t)
-  {
-    const int f0 = t * tile, f1 = std::min(nf, f0 + tile);
-    for (int f = f0; f < f1; ++f)
-    {
-      double sum = 0.0, sampled = 0.0;
-      for (int l = 0; l < s; ++l)
-      {
-        sum += c(l, f) * x(l);
-        sampled += c(l, f);
-      }
-      degree(f) = sum > 0.0 ? sum : -(sampled * nf / s); // negative: marks a fallback
-    }
-  }
-  for (int f = 0; f < nf; ++f)
-  {
-    if (degree(f) <= 0.0)
-    {
-      ++out.degreeFallbacks;
-      degree(f) = -degree(f);
-    }
-  }
-  Eigen::VectorXd isd(nf);
-  for (int f = 0; f < nf; ++f)
-  {
-    isd(f) = degree(f) > 0.0 ? 1.0 / std::sqrt(degree(f)) : 0.0;
-  }
-
-  // C̃ = D_L^{-1/2} C D^{-1/2}, Ã = C̃(:, landmarks).
-#pragma omp parallel for schedule(static) num_threads(threads)
-  for (int l = 0; l < s; ++l)
-  {
-    const double il = isd(landmarks[l]);
-    for (int f = 0; f < nf; ++f)
-    {
-      c(l, f) *= il * isd(f);
-    }
-  }
-  Eigen::MatrixXd an(s, s);
-  for (int i = 0; i < s; ++i)
-  {
-    for (int j = 0; j < s; ++j)
-    {
-      an(i, j) = c(i, landmarks[j]);
-    }
-  }
-  an = 0.5 * (an + an.transpose());
-  const Eigen::MatrixXd anInvSqrt = SymmetricPseudoInversePower(an, -0.5);
-
-  // G = C̃ C̃ᵀ by fixed 64 x 64 tiles of the upper triangle (thread-count independent). Kept in
-  // double precision: Ã^{-1/2} amplifies the rounding of G by 1 / (smallest kept eigenvalue of
-  // Ã), and a float G left the Nyström vectors orthonormal only to ~1e-3.
+/// G = X Xᵀ (s × s) by fixed 64 × 64 tiles of the upper triangle, in parallel; each tile is one
+/// sequential product, so the result does not depend on the thread count. Double precision:
+/// the one-shot method multiplies G by Ã^{-1/2} on both sides, which amplifies rounding by
+/// 1 / (smallest kept eigenvalue of Ã); a float G left its vectors orthonormal only to ~1e-3.
+Eigen::MatrixXd TiledGram(const LandmarkDistanceMatrix& x, int threads)
+{
+  const int s = static_cast<int>(x.rows());
   Eigen::MatrixXd g(s, s);
   const int bs = 64;
   const int nb = (s + bs - 1) / bs;
@@ -619,32 +528,206 @@ SpectralEmbedding ComputeSpectralEmbedding(const LandmarkDistances& landmarkDist
     const int i0 = blocks[b].first * bs, i1 = std::min(s, i0 + bs);
     const int j0 = blocks[b].second * bs, j1 = std::min(s, j0 + bs);
     const Eigen::MatrixXd block =
-      c.middleRows(i0, i1 - i0) * c.middleRows(j0, j1 - j0).transpose();
+      x.middleRows(i0, i1 - i0) * x.middleRows(j0, j1 - j0).transpose();
     g.block(i0, j0, i1 - i0, j1 - j0) = block;
     if (j0 != i0)
     {
       g.block(j0, i0, j1 - j0, i1 - i0) = block.transpose();
     }
   }
-  Eigen::MatrixXd q = anInvSqrt * g * anInvSqrt;
-  q = 0.5 * (q + q.transpose());
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(q);
-  out.eigenvalues = eig.eigenvalues().tail(m).reverse();
-  const Eigen::MatrixXd u = eig.eigenvectors().rightCols(m).rowwise().reverse();
+  return g;
+}
+
+/// Xᵀ P (#F × m) by fixed tiles of 1024 faces, in parallel.
+Eigen::MatrixXd TiledTransposeProduct(
+  const LandmarkDistanceMatrix& x, const Eigen::MatrixXd& p, int threads)
+{
+  const int nf = static_cast<int>(x.cols());
+  Eigen::MatrixXd v(nf, p.cols());
+  const int tile = 1024;
+  const int nTiles = (nf + tile - 1) / tile;
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (int t = 0; t < nTiles; ++t)
+  {
+    const int f0 = t * tile, f1 = std::min(nf, f0 + tile);
+    v.middleRows(f0, f1 - f0) = x.middleCols(f0, f1 - f0).transpose() * p;
+  }
+  return v;
+}
+
+/// Column sums of X (length #F), each summed over the rows in order, faces in parallel.
+Eigen::VectorXd ColumnSums(const LandmarkDistanceMatrix& x, const Eigen::VectorXd& rowWeights,
+  int threads)
+{
+  const int s = static_cast<int>(x.rows());
+  const int nf = static_cast<int>(x.cols());
+  Eigen::VectorXd out(nf);
+  const int tile = 1024;
+  const int nTiles = (nf + tile - 1) / tile;
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (int t = 0; t < nTiles; ++t)
+  {
+    const int f0 = t * tile, f1 = std::min(nf, f0 + tile);
+    for (int f = f0; f < f1; ++f)
+    {
+      double sum = 0.0;
+      for (int l = 0; l < s; ++l)
+      {
+        sum += x(l, f) * rowWeights(l);
+      }
+      out(f) = sum;
+    }
+  }
+  return out;
+}
+
+/// Scales X(l, f) by rowScale(l) * colScale(f) in place.
+void ScaleRowsAndColumns(LandmarkDistanceMatrix& x, const Eigen::VectorXd& rowScale,
+  const Eigen::VectorXd& colScale, int threads)
+{
+  const int s = static_cast<int>(x.rows());
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (int l = 0; l < s; ++l)
+  {
+    x.row(l) = (x.row(l).array() * colScale.transpose().array() * rowScale(l)).matrix();
+  }
+}
+
+/// The m leading eigenpairs of a symmetric matrix, in decreasing order.
+void LeadingEigenpairs(
+  const Eigen::MatrixXd& m, int count, Eigen::VectorXd* values, Eigen::MatrixXd* vectors)
+{
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(0.5 * (m + m.transpose()));
+  *values = eig.eigenvalues().tail(count).reverse();
+  *vectors = eig.eigenvectors().rightCols(count).rowwise().reverse();
+}
+
+/// Exact: every face is a landmark, in id order, so c is the full affinity W.
+void ExactEmbedding(const LandmarkDistanceMatrix& c, int m, SpectralEmbedding& out)
+{
+  const Eigen::VectorXd isd = c.rowwise().sum().array().rsqrt();
+  const Eigen::MatrixXd n = isd.asDiagonal() * Eigen::MatrixXd(c) * isd.asDiagonal();
+  LeadingEigenpairs(n, m, &out.eigenvalues, &out.vectors);
+}
+
+/// One-shot Nyström (Fowlkes et al. 2004), see NystromMethod::OneShot. c is s × #F affinity.
+void OneShotEmbedding(LandmarkDistanceMatrix& c, const std::vector<int>& landmarks, int m,
+  int threads, SpectralEmbedding& out)
+{
+  const int s = static_cast<int>(c.rows());
+  const int nf = static_cast<int>(c.cols());
+  const auto landmarkBlock = [&]() {
+    Eigen::MatrixXd a(s, s);
+    for (int i = 0; i < s; ++i)
+    {
+      for (int j = 0; j < s; ++j)
+      {
+        a(i, j) = c(i, landmarks[j]);
+      }
+    }
+    return Eigen::MatrixXd(0.5 * (a + a.transpose()));
+  };
+
+  // Degrees: exact row sums [A B] 1 for the landmarks, Cᵀ A⁺ (C 1) for the other faces
+  // (Fowlkes et al.'s d̂). The landmark rows are used as they are because after the
+  // truncation of A⁺, A A⁺ C 1 can be far below C 1 for a landmark in a sparsely sampled spot.
+  const Eigen::VectorXd rowSums = c.rowwise().sum();
+  const Eigen::VectorXd x = SymmetricPseudoInversePower(landmarkBlock(), -1.0) * rowSums;
+  Eigen::VectorXd degree = ColumnSums(c, x, threads);
+  for (int l = 0; l < s; ++l)
+  {
+    degree(landmarks[l]) = rowSums(l);
+  }
+  Eigen::VectorXd isd(nf);
+  for (int f = 0; f < nf; ++f)
+  {
+    if (!(degree(f) > 0.0))
+    {
+      ++out.degreeFallbacks; // a face the approximation cannot place: no embedding
+    }
+    isd(f) = degree(f) > 0.0 ? 1.0 / std::sqrt(degree(f)) : 0.0;
+  }
+  Eigen::VectorXd isdL(s);
+  for (int l = 0; l < s; ++l)
+  {
+    isdL(l) = isd(landmarks[l]);
+  }
+
+  // C̃ = D_L^{-1/2} C D^{-1/2}, Ã = C̃(:, landmarks), Q = Ã^{-1/2} C̃ C̃ᵀ Ã^{-1/2} = U Λ Uᵀ,
+  // V = C̃ᵀ Ã^{-1/2} U Λ^{-1/2}.
+  ScaleRowsAndColumns(c, isdL, isd, threads);
+  const Eigen::MatrixXd anInvSqrt = SymmetricPseudoInversePower(landmarkBlock(), -0.5);
+  const Eigen::MatrixXd q = anInvSqrt * TiledGram(c, threads) * anInvSqrt;
+  Eigen::MatrixXd u;
+  LeadingEigenpairs(q, m, &out.eigenvalues, &u);
   Eigen::VectorXd invSqrtLambda(m);
   for (int i = 0; i < m; ++i)
   {
     invSqrtLambda(i) = out.eigenvalues(i) > 0.0 ? 1.0 / std::sqrt(out.eigenvalues(i)) : 0.0;
   }
-  const Eigen::MatrixXd proj = anInvSqrt * u * invSqrtLambda.asDiagonal(); // s x m
+  out.vectors = TiledTransposeProduct(c, anInvSqrt * u * invSqrtLambda.asDiagonal(), threads);
+}
 
-  // V = C̃ᵀ proj, by tiles of faces.
-  out.vectors.resize(nf, m);
-#pragma omp parallel for schedule(static) num_threads(threads)
-  for (int t = 0; t < nTiles; ++t)
+/// Landmark-product approximation, see NystromMethod::LandmarkProduct.
+void LandmarkProductEmbedding(LandmarkDistanceMatrix& c, int m, int threads, SpectralEmbedding& out)
+{
+  const int s = static_cast<int>(c.rows());
+  const int nf = static_cast<int>(c.cols());
+  // Degrees of W' = Cᵀ C: d = Cᵀ (C 1), positive wherever a landmark is reachable.
+  const Eigen::VectorXd degree = ColumnSums(c, c.rowwise().sum(), threads);
+  Eigen::VectorXd isd(nf);
+  for (int f = 0; f < nf; ++f)
   {
-    const int f0 = t * tile, f1 = std::min(nf, f0 + tile);
-    out.vectors.middleRows(f0, f1 - f0) = c.middleCols(f0, f1 - f0).transpose() * proj;
+    if (!(degree(f) > 0.0))
+    {
+      ++out.degreeFallbacks;
+    }
+    isd(f) = degree(f) > 0.0 ? 1.0 / std::sqrt(degree(f)) : 0.0;
+  }
+  // N' = Bᵀ B with B = C D^{-1/2}; B Bᵀ = U Σ² Uᵀ gives N' = V Σ² Vᵀ, V = Bᵀ U Σ^{-1}.
+  ScaleRowsAndColumns(c, Eigen::VectorXd::Ones(s), isd, threads);
+  Eigen::MatrixXd u;
+  LeadingEigenpairs(TiledGram(c, threads), m, &out.eigenvalues, &u);
+  Eigen::VectorXd invSigma(m);
+  for (int i = 0; i < m; ++i)
+  {
+    invSigma(i) = out.eigenvalues(i) > 0.0 ? 1.0 / std::sqrt(out.eigenvalues(i)) : 0.0;
+  }
+  out.vectors = TiledTransposeProduct(c, u * invSigma.asDiagonal(), threads);
+}
+
+} // namespace
+
+SpectralEmbedding ComputeSpectralEmbedding(const LandmarkDistances& landmarkDistances,
+  const SpectralSegmentationParameters& params, int m)
+{
+  const EigenSequentialScope sequentialEigen;
+  const int s = static_cast<int>(landmarkDistances.landmarks.size());
+  const int nf = static_cast<int>(landmarkDistances.distances.cols());
+  if (s < 1 || landmarkDistances.distances.rows() != s)
+  {
+    throw std::invalid_argument("ComputeSpectralEmbedding: no landmark distances");
+  }
+  const int threads = ThreadCount(params.numberOfThreads);
+  SpectralEmbedding out;
+  m = std::max(1, std::min(m, s));
+
+  const double mean = MeanFiniteDistance(landmarkDistances.distances, threads);
+  out.sigma = params.sigmaScale * (mean > 0.0 ? mean : 1.0);
+  LandmarkDistanceMatrix c = landmarkDistances.distances; // becomes the affinity, s x #F
+  ApplyKernel(c, params.kernel, out.sigma, threads);
+  if (s == nf)
+  {
+    out.exact = true;
+    ExactEmbedding(c, m, out);
+  }
+  else if (params.nystromMethod == NystromMethod::OneShot)
+  {
+    OneShotEmbedding(c, landmarkDistances.landmarks, m, threads, out);
+  }
+  else
+  {
+    LandmarkProductEmbedding(c, m, threads, out);
   }
   return out;
 }

@@ -60,6 +60,20 @@ enum class AffinityKernel
   Exponential
 };
 
+/// How the affinity of a large mesh is approximated from the s landmark rows C = W(L, all).
+enum class NystromMethod
+{
+  /// One-shot Nyström (Fowlkes, Belongie, Chung, Malik 2004, §3): W ≈ Cᵀ A⁺ C with
+  /// A = W(L, L), degrees d̂ from it, orthogonalised in one step (see ComputeSpectralEmbedding).
+  /// Needs A⁺ of a matrix that is not positive definite for graph distances.
+  OneShot,
+  /// W ≈ Cᵀ C: two faces are similar when they are similar to the same landmarks (the dense
+  /// form of landmark-based spectral clustering, Chen & Cai 2011). Positive semi-definite and
+  /// non-negative by construction: no inverse, degrees d = Cᵀ C 1 > 0, eigenvalues in [0, 1].
+  /// Its affinity is a two-hop one, about √2 wider than the kernel for Gaussian kernels.
+  LandmarkProduct
+};
+
 /// Parameters of SpectralSegmentation(); the defaults follow Liu & Zhang 2004 where they say
 /// something and our PSB measurements where they do not.
 struct SpectralSegmentationParameters
@@ -74,6 +88,7 @@ struct SpectralSegmentationParameters
   /// meshes). Memory O(s · #F).
   int numberOfLandmarks = 300;
   AffinityKernel kernel = AffinityKernel::Gaussian;
+  NystromMethod nystromMethod = NystromMethod::OneShot;
   /// σ = sigmaScale × the mean of the finite landmark-to-face distances (LZ04 use the mean
   /// pairwise distance, i.e. sigmaScale = 1)
   double sigmaScale = 1.0;
@@ -108,8 +123,8 @@ struct SpectralEmbedding
   double sigma = 0.0;
   /// true when every face was a landmark (dense, no approximation)
   bool exact = false;
-  /// faces whose Nyström degree estimate was not positive and fell back to the sampled
-  /// row sum (#F / s) Σ_l W(l, f)
+  /// faces whose approximate degree was not positive: they get a zero row (no embedding) and
+  /// are labelled by their neighbours (MergeSmallIslands treats them as unassigned)
   int degreeFallbacks = 0;
 };
 

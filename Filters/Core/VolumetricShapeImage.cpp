@@ -6,7 +6,9 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <numeric>
 #include <stdexcept>
@@ -21,7 +23,7 @@ namespace
 constexpr double kPi = 3.14159265358979323846;
 /// Reference points per unit of parallel work: 32 x 100 rays per Intersect() call.
 constexpr int kPointsPerChunk = 32;
-constexpr int kProgressBlocks = 32;
+constexpr int kProgressBlocks = 16;
 constexpr int kRelaxationSteps = 100;
 
 int ThreadCount(int requested)
@@ -31,9 +33,8 @@ int ThreadCount(int requested)
 
 void CheckParameters(const VolumetricShapeImageParameters& p)
 {
-  auto fail = [](const std::string& what) {
-    throw std::invalid_argument("ComputeVolumetricShapeImages: " + what);
-  };
+  auto fail = [](const std::string& what)
+  { throw std::invalid_argument("ComputeVolumetricShapeImages: " + what); };
   if (p.numberOfDirections < 2 || p.numberOfDirections % 2 != 0)
   {
     fail("numberOfDirections must be even and >= 2, got " + std::to_string(p.numberOfDirections));
@@ -89,8 +90,7 @@ Points SphereDirections(int m)
   if (m < 2 || m % 2 != 0)
   {
     throw std::invalid_argument(
-      "SphereDirections: the number of directions must be even and >= 2, got " +
-      std::to_string(m));
+      "SphereDirections: the number of directions must be even and >= 2, got " + std::to_string(m));
   }
   const int h = m / 2;
   std::vector<Eigen::Vector3d> v(h);
@@ -220,6 +220,9 @@ VolumetricShapeImages ComputeVolumetricShapeImages(const TriangleMesh& mesh,
   {
     const int first = static_cast<int>(static_cast<long long>(chunks) * block / blocks);
     const int last = static_cast<int>(static_cast<long long>(chunks) * (block + 1) / blocks);
+    // An exception must not leave an OpenMP region: keep the first one, rethrow it below.
+    std::exception_ptr error;
+    std::atomic<bool> failed(false);
 #pragma omp parallel num_threads(threads)
     {
       std::vector<Ray> rays;
@@ -227,6 +230,10 @@ VolumetricShapeImages ComputeVolumetricShapeImages(const TriangleMesh& mesh,
 #pragma omp for schedule(dynamic, 1)
       for (int chunk = first; chunk < last; ++chunk)
       {
+        if (failed.load(std::memory_order_relaxed))
+        {
+          continue;
+        }
         const int begin = chunk * kPointsPerChunk;
         const int end = std::min(castCount, begin + kPointsPerChunk);
         const int count = end - begin;
@@ -250,7 +257,19 @@ VolumetricShapeImages ComputeVolumetricShapeImages(const TriangleMesh& mesh,
           }
         }
         hits.assign(rays.size(), RayHit());
-        caster.Intersect(rays.data(), hits.data(), rays.size());
+        try
+        {
+          caster.Intersect(rays.data(), hits.data(), rays.size());
+        }
+        catch (...)
+        {
+#pragma omp critical(partaware_vsi_error)
+          if (!failed.exchange(true))
+          {
+            error = std::current_exception();
+          }
+          continue;
+        }
         for (int p = 0; p < count; ++p)
         {
           const int face = cast[begin + p];
@@ -281,6 +300,10 @@ VolumetricShapeImages ComputeVolumetricShapeImages(const TriangleMesh& mesh,
           result.outside[face] = 2 * entering > hitCount ? 1 : 0;
         }
       }
+    }
+    if (error)
+    {
+      std::rethrow_exception(error);
     }
     ReportProgress(progress, castShare * (block + 1) / double(blocks));
   }
@@ -317,8 +340,7 @@ VolumetricShapeImages ComputeVolumetricShapeImages(const TriangleMesh& mesh,
         for (int j = 0; j < k; ++j)
         {
           const int source = cast[nearest(q, j)];
-          weights[j] =
-            1.0 / ((referencePoints.row(source) - queryPoints.row(q)).norm() + epsilon);
+          weights[j] = 1.0 / ((referencePoints.row(source) - queryPoints.row(q)).norm() + epsilon);
         }
         for (int pair = 0; pair < pairs; ++pair)
         {

@@ -46,7 +46,11 @@ struct VolumetricShapeImageParameters
   /// mean (weights 1 / (distance + 1e-9 * diagonal)) of the reaches of its
   /// `interpolationNeighbours` nearest ray-cast points that have that reach. An entry is
   /// missing when none has it. A grid (rather than farthest-point sampling, O(#F * samples))
-  /// keeps the selection O(#F) and spatially uniform.
+  /// keeps the selection O(#F) and spatially uniform. Measured (BenchMetric): on PSB 284
+  /// (51K faces) 0.005 ray-casts 10.0K points and costs 0.37 CPU s instead of 1.6, 0.01 casts
+  /// 2.9K (0.15 CPU s); the part-boundary contrast of the VSI weights (ROC AUC, PSB 1 21 81
+  /// 121 181 201 281 381, see VsiWeights) is 0.892 for all points, 0.892 at 0.005, 0.883 at
+  /// 0.01, 0.864 at 0.02.
   double subsetCellSize = 0.0;
 
   /// Ray-cast points used to interpolate one other point in subset mode (>= 1).

@@ -148,8 +148,8 @@ Eigen::VectorXd VsiWeights(
 #pragma omp for schedule(static)
       for (int e = 0; e < edges; ++e)
       {
-        const int count = SquaredDifferences(
-          reaches.row(graph.edges[e][0]).data(), reaches.row(graph.edges[e][1]).data(), pairs, d.data());
+        const int count = SquaredDifferences(reaches.row(graph.edges[e][0]).data(),
+          reaches.row(graph.edges[e][1]).data(), pairs, d.data());
         double sum = 0.0;
         for (int k = 0; k < count; ++k)
         {

@@ -56,10 +56,15 @@ double VsiDifference(const float* reachesI, const float* reachesJ, int pairs,
 ///
 /// PerEdge (default) is the most literal reading: "such values" are the m/2 d_k of one pair of
 /// VSIs, and the weighting is a robust mean that ignores the few ray pairs that slip through
-/// a gap or graze an edge. A Global fit over all edges would make mu and sigma describe the
-/// typical (smooth, inside-a-part) edge, and then exactly the large differences at part
-/// boundaries, the signal the metric is after, would be cut as outliers; it is kept as an
-/// option for comparison.
+/// a gap or graze an edge. A Global fit over all edges makes mu and sigma describe the typical
+/// (smooth, inside-a-part) edge, and then exactly the large differences at part boundaries,
+/// the signal the metric is after, are cut as outliers; None switches the weighting off.
+/// Both are kept for comparison. Measured part-boundary contrast (ROC AUC of edges between
+/// human segments against edges inside segments, PSB 2 22 82 122 182 202 282 382, default
+/// reference points; BenchMetric --contrast): PerEdge 0.909, Global 0.894, None 0.848 (angular
+/// weights 0.823). On the synthetic T shape (TestVsiWeights) the order of PerEdge and None
+/// flips: there only a minority of the pairs changes across the flat boundary, and the cut at
+/// mu + 2 sigma discards such a minority.
 ///
 /// Edges without any pair with both reaches present get the mean weight of the other edges
 /// (0 when there are none): a neutral value, neither a wall nor a shortcut.

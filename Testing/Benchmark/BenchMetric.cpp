@@ -29,6 +29,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <functional>
 #include <limits>
 #include <string>
@@ -38,15 +39,34 @@ namespace
 {
 using namespace partaware;
 
-double Seconds(const std::function<void()>& work, int repeat)
+/// CPU time of the whole process (all threads), seconds.
+double ProcessCpuSeconds()
+{
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return t.tv_sec + 1e-9 * t.tv_nsec;
+}
+
+/// Best wall-clock time of `repeat` runs; *cpu (optional) gets the process CPU time of that run.
+/// On a machine shared with other jobs the wall time grows with the load, the CPU time much less.
+double Seconds(const std::function<void()>& work, int repeat, double* cpu = nullptr)
 {
   double best = std::numeric_limits<double>::infinity();
   for (int r = 0; r < repeat; ++r)
   {
+    const double cpuStart = ProcessCpuSeconds();
     const auto start = std::chrono::steady_clock::now();
     work();
-    best = std::min(best,
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (wall < best)
+    {
+      best = wall;
+      if (cpu)
+      {
+        *cpu = ProcessCpuSeconds() - cpuStart;
+      }
+    }
   }
   return best;
 }
@@ -175,7 +195,7 @@ std::vector<std::vector<Ray>> VsiBatches(const Points& points, int m)
 
 /// Time of Intersect() alone over the batches, same scheduling as the core.
 double BareSeconds(const RayCaster& caster, const std::vector<std::vector<Ray>>& batches,
-  int threads, int repeat, long long* rayCount)
+  int threads, int repeat, long long* rayCount, double* cpu)
 {
   long long count = 0;
   for (const auto& b : batches)
@@ -184,7 +204,8 @@ double BareSeconds(const RayCaster& caster, const std::vector<std::vector<Ray>>&
   }
   *rayCount = count;
   return Seconds(
-    [&] {
+    [&]
+    {
 #pragma omp parallel num_threads(threads)
       {
         std::vector<RayHit> hits;
@@ -196,7 +217,7 @@ double BareSeconds(const RayCaster& caster, const std::vector<std::vector<Ray>>&
         }
       }
     },
-    repeat);
+    repeat, cpu);
 }
 
 void Timing(const std::vector<std::string>& meshes, int threads, int repeat, double subset)
@@ -205,10 +226,15 @@ void Timing(const std::vector<std::string>& meshes, int threads, int repeat, dou
               "threads, best of %d\n\n",
     ReferencePointParameters().numberOfRays, VolumetricShapeImageParameters().numberOfDirections,
     threads, repeat);
-  std::printf("| mesh | faces | BVH s | ref-point s | ref rays/s | bare cone rays/s | VSI s | VSI "
-              "rays/s | bare VSI rays/s | total s |%s\n",
-    subset > 0 ? " subset VSI s | cast |" : "");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|%s\n", subset > 0 ? "---|---|" : "");
+  std::printf("Times in seconds, wall (process CPU); rays/s from the wall time. \"bare\": the "
+              "same ray batches through RayCaster::Intersect alone. Efficiency: bare CPU / our "
+              "CPU per stage.\n\n");
+  std::printf("| mesh | faces | BVH | reference points | bare cone rays | VSIs | bare VSI rays | "
+              "ref rays/s | VSI rays/s | efficiency ref / VSI | total | missed cone rays | "
+              "missing reaches |%s\n",
+    subset > 0 ? " subset VSIs | cast |" : "");
+  std::printf(
+    "|---|---|---|---|---|---|---|---|---|---|---|---|---|%s\n", subset > 0 ? "---|---|" : "");
   for (const std::string& name : meshes)
   {
     Scene s;
@@ -220,30 +246,42 @@ void Timing(const std::vector<std::string>& meshes, int threads, int repeat, dou
     ReferencePointParameters rp;
     rp.numberOfThreads = threads;
     ReferencePoints refs;
+    double refCpu = 0.0, vsiCpu = 0.0;
     const double refTime =
-      Seconds([&] { refs = ComputeReferencePoints(s.mesh, s.geometry, s.graph, *s.caster, rp); }, repeat);
+      Seconds([&] { refs = ComputeReferencePoints(s.mesh, s.geometry, s.graph, *s.caster, rp); },
+        repeat, &refCpu);
     VolumetricShapeImageParameters vp;
     vp.numberOfThreads = threads;
     VolumetricShapeImages vsi;
     const double vsiTime =
-      Seconds([&] { vsi = ComputeVolumetricShapeImages(s.mesh, refs.points, *s.caster, vp); }, repeat);
+      Seconds([&] { vsi = ComputeVolumetricShapeImages(s.mesh, refs.points, *s.caster, vp); },
+        repeat, &vsiCpu);
     long long coneRays = 0, vsiRays = 0;
-    const double bareCone = BareSeconds(*s.caster, ConeBatches(s, rp.numberOfRays), threads, repeat, &coneRays);
-    const double bareVsi =
-      BareSeconds(*s.caster, VsiBatches(refs.points, vp.numberOfDirections), threads, repeat, &vsiRays);
+    double bareConeCpu = 0.0, bareVsiCpu = 0.0;
+    const double bareCone = BareSeconds(
+      *s.caster, ConeBatches(s, rp.numberOfRays), threads, repeat, &coneRays, &bareConeCpu);
+    const double bareVsi = BareSeconds(*s.caster, VsiBatches(refs.points, vp.numberOfDirections),
+      threads, repeat, &vsiRays, &bareVsiCpu);
     const double refRays = double(coneRays + faces);
-    std::printf("| %s | %d | %.3f | %.3f | %.2fM | %.2fM | %.3f | %.2fM | %.2fM | %.3f |", BaseName(name).c_str(),
-      faces, bvh, refTime, refRays / refTime * 1e-6, coneRays / bareCone * 1e-6, vsiTime,
-      vsiRays / vsiTime * 1e-6, vsiRays / bareVsi * 1e-6, refTime + vsiTime);
+    std::printf(
+      "| %s | %d | %.3f | %.3f (%.3f) | %.3f (%.3f) | %.3f (%.3f) | %.3f (%.3f) | %.2fM | "
+      "%.2fM | %.0f %% / %.0f %% | %.3f (%.3f) | %.2f %% | %.2f %% |",
+      BaseName(name).c_str(), faces, bvh, refTime, refCpu, bareCone, bareConeCpu, vsiTime, vsiCpu,
+      bareVsi, bareVsiCpu, refRays / refTime * 1e-6, vsiRays / vsiTime * 1e-6,
+      100.0 * bareConeCpu / refCpu, 100.0 * bareVsiCpu / vsiCpu, refTime + vsiTime, refCpu + vsiCpu,
+      100.0 * refs.missedRays.sum() / double(coneRays),
+      100.0 * vsi.numberOfMissingReaches / double(vsi.reaches.size()));
     if (subset > 0)
     {
       VolumetricShapeImageParameters sp = vp;
       sp.subsetCellSize = subset;
       VolumetricShapeImages sparse;
+      double cpu = 0.0;
       const double t =
-        Seconds([&] { sparse = ComputeVolumetricShapeImages(s.mesh, refs.points, *s.caster, sp); }, repeat);
+        Seconds([&] { sparse = ComputeVolumetricShapeImages(s.mesh, refs.points, *s.caster, sp); },
+          repeat, &cpu);
       const long long cast = std::count(sparse.rayCast.begin(), sparse.rayCast.end(), 1);
-      std::printf(" %.3f | %lld |", t, cast);
+      std::printf(" %.3f (%.3f) | %lld |", t, cpu, cast);
     }
     std::printf("\n");
     std::fflush(stdout);
@@ -262,23 +300,26 @@ void Sensitivity(const std::vector<std::string>& meshes, int threads)
     ReferencePointParameters p;
     p.numberOfThreads = threads;
     p.numberOfRays = 121;
-    const ReferencePoints reference = ComputeReferencePoints(s.mesh, s.geometry, s.graph, *s.caster, p);
+    const ReferencePoints reference =
+      ComputeReferencePoints(s.mesh, s.geometry, s.graph, *s.caster, p);
     for (const int rays : { 7, 19, 31, 61 })
     {
       p.numberOfRays = rays;
       ReferencePoints r;
-      const double t = Seconds([&] { r = ComputeReferencePoints(s.mesh, s.geometry, s.graph, *s.caster, p); }, 1);
+      const double t =
+        Seconds([&] { r = ComputeReferencePoints(s.mesh, s.geometry, s.graph, *s.caster, p); }, 1);
       std::vector<double> change;
       for (int f = 0; f < s.mesh.NumberOfFaces(); ++f)
       {
         if (reference.diameters[f] > 0)
         {
-          change.push_back(std::abs(r.diameters[f] - reference.diameters[f]) / reference.diameters[f]);
+          change.push_back(
+            std::abs(r.diameters[f] - reference.diameters[f]) / reference.diameters[f]);
         }
       }
       std::sort(change.begin(), change.end());
-      std::printf("| %s | %d | %d | %.4f | %.4f | %.3f |\n", BaseName(name).c_str(), s.mesh.NumberOfFaces(),
-        rays, change[change.size() / 2], change[change.size() * 9 / 10], t);
+      std::printf("| %s | %d | %d | %.4f | %.4f | %.3f |\n", BaseName(name).c_str(),
+        s.mesh.NumberOfFaces(), rays, change[change.size() / 2], change[change.size() * 9 / 10], t);
       std::fflush(stdout);
     }
   }
@@ -346,10 +387,49 @@ void Contrast(const std::vector<std::string>& meshes, int threads)
     int iterations;
     VsiGaussianFit fit;
     bool plain;
+    int knn = 8;
+    int rays = 31;
+    double radius = 0.0;
+    double subset = 0.0;
   };
   const char* only = std::getenv("BENCH_CONTRAST_SET");
   std::vector<Setting> settings;
-  if (only && std::string(only) == "b")
+  if (only && std::string(only) == "g")
+  {
+    settings = { { "defaults", 20, VsiGaussianFit::PerEdge, false, 0 },
+      { "subset 0.005", 20, VsiGaussianFit::PerEdge, false, 0, 31, 0.0, 0.005 },
+      { "subset 0.01", 20, VsiGaussianFit::PerEdge, false, 0, 31, 0.0, 0.01 },
+      { "subset 0.02", 20, VsiGaussianFit::PerEdge, false, 0, 31, 0.0, 0.02 } };
+  }
+  else if (only && std::string(only) == "e")
+  {
+    settings = { { "VSI it40 k0", 40, VsiGaussianFit::PerEdge, false, 0 },
+      { "VSI it80 k0", 80, VsiGaussianFit::PerEdge, false, 0 } };
+  }
+  else if (only && std::string(only) == "f")
+  {
+    settings = { { "VSI it3 k8", 3, VsiGaussianFit::PerEdge, false, 8 },
+      { "VSI it10 k0", 10, VsiGaussianFit::PerEdge, false, 0 },
+      { "VSI it20 k0", 20, VsiGaussianFit::PerEdge, false, 0 },
+      { "VSI it20 k0 global", 20, VsiGaussianFit::Global, false, 0 },
+      { "VSI it20 k0 unweighted", 20, VsiGaussianFit::None, false, 0 } };
+  }
+  else if (only && std::string(only) == "d")
+  {
+    settings = { { "VSI it10 k8 r0.1", 10, VsiGaussianFit::PerEdge, false, 8, 31, 0.1 },
+      { "VSI it10 k8 r0.25", 10, VsiGaussianFit::PerEdge, false, 8, 31, 0.25 },
+      { "VSI it10 k0 19 rays", 10, VsiGaussianFit::PerEdge, false, 0, 19 },
+      { "VSI it20 k0", 20, VsiGaussianFit::PerEdge, false, 0 },
+      { "VSI it5 k0", 5, VsiGaussianFit::PerEdge, false, 0 } };
+  }
+  else if (only && std::string(only) == "c")
+  {
+    settings = { { "VSI it10 k0", 10, VsiGaussianFit::PerEdge, false, 0 },
+      { "VSI it10 k16", 10, VsiGaussianFit::PerEdge, false, 16 },
+      { "VSI it10 19 rays", 10, VsiGaussianFit::PerEdge, false, 8, 19 },
+      { "VSI it10 61 rays", 10, VsiGaussianFit::PerEdge, false, 8, 61 } };
+  }
+  else if (only && std::string(only) == "b")
   {
     settings = { { "VSI it5 per-edge", 5, VsiGaussianFit::PerEdge, false },
       { "VSI it10 per-edge", 10, VsiGaussianFit::PerEdge, false },
@@ -386,7 +466,8 @@ void Contrast(const std::vector<std::string>& meshes, int threads)
     try
     {
       const std::string base = BaseName(name);
-      labels = ReadSegFile(PsbDir() + "/seg/" + base + "/" + base + "_0.seg", s.mesh.NumberOfFaces());
+      labels =
+        ReadSegFile(PsbDir() + "/seg/" + base + "/" + base + "_0.seg", s.mesh.NumberOfFaces());
     }
     catch (const std::exception& e)
     {
@@ -411,10 +492,16 @@ void Contrast(const std::vector<std::string>& meshes, int threads)
     for (std::size_t i = 0; i < settings.size(); ++i)
     {
       rp.smoothingIterations = settings[i].iterations;
-      const ReferencePoints refs = ComputeReferencePoints(s.mesh, s.geometry, s.graph, *s.caster, rp);
+      rp.euclideanNeighbours = settings[i].knn;
+      rp.numberOfRays = settings[i].rays;
+      rp.euclideanRadius = settings[i].radius;
+      const ReferencePoints refs =
+        ComputeReferencePoints(s.mesh, s.geometry, s.graph, *s.caster, rp);
       VolumetricShapeImageParameters vp;
       vp.numberOfThreads = threads;
-      const VolumetricShapeImages vsi = ComputeVolumetricShapeImages(s.mesh, refs.points, *s.caster, vp);
+      vp.subsetCellSize = settings[i].subset;
+      const VolumetricShapeImages vsi =
+        ComputeVolumetricShapeImages(s.mesh, refs.points, *s.caster, vp);
       VsiWeightParameters wp;
       wp.numberOfThreads = threads;
       wp.fit = settings[i].fit;

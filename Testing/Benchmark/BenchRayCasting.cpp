@@ -3,7 +3,9 @@
 //        ignoreFace = the face, one Intersect() call per face;
 //   vsi: 100 rays in fixed global directions from an interior point (paper §4.3),
 //        one Intersect() call per point.
-// Prints one table row per (mesh, backend, mode, threads): rays per second (best of 3 runs).
+// Prints one table row per (mesh, backend, mode, threads): rays per second of wall-clock time
+// and per second of process CPU time (the per-core speed; it stays meaningful when other jobs
+// share the machine), best of 3 runs.
 //
 // Usage: BenchRayCasting [--rays N] [--vtk-rays N] [--cone-degrees A] [--quick] [--mode S]
 //                        [--device-config "frequency_level=simd512"] mesh.off...
@@ -30,6 +32,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <fstream>
 #include <functional>
 #include <memory>
@@ -208,8 +211,17 @@ Workload MakeVsiWorkload(const TriangleMesh& mesh, const partaware::FaceGeometry
 struct Timing
 {
   double raysPerSecond = 0.0;
+  /// rays / process CPU time: the per-core speed, meaningful even on a busy machine
+  double raysPerCpuSecond = 0.0;
   long misses = 0;
 };
+
+double ProcessCpuSeconds()
+{
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 /// Best of `repeats` runs of the whole workload on `threads` OpenMP threads, one Intersect()
 /// call per batch.
@@ -217,9 +229,10 @@ Timing Time(const RayCaster& caster, const Workload& w, int threads, int repeats
 {
   std::vector<RayHit> hits(w.rays.size());
   const long batches = static_cast<long>((w.rays.size() + w.batch - 1) / w.batch);
-  double best = 1e300;
+  double best = 1e300, bestCpu = 1e300;
   for (int rep = 0; rep < repeats; ++rep)
   {
+    const double cpuStart = ProcessCpuSeconds();
     const auto start = std::chrono::steady_clock::now();
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 64)
     for (long b = 0; b < batches; ++b)
@@ -231,9 +244,11 @@ Timing Time(const RayCaster& caster, const Workload& w, int threads, int repeats
     const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     best = std::min(best, seconds);
+    bestCpu = std::min(bestCpu, ProcessCpuSeconds() - cpuStart);
   }
   Timing t;
   t.raysPerSecond = static_cast<double>(w.rays.size()) / best;
+  t.raysPerCpuSecond = static_cast<double>(w.rays.size()) / bestCpu;
   t.misses = static_cast<long>(
     std::count_if(hits.begin(), hits.end(), [](const RayHit& h) { return h.face < 0; }));
   return t;
@@ -345,10 +360,10 @@ int main(int argc, char** argv)
     std::printf("core built without Embree: nothing to time in the core-only build\n");
   }
 
-  std::printf("# %zu rays per workload (VTK: %zu), SDF cone %.0f deg, best of 3, rays/s\n",
+  std::printf("# %zu rays per workload (VTK: %zu, one run), SDF cone %.0f deg, best of 3 runs\n",
     totalRays, vtkRays, coneDegrees);
-  std::printf("%-8s %7s %-24s %-24s %-4s %7s %12s %8s %9s\n", "mesh", "faces", "backend", "mode",
-    "work", "threads", "rays/s", "misses", "build ms");
+  std::printf("%-6s %6s %-18s %-30s %-4s %7s %10s %12s %7s %8s\n", "mesh", "faces", "backend",
+    "mode", "work", "threads", "rays/s", "rays/cpu-s", "misses", "build ms");
   for (const std::string& path : paths)
   {
     const TriangleMesh mesh = ReadOff(path);
@@ -404,7 +419,7 @@ int main(int argc, char** argv)
     }
 #ifdef PARTAWARE_BENCH_WITH_VTK
     const vtkSmartPointer<vtkPolyData> polyData = ToPolyData(mesh);
-    backends.push_back({ "vtk-static-cell-locator", "IntersectWithLine",
+    backends.push_back({ "vtk-locator", "vtkStaticCellLocator",
       [&polyData] { return std::unique_ptr<RayCaster>(new partaware::LocatorRayCaster(polyData)); },
       true });
 #endif
@@ -437,9 +452,9 @@ int main(int argc, char** argv)
         for (int threads : { 1, 2 })
         {
           const Timing t = Time(*caster, *w, threads, backend.slow ? 1 : 3);
-          std::printf("%-8s %7d %-24s %-24s %-4s %7d %12.0f %8ld %9.1f\n", meshName.c_str(),
-            mesh.NumberOfFaces(), backend.name.c_str(), backend.mode.c_str(), w->name.c_str(),
-            threads, t.raysPerSecond, t.misses, buildMs);
+          std::printf("%-6s %6d %-18s %-30s %-4s %7d %10.0f %12.0f %7ld %8.1f\n",
+            meshName.c_str(), mesh.NumberOfFaces(), backend.name.c_str(), backend.mode.c_str(),
+            w->name.c_str(), threads, t.raysPerSecond, t.raysPerCpuSecond, t.misses, buildMs);
           std::fflush(stdout);
         }
       }

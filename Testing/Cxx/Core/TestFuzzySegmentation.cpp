@@ -218,6 +218,32 @@ TEST(FuzzySegmentation, TheCutFollowsACrease)
   EXPECT_GT(r.refinedFaces, 0);
 }
 
+TEST(FuzzySegmentation, RepresentativeUpdatesDriftTowardsTheNeck)
+{
+  // KT03's update rep <- argmin sum_f P_f(j) d(f, rep) (off by default): on a sphere the sum
+  // over the own bell is nearly the same everywhere, so the other bell's pull moves each
+  // representative from its far pole to the neck; the split stays at the neck.
+  const Prepared p = Prepare(MakeDumbbell(32, 0.1));
+  FuzzySegmentationParameters params;
+  params.numberOfParts = 2;
+  const FuzzySegmentationResult kept = FuzzySegmentation(p.graph, p.geometry, p.weights, params);
+  EXPECT_EQ(kept.iterations, 0);
+  for (int rep : kept.representatives)
+    EXPECT_GT(std::abs(p.geometry.centroids(rep, 2)), 2.0); // near a far pole (|z| <= 2.45)
+  params.maxIterations = 20;
+  const FuzzySegmentationResult moved = FuzzySegmentation(p.graph, p.geometry, p.weights, params);
+  EXPECT_GE(moved.iterations, 1);
+  EXPECT_LE(moved.iterations, 20);
+  for (int rep : moved.representatives)
+    EXPECT_LT(std::abs(p.geometry.centroids(rep, 2)), 1.0);
+  EXPECT_LT(p.geometry.centroids(moved.representatives[0], 2) *
+      p.geometry.centroids(moved.representatives[1], 2),
+    0.0); // still one per bell
+  ExpectSplitAtNeck(p, moved.labels, 0.0);
+  for (int f = 0; f < p.mesh.NumberOfFaces(); ++f)
+    ASSERT_NEAR(moved.memberships.row(f).sum(), 1.0, 1e-12);
+}
+
 TEST(FuzzySegmentation, AutomaticNumberOfPartsIsTwoOnTheDumbbell)
 {
   const Prepared p = Prepare(MakeDumbbell(32, 0.1));
@@ -260,6 +286,14 @@ TEST(FuzzySegmentation, DeterministicAndIndependentOfThreadCount)
   EXPECT_EQ(one.representatives, two.representatives);
   EXPECT_EQ(one.fuzzyMask, two.fuzzyMask);
   EXPECT_TRUE(one.memberships == two.memberships); // bitwise
+  // also with the representative updates
+  params.maxIterations = 5;
+  const FuzzySegmentationResult updated = FuzzySegmentation(p.graph, p.geometry, p.weights, params);
+  params.numberOfThreads = 1;
+  const FuzzySegmentationResult updatedOne = FuzzySegmentation(p.graph, p.geometry, p.weights, params);
+  EXPECT_EQ(updated.labels, updatedOne.labels);
+  EXPECT_EQ(updated.representatives, updatedOne.representatives);
+  EXPECT_TRUE(updated.memberships == updatedOne.memberships);
 }
 
 TEST(FuzzySegmentation, RejectsBadInputAndHonoursAbort)

@@ -596,8 +596,9 @@ std::string ConfigName(const ::testing::TestParamInfo<Config>& info)
 }
 
 INSTANTIATE_TEST_SUITE_P(AllConfigurations, EmbreeRayCasterTest,
-  ::testing::Combine(::testing::Values(EmbreeQueryMode::Single, EmbreeQueryMode::Packet4,
-                       EmbreeQueryMode::Packet8, EmbreeQueryMode::Packet16, EmbreeQueryMode::Stream),
+  ::testing::Combine(
+    ::testing::Values(EmbreeQueryMode::Single, EmbreeQueryMode::Packet4, EmbreeQueryMode::Packet8,
+      EmbreeQueryMode::Packet16, EmbreeQueryMode::Stream),
     ::testing::Values(EmbreeSelfHitPolicy::Recast, EmbreeSelfHitPolicy::Filter),
     ::testing::Bool()),
   ConfigName);

@@ -13,11 +13,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <functional>
 #include <map>
 #include <memory>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -70,13 +72,25 @@ public:
         }
       }
       hits[r].face = face;
-      hits[r].distance = face >= 0 ? static_cast<float>(best) : std::numeric_limits<float>::infinity();
+      hits[r].distance =
+        face >= 0 ? static_cast<float>(best) : std::numeric_limits<float>::infinity();
     }
   }
   std::string Name() const override { return "brute-force"; }
 
 private:
   const TriangleMesh& Mesh;
+};
+
+/// A backend that fails: its exception must reach the caller (not terminate in OpenMP).
+class FailingCaster final : public RayCaster
+{
+public:
+  void Intersect(const Ray*, RayHit*, std::size_t) const override
+  {
+    throw std::runtime_error("backend failure");
+  }
+  std::string Name() const override { return "failing"; }
 };
 
 /// Embree when the core has it, else the brute-force caster.
@@ -130,13 +144,14 @@ TriangleMesh MakeClosedCylinder(double r, double length, int segments, int rings
 /// Closed surface of a union of unit voxels (i, j, k) for which solid() is true, i, j, k in
 /// [lo, hi), scaled by h: every voxel face between a solid and an empty voxel becomes two
 /// triangles with an outward normal. Manifold for unions of boxes that touch along faces.
-TriangleMesh MakeVoxelSurface(
-  const std::function<bool(int, int, int)>& solid, std::array<int, 3> lo, std::array<int, 3> hi, double h)
+TriangleMesh MakeVoxelSurface(const std::function<bool(int, int, int)>& solid,
+  std::array<int, 3> lo, std::array<int, 3> hi, double h)
 {
   std::map<std::array<int, 3>, int> index;
   std::vector<Eigen::Vector3d> vertices;
   std::vector<std::array<int, 3>> faces;
-  auto vertex = [&](int i, int j, int k) {
+  auto vertex = [&](int i, int j, int k)
+  {
     const std::array<int, 3> key{ i, j, k };
     auto it = index.find(key);
     if (it != index.end())
@@ -146,7 +161,8 @@ TriangleMesh MakeVoxelSurface(
     vertices.emplace_back(h * i, h * j, h * k);
     return index[key] = static_cast<int>(vertices.size()) - 1;
   };
-  auto inside = [&](int i, int j, int k) {
+  auto inside = [&](int i, int j, int k)
+  {
     return i >= lo[0] && i < hi[0] && j >= lo[1] && j < hi[1] && k >= lo[2] && k < hi[2] &&
       solid(i, j, k);
   };
@@ -219,9 +235,8 @@ TriangleMesh MakeVoxelSurface(
 /// [-0.5, 0.5]; cells of 0.1.
 TriangleMesh MakeTShape()
 {
-  return MakeVoxelSurface(
-    [](int i, int, int k) { return k >= 20 || (i >= -5 && i < 5); }, { -20, -5, 0 }, { 20, 5, 30 },
-    0.1);
+  return MakeVoxelSurface([](int i, int, int k) { return k >= 20 || (i >= -5 && i < 5); },
+    { -20, -5, 0 }, { 20, 5, 30 }, 0.1);
 }
 
 /// Point-in-mesh by ray parity: crossings of a ray in a fixed, axis-skew direction.
@@ -437,16 +452,19 @@ TEST(ReferencePoints, SlabFacesReachTheMidPlane)
 
 TEST(ReferencePoints, AtLeast99PercentInsideClosedMeshes)
 {
-  const std::vector<std::pair<std::string, TriangleMesh>> meshes = { { "cylinder",
-                                                                       MakeClosedCylinder(1.0, 8.0, 48, 64) },
-    { "sphere", test::MakeIcosphere(3, 1.0) },
-    { "box", MakeVoxelSurface([](int, int, int) { return true; }, { 0, 0, 0 }, { 30, 10, 5 }, 0.1) },
-    { "T", MakeTShape() } };
+  const std::vector<std::pair<std::string, TriangleMesh>> meshes = {
+    { "cylinder", MakeClosedCylinder(1.0, 8.0, 48, 64) }, { "sphere", test::MakeIcosphere(3, 1.0) },
+    { "box",
+      MakeVoxelSurface([](int, int, int) { return true; }, { 0, 0, 0 }, { 30, 10, 5 }, 0.1) },
+    { "T", MakeTShape() }
+  };
   for (const auto& named : meshes)
   {
     const Pipeline p(named.second);
     const ReferencePoints result = p.Run();
     const double fraction = InsideFraction(p.mesh, *p.caster, result.points);
+    std::printf("%s: %.2f %% of %d reference points inside, %d clamped\n", named.first.c_str(),
+      100.0 * fraction, p.mesh.NumberOfFaces(), result.numberOfClampedPoints);
     EXPECT_GE(fraction, 0.99) << named.first;
     EXPECT_GE(InsideFraction(p.mesh, *p.caster, result.rawPoints), 0.99) << named.first;
   }
@@ -475,6 +493,8 @@ TEST(ReferencePoints, AtLeast99PercentInsidePsbMeshes)
     const Pipeline p(mesh);
     const ReferencePoints result = p.Run();
     const double fraction = InsideFraction(p.mesh, *p.caster, result.points);
+    std::printf("PSB %s: %.2f %% of %d reference points inside, %d clamped\n", name,
+      100.0 * fraction, p.mesh.NumberOfFaces(), result.numberOfClampedPoints);
     EXPECT_GE(fraction, 0.99) << path;
     ++tested;
   }
@@ -482,6 +502,50 @@ TEST(ReferencePoints, AtLeast99PercentInsidePsbMeshes)
   {
     GTEST_SKIP() << "PSB meshes not found in " << dir;
   }
+}
+
+TEST(ReferencePoints, VisibilityClampKeepsHeavilySmoothedPointsInside)
+{
+  // A thin L (two 3 x 0.3 x 0.3 bars): heavy smoothing pulls the points of the corner region
+  // towards the corner's inner (concave) edge and beyond it, out of the shape.
+  const Pipeline p(MakeVoxelSurface(
+    [](int i, int, int k) { return i < 3 || k < 3; }, { 0, 0, 0 }, { 30, 3, 30 }, 0.1));
+  ReferencePointParameters heavy;
+  heavy.smoothingIterations = 200;
+  heavy.smoothingWeight = 1.0;
+  heavy.euclideanNeighbours = 40;
+  heavy.keepVisible = false;
+  const ReferencePoints loose = p.Run(heavy);
+  heavy.keepVisible = true;
+  const ReferencePoints kept = p.Run(heavy);
+  const double looseInside = InsideFraction(p.mesh, *p.caster, loose.points);
+  const double keptInside = InsideFraction(p.mesh, *p.caster, kept.points);
+  std::printf("thin L, 200 passes: %.2f %% inside without the clamp, %.2f %% with (%d clamped)\n",
+    100.0 * looseInside, 100.0 * keptInside, kept.numberOfClampedPoints);
+  EXPECT_LT(looseInside, 0.99); // the scenario really does push points out
+  EXPECT_EQ(loose.numberOfClampedPoints, 0);
+  EXPECT_GT(kept.numberOfClampedPoints, 0);
+  EXPECT_GE(keptInside, 0.999);
+  // every kept point is visible from its face: the segment c_i -> r_i crosses no face
+  int hidden = 0;
+  for (int f = 0; f < p.mesh.NumberOfFaces(); ++f)
+  {
+    const Eigen::Vector3d c = p.geometry.centroids.row(f).transpose();
+    const Eigen::Vector3d d = kept.points.row(f).transpose() - c;
+    Ray ray;
+    for (int k = 0; k < 3; ++k)
+    {
+      ray.origin[k] = static_cast<float>(c[k]);
+      ray.direction[k] = static_cast<float>(d.normalized()[k]);
+    }
+    ray.tNear = 1e-4f;
+    ray.tFar = static_cast<float>(d.norm() * (1.0 - 1e-4));
+    ray.ignoreFace = f;
+    RayHit hit;
+    p.caster->Intersect(&ray, &hit, 1);
+    hidden += hit.face >= 0;
+  }
+  EXPECT_EQ(hidden, 0);
 }
 
 TEST(ReferencePoints, AgreesWithBruteForceCaster)
@@ -594,26 +658,30 @@ TEST(ReferencePoints, ProgressAndAbort)
 {
   const Pipeline p(MakeClosedCylinder(1.0, 4.0, 32, 32));
   std::vector<double> fractions;
-  ComputeReferencePoints(p.mesh, p.geometry, p.graph, *p.caster, {}, [&](double f) {
-    fractions.push_back(f);
-    return true;
-  });
+  ComputeReferencePoints(p.mesh, p.geometry, p.graph, *p.caster, {},
+    [&](double f)
+    {
+      fractions.push_back(f);
+      return true;
+    });
   ASSERT_GE(fractions.size(), 3u);
   EXPECT_EQ(fractions.front(), 0.0);
   EXPECT_EQ(fractions.back(), 1.0);
   EXPECT_TRUE(std::is_sorted(fractions.begin(), fractions.end()));
   int calls = 0;
-  EXPECT_THROW(ComputeReferencePoints(p.mesh, p.geometry, p.graph, *p.caster, {},
-                 [&](double) { return ++calls < 3; }),
+  EXPECT_THROW(ComputeReferencePoints(
+                 p.mesh, p.geometry, p.graph, *p.caster, {}, [&](double) { return ++calls < 3; }),
     Aborted);
 }
 
 TEST(ReferencePoints, InvalidInput)
 {
   const Pipeline p(test::MakeIcosphere(1, 1.0));
-  auto run = [&](const ReferencePointParameters& params) {
-    return ComputeReferencePoints(p.mesh, p.geometry, p.graph, *p.caster, params);
-  };
+  const FailingCaster failing;
+  EXPECT_THROW(
+    ComputeReferencePoints(p.mesh, p.geometry, p.graph, failing, {}), std::runtime_error);
+  auto run = [&](const ReferencePointParameters& params)
+  { return ComputeReferencePoints(p.mesh, p.geometry, p.graph, *p.caster, params); };
   ReferencePointParameters bad;
   bad.coneOpeningAngleDegrees = 0.0;
   EXPECT_THROW(run(bad), std::invalid_argument);
@@ -633,7 +701,8 @@ TEST(ReferencePoints, InvalidInput)
   bad.numberOfThreads = -1;
   EXPECT_THROW(run(bad), std::invalid_argument);
   const FaceGeometry other = ComputeFaceGeometry(test::MakeIcosphere(2, 1.0));
-  EXPECT_THROW(ComputeReferencePoints(p.mesh, other, p.graph, *p.caster, {}), std::invalid_argument);
+  EXPECT_THROW(
+    ComputeReferencePoints(p.mesh, other, p.graph, *p.caster, {}), std::invalid_argument);
   const DualGraph otherGraph = BuildDualGraph(test::MakeIcosphere(2, 1.0));
   EXPECT_THROW(
     ComputeReferencePoints(p.mesh, p.geometry, otherGraph, *p.caster, {}), std::invalid_argument);

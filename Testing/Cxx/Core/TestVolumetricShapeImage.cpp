@@ -15,6 +15,7 @@
 #include <map>
 #include <memory>
 #include <random>
+#include <stdexcept>
 #include <vector>
 
 namespace
@@ -66,13 +67,25 @@ public:
         }
       }
       hits[r].face = face;
-      hits[r].distance = face >= 0 ? static_cast<float>(best) : std::numeric_limits<float>::infinity();
+      hits[r].distance =
+        face >= 0 ? static_cast<float>(best) : std::numeric_limits<float>::infinity();
     }
   }
   std::string Name() const override { return "brute-force"; }
 
 private:
   const TriangleMesh& Mesh;
+};
+
+/// A backend that fails: its exception must reach the caller (not terminate in OpenMP).
+class FailingCaster final : public RayCaster
+{
+public:
+  void Intersect(const Ray*, RayHit*, std::size_t) const override
+  {
+    throw std::runtime_error("backend failure");
+  }
+  std::string Name() const override { return "failing"; }
 };
 
 std::unique_ptr<RayCaster> MakeCaster(const TriangleMesh& mesh)
@@ -91,7 +104,8 @@ TriangleMesh MakeBox(int nx, int ny, int nz, double h, bool withoutTop = false)
   std::vector<Eigen::Vector3d> vertices;
   std::vector<std::array<int, 3>> faces;
   std::map<std::array<int, 3>, int> index;
-  auto vertex = [&](std::array<int, 3> p) {
+  auto vertex = [&](std::array<int, 3> p)
+  {
     auto it = index.find(p);
     if (it != index.end())
     {
@@ -299,7 +313,8 @@ TEST(VolumetricShapeImages, BoxReachesMatchTheSlabFormula)
     {
       const Eigen::Vector3d d = vsi.directions.row(2 * k).transpose();
       int axis, side;
-      const double expected = BoxExit(p, d, size, &axis, &side) + BoxExit(p, -d, size, &axis, &side);
+      const double expected =
+        BoxExit(p, d, size, &axis, &side) + BoxExit(p, -d, size, &axis, &side);
       ASSERT_NEAR(vsi.reaches(f, k), expected, 2e-5 * expected) << "point " << f << " pair " << k;
     }
     EXPECT_EQ(vsi.outside[f], 0);
@@ -411,7 +426,8 @@ TEST(VolumetricShapeImages, SubsetModeInterpolatesNearbyPoints)
     }
     else
     {
-      worst = std::max(worst, double((sparse.reaches.row(f) - full.reaches.row(f)).cwiseAbs().maxCoeff()));
+      worst = std::max(
+        worst, double((sparse.reaches.row(f) - full.reaches.row(f)).cwiseAbs().maxCoeff()));
     }
   }
   // a neighbour at most ~2 cells away changes a chord by at most about that distance
@@ -462,17 +478,21 @@ TEST(VolumetricShapeImages, ProgressAbortAndInvalidInput)
   const auto caster = MakeCaster(mesh);
   const Points points = Points::Zero(mesh.NumberOfFaces(), 3);
   std::vector<double> fractions;
-  ComputeVolumetricShapeImages(mesh, points, *caster, {}, [&](double f) {
-    fractions.push_back(f);
-    return true;
-  });
+  const FailingCaster failing;
+  EXPECT_THROW(ComputeVolumetricShapeImages(mesh, points, failing, {}), std::runtime_error);
+  ComputeVolumetricShapeImages(mesh, points, *caster, {},
+    [&](double f)
+    {
+      fractions.push_back(f);
+      return true;
+    });
   ASSERT_GE(fractions.size(), 3u);
   EXPECT_EQ(fractions.front(), 0.0);
   EXPECT_EQ(fractions.back(), 1.0);
   EXPECT_TRUE(std::is_sorted(fractions.begin(), fractions.end()));
   int calls = 0;
-  EXPECT_THROW(ComputeVolumetricShapeImages(
-                 mesh, points, *caster, {}, [&](double) { return ++calls < 2; }),
+  EXPECT_THROW(
+    ComputeVolumetricShapeImages(mesh, points, *caster, {}, [&](double) { return ++calls < 2; }),
     Aborted);
 
   VolumetricShapeImageParameters bad;
@@ -487,8 +507,8 @@ TEST(VolumetricShapeImages, ProgressAbortAndInvalidInput)
   bad = {};
   bad.numberOfThreads = -3;
   EXPECT_THROW(ComputeVolumetricShapeImages(mesh, points, *caster, bad), std::invalid_argument);
-  EXPECT_THROW(ComputeVolumetricShapeImages(mesh, Points::Zero(3, 3), *caster, {}),
-    std::invalid_argument);
+  EXPECT_THROW(
+    ComputeVolumetricShapeImages(mesh, Points::Zero(3, 3), *caster, {}), std::invalid_argument);
   Points nan = points;
   nan(5, 1) = std::numeric_limits<double>::quiet_NaN();
   EXPECT_THROW(ComputeVolumetricShapeImages(mesh, nan, *caster, {}), std::invalid_argument);
