@@ -50,7 +50,7 @@ private:
   int Components = 0;
   std::string VsiName, SdfName;
   bool HasVsi = false, HasSdf = false;
-  int VsiWeighting = 0;
+  int VsiWeighting = -1;
   MetricWeights BlendKey;
   bool HasBlend = false;
   Eigen::VectorXd Blended;

@@ -50,6 +50,35 @@ bool ToTriangleMesh(vtkPolyData* input, TriangulatedInput& result, std::string& 
   }
   vtkSmartPointer<vtkPolyData> pd = input;
   result.warning.clear();
+  result.qualityWarning.clear();
+  // every cell's point ids must exist before anything (vtkTriangleFilter included) reads them
+  {
+    const vtkIdType np = input->GetNumberOfPoints();
+    vtkCellArray* arrays[4] = { input->GetVerts(), input->GetLines(), input->GetPolys(),
+      input->GetStrips() };
+    vtkIdType cellId = 0;
+    for (vtkCellArray* cells : arrays)
+    {
+      if (!cells)
+        continue;
+      vtkIdType npts = 0;
+      const vtkIdType* ids = nullptr;
+      for (cells->InitTraversal(); cells->GetNextCell(npts, ids); ++cellId)
+      {
+        for (vtkIdType k = 0; k < npts; ++k)
+        {
+          if (ids[k] < 0 || ids[k] >= np)
+          {
+            std::ostringstream msg;
+            msg << "cell " << cellId << " refers to point " << ids[k] << ", outside [0, " << np
+                << ")";
+            error = msg.str();
+            return false;
+          }
+        }
+      }
+    }
+  }
   if (!AllTriangles(input))
   {
     const vtkIdType before = input->GetNumberOfCells();

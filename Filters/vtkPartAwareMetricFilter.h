@@ -123,8 +123,11 @@ public:
   /**
    * How the VSI difference of a dual edge weights its direction pairs (paper §4.3, see
    * partaware::VsiWeights): 0 = a Gaussian fitted to the edge's own squared reach differences,
-   * outliers above mean + 2 sigma dropped (default, the paper's reading); 1 = one Gaussian fitted
-   * to all edges; 2 = no weighting (plain mean).
+   * outliers above mean + 2 sigma dropped (the most literal reading of the paper); 1 = the same
+   * with one Gaussian fitted to the squared differences of all edges (default); 2 = no weighting
+   * (plain mean). Default 1, chosen on the segmentation benchmark (76 PSB meshes, spectral,
+   * sigma 0.3: Rand Index error 0.134 global, 0.156 per edge, 0.163 none; see
+   * Testing/Benchmark/RESULTS-segmentation.md).
    */
   vtkSetClampMacro(VsiWeighting, int, 0, 2);
   vtkGetMacro(VsiWeighting, int);
@@ -145,7 +148,7 @@ protected:
   double Beta = 0.195;
   double Gamma = 0.795;
   double Delta = 0.0;
-  int VsiWeighting = 0;
+  int VsiWeighting = 1;
   char* VolumetricShapeImageArrayName = nullptr;
   char* ShapeDiameterArrayName = nullptr;
 

@@ -87,7 +87,9 @@ public:
   ///@{
   /**
    * Spectral: the affinity's sigma as a multiple of the mean landmark distance. Range
-   * [0.001, 100]; default 1 (Liu & Zhang use the mean distance).
+   * [0.001, 100]; default 0.3 (Liu & Zhang use the mean distance, 1; on the benchmark 0.3 gave
+   * Rand Index error 0.156 against 0.197 for 1, per-edge VSI weighting; see
+   * Testing/Benchmark/RESULTS-segmentation.md).
    */
   vtkSetClampMacro(SigmaScale, double, 0.001, 100.0);
   vtkGetMacro(SigmaScale, double);
@@ -153,7 +155,7 @@ protected:
   int NumberOfParts = 0;
   int MaxParts = 10;
   int NumberOfLandmarks = 300;
-  double SigmaScale = 1.0;
+  double SigmaScale = 0.3;
   bool RefineBoundaries = true;
   double FuzzyEpsilon = 0.05;
   double MinPartAreaFraction = 0.005;

@@ -40,6 +40,10 @@ std::string MetricOptionsHelp(const std::string& defaultMetric)
   --rays N            reference-point rays per face (default 31)
   --smoothing N       reference-point smoothing passes (default 20)
   --directions M      VSI ray directions, even (default 100)
+  --vsi-weighting W   outlier weighting of the VSI difference (§4.3): global (default: a
+                      Gaussian fitted to the squared reach differences of all edges, values
+                      above mean + 2 sd dropped), per-edge (one Gaussian per edge, the paper's
+                      most literal reading) or none (plain mean)
   --vsi-subset S      ray-cast VSIs for one reference point per grid cell of size S (fraction of
                       the bounding-box diagonal) and interpolate the rest (default 0 = all)
 )";
@@ -48,7 +52,7 @@ std::string MetricOptionsHelp(const std::string& defaultMetric)
 void AddMetricOptions(std::set<std::string>& valued)
 {
   for (const char* o : { "metric", "alpha", "beta", "gamma", "delta", "threads", "backend", "rays",
-         "smoothing", "directions", "vsi-subset" })
+         "smoothing", "directions", "vsi-subset", "vsi-weighting" })
     valued.insert(o);
 }
 
@@ -96,6 +100,15 @@ MetricSettings ParseMetricOptions(const Arguments& args, const std::string& defa
   if (s.directions % 2)
     throw UsageError("--directions must be even (antipodal pairs)");
   s.subset = args.GetDouble("vsi-subset", 0.0, 0.0, 1.0);
+  const std::string vw = args.Get("vsi-weighting", "global");
+  if (vw == "per-edge")
+    s.vsiWeighting = 0;
+  else if (vw == "global")
+    s.vsiWeighting = 1;
+  else if (vw == "none")
+    s.vsiWeighting = 2;
+  else
+    throw UsageError("--vsi-weighting must be per-edge, global or none");
   return s;
 }
 

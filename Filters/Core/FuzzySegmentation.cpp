@@ -101,44 +101,44 @@ RowMatrix Memberships(const LandmarkDistanceMatrix& d, const std::vector<int>& r
   return p;
 }
 
-} // namespace
-
-FuzzySegmentationResult FuzzySegmentation(const DualGraph& graph, const FaceGeometry& geometry,
-  const Eigen::VectorXd& weights, const FuzzySegmentationParameters& params,
-  const ProgressCallback& progress)
+/// Landmark distances with infinity (another component) replaced by a finite `big`, as the
+/// sums and comparisons of KT03 need.
+class CappedDistances
 {
-  CheckInput(graph, geometry, weights, params);
-  const int nf = graph.numberOfFaces;
-  const int threads = params.numberOfThreads > 0 ? params.numberOfThreads : omp_get_max_threads();
-  ProgressCallback landmarkProgress;
-  if (progress)
+public:
+  explicit CappedDistances(const LandmarkDistanceMatrix& d)
+    : D(d)
   {
-    landmarkProgress = [&progress](double t) { return progress(0.7 * t); };
-  }
-  const LandmarkDistances ld = ComputeLandmarkDistances(
-    graph, weights, params.numberOfLandmarks, params.numberOfThreads, landmarkProgress);
-  const LandmarkDistanceMatrix& d = ld.distances;
-  const int s = static_cast<int>(ld.landmarks.size());
-
-  // Infinite distances (other components) count as `big` in sums and comparisons.
-  double maxFinite = 0.0;
-  for (int l = 0; l < s; ++l)
-  {
-    for (int f = 0; f < nf; ++f)
+    double maxFinite = 0.0;
+    for (Eigen::Index i = 0; i < d.size(); ++i)
     {
-      if (std::isfinite(d(l, f)))
+      if (std::isfinite(d.data()[i]))
       {
-        maxFinite = std::max(maxFinite, d(l, f));
+        maxFinite = std::max(maxFinite, d.data()[i]);
       }
     }
+    Big = 2.0 * maxFinite + 1.0;
   }
-  const double big = 2.0 * maxFinite + 1.0;
-  const auto capped = [big](double x) { return std::isfinite(x) ? x : big; };
+  double operator()(int row, int face) const
+  {
+    const double x = D(row, face);
+    return std::isfinite(x) ? x : Big;
+  }
+  double Big = 0.0;
 
-  // 1. Max-min representatives among the landmarks. The most central candidate (smallest sum
-  //    of distances, KT03 §4.1) starts the sequence but is not kept: the first representative
-  //    is the candidate farthest from it, so k = 2 gives two mutually far faces as in KT03's
-  //    binary case, and G(2) measures the first real separation.
+private:
+  const LandmarkDistanceMatrix& D;
+};
+
+/// Max-min representatives among the landmarks (rows of the distance matrix), `wanted` of them
+/// or fewer when the candidates run out. The most central candidate (smallest sum of
+/// distances, KT03 §4.1) starts the sequence but is not kept, see FuzzySegmentation().
+/// gain[i] receives G(i + 1), the distance of representative i to the previous ones.
+std::vector<int> MaxMinRepresentatives(const LandmarkDistances& ld, const CappedDistances& d,
+  int wanted, int threads, std::vector<double>* gain)
+{
+  const int s = static_cast<int>(ld.landmarks.size());
+  const int nf = static_cast<int>(ld.distances.cols());
   std::vector<double> rowSum(s, 0.0);
 #pragma omp parallel for schedule(static) num_threads(threads)
   for (int l = 0; l < s; ++l)
@@ -146,107 +146,110 @@ FuzzySegmentationResult FuzzySegmentation(const DualGraph& graph, const FaceGeom
     double sum = 0.0;
     for (int f = 0; f < nf; ++f)
     {
-      sum += capped(d(l, f));
+      sum += d(l, f);
     }
     rowSum[l] = sum;
   }
   const int central =
     static_cast<int>(std::min_element(rowSum.begin(), rowSum.end()) - rowSum.begin());
-  const int wanted = std::min(s, std::max(params.numberOfParts, params.maxParts + 1));
-  std::vector<double> nearestRep(s);
+  std::vector<double> nearest(s);
   for (int l = 0; l < s; ++l)
   {
-    nearestRep[l] = capped(d(central, ld.landmarks[l]));
+    nearest[l] = d(central, ld.landmarks[l]);
   }
-  std::vector<int> reps;     // rows of d
-  std::vector<double> gain;  // gain[i]: distance of representative i to the previous ones
+  std::vector<int> reps;
+  gain->clear();
   while (static_cast<int>(reps.size()) < wanted)
   {
     const int next =
-      static_cast<int>(std::max_element(nearestRep.begin(), nearestRep.end()) - nearestRep.begin());
-    if (!reps.empty() && !(nearestRep[next] > 0.0))
+      static_cast<int>(std::max_element(nearest.begin(), nearest.end()) - nearest.begin());
+    if (!reps.empty() && !(nearest[next] > 0.0))
     {
       break; // every candidate coincides with a representative
     }
-    gain.push_back(reps.empty() ? big : nearestRep[next]);
+    gain->push_back(reps.empty() ? d.Big : nearest[next]);
     reps.push_back(next);
     if (reps.size() == 1)
     {
-      std::fill(nearestRep.begin(), nearestRep.end(), std::numeric_limits<double>::infinity());
+      std::fill(nearest.begin(), nearest.end(), std::numeric_limits<double>::infinity());
     }
     for (int l = 0; l < s; ++l)
     {
-      nearestRep[l] = std::min(nearestRep[l], capped(d(next, ld.landmarks[l])));
+      nearest[l] = std::min(nearest[l], d(next, ld.landmarks[l]));
     }
   }
-  int k = params.numberOfParts;
-  if (k == 0)
-  {
-    k = std::min(2, static_cast<int>(reps.size()));
-    double bestDrop = -std::numeric_limits<double>::infinity();
-    for (int c = 2; c <= params.maxParts && c < static_cast<int>(reps.size()); ++c)
-    {
-      const double drop = gain[c - 1] - gain[c]; // G(c) − G(c+1), 1-based c
-      if (drop > bestDrop)
-      {
-        bestDrop = drop;
-        k = c;
-      }
-    }
-  }
-  k = std::min(k, static_cast<int>(reps.size()));
-  reps.resize(k);
+  return reps;
+}
 
-  // 2. Memberships and representative updates (KT03 §4.2), candidates = landmarks.
-  FuzzySegmentationResult result;
-  RowMatrix p = Memberships(d, reps, threads);
-  for (int it = 0; it < params.maxIterations && k > 1; ++it)
+/// KT03's number of patches: the k in [2, maxParts] maximising G(k) − G(k+1).
+int AutomaticNumberOfParts(const std::vector<double>& gain, int maxParts)
+{
+  const int n = static_cast<int>(gain.size());
+  int k = std::min(2, n);
+  double bestDrop = -std::numeric_limits<double>::infinity();
+  for (int c = 2; c <= maxParts && c < n; ++c)
   {
-    RowMatrix cost(s, k);
+    const double drop = gain[c - 1] - gain[c]; // G(c) − G(c+1), 1-based c
+    if (drop > bestDrop)
+    {
+      bestDrop = drop;
+      k = c;
+    }
+  }
+  return k;
+}
+
+/// One KT03 update (§4.2): rep_j ← the candidate minimising Σ_f P_f(j) d(f, rep). A candidate
+/// already taken by an earlier representative leaves the later one where it was.
+std::vector<int> UpdateRepresentatives(const CappedDistances& d, const RowMatrix& p,
+  const std::vector<int>& reps, int s, int threads)
+{
+  const int nf = static_cast<int>(p.rows());
+  const int k = static_cast<int>(reps.size());
+  RowMatrix cost(s, k);
 #pragma omp parallel for schedule(static) num_threads(threads)
-    for (int l = 0; l < s; ++l)
+  for (int l = 0; l < s; ++l)
+  {
+    Eigen::RowVectorXd sum = Eigen::RowVectorXd::Zero(k);
+    for (int f = 0; f < nf; ++f)
     {
-      Eigen::RowVectorXd sum = Eigen::RowVectorXd::Zero(k);
-      for (int f = 0; f < nf; ++f)
-      {
-        sum += capped(d(l, f)) * p.row(f);
-      }
-      cost.row(l) = sum;
+      sum += d(l, f) * p.row(f);
     }
-    std::vector<int> next = reps;
-    for (int j = 0; j < k; ++j)
-    {
-      int arg = 0;
-      for (int l = 1; l < s; ++l)
-      {
-        if (cost(l, j) < cost(arg, j))
-        {
-          arg = l;
-        }
-      }
-      // keep representatives distinct: a taken candidate leaves the old one in place
-      if (std::find(next.begin(), next.begin() + j, arg) == next.begin() + j)
-      {
-        next[j] = arg;
-      }
-    }
-    result.iterations = it + 1;
-    if (next == reps)
-    {
-      break;
-    }
-    reps = next;
-    p = Memberships(d, reps, threads);
+    cost.row(l) = sum;
   }
-  ReportProgress(progress, 0.9);
+  std::vector<int> next = reps;
+  for (int j = 0; j < k; ++j)
+  {
+    int arg = 0;
+    for (int l = 1; l < s; ++l)
+    {
+      if (cost(l, j) < cost(arg, j))
+      {
+        arg = l;
+      }
+    }
+    if (std::find(next.begin(), next.begin() + j, arg) == next.begin() + j)
+    {
+      next[j] = arg;
+    }
+  }
+  return next;
+}
 
-  // 3. Crisp and fuzzy faces; provisional labels = most probable cluster.
+/// Provisional labels (most probable cluster, -1 when no representative is reachable) and the
+/// fuzzy region: p1 / (p1 + p2) <= 0.5 + epsilon. Fills the fuzzy fields of `result`.
+std::vector<int> CrispAndFuzzy(const RowMatrix& p, const Eigen::VectorXd& areas, double epsilon,
+  FuzzySegmentationResult& result)
+{
+  const int nf = static_cast<int>(p.rows());
+  const int k = static_cast<int>(p.cols());
   std::vector<int> labels(nf, -1);
   result.fuzzyMask.assign(nf, false);
+  result.fuzzyFaces = 0;
   double fuzzyArea = 0.0, totalArea = 0.0;
   for (int f = 0; f < nf; ++f)
   {
-    totalArea += geometry.areas(f);
+    totalArea += areas(f);
     int j1 = -1, j2 = -1;
     for (int j = 0; j < k; ++j)
     {
@@ -260,43 +263,75 @@ FuzzySegmentationResult FuzzySegmentation(const DualGraph& graph, const FaceGeom
         j2 = j;
       }
     }
-    if (p(f, j1) <= 0.0)
+    if (j1 < 0 || p(f, j1) <= 0.0)
     {
       continue; // reaches no representative
     }
     labels[f] = j1;
     const double p2 = j2 >= 0 ? p(f, j2) : 0.0;
-    if (p(f, j1) / (p(f, j1) + p2) <= 0.5 + params.epsilon)
+    if (p(f, j1) / (p(f, j1) + p2) <= 0.5 + epsilon)
     {
       result.fuzzyMask[f] = true;
       ++result.fuzzyFaces;
-      fuzzyArea += geometry.areas(f);
+      fuzzyArea += areas(f);
     }
   }
   result.fuzzyAreaFraction = totalArea > 0.0 ? fuzzyArea / totalArea : 0.0;
+  return labels;
+}
 
-  // 4. Minimum cuts inside the fuzzy region.
+} // namespace
+
+FuzzySegmentationResult FuzzySegmentation(const DualGraph& graph, const FaceGeometry& geometry,
+  const Eigen::VectorXd& weights, const FuzzySegmentationParameters& params,
+  const ProgressCallback& progress)
+{
+  CheckInput(graph, geometry, weights, params);
+  const int threads = params.numberOfThreads > 0 ? params.numberOfThreads : omp_get_max_threads();
+  ProgressCallback landmarkProgress;
+  if (progress)
+  {
+    landmarkProgress = [&progress](double t) { return progress(0.7 * t); };
+  }
+  const LandmarkDistances ld = ComputeLandmarkDistances(
+    graph, weights, params.numberOfLandmarks, params.numberOfThreads, landmarkProgress);
+  const CappedDistances d(ld.distances);
+  const int s = static_cast<int>(ld.landmarks.size());
+
+  // 1. Representatives and their number.
+  std::vector<double> gain;
+  std::vector<int> reps = MaxMinRepresentatives(
+    ld, d, std::min(s, std::max(params.numberOfParts, params.maxParts + 1)), threads, &gain);
+  int k = params.numberOfParts > 0 ? params.numberOfParts
+                                   : AutomaticNumberOfParts(gain, params.maxParts);
+  k = std::min(k, static_cast<int>(reps.size()));
+  reps.resize(k);
+
+  // 2. Memberships, optionally with KT03's representative updates.
+  FuzzySegmentationResult result;
+  RowMatrix p = Memberships(ld.distances, reps, threads);
+  for (int it = 0; it < params.maxIterations && k > 1; ++it)
+  {
+    const std::vector<int> next = UpdateRepresentatives(d, p, reps, s, threads);
+    result.iterations = it + 1;
+    if (next == reps)
+    {
+      break;
+    }
+    reps = next;
+    p = Memberships(ld.distances, reps, threads);
+  }
+  ReportProgress(progress, 0.9);
+
+  // 3. Fuzzy region; 4. minimum cuts inside it; 5. connected parts.
+  std::vector<int> labels = CrispAndFuzzy(p, geometry.areas, params.epsilon, result);
   if (result.fuzzyFaces > 0)
   {
-    std::vector<int> cutLabels(nf);
-    for (int f = 0; f < nf; ++f)
-    {
-      cutLabels[f] = std::max(0, labels[f]); // unreached faces are never movable
-    }
     CutCapacityParameters cp;
     cp.convexEta = params.convexEta;
     result.refinedFaces = RefineBoundariesByMinCut(
-      graph, BoundaryCutCapacities(geometry, graph, cp), cutLabels, result.fuzzyMask);
-    for (int f = 0; f < nf; ++f)
-    {
-      if (labels[f] >= 0)
-      {
-        labels[f] = cutLabels[f];
-      }
-    }
+      graph, BoundaryCutCapacities(geometry, graph, cp), labels, result.fuzzyMask);
   }
-
-  // 5. Connected parts.
   PartLabels parts = MergeSmallIslands(graph, geometry.areas, labels, params.minPartAreaFraction);
   result.labels = std::move(parts.labels);
   result.numberOfParts = parts.numberOfParts;

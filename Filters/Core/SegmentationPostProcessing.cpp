@@ -292,19 +292,10 @@ int RefineBoundariesByMinCut(const DualGraph& graph, const Eigen::VectorXd& capa
   {
     throw std::invalid_argument("RefineBoundariesByMinCut: capacities must be finite and >= 0");
   }
+  std::vector<int> fuzzyFaces; // movable: fuzzy and assigned
   for (int f = 0; f < nf; ++f)
   {
-    if (labels[f] < 0)
-    {
-      throw std::invalid_argument("RefineBoundariesByMinCut: face " + std::to_string(f) +
-        " has the negative label " + std::to_string(labels[f]));
-    }
-  }
-
-  std::vector<int> fuzzyFaces;
-  for (int f = 0; f < nf; ++f)
-  {
-    if (fuzzyMask[f])
+    if (fuzzyMask[f] && labels[f] >= 0)
     {
       fuzzyFaces.push_back(f);
     }
@@ -322,7 +313,7 @@ int RefineBoundariesByMinCut(const DualGraph& graph, const Eigen::VectorXd& capa
       for (int k = graph.offsets[f]; k < graph.offsets[f + 1]; ++k)
       {
         const int g = graph.Opposite(graph.adjacentEdges[k], f);
-        if (labels[g] != labels[f])
+        if (labels[g] >= 0 && labels[g] != labels[f])
         {
           pairs.emplace_back(std::min(labels[f], labels[g]), std::max(labels[f], labels[g]));
         }

@@ -53,8 +53,9 @@ Eigen::VectorXd BoundaryCutCapacities(const FaceGeometry& geometry, const DualGr
 /// labels the result is therefore a global minimum of the cut cost over all a/b assignments of
 /// the fuzzy faces. Deterministic, single-threaded (the cuts are small).
 ///
-/// @param labels in/out: one label per face; fuzzy faces must already carry a provisional
-///        label in [0, k) (e.g. their most probable part). Negative labels are not allowed.
+/// @param labels in/out: one label per face; fuzzy faces carry a provisional label in [0, k)
+///        (e.g. their most probable part). A negative label marks an unassigned face: it never
+///        moves and is no terminal (it is neither a nor b).
 /// @returns the number of faces whose label changed.
 /// @pre labels.size() == fuzzyMask.size() == graph.numberOfFaces,
 ///      capacities.size() == graph.NumberOfEdges(), capacities finite and >= 0

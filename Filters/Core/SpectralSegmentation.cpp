@@ -373,6 +373,54 @@ KMeansResult Lloyd(const PointMatrix& x, PointMatrix centers, int maxIterations)
   return r;
 }
 
+/// Marks the faces within `rings` dual-edge rings of a label boundary.
+void AddBoundaryRings(
+  const DualGraph& graph, const std::vector<int>& labels, int rings, std::vector<bool>& mask)
+{
+  if (rings <= 0)
+  {
+    return;
+  }
+  const int nf = graph.numberOfFaces;
+  std::vector<int> ring(nf, -1);
+  std::vector<int> front;
+  for (const auto& e : graph.edges)
+  {
+    if (labels[e[0]] != labels[e[1]])
+    {
+      for (int f : { e[0], e[1] })
+      {
+        if (ring[f] < 0)
+        {
+          ring[f] = 0;
+          front.push_back(f);
+        }
+      }
+    }
+  }
+  for (int r = 1; r <= rings; ++r)
+  {
+    std::vector<int> next;
+    for (int u : front)
+    {
+      for (int k = graph.offsets[u]; k < graph.offsets[u + 1]; ++k)
+      {
+        const int v = graph.Opposite(graph.adjacentEdges[k], u);
+        if (ring[v] < 0)
+        {
+          ring[v] = r;
+          next.push_back(v);
+        }
+      }
+    }
+    front.swap(next);
+  }
+  for (int f = 0; f < nf; ++f)
+  {
+    mask[f] = mask[f] || ring[f] >= 0;
+  }
+}
+
 void CheckParameters(const SpectralSegmentationParameters& p, int nf)
 {
   const auto fail = [](const std::string& what) {
@@ -593,7 +641,7 @@ void ScaleRowsAndColumns(LandmarkDistanceMatrix& x, const Eigen::VectorXd& rowSc
   }
 }
 
-/// The m leading eigenpairs of a symmetric matrix, in decreasing order.
+/// The `count` leading eigenpairs of a symmetric matrix, in decreasing order.
 void LeadingEigenpairs(
   const Eigen::MatrixXd& m, int count, Eigen::VectorXd* values, Eigen::MatrixXd* vectors)
 {
@@ -601,6 +649,21 @@ void LeadingEigenpairs(
   *values = eig.eigenvalues().tail(count).reverse();
   *vectors = eig.eigenvectors().rightCols(count).rowwise().reverse();
 }
+
+/// Eigenvalues of a normalised affinity lie in [−1, 1]. A Nyström eigenpair above this ceiling
+/// whose vector is concentrated on fewer than kSpuriousParticipation × #F faces (participation
+/// number (Σ v²)² / Σ v⁴) is an artefact of the approximation and is skipped: seen with
+/// eigenvalues up to 1.8 and 3–8 faces on PSB meshes at σ = 0.2–0.25 mean distance. The
+/// genuine leading eigenvector can also come out slightly above 1 (1.011 on PSB 143), but it
+/// spreads over the whole mesh, so the ceiling alone would be wrong.
+constexpr double kNystromEigenvalueCeiling = 1.01;
+constexpr double kSpuriousParticipation = 0.01;
+/// Floor of μ = 1 − λ in EigengapNumberOfParts(): near-disconnected pieces have μ ≈ 0 up to
+/// the Nyström error (±0.002 on PSB meshes), which must not make a ratio.
+constexpr double kEigengapFloor = 0.01;
+
+/// Eigenpairs computed beyond the m asked for, so that skipped ones can be replaced.
+constexpr int kSpareEigenpairs = 4;
 
 /// Exact: every face is a landmark, in id order, so c is the full affinity W.
 void ExactEmbedding(const LandmarkDistanceMatrix& c, int m, SpectralEmbedding& out)
@@ -631,9 +694,18 @@ void OneShotEmbedding(LandmarkDistanceMatrix& c, const std::vector<int>& landmar
   // Degrees: exact row sums [A B] 1 for the landmarks, Cᵀ A⁺ (C 1) for the other faces
   // (Fowlkes et al.'s d̂). The landmark rows are used as they are because after the
   // truncation of A⁺, A A⁺ C 1 can be far below C 1 for a landmark in a sparsely sampled spot.
+  // The true degree of a face is at least its affinity to the landmarks, Σ_l W(l, f) (all
+  // entries of W are >= 0 and the landmarks are part of its row); an estimate below that bound
+  // is raised to it. Without the bound a few faces near a landmark got a tiny d̂ and with it
+  // an eigenvalue of N up to 1.8 localised on them (PSB 301, σ = 0.25 mean distance).
   const Eigen::VectorXd rowSums = c.rowwise().sum();
   const Eigen::VectorXd x = SymmetricPseudoInversePower(landmarkBlock(), -1.0) * rowSums;
   Eigen::VectorXd degree = ColumnSums(c, x, threads);
+  const Eigen::VectorXd lowerBound = ColumnSums(c, Eigen::VectorXd::Ones(s), threads);
+  for (int f = 0; f < nf; ++f)
+  {
+    degree(f) = std::max(degree(f), lowerBound(f));
+  }
   for (int l = 0; l < s; ++l)
   {
     degree(landmarks[l]) = rowSums(l);
@@ -658,14 +730,40 @@ void OneShotEmbedding(LandmarkDistanceMatrix& c, const std::vector<int>& landmar
   ScaleRowsAndColumns(c, isdL, isd, threads);
   const Eigen::MatrixXd anInvSqrt = SymmetricPseudoInversePower(landmarkBlock(), -0.5);
   const Eigen::MatrixXd q = anInvSqrt * TiledGram(c, threads) * anInvSqrt;
+  // A few extra pairs in case spurious ones have to be skipped.
+  const int wanted = std::min(s, m + kSpareEigenpairs);
+  Eigen::VectorXd lambda;
   Eigen::MatrixXd u;
-  LeadingEigenpairs(q, m, &out.eigenvalues, &u);
-  Eigen::VectorXd invSqrtLambda(m);
-  for (int i = 0; i < m; ++i)
+  LeadingEigenpairs(q, wanted, &lambda, &u);
+  Eigen::VectorXd invSqrtLambda(lambda.size());
+  for (int i = 0; i < lambda.size(); ++i)
   {
-    invSqrtLambda(i) = out.eigenvalues(i) > 0.0 ? 1.0 / std::sqrt(out.eigenvalues(i)) : 0.0;
+    invSqrtLambda(i) = lambda(i) > 0.0 ? 1.0 / std::sqrt(lambda(i)) : 0.0;
   }
-  out.vectors = TiledTransposeProduct(c, anInvSqrt * u * invSqrtLambda.asDiagonal(), threads);
+  const Eigen::MatrixXd v =
+    TiledTransposeProduct(c, anInvSqrt * u * invSqrtLambda.asDiagonal(), threads);
+  std::vector<int> keep;
+  for (int i = 0; i < lambda.size() && static_cast<int>(keep.size()) < m; ++i)
+  {
+    if (lambda(i) > kNystromEigenvalueCeiling)
+    {
+      const double fourth = v.col(i).array().pow(4).sum();
+      const double participation = fourth > 0.0 ? v.col(i).squaredNorm() * v.col(i).squaredNorm() / fourth : 0.0;
+      if (participation < kSpuriousParticipation * nf)
+      {
+        ++out.spuriousEigenpairs;
+        continue;
+      }
+    }
+    keep.push_back(i);
+  }
+  out.eigenvalues.resize(keep.size());
+  out.vectors.resize(nf, keep.size());
+  for (size_t j = 0; j < keep.size(); ++j)
+  {
+    out.eigenvalues(j) = lambda(keep[j]);
+    out.vectors.col(j) = v.col(keep[j]);
+  }
 }
 
 /// Landmark-product approximation, see NystromMethod::LandmarkProduct.
@@ -688,6 +786,7 @@ void LandmarkProductEmbedding(LandmarkDistanceMatrix& c, int m, int threads, Spe
   ScaleRowsAndColumns(c, Eigen::VectorXd::Ones(s), isd, threads);
   Eigen::MatrixXd u;
   LeadingEigenpairs(TiledGram(c, threads), m, &out.eigenvalues, &u);
+  m = static_cast<int>(out.eigenvalues.size());
   Eigen::VectorXd invSigma(m);
   for (int i = 0; i < m; ++i)
   {
@@ -740,14 +839,15 @@ int EigengapNumberOfParts(const Eigen::VectorXd& eigenvalues, int maxParts)
   {
     return std::max(1, std::min(n, 2));
   }
+  const auto mu = [&](int i) { return std::max(1.0 - eigenvalues(i), kEigengapFloor); };
   int best = 2;
-  double gap = -std::numeric_limits<double>::infinity();
+  double ratio = -std::numeric_limits<double>::infinity();
   for (int k = 2; k <= hi; ++k)
   {
-    const double g = eigenvalues(k - 1) - eigenvalues(k);
-    if (g > gap)
+    const double r = mu(k) / mu(k - 1); // μ_{k+1} / μ_k, 1-based
+    if (r > ratio)
     {
-      gap = g;
+      ratio = r;
       best = k;
     }
   }
@@ -808,6 +908,67 @@ KMeansResult KMeans(const PointMatrix& points, int k, int restarts, unsigned see
   return Lloyd(points, std::move(centers), maxIterations);
 }
 
+namespace
+{
+
+/// k-means on the row-normalised k leading eigenvectors (Ng, Jordan, Weiss 2001) of the faces
+/// that have an embedding (others get label -1), and the faces whose embedding is ambiguous
+/// (SpectralSegmentationParameters::refineEpsilon).
+void ClusterEmbedding(const Eigen::MatrixXd& vectors, int k,
+  const SpectralSegmentationParameters& params, std::vector<int>* labels,
+  std::vector<bool>* ambiguous)
+{
+  const int nf = static_cast<int>(vectors.rows());
+  labels->assign(nf, -1);
+  ambiguous->assign(nf, false);
+  std::vector<int> faceOfRow;
+  for (int f = 0; f < nf; ++f)
+  {
+    if (vectors.row(f).head(k).norm() > 0.0)
+    {
+      faceOfRow.push_back(f);
+    }
+  }
+  if (faceOfRow.empty())
+  {
+    return;
+  }
+  PointMatrix y(faceOfRow.size(), k);
+  for (size_t r = 0; r < faceOfRow.size(); ++r)
+  {
+    y.row(r) = vectors.row(faceOfRow[r]).head(k).normalized();
+  }
+  const int kk = std::min(k, static_cast<int>(faceOfRow.size()));
+  const KMeansResult km = KMeans(y, kk, params.kmeansRestarts, params.seed,
+    params.kmeansMaxIterations, params.numberOfThreads);
+  for (size_t r = 0; r < faceOfRow.size(); ++r)
+  {
+    const int f = faceOfRow[r];
+    (*labels)[f] = km.labels[r];
+    if (kk < 2)
+    {
+      continue;
+    }
+    double d1 = std::numeric_limits<double>::infinity(), d2 = d1;
+    for (int c = 0; c < kk; ++c)
+    {
+      const double d = (y.row(r) - km.centers.row(c)).norm();
+      if (d < d1)
+      {
+        d2 = d1;
+        d1 = d;
+      }
+      else if (d < d2)
+      {
+        d2 = d;
+      }
+    }
+    (*ambiguous)[f] = d1 + d2 > 0.0 && d2 / (d1 + d2) < 0.5 + params.refineEpsilon;
+  }
+}
+
+} // namespace
+
 SpectralSegmentationResult SpectralSegmentation(const DualGraph& graph,
   const FaceGeometry& geometry, const Eigen::VectorXd& weights,
   const SpectralSegmentationParameters& params, const ProgressCallback& progress)
@@ -846,119 +1007,23 @@ SpectralSegmentationResult SpectralSegmentation(const DualGraph& graph,
   k = std::min(k, static_cast<int>(embedding.vectors.cols()));
   result.clusterCount = k;
 
-  // Row-normalised embedding of the faces that have one (Ng, Jordan, Weiss 2001).
-  std::vector<int> rowOfFace(nf, -1);
-  std::vector<int> faceOfRow;
-  for (int f = 0; f < nf; ++f)
-  {
-    if (embedding.vectors.row(f).head(k).norm() > 0.0)
-    {
-      rowOfFace[f] = static_cast<int>(faceOfRow.size());
-      faceOfRow.push_back(f);
-    }
-  }
-  PointMatrix y(faceOfRow.size(), k);
-  for (size_t r = 0; r < faceOfRow.size(); ++r)
-  {
-    y.row(r) = embedding.vectors.row(faceOfRow[r]).head(k).normalized();
-  }
-  std::vector<int> labels(nf, -1);
-  std::vector<bool> fuzzy(nf, false);
-  if (!faceOfRow.empty())
-  {
-    const int kk = std::min(k, static_cast<int>(faceOfRow.size()));
-    const KMeansResult km = KMeans(y, kk, params.kmeansRestarts, params.seed,
-      params.kmeansMaxIterations, params.numberOfThreads);
-    for (size_t r = 0; r < faceOfRow.size(); ++r)
-    {
-      const int f = faceOfRow[r];
-      labels[f] = km.labels[r];
-      if (params.refineBoundaries && kk > 1)
-      {
-        double d1 = std::numeric_limits<double>::infinity(), d2 = d1;
-        for (int c = 0; c < kk; ++c)
-        {
-          const double d = (y.row(r) - km.centers.row(c)).norm();
-          if (d < d1)
-          {
-            d2 = d1;
-            d1 = d;
-          }
-          else if (d < d2)
-          {
-            d2 = d;
-          }
-        }
-        fuzzy[f] = d1 + d2 > 0.0 && d2 / (d1 + d2) < 0.5 + params.refineEpsilon;
-      }
-    }
-  }
+  std::vector<int> labels;
+  std::vector<bool> fuzzy;
+  ClusterEmbedding(embedding.vectors, k, params, &labels, &fuzzy);
   ReportProgress(progress, 0.95);
 
   if (params.refineBoundaries && k > 1)
   {
-    if (params.refineRings > 0)
-    {
-      // Dilate the movable set by rings around every cluster boundary.
-      std::vector<int> ring(nf, -1);
-      std::vector<int> front;
-      for (const auto& e : graph.edges)
-      {
-        if (labels[e[0]] != labels[e[1]])
-        {
-          for (int f : { e[0], e[1] })
-          {
-            if (ring[f] < 0)
-            {
-              ring[f] = 0;
-              front.push_back(f);
-            }
-          }
-        }
-      }
-      for (int r = 1; r <= params.refineRings; ++r)
-      {
-        std::vector<int> nextFront;
-        for (int u : front)
-        {
-          for (int k2 = graph.offsets[u]; k2 < graph.offsets[u + 1]; ++k2)
-          {
-            const int v = graph.Opposite(graph.adjacentEdges[k2], u);
-            if (ring[v] < 0)
-            {
-              ring[v] = r;
-              nextFront.push_back(v);
-            }
-          }
-        }
-        front.swap(nextFront);
-      }
-      for (int f = 0; f < nf; ++f)
-      {
-        fuzzy[f] = fuzzy[f] || ring[f] >= 0;
-      }
-    }
+    AddBoundaryRings(graph, labels, params.refineRings, fuzzy);
     for (int f = 0; f < nf; ++f)
     {
       fuzzy[f] = fuzzy[f] && labels[f] >= 0;
       result.fuzzyFaces += fuzzy[f] ? 1 : 0;
     }
-    std::vector<int> cutLabels = labels;
-    for (int f = 0; f < nf; ++f)
-    {
-      cutLabels[f] = std::max(0, cutLabels[f]); // unassigned faces are never movable
-    }
     CutCapacityParameters cp;
     cp.convexEta = params.convexEta;
     result.refinedFaces = RefineBoundariesByMinCut(
-      graph, BoundaryCutCapacities(geometry, graph, cp), cutLabels, fuzzy);
-    for (int f = 0; f < nf; ++f)
-    {
-      if (labels[f] >= 0)
-      {
-        labels[f] = cutLabels[f];
-      }
-    }
+      graph, BoundaryCutCapacities(geometry, graph, cp), labels, fuzzy);
   }
 
   PartLabels parts = MergeSmallIslands(graph, geometry.areas, labels, params.minPartAreaFraction);

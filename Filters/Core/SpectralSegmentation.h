@@ -78,8 +78,8 @@ enum class NystromMethod
 /// something and our PSB measurements where they do not.
 struct SpectralSegmentationParameters
 {
-  /// number of parts k; 0 = automatic, from the largest eigengap λ_k − λ_{k+1} with
-  /// k in [2, maxParts] (LZ04 §4)
+  /// number of parts k; 0 = automatic from the eigengap (EigengapNumberOfParts) with
+  /// k in [2, maxParts] (LZ04 §4).
   int numberOfParts = 0;
   /// upper bound of the automatic k (and of the number of eigenvectors computed)
   int maxParts = 10;
@@ -89,9 +89,16 @@ struct SpectralSegmentationParameters
   int numberOfLandmarks = 300;
   AffinityKernel kernel = AffinityKernel::Gaussian;
   NystromMethod nystromMethod = NystromMethod::OneShot;
-  /// σ = sigmaScale × the mean of the finite landmark-to-face distances (LZ04 use the mean
-  /// pairwise distance, i.e. sigmaScale = 1)
-  double sigmaScale = 1.0;
+  /// σ = sigmaScale × the mean of the finite landmark-to-face distances. LZ04 use the mean
+  /// pairwise distance (sigmaScale = 1); so wide a kernel hardly sees the part walls of the
+  /// metric and k-means then cuts large parts into balanced pieces (a table top into five).
+  /// PSB, 76 models, part-aware metric (§5.1 weights), k from the benchmark, Rand Index error
+  /// (refineEpsilon 0.1): sigmaScale 1 → 0.205, 0.5 → 0.155, 0.3 → 0.138, 0.25 → 0.139,
+  /// 0.2 → 0.132; 0.15 → 0.152 (1, 0.5 and 0.15 measured before the Nyström safeguards of
+  /// ComputeSpectralEmbedding). Per model the result can flip between neighbouring σ (k-means
+  /// basins, near-equal eigenvalues), so differences below ~0.007 are noise. Geodesic-angular
+  /// metric: 0.244 at sigmaScale 1, 0.219 at 0.25.
+  double sigmaScale = 0.2;
   /// k-means runs from different k-means++ seeds; the one with the lowest inertia wins
   int kmeansRestarts = 8;
   int kmeansMaxIterations = 100;
@@ -103,9 +110,11 @@ struct SpectralSegmentationParameters
   /// whose embedding is ambiguous: with d1 <= d2 the distances of a face's embedding to its two
   /// nearest k-means centres, the face is ambiguous when d2 / (d1 + d2) < 0.5 + refineEpsilon
   /// (the two-part membership rule of Katz & Tal 2003 applied to the embedding). Capacities are
-  /// BoundaryCutCapacities(convexEta).
+  /// BoundaryCutCapacities(convexEta). PSB (as for sigmaScale, σ = 0.25): no refinement
+  /// 0.1397, refineEpsilon 0.1 → 0.1387, 0.2 → 0.1370; with σ = 0.2 and 0.2: 0.1305 (the
+  /// movable faces are then 13 % of the area). Geodesic-angular, σ = 1: 0.253 → 0.244.
   bool refineBoundaries = true;
-  double refineEpsilon = 0.1;
+  double refineEpsilon = 0.2;
   /// faces within this many dual-edge rings of a cluster boundary are also made movable
   int refineRings = 0;
   /// η of the cut capacities on convex edges (KT03)
@@ -126,28 +135,51 @@ struct SpectralEmbedding
   /// faces whose approximate degree was not positive: they get a zero row (no embedding) and
   /// are labelled by their neighbours (MergeSmallIslands treats them as unassigned)
   int degreeFallbacks = 0;
+  /// Nyström eigenpairs skipped as artefacts: eigenvalue above 1.01 (impossible for a
+  /// normalised affinity) and vector concentrated on fewer than 1 % of the faces
+  int spuriousEigenpairs = 0;
 };
 
 /// The m leading eigenpairs of the normalised affinity from landmark distances.
 ///
-/// Exact when every face is a landmark (dense SelfAdjointEigenSolver on #F × #F). Otherwise the
-/// one-shot Nyström method of Fowlkes et al. 2004 (§3, "one-shot"): with C = W(landmarks, all)
-/// (s × #F), A = W(landmarks, landmarks), the full affinity is approximated by Cᵀ A⁺ C; its row
-/// sums d = Cᵀ A⁺ (C 1) normalise C̃ = D_L^{-1/2} C D^{-1/2}; then with Ã = C̃(:, landmarks),
-/// Q = Ã^{-1/2} C̃ C̃ᵀ Ã^{-1/2} = U Λ Uᵀ (s × s) gives orthonormal eigenvectors
-/// V = C̃ᵀ Ã^{-1/2} U Λ^{-1/2} of the approximated N. A⁺ and Ã^{-1/2} are pseudo-inverses that
-/// drop eigenvalues below 1e-10 of the largest: graph-distance kernels are not always positive
-/// definite, and the dropped directions are the ones Nyström cannot extend reliably.
-/// Cost: O(s² #F) for C̃ C̃ᵀ (tiled, OpenMP), O(s³) for the eigensolvers, O(m s #F) for V.
-/// Quality: on our PSB runs the Nyström eigenvectors with s = 300 give segmentations close to
-/// the exact ones (see TestSpectralSegmentation, ExactAndNystromAgree, for a small mesh).
-/// @param m number of eigenpairs wanted (capped by s)
+/// Exact when every face is a landmark (dense SelfAdjointEigenSolver on #F × #F; meant for
+/// small meshes, O(#F³)). Otherwise (params.nystromMethod):
+///
+/// OneShot, Fowlkes et al. 2004 §3: with C = W(landmarks, all) (s × #F) and
+/// A = W(landmarks, landmarks), W ≈ Cᵀ A⁺ C. Degrees: the exact row sums [A B] 1 for the
+/// landmarks, d̂ = Cᵀ A⁺ (C 1) for the other faces, raised where needed to the lower bound
+/// Σ_l W(l, f) that every true degree satisfies. Then C̃ = D_L^{-1/2} C D^{-1/2},
+/// Ã = C̃(:, landmarks), Q = Ã^{-1/2} C̃ C̃ᵀ Ã^{-1/2} = U Λ Uᵀ (s × s) and
+/// V = C̃ᵀ Ã^{-1/2} U Λ^{-1/2} are orthonormal eigenvectors of the approximated N. Choices
+/// where the paper assumes a positive definite A (a Gaussian of graph distances is not: on PSB
+/// meshes a third of A's eigenvalues are negative): A⁺ and Ã^{-1/2} keep only eigenvalues
+/// above max(1e-10 λ_max, |λ_min|); eigenpairs of Q above 1.01, impossible for a normalised
+/// affinity, whose vectors live on fewer than 1 % of the faces are skipped
+/// (SpectralEmbedding::spuriousEigenpairs). Each of these three fixes
+/// removed spurious eigenvalues of 1.1–15 concentrated on a few faces that otherwise took whole
+/// k-means clusters (PSB 23, 143, 301 at σ = 0.15–0.25 mean distance).
+///
+/// LandmarkProduct: N' = D^{-1/2} Cᵀ C D^{-1/2} from B B ᵀ = U Σ² Uᵀ, B = C D^{-1/2}.
+///
+/// Cost: O(s² #F) for the s × s Gram matrix (tiled, OpenMP), O(s³) for the eigensolvers,
+/// O(m s #F) for V; memory a second s × #F matrix. Quality of the approximation: see
+/// TestSpectralSegmentation (NystromVectorsAreOrthonormalAndCloseToExact: eigenvalues within
+/// 0.02 of the exact ones and the Fiedler vector within 0.98 on a 600-face dumbbell with 60
+/// landmarks). The two methods on the 76 PSB models (part-aware metric, k from the benchmark,
+/// Rand Index error): OneShot 0.132 (σ = 0.2) / 0.139 (σ = 0.25); LandmarkProduct 0.147
+/// (σ = 0.15), 0.152 (0.25), 0.156 (0.35).
+/// @param m number of eigenpairs wanted (capped by s; fewer come back when spurious ones
+///        were skipped)
 SpectralEmbedding ComputeSpectralEmbedding(const LandmarkDistances& landmarkDistances,
   const SpectralSegmentationParameters& params, int m);
 
-/// Number of parts from the largest eigengap: the k in [2, maxParts] maximising
-/// λ_k − λ_{k+1} (1-based, decreasing eigenvalues; ties: the smaller k). Needs at least
-/// maxParts + 1 eigenvalues (fewer: the range is cut to what is there, minimum result 1).
+/// Number of parts from the eigengap, measured as a ratio: with μ_i = max(1 − λ_i, 0.01) (the
+/// eigenvalues of the normalised Laplacian, floored), the k in [2, maxParts] maximising
+/// μ_{k+1} / μ_k (1-based, decreasing λ; ties: the smaller k). The plain gap λ_k − λ_{k+1} of
+/// LZ04 is not scale-free: with a narrow kernel the spectrum decays slowly and its largest
+/// step lands anywhere (9 parts on the test dumbbell at σ = 0.2 mean distance, where the
+/// ratio gives 2; PSB table 143 gives 5 = 1 top + 4 legs either way). Needs maxParts + 1
+/// eigenvalues (fewer: the range is cut to what is there, minimum result 1).
 int EigengapNumberOfParts(const Eigen::VectorXd& eigenvalues, int maxParts);
 
 /// Row-major point set for KMeans (one point per row).

@@ -10,9 +10,11 @@ namespace partaware
 /// Where the Gaussian of the outlier weighting is fitted.
 enum class VsiGaussianFit
 {
-  /// mu, sigma of the m/2 values d_k of the edge itself (default, the literal reading).
+  /// mu, sigma of the m/2 values d_k of the edge itself (the literal reading).
   PerEdge,
-  /// mu, sigma of all d_k of all edges pooled (the alternative reading).
+  /// mu, sigma of all d_k of all edges pooled (the alternative reading; the default: on the
+  /// segmentation benchmark, 76 PSB meshes, spectral clustering, it gave Rand Index error 0.134
+  /// against 0.156 per edge and 0.163 unweighted — Testing/Benchmark/RESULTS-segmentation.md).
   Global,
   /// No weighting: the plain mean of the d_k (an ablation of the paper's outlier weighting).
   None
@@ -21,7 +23,7 @@ enum class VsiGaussianFit
 /// Parameters of VsiWeights().
 struct VsiWeightParameters
 {
-  VsiGaussianFit fit = VsiGaussianFit::PerEdge;
+  VsiGaussianFit fit = VsiGaussianFit::Global;
   /// Values with d_k > mu + outlierDeviations * sigma get weight 0 (paper: 2).
   double outlierDeviations = 2.0;
   /// OpenMP threads, >= 0; 0 = the OpenMP default. Results do not depend on it.

@@ -7,8 +7,8 @@
 //
 //   BenchSegmentation PSB_DIR [--configs C1;C2;...] [--models 1,2,...] [--csv FILE] [--split]
 //
-// A configuration is NAME=METHOD/ALPHA/BETA/GAMMA/SIGMA/LANDMARKS/REFINE, METHOD spectral|fuzzy,
-// REFINE 0|1. Without --configs: the part-aware metric (paper weights) and the tuned
+// A configuration is NAME=METHOD/ALPHA/BETA/GAMMA/SIGMA/LANDMARKS/REFINE[/FIT], METHOD
+// spectral|fuzzy, REFINE 0|1, FIT (the VSI outlier weighting) per-edge (default)|global|none. Without --configs: the part-aware metric (paper weights) and the tuned
 // geodesic-angular baseline (0.2, 0.8), spectral. The metric's ray casting runs once per mesh and
 // is shared by all configurations.
 #include "DualGraph.h"
@@ -48,6 +48,7 @@ struct Config
   double sigma = 1.0;
   int landmarks = 300;
   bool refine = true;
+  VsiGaussianFit fit = VsiGaussianFit::PerEdge;
 };
 
 Config ParseConfig(const std::string& text)
@@ -62,8 +63,11 @@ Config ParseConfig(const std::string& text)
   std::string item;
   while (std::getline(ss, item, '/'))
     f.push_back(item);
-  if (f.size() != 7)
-    throw std::invalid_argument("config needs 7 fields: " + text);
+  if (f.size() != 7 && f.size() != 8)
+    throw std::invalid_argument("config needs 7 or 8 fields: " + text);
+  if (f.size() == 8)
+    c.fit = f[7] == "none" ? VsiGaussianFit::None
+                           : (f[7] == "global" ? VsiGaussianFit::Global : VsiGaussianFit::PerEdge);
   c.method = f[0];
   c.weights.geodesic = std::stod(f[1]);
   c.weights.angular = std::stod(f[2]);
@@ -203,6 +207,7 @@ int main(int argc, char* argv[])
     bool needVsi = false;
     for (const Config& c : configs)
       needVsi = needVsi || c.weights.vsi > 0;
+    std::map<int, Eigen::VectorXd> vsiByFit;
     if (needVsi)
     {
       const auto caster = CreateRayCaster("embree", mesh);
@@ -210,12 +215,23 @@ int main(int argc, char* argv[])
         ComputeReferencePoints(mesh, geometry, graph, *caster, ReferencePointParameters());
       const VolumetricShapeImages vsi = ComputeVolumetricShapeImages(
         mesh, refs.points, *caster, VolumetricShapeImageParameters());
-      terms.vsi = NormalizeWeights(VsiWeights(vsi.reaches, graph));
+      for (const Config& c : configs)
+      {
+        const int key = static_cast<int>(c.fit);
+        if (c.weights.vsi > 0 && !vsiByFit.count(key))
+        {
+          VsiWeightParameters vp;
+          vp.fit = c.fit;
+          vsiByFit[key] = NormalizeWeights(VsiWeights(vsi.reaches, graph, vp));
+        }
+      }
     }
     const double metricTime = Now() - t0;
     metricSeconds += metricTime;
     for (const Config& c : configs)
     {
+      if (c.weights.vsi > 0)
+        terms.vsi = vsiByFit.at(static_cast<int>(c.fit));
       const Eigen::VectorXd w = BlendEdgeWeights(terms, c.weights);
       const double s0 = Now();
       std::vector<int> labels;

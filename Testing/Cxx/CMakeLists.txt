@@ -2,7 +2,7 @@
 function(partaware_add_filter_test name)
   add_executable(${name} ${name}.cxx)
   target_link_libraries(${name} PRIVATE partaware_tool_support PartAware::Filters partaware_core
-    GTest::gtest GTest::gtest_main)
+    VTK::TestingRendering GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     PARTAWARE_DATA_DIR="${PARTAWARE_DATA_DIR}"
     PARTAWARE_BASELINE_DIR="${PARTAWARE_BASELINE_DIR}")
@@ -14,3 +14,7 @@ endfunction()
 
 partaware_add_filter_test(TestPartAwareOFFReader)
 partaware_add_filter_test(TestPartAwareDistance)
+partaware_add_filter_test(TestBadInput)
+partaware_add_filter_test(TestDeterminism)
+partaware_add_filter_test(TestLocatorRayCaster)
+partaware_add_filter_test(TestPartAwareRendering)

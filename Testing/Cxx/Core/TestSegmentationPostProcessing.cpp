@@ -378,6 +378,39 @@ TEST(RefineBoundariesByMinCut, ThreeLabelsNeverIncreaseTheCost)
   }
 }
 
+TEST(RefineBoundariesByMinCut, UnassignedFacesNeitherMoveNorPull)
+{
+  // A strip of 8 cells: fixed 0 | four fuzzy cells | fixed 1, with the middle edge cheap. An
+  // unassigned (-1) fuzzy face stays -1, and an unassigned fixed face next to the fuzzy cells
+  // does not act as a terminal.
+  const int n = 8;
+  const TriangleMesh mesh = test::MakeGrid(n);
+  const DualGraph g = BuildDualGraph(mesh);
+  Eigen::VectorXd cap = Eigen::VectorXd::Ones(g.NumberOfEdges());
+  std::vector<int> labels(mesh.NumberOfFaces());
+  std::vector<bool> fuzzy(mesh.NumberOfFaces());
+  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
+  {
+    int i;
+    CellOfFace(f, n, &i);
+    labels[f] = i < 4 ? 0 : 1;
+    fuzzy[f] = i >= 2 && i < 6;
+  }
+  const int unassignedFuzzy = 2 * (3 * n + 3);    // cell (3, 3)
+  const int unassignedFixed = 2 * (5 * n + 1) + 1; // cell (1, 5), next to the fuzzy band
+  labels[unassignedFuzzy] = -1;
+  labels[unassignedFixed] = -1;
+  std::vector<int> refined = labels;
+  RefineBoundariesByMinCut(g, cap, refined, fuzzy);
+  EXPECT_EQ(refined[unassignedFuzzy], -1);
+  EXPECT_EQ(refined[unassignedFixed], -1);
+  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
+    if (!fuzzy[f])
+      EXPECT_EQ(refined[f], labels[f]);
+    else if (f != unassignedFuzzy)
+      EXPECT_GE(refined[f], 0);
+}
+
 TEST(RefineBoundariesByMinCut, RejectsBadInput)
 {
   const TriangleMesh mesh = test::MakeGrid(2);
@@ -388,9 +421,6 @@ TEST(RefineBoundariesByMinCut, RejectsBadInput)
   EXPECT_THROW(RefineBoundariesByMinCut(g, Eigen::VectorXd::Ones(2), labels, fuzzy),
     std::invalid_argument);
   EXPECT_THROW(RefineBoundariesByMinCut(g, -cap, labels, fuzzy), std::invalid_argument);
-  std::vector<int> negative = labels;
-  negative[0] = -1;
-  EXPECT_THROW(RefineBoundariesByMinCut(g, cap, negative, fuzzy), std::invalid_argument);
   EXPECT_THROW(RefineBoundariesByMinCut(g, cap, labels, std::vector<bool>(1, true)),
     std::invalid_argument);
 }

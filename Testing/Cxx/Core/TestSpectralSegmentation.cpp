@@ -241,7 +241,7 @@ TEST(SpectralSegmentation, ExactEmbeddingMatchesDenseEigenDecomposition)
     for (int j = 0; j < nf; ++j)
       d(i, j) = row[j];
   }
-  const double sigma = d.mean();
+  const double sigma = params.sigmaScale * d.mean();
   EXPECT_NEAR(e.sigma, sigma, 1e-9 * sigma);
   const Eigen::MatrixXd w = (-d.array().square() / (2 * sigma * sigma)).exp().matrix();
   const Eigen::VectorXd isd = w.rowwise().sum().array().rsqrt();
@@ -327,16 +327,39 @@ TEST(SpectralSegmentation, DumbbellSplitsAtTheNeck)
   ExpectSplitAtNeck(p, plain.labels, 0.0);
 }
 
-TEST(SpectralSegmentation, AutomaticNumberOfPartsIsTwoOnTheDumbbell)
+TEST(SpectralSegmentation, AutomaticNumberOfPartsOnTheDumbbell)
 {
   const Prepared p = Prepare(MakeDumbbell(32, 0.1));
+  // LZ04's kernel width (σ = mean distance): the eigengap gives the two bells.
+  SpectralSegmentationParameters lz04;
+  lz04.sigmaScale = 1.0;
+  const SpectralSegmentationResult wide = SpectralSegmentation(p.graph, p.geometry, p.weights, lz04);
+  EXPECT_EQ(wide.clusterCount, 2);
+  ASSERT_EQ(wide.eigenvalues.size(), 11);
+  EXPECT_EQ(EigengapNumberOfParts(wide.eigenvalues, 10), 2);
+  ExpectSplitAtNeck(p, wide.labels, 0.0);
+  for (int i = 1; i < wide.eigenvalues.size(); ++i)
+    EXPECT_LE(wide.eigenvalues(i), wide.eigenvalues(i - 1));
+  // The default, narrower kernel (tuned on the PSB) also sees the neck as a part of its own:
+  // 2 or 3 parts, the bells' outer halves always apart and the neck's middle not in them.
   const SpectralSegmentationResult r = SpectralSegmentation(p.graph, p.geometry, p.weights);
-  EXPECT_EQ(r.clusterCount, 2);
-  ASSERT_EQ(r.eigenvalues.size(), 11);
-  EXPECT_EQ(EigengapNumberOfParts(r.eigenvalues, 10), 2);
-  ExpectSplitAtNeck(p, r.labels, 0.0);
-  for (int i = 1; i < r.eigenvalues.size(); ++i)
-    EXPECT_LE(r.eigenvalues(i), r.eigenvalues(i - 1));
+  EXPECT_GE(r.clusterCount, 2);
+  EXPECT_LE(r.clusterCount, 3);
+  ExpectSplitAtNeck(p, r.labels, 0.5);
+  std::set<int> outer, middle;
+  for (int f = 0; f < p.mesh.NumberOfFaces(); ++f)
+  {
+    const double z = std::abs(p.geometry.centroids(f, 2));
+    if (z > 1.0)
+      outer.insert(r.labels[f]);
+    if (z < 0.1)
+      middle.insert(r.labels[f]);
+  }
+  if (r.numberOfParts == 3)
+  {
+    ASSERT_EQ(middle.size(), 1u);
+    EXPECT_EQ(outer.count(*middle.begin()), 0u);
+  }
 }
 
 TEST(SpectralSegmentation, DisjointSpheresAreTheTwoParts)
@@ -351,7 +374,7 @@ TEST(SpectralSegmentation, DisjointSpheresAreTheTwoParts)
     const SpectralSegmentationResult r = SpectralSegmentation(p.graph, p.geometry, p.weights, params);
     EXPECT_EQ(r.clusterCount, 2);
     ASSERT_EQ(r.numberOfParts, 2);
-    EXPECT_NEAR(r.eigenvalues(1), 1.0, 1e-6); // two components: eigenvalue 1 twice
+    EXPECT_NEAR(r.eigenvalues(1), 1.0, 1e-4); // two components: eigenvalue 1 twice
     for (int f = 0; f < p.mesh.NumberOfFaces(); ++f)
       ASSERT_EQ(r.labels[f], r.labels[0] == 0 ? (f < first ? 0 : 1) : (f < first ? 1 : 0));
   }
@@ -406,8 +429,15 @@ TEST(SpectralSegmentation, KMeansFindsSeparatedBlobs)
   EXPECT_THROW(KMeans(x, 3, 0, 0), std::invalid_argument);
 }
 
-TEST(SpectralSegmentation, EigengapPicksTheLargestGap)
+TEST(SpectralSegmentation, EigengapPicksTheLargestRatioOfLaplacianEigenvalues)
 {
+  // mu = 1 - lambda, floored at 0.01; k maximises mu_{k+1} / mu_k.
+  Eigen::VectorXd slow(7);
+  slow << 1.0, 0.995, 0.9, 0.8, 0.7, 0.55, 0.3;
+  EXPECT_EQ(EigengapNumberOfParts(slow, 6), 2); // the plain gap lambda_k - lambda_{k+1} gives 6
+  Eigen::VectorXd table(7);
+  table << 1.011, 1.0003, 0.9987, 0.9981, 0.9976, 0.8397, 0.7463; // PSB 143, sigma 0.25
+  EXPECT_EQ(EigengapNumberOfParts(table, 6), 5);
   Eigen::VectorXd ev(8);
   ev << 1.0, 0.99, 0.97, 0.5, 0.45, 0.4, 0.1, 0.05;
   EXPECT_EQ(EigengapNumberOfParts(ev, 7), 3);

@@ -151,7 +151,9 @@ TEST(VsiWeights, GlobalFitUsesPooledStatistics)
   EXPECT_DOUBLE_EQ(w[0], 1.0);
   EXPECT_DOUBLE_EQ(w[1], 0.0);
   // per edge: edge 0 is constant -> 1; edge 1: mu = 3, sigma^2 = 18, limit 11.5 keeps 9:
-  const Eigen::VectorXd p = VsiWeights(m, g);
+  VsiWeightParameters edgeFit;
+  edgeFit.fit = VsiGaussianFit::PerEdge;
+  const Eigen::VectorXd p = VsiWeights(m, g, edgeFit);
   EXPECT_DOUBLE_EQ(p[0], 1.0);
   const double w0 = std::exp(-9.0 / 36.0), w9 = std::exp(-36.0 / 36.0);
   EXPECT_NEAR(p[1], 9.0 * w9 / (2 * w0 + w9), 1e-12);
@@ -163,7 +165,9 @@ TEST(VsiWeights, UnweightedIsThePlainMean)
   VsiWeightParameters none;
   none.fit = VsiGaussianFit::None;
   EXPECT_DOUBLE_EQ(VsiWeights(m, TwoFaceGraph(), none)[0], 7.0); // (7 * 1 + 49) / 8
-  EXPECT_DOUBLE_EQ(VsiWeights(m, TwoFaceGraph())[0], 1.0);       // the outlier cut
+  VsiWeightParameters perEdgeFit;
+  perEdgeFit.fit = VsiGaussianFit::PerEdge;
+  EXPECT_DOUBLE_EQ(VsiWeights(m, TwoFaceGraph(), perEdgeFit)[0], 1.0); // the outlier cut
 }
 
 TEST(VsiWeights, ThreadIndependentAndDeterministic)
@@ -319,7 +323,9 @@ TEST(VsiWeights, TShapeFlatPartBoundary)
   const ReferencePoints references = ComputeReferencePoints(mesh, geometry, graph, *caster, {});
   const VolumetricShapeImages vsi =
     ComputeVolumetricShapeImages(mesh, references.points, *caster, {});
-  const Eigen::VectorXd perEdge = VsiWeights(vsi.reaches, graph);
+  VsiWeightParameters perEdgeFit;
+  perEdgeFit.fit = VsiGaussianFit::PerEdge;
+  const Eigen::VectorXd perEdge = VsiWeights(vsi.reaches, graph, perEdgeFit);
   VsiWeightParameters globalFit;
   globalFit.fit = VsiGaussianFit::Global;
   const Eigen::VectorXd global = VsiWeights(vsi.reaches, graph, globalFit);

@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# Runs the benchmark programs and writes Testing/Benchmark/RESULTS-<what>.md with the machine
+# noted. Usage: Testing/Benchmark/run_benchmarks.sh [BUILD_DIR] [metric|segmentation|all]
+# (a build with ./dev.sh build first). Benchmarks are not tests: they print tables, nothing fails.
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+build=${1:-build}
+what=${2:-all}
+psb=${PARTAWARE_PSB_DIR:-$(cd .. && pwd)/shared/psb}
+export PARTAWARE_PSB_DIR=$psb
+machine() {
+  echo "Machine: $(nproc) cores, $(lscpu | sed -n 's/^Model name: *//p'), $(free -g | awk '/Mem:/{print $2}') GiB;"
+  echo "Debian $(cat /etc/debian_version), g++ $(g++ -dumpversion), run $(date -u '+%Y-%m-%d %H:%M UTC'),"
+  echo "load average before the run: $(cut -d' ' -f1-3 /proc/loadavg)."
+}
+if [ "$what" = metric ] || [ "$what" = all ]; then
+  out=Testing/Benchmark/RESULTS-metric.md
+  {
+    echo "# Ray casting, reference points and VSIs"
+    echo
+    machine
+    echo
+    echo "## Ray casting backends (BenchRayCasting --quick)"
+    echo
+    "$build/bin/BenchRayCasting" --quick "$psb/off/1.off" "$psb/off/281.off" "$psb/off/284.off" Data/t_shape.off
+    echo
+    echo "## Reference points + VSIs (BenchMetric, 2 threads)"
+    echo
+    "$build/bin/BenchMetric" --threads 2 --subset 0.005 Data/t_shape.off "$psb/off/1.off" "$psb/off/281.off" "$psb/off/284.off"
+    echo
+    if [ -x "$build/bin/BenchShapeDiameter" ]; then
+      echo "## Shape diameter: PartAware against CGAL 5.5 sdf_values (BenchShapeDiameter)"
+      echo
+      "$build/bin/BenchShapeDiameter" Data/t_shape.off "$psb/off/1.off" "$psb/off/281.off" "$psb/off/284.off"
+    fi
+  } > "$out" 2>&1
+  echo "wrote $out"
+fi
+if [ "$what" = segmentation ] || [ "$what" = all ]; then
+  out=Testing/Benchmark/RESULTS-segmentation.md
+  {
+    echo "# Segmentation on the Princeton Segmentation Benchmark subset (76 meshes)"
+    echo
+    machine
+    echo
+    echo "Every mesh segmented with k from nseg-by-model.txt, scored against all of its human"
+    echo "segmentations (partaware evaluate's metrics), averaged per model, then over models."
+    echo "s/mesh: segmentation time, plus the reference points and VSIs for the part-aware metric."
+    "$build/bin/BenchSegmentation" "$psb" --split ${BENCH_CONFIGS:+--configs "$BENCH_CONFIGS"}
+  } > "$out" 2>/dev/null
+  echo "wrote $out"
+fi

@@ -1,0 +1,821 @@
+// Bad input through the VTK filters (issue 7, item 2): every case gives a specific, readable VTK
+// error (an ErrorEvent whose text names the problem) or the documented warning, and never a
+// crash. On an error the filter's output is empty; on a warning the output is checked for sane
+// values (finite distances, labels in range).
+//
+// Cases: empty file, truncated OFF, wrong counts, non-numbers, vertex indices out of range, NaN
+// or infinite coordinates (in a file and in a vtkPolyData), polygons with more than 3 corners,
+// zero-area and duplicate faces, non-manifold edges, an open mesh, several connected components,
+// a single triangle, k larger than the number of faces, bad metric weights, a source face out of
+// range, missing or wrong-sized upstream arrays, a .seg file with the wrong number of lines.
+#include "vtkPartAwareDistance.h"
+#include "vtkPartAwareOFFReader.h"
+#include "vtkPartAwareReferencePoints.h"
+#include "vtkPartAwareSegmentation.h"
+#include "vtkPartAwareVolumetricShapeImage.h"
+
+#include "PartAwareTestUtilities.h"
+#include "SegIO.h"
+
+#include <vtkAppendPolyData.h>
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkFloatArray.h>
+#include <vtkNew.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkSphereSource.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <array>
+#include <limits>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+using partaware::test::EventCatcher;
+
+namespace
+{
+
+// ---------------------------------------------------------------------------------------------
+// Inputs built in code
+// ---------------------------------------------------------------------------------------------
+
+/// Triangulated UV sphere (closed, consistently oriented outwards).
+vtkSmartPointer<vtkPolyData> Sphere(double cx = 0.0, int theta = 16, int phi = 10)
+{
+  vtkNew<vtkSphereSource> s;
+  s->SetCenter(cx, 0, 0);
+  s->SetThetaResolution(theta);
+  s->SetPhiResolution(phi);
+  s->Update();
+  vtkSmartPointer<vtkPolyData> out = s->GetOutput();
+  return out;
+}
+
+/// A vtkPolyData from plain lists (cells of any size).
+vtkSmartPointer<vtkPolyData> MakePolyData(
+  const std::vector<std::array<double, 3>>& points, const std::vector<std::vector<vtkIdType>>& cells)
+{
+  vtkNew<vtkPoints> pts;
+  pts->SetDataTypeToDouble();
+  for (const auto& p : points)
+    pts->InsertNextPoint(p.data());
+  vtkNew<vtkCellArray> polys;
+  for (const auto& c : cells)
+    polys->InsertNextCell(static_cast<vtkIdType>(c.size()), c.data());
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  pd->SetPoints(pts);
+  pd->SetPolys(polys);
+  return pd;
+}
+
+const std::vector<std::array<double, 3>> kOctahedronPoints = { { 1, 0, 0 }, { -1, 0, 0 },
+  { 0, 1, 0 }, { 0, -1, 0 }, { 0, 0, 1 }, { 0, 0, -1 } };
+const std::vector<std::vector<vtkIdType>> kOctahedronFaces = { { 0, 2, 4 }, { 2, 1, 4 },
+  { 1, 3, 4 }, { 3, 0, 4 }, { 2, 0, 5 }, { 1, 2, 5 }, { 3, 1, 5 }, { 0, 3, 5 } };
+
+/// Closed octahedron, 8 outward triangles.
+vtkSmartPointer<vtkPolyData> Octahedron()
+{
+  return MakePolyData(kOctahedronPoints, kOctahedronFaces);
+}
+
+/// Closed unit cube of 6 quads, outward.
+vtkSmartPointer<vtkPolyData> QuadCube()
+{
+  return MakePolyData({ { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 }, { 0, 0, 1 },
+                        { 1, 0, 1 }, { 1, 1, 1 }, { 0, 1, 1 } },
+    { { 0, 3, 2, 1 }, { 4, 5, 6, 7 }, { 0, 1, 5, 4 }, { 1, 2, 6, 5 }, { 2, 3, 7, 6 },
+      { 3, 0, 4, 7 } });
+}
+
+/// `mesh` with the extra cells appended (extra points are appended first, ids refer to the
+/// combined point list).
+vtkSmartPointer<vtkPolyData> WithExtraCells(vtkPolyData* mesh,
+  const std::vector<std::array<double, 3>>& extraPoints,
+  const std::vector<std::vector<vtkIdType>>& extraCells)
+{
+  std::vector<std::array<double, 3>> points;
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+  {
+    std::array<double, 3> p;
+    mesh->GetPoint(i, p.data());
+    points.push_back(p);
+  }
+  points.insert(points.end(), extraPoints.begin(), extraPoints.end());
+  std::vector<std::vector<vtkIdType>> cells;
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    mesh->GetCellPoints(c, n, ids);
+    cells.emplace_back(ids, ids + n);
+  }
+  cells.insert(cells.end(), extraCells.begin(), extraCells.end());
+  return MakePolyData(points, cells);
+}
+
+/// Two spheres far apart (two connected components), cells of the first sphere first.
+vtkSmartPointer<vtkPolyData> TwoSpheres()
+{
+  vtkNew<vtkAppendPolyData> append;
+  append->AddInputData(Sphere(0.0));
+  append->AddInputData(Sphere(5.0));
+  append->Update();
+  vtkSmartPointer<vtkPolyData> out = append->GetOutput();
+  return out;
+}
+
+std::string WriteTemp(const std::string& name, const std::string& text)
+{
+  const fs::path p = fs::temp_directory_path() / ("partaware_badinput_" + name);
+  std::ofstream(p, std::ios::binary) << text;
+  return p.string();
+}
+
+bool Contains(const std::string& text, const std::string& part)
+{
+  return text.find(part) != std::string::npos;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Running the filters
+// ---------------------------------------------------------------------------------------------
+
+/// What one filter reported.
+struct Stage
+{
+  std::string errors, warnings;
+};
+
+/// The whole part-aware pipeline on one input: reference points -> VSI -> distance (from
+/// `source`) and -> segmentation (`parts` parts), default parameters, each stage observed.
+struct PipelineResult
+{
+  Stage refs, vsi, distance, segmentation;
+  vtkSmartPointer<vtkPolyData> distanceOutput, segmentationOutput;
+  vtkIdType facesWithoutHit = 0, missingReaches = 0, unreachable = 0;
+  int partsFound = 0;
+
+  std::string Errors() const
+  {
+    return refs.errors + vsi.errors + distance.errors + segmentation.errors;
+  }
+  std::string Warnings() const
+  {
+    return refs.warnings + vsi.warnings + distance.warnings + segmentation.warnings;
+  }
+};
+
+PipelineResult RunPartAware(vtkPolyData* input, int parts = 2, vtkIdType source = 0)
+{
+  vtkNew<vtkPartAwareReferencePoints> refs;
+  refs->SetInputData(input);
+  vtkNew<vtkPartAwareVolumetricShapeImage> vsi;
+  vsi->SetInputConnection(refs->GetOutputPort(0));
+  vtkNew<vtkPartAwareDistance> distance;
+  distance->SetInputConnection(vsi->GetOutputPort(0));
+  distance->SetSourceFace(source);
+  vtkNew<vtkPartAwareSegmentation> seg;
+  seg->SetInputConnection(vsi->GetOutputPort(0));
+  seg->SetNumberOfParts(parts);
+  PipelineResult r;
+  {
+    EventCatcher e1(refs), e2(vsi), e3(distance), e4(seg);
+    distance->Update();
+    seg->Update();
+    r.refs = { e1.errors, e1.warnings };
+    r.vsi = { e2.errors, e2.warnings };
+    r.distance = { e3.errors, e3.warnings };
+    r.segmentation = { e4.errors, e4.warnings };
+  }
+  r.distanceOutput = distance->GetOutput();
+  r.segmentationOutput = seg->GetOutput();
+  r.facesWithoutHit = refs->GetNumberOfFacesWithoutHit();
+  r.missingReaches = vsi->GetNumberOfMissingReaches();
+  r.unreachable = distance->GetNumberOfUnreachableFaces();
+  r.partsFound = seg->GetNumberOfPartsFound();
+  return r;
+}
+
+std::vector<double> CellValues(vtkPolyData* pd, const char* name)
+{
+  std::vector<double> v;
+  vtkDataArray* a = pd ? pd->GetCellData()->GetArray(name) : nullptr;
+  if (a)
+    for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
+      v.push_back(a->GetTuple1(i));
+  return v;
+}
+
+/// Distances are one per face, finite, >= 0, 0 at the source; labels one per face in [0, k).
+void ExpectSaneOutputs(const PipelineResult& r, vtkIdType faces, vtkIdType source = 0)
+{
+  const std::vector<double> d = CellValues(r.distanceOutput, "PartAwareDistance");
+  ASSERT_EQ(static_cast<vtkIdType>(d.size()), faces) << r.Errors();
+  for (double v : d)
+    EXPECT_TRUE(std::isfinite(v) && v >= 0.0) << v;
+  EXPECT_EQ(d[source], 0.0);
+  const std::vector<double> labels = CellValues(r.segmentationOutput, "PartId");
+  ASSERT_EQ(static_cast<vtkIdType>(labels.size()), faces) << r.Errors();
+  ASSERT_GE(r.partsFound, 1);
+  for (double l : labels)
+    EXPECT_TRUE(l >= 0 && l < r.partsFound) << l;
+}
+
+/// Every filter given `input` reports an error containing `fragment` (`vsiFragment` for
+/// vtkPartAwareVolumetricShapeImage, when given) and leaves an empty output.
+void ExpectEveryFilterRejects(
+  vtkPolyData* input, const std::string& fragment, const std::string& vsiFragment = "")
+{
+  vtkNew<vtkPartAwareReferencePoints> refs;
+  vtkNew<vtkPartAwareVolumetricShapeImage> vsi;
+  vtkNew<vtkPartAwareDistance> distance;
+  distance->SetWeightsToGeodesic(); // needs no upstream array: the mesh itself must be rejected
+  vtkNew<vtkPartAwareSegmentation> seg;
+  seg->SetWeightsToGeodesicAngular();
+  vtkPolyDataAlgorithm* filters[] = { refs, vsi, distance, seg };
+  for (vtkPolyDataAlgorithm* f : filters)
+  {
+    f->SetInputData(input);
+    EventCatcher events(f);
+    f->Update();
+    const std::string& expected = (f == vsi.GetPointer() && !vsiFragment.empty()) ? vsiFragment : fragment;
+    EXPECT_TRUE(Contains(events.errors, expected))
+      << f->GetClassName() << ": expected an error with '" << expected << "', got: '"
+      << events.errors << "'";
+    EXPECT_EQ(f->GetOutput()->GetNumberOfCells(), 0) << f->GetClassName();
+  }
+}
+
+/// Reads `text` as an OFF file: the reader must fail with an error that names the file, the
+/// line and contains `fragment`, and give an empty output.
+void ExpectOffRejected(const std::string& name, const std::string& text, const std::string& fragment)
+{
+  const std::string path = WriteTemp(name + ".off", text);
+  vtkNew<vtkPartAwareOFFReader> reader;
+  reader->SetFileName(path.c_str());
+  EventCatcher events(reader);
+  reader->Update();
+  EXPECT_TRUE(Contains(events.errors, path + ":")) << name << ": " << events.errors;
+  EXPECT_TRUE(Contains(events.errors, fragment))
+    << name << ": expected '" << fragment << "' in: " << events.errors;
+  EXPECT_EQ(reader->GetOutput()->GetNumberOfCells(), 0) << name;
+  EXPECT_EQ(reader->GetOutput()->GetNumberOfPoints(), 0) << name;
+  fs::remove(path);
+}
+
+const char* kTriangleOff = "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+
+} // namespace
+
+// ---------------------------------------------------------------------------------------------
+// Files (vtkPartAwareOFFReader)
+// ---------------------------------------------------------------------------------------------
+
+TEST(BadInputFile, EmptyFile)
+{
+  ExpectOffRejected("empty", "", "empty file");
+  ExpectOffRejected("blank", "\n  \n# only a comment\n", "empty file");
+}
+
+TEST(BadInputFile, TruncatedOff)
+{
+  // the header's counts cannot fit in what follows (caught before allocating)
+  ExpectOffRejected("trunc_vertices", "OFF\n3 1 0\n0 0 0\n1 0 0\n", "truncated");
+  // the counts fit in the bytes, but the faces never come
+  ExpectOffRejected("trunc_faces", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0                      \n",
+    "unexpected end of file");
+  // a face line cut short
+  ExpectOffRejected("trunc_face_line",
+    "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1\n# padding padding padding\n", "face 0");
+}
+
+TEST(BadInputFile, WrongCounts)
+{
+  // more faces declared than present
+  ExpectOffRejected("more_faces", "OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "counts wrong");
+  // fewer faces declared than present
+  ExpectOffRejected("fewer_faces", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n3 0 2 1\n",
+    "after the last of the 1 faces");
+  // more vertices declared than present: the first face line is read as a vertex
+  ExpectOffRejected("more_vertices", "OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n  \n   \n",
+    "unexpected end of file");
+  ExpectOffRejected("negative_count", "OFF\n-3 1 0\n", "negative vertex count");
+  ExpectOffRejected("huge_count", "OFF\n2000000000 2000000000 0\n0 0 0\n", "cannot fit");
+}
+
+TEST(BadInputFile, NonNumbers)
+{
+  ExpectOffRejected("nonnumber_coordinate", "OFF\n3 1 0\n0 0 0\n1 zero 0\n0 1 0\n3 0 1 2\n",
+    "coordinate 'zero' is not a number");
+  ExpectOffRejected("nonnumber_count", "OFF\nthree 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n",
+    "'three' is not an integer");
+  ExpectOffRejected("nonnumber_index", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 x\n",
+    "vertex index 'x' is not an integer");
+  ExpectOffRejected("fraction_index", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 1.5\n",
+    "not an integer");
+}
+
+TEST(BadInputFile, VertexIndicesOutOfRange)
+{
+  ExpectOffRejected("index_too_large", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n",
+    "vertex index 3 is out of range [0, 3)");
+  ExpectOffRejected("index_negative", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 -1 2\n",
+    "vertex index -1 is out of range");
+  ExpectOffRejected("index_huge", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 99999999999999\n",
+    "out of range");
+}
+
+TEST(BadInputFile, NanOrInfiniteCoordinates)
+{
+  for (const char* bad : { "nan", "NaN", "inf", "-inf", "1e999" })
+  {
+    ExpectOffRejected(std::string("coordinate_") + bad,
+      std::string("OFF\n3 1 0\n0 0 0\n1 ") + bad + " 0\n0 1 0\n3 0 1 2\n", "not finite");
+  }
+}
+
+TEST(BadInputFile, MissingFileAndNoFileName)
+{
+  vtkNew<vtkPartAwareOFFReader> reader;
+  {
+    EventCatcher events(reader);
+    reader->Update();
+    EXPECT_TRUE(Contains(events.errors, "No FileName")) << events.errors;
+  }
+  reader->SetFileName("/nonexistent/folder/mesh.off");
+  EventCatcher events(reader);
+  reader->Update();
+  EXPECT_TRUE(Contains(events.errors, "/nonexistent/folder/mesh.off: cannot open"))
+    << events.errors;
+  EXPECT_EQ(reader->GetOutput()->GetNumberOfCells(), 0);
+}
+
+TEST(BadInputFile, PolygonsAreKeptByTheReaderAndTriangulatedWithAWarning)
+{
+  const std::string path = WriteTemp("cube_quads.off",
+    "OFF\n8 6 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n4 0 3 2 1\n4 4 5 6 7\n"
+    "4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n");
+  vtkNew<vtkPartAwareOFFReader> reader;
+  reader->SetFileName(path.c_str());
+  vtkNew<vtkPartAwareDistance> distance;
+  distance->SetInputConnection(reader->GetOutputPort());
+  distance->SetWeightsToGeodesicAngular();
+  EventCatcher readerEvents(reader), events(distance);
+  distance->Update();
+  EXPECT_FALSE(readerEvents.HasError()) << readerEvents.errors;
+  EXPECT_EQ(reader->GetOutput()->GetNumberOfCells(), 6);
+  EXPECT_EQ(reader->GetOutput()->GetPolys()->GetCellSize(0), 4);
+  EXPECT_FALSE(events.HasError()) << events.errors;
+  EXPECT_TRUE(Contains(events.warnings, "triangulation")) << events.warnings;
+  const std::vector<double> d = CellValues(distance->GetOutput(), "PartAwareDistance");
+  ASSERT_EQ(d.size(), 12u);
+  for (double v : d)
+    EXPECT_TRUE(std::isfinite(v) && v >= 0.0);
+  fs::remove(path);
+}
+
+TEST(BadInputFile, SegFileWithTheWrongNumberOfLines)
+{
+  const std::string fewer = WriteTemp("fewer.seg", "0\n1\n");
+  const std::string more = WriteTemp("more.seg", "0\n1\n1\n0\n");
+  const std::string gap = WriteTemp("gap.seg", "0\n\n1\n");
+  const std::string ok = WriteTemp("ok.seg", "0\n1\n1\n");
+  EXPECT_EQ(partaware::ReadSegFile(ok, 3), (std::vector<int>{ 0, 1, 1 }));
+  try
+  {
+    partaware::ReadSegFile(fewer, 3);
+    ADD_FAILURE() << "a .seg with 2 lines for 3 faces was accepted";
+  }
+  catch (const std::runtime_error& e)
+  {
+    EXPECT_TRUE(Contains(e.what(), fewer + ":3:")) << e.what();
+    EXPECT_TRUE(Contains(e.what(), "the mesh has 3 faces")) << e.what();
+  }
+  try
+  {
+    partaware::ReadSegFile(more, 3);
+    ADD_FAILURE() << "a .seg with 4 lines for 3 faces was accepted";
+  }
+  catch (const std::runtime_error& e)
+  {
+    EXPECT_TRUE(Contains(e.what(), more + ":4:")) << e.what();
+    EXPECT_TRUE(Contains(e.what(), "more labels than the mesh's 3 faces")) << e.what();
+  }
+  EXPECT_THROW(partaware::ReadSegFile(gap, 2), std::runtime_error);
+  for (const std::string& p : { fewer, more, gap, ok })
+    fs::remove(p);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Meshes given to the filters directly
+// ---------------------------------------------------------------------------------------------
+
+TEST(BadInputMesh, EmptyInput)
+{
+  vtkNew<vtkPolyData> empty;
+  ExpectEveryFilterRejects(empty, "empty");
+}
+
+TEST(BadInputMesh, NoTriangles)
+{
+  // points and a line, but no polygon
+  vtkNew<vtkPoints> pts;
+  pts->InsertNextPoint(0, 0, 0);
+  pts->InsertNextPoint(1, 0, 0);
+  vtkNew<vtkCellArray> lines;
+  const vtkIdType line[2] = { 0, 1 };
+  lines->InsertNextCell(2, line);
+  vtkNew<vtkPolyData> pd;
+  pd->SetPoints(pts);
+  pd->SetLines(lines);
+  ExpectEveryFilterRejects(pd, "no triangles");
+}
+
+TEST(BadInputMesh, NanOrInfiniteCoordinates)
+{
+  for (double bad : { std::numeric_limits<double>::quiet_NaN(),
+         std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity() })
+  {
+    vtkSmartPointer<vtkPolyData> s = Sphere();
+    vtkNew<vtkPoints> pts;
+    pts->DeepCopy(s->GetPoints());
+    pts->SetPoint(5, 0.1, bad, 0.2);
+    s->SetPoints(pts);
+    ExpectEveryFilterRejects(s, "non-finite coordinate");
+  }
+}
+
+TEST(BadInputMesh, PointIdsOutOfRange)
+{
+  // triangles referring to a point that does not exist
+  ExpectEveryFilterRejects(WithExtraCells(Octahedron(), {}, { { 0, 1, 17 } }), "outside");
+}
+
+TEST(BadInputMesh, PointIdsOutOfRangeInAPolygon)
+{
+  // the polygon path (vtkTriangleFilter) must not read past the points either; the VSI filter
+  // takes triangles only and says so
+  ExpectEveryFilterRejects(WithExtraCells(Octahedron(), {}, { { 0, 1, 2, 4000 } }), "outside",
+    "outside");
+}
+
+TEST(BadInputMesh, PolygonsAreTriangulatedWithAWarning)
+{
+  // the first filter triangulates and warns; the rest of the pipeline gets triangles
+  const PipelineResult r = RunPartAware(QuadCube(), 2);
+  EXPECT_EQ(r.Errors(), "");
+  EXPECT_TRUE(Contains(r.refs.warnings, "triangulation")) << r.refs.warnings;
+  ExpectSaneOutputs(r, 12);
+  EXPECT_EQ(r.partsFound, 2);
+  // the metric filters given the quads directly triangulate and warn as well
+  vtkNew<vtkPartAwareSegmentation> seg;
+  seg->SetInputData(QuadCube());
+  seg->SetWeightsToGeodesicAngular();
+  seg->SetNumberOfParts(2);
+  EventCatcher events(seg);
+  seg->Update();
+  EXPECT_FALSE(events.HasError()) << events.errors;
+  EXPECT_TRUE(Contains(events.warnings, "triangulation")) << events.warnings;
+  EXPECT_EQ(seg->GetOutput()->GetNumberOfCells(), 12);
+  // the VSI filter needs the reference points' triangles and refuses polygons
+  vtkNew<vtkPartAwareVolumetricShapeImage> vsi;
+  vsi->SetInputData(QuadCube());
+  EventCatcher vsiEvents(vsi);
+  vsi->Update();
+  EXPECT_TRUE(Contains(vsiEvents.errors, "not a triangle mesh")) << vsiEvents.errors;
+}
+
+TEST(BadInputMesh, ZeroAreaAndDuplicateFacesWork)
+{
+  // an octahedron plus a zero-area sliver on edge (0, 2) and a second copy of face 0
+  vtkSmartPointer<vtkPolyData> mesh =
+    WithExtraCells(Octahedron(), { { 0.5, 0.5, 0.0 } }, { { 0, 2, 6 }, { 0, 2, 4 } });
+  const PipelineResult r = RunPartAware(mesh, 2);
+  EXPECT_EQ(r.Errors(), "");
+  ExpectSaneOutputs(r, 10);
+  // a collapsed face (repeated vertex) as well
+  const PipelineResult c = RunPartAware(WithExtraCells(Octahedron(), {}, { { 0, 0, 2 } }), 2);
+  EXPECT_EQ(c.Errors(), "");
+  ExpectSaneOutputs(c, 9);
+}
+
+TEST(BadInputMesh, ZeroAreaAndDuplicateFacesAreReported)
+{
+  vtkSmartPointer<vtkPolyData> mesh =
+    WithExtraCells(Octahedron(), { { 0.5, 0.5, 0.0 } }, { { 0, 2, 6 }, { 0, 2, 4 } });
+  const PipelineResult r = RunPartAware(mesh, 2);
+  EXPECT_TRUE(Contains(r.refs.warnings, "1 degenerate")) << r.refs.warnings;
+  EXPECT_TRUE(Contains(r.refs.warnings, "1 duplicate")) << r.refs.warnings;
+  EXPECT_TRUE(Contains(r.distance.warnings, "duplicate")) << r.distance.warnings;
+  EXPECT_TRUE(Contains(r.segmentation.warnings, "duplicate")) << r.segmentation.warnings;
+}
+
+TEST(BadInputMesh, OnlyCollapsedFaces)
+{
+  // every face has a repeated vertex: no edge, no normal, no area
+  vtkSmartPointer<vtkPolyData> mesh =
+    MakePolyData({ { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 } }, { { 0, 0, 1 }, { 2, 2, 2 } });
+  const PipelineResult r = RunPartAware(mesh, 0);
+  // an error, or a result with the documented warning; no crash, no undefined behaviour
+  if (r.Errors().empty())
+  {
+    EXPECT_TRUE(Contains(r.refs.warnings, "degenerate")) << r.refs.warnings;
+    const std::vector<double> labels = CellValues(r.segmentationOutput, "PartId");
+    EXPECT_EQ(labels.size(), 2u);
+  }
+}
+
+TEST(BadInputMesh, NonManifoldEdgesWork)
+{
+  // a fin: a third face on the octahedron's edge (0, 2)
+  vtkSmartPointer<vtkPolyData> mesh =
+    WithExtraCells(Octahedron(), { { 2.0, 2.0, 0.0 } }, { { 0, 6, 2 } });
+  const PipelineResult r = RunPartAware(mesh, 2, 8);
+  EXPECT_EQ(r.Errors(), "");
+  ExpectSaneOutputs(r, 9, 8);
+}
+
+TEST(BadInputMesh, NonManifoldEdgesAreReported)
+{
+  vtkSmartPointer<vtkPolyData> mesh =
+    WithExtraCells(Octahedron(), { { 2.0, 2.0, 0.0 } }, { { 0, 6, 2 } });
+  const PipelineResult r = RunPartAware(mesh, 2, 8);
+  EXPECT_TRUE(Contains(r.refs.warnings, "1 non-manifold edges")) << r.refs.warnings;
+  EXPECT_TRUE(Contains(r.distance.warnings, "non-manifold")) << r.distance.warnings;
+}
+
+TEST(BadInputMesh, OpenMeshWorksWarnsAndIgnoresMissedRays)
+{
+  // an upper hemisphere: open along the equator, so many rays leave the shape
+  vtkNew<vtkSphereSource> s;
+  s->SetThetaResolution(24);
+  s->SetPhiResolution(12);
+  s->SetEndPhi(90);
+  s->Update();
+  vtkPolyData* hemisphere = s->GetOutput();
+  const PipelineResult r = RunPartAware(hemisphere, 2);
+  EXPECT_EQ(r.Errors(), "");
+  EXPECT_GT(r.missingReaches, 0); // rays that miss are ignored (NaN reaches), not fatal
+  EXPECT_TRUE(r.refs.warnings != "" || r.vsi.warnings != "")
+    << "an open mesh should be warned about";
+  ExpectSaneOutputs(r, hemisphere->GetNumberOfCells());
+}
+
+TEST(BadInputMesh, OpenMeshIsAlwaysWarnedAbout)
+{
+  std::vector<std::vector<vtkIdType>> faces(kOctahedronFaces.begin(), kOctahedronFaces.end() - 1);
+  const PipelineResult r = RunPartAware(MakePolyData(kOctahedronPoints, faces), 2);
+  EXPECT_EQ(r.Errors(), "");
+  EXPECT_TRUE(Contains(r.refs.warnings, "the mesh is open (3 boundary edges)")) << r.refs.warnings;
+  EXPECT_TRUE(Contains(r.segmentation.warnings, "open")) << r.segmentation.warnings;
+}
+
+TEST(BadInputMesh, SeveralConnectedComponents)
+{
+  vtkSmartPointer<vtkPolyData> mesh = TwoSpheres();
+  const vtkIdType nf = mesh->GetNumberOfCells();
+  const vtkIdType half = nf / 2;
+  for (int parts : { 2, 3, 4 })
+  {
+    const PipelineResult r = RunPartAware(mesh, parts);
+    EXPECT_EQ(r.Errors(), "");
+    // distances between components are infinite, and the output says so
+    const std::vector<double> d = CellValues(r.distanceOutput, "PartAwareDistance");
+    ASSERT_EQ(static_cast<vtkIdType>(d.size()), nf);
+    for (vtkIdType f = 0; f < nf; ++f)
+      EXPECT_EQ(std::isinf(d[f]), f >= half) << f;
+    EXPECT_EQ(r.unreachable, half);
+    EXPECT_TRUE(Contains(r.distance.warnings, "components")) << r.distance.warnings;
+    EXPECT_TRUE(Contains(r.distance.warnings, "infinite")) << r.distance.warnings;
+    // the segmentation handles each component: no part spans both spheres
+    const std::vector<double> labels = CellValues(r.segmentationOutput, "PartId");
+    ASSERT_EQ(static_cast<vtkIdType>(labels.size()), nf);
+    std::set<int> first, second;
+    for (vtkIdType f = 0; f < nf; ++f)
+      (f < half ? first : second).insert(static_cast<int>(labels[f]));
+    for (int l : first)
+      EXPECT_EQ(second.count(l), 0u) << "part " << l << " spans two components (k=" << parts << ")";
+    EXPECT_EQ(static_cast<int>(first.size() + second.size()), r.partsFound);
+    EXPECT_EQ(r.partsFound, parts);
+  }
+}
+
+TEST(BadInputMesh, SingleTriangle)
+{
+  vtkSmartPointer<vtkPolyData> tri = MakePolyData({ { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 } },
+    { { 0, 1, 2 } });
+  const PipelineResult r = RunPartAware(tri, 0);
+  EXPECT_EQ(r.Errors(), "");
+  EXPECT_EQ(r.facesWithoutHit, 1); // a lone triangle has nothing behind it
+  EXPECT_TRUE(Contains(r.refs.warnings, "no valid ray hit")) << r.refs.warnings;
+  ExpectSaneOutputs(r, 1);
+  EXPECT_EQ(r.partsFound, 1);
+  const PipelineResult k1 = RunPartAware(tri, 1);
+  EXPECT_EQ(k1.Errors(), "");
+  EXPECT_EQ(k1.partsFound, 1);
+}
+
+TEST(BadInputMesh, MorePartsThanFaces)
+{
+  vtkNew<vtkPartAwareSegmentation> seg;
+  seg->SetInputData(Octahedron());
+  seg->SetWeightsToGeodesicAngular();
+  seg->SetNumberOfParts(9);
+  {
+    EventCatcher events(seg);
+    seg->Update();
+    EXPECT_TRUE(Contains(events.errors, "NumberOfParts 9 is larger than the number of faces (8)"))
+      << events.errors;
+    EXPECT_EQ(seg->GetOutput()->GetNumberOfCells(), 0);
+  }
+  // k equal to the number of faces is allowed: one face per part
+  seg->SetNumberOfParts(8);
+  EventCatcher events(seg);
+  seg->Update();
+  EXPECT_FALSE(events.HasError()) << events.errors;
+  EXPECT_EQ(seg->GetNumberOfPartsFound(), 8);
+  const std::vector<double> labels = CellValues(seg->GetOutput(), "PartId");
+  EXPECT_EQ(std::set<double>(labels.begin(), labels.end()).size(), 8u);
+}
+
+TEST(BadInputMesh, WeightsOutsideTheRangeOrNotSummingToOne)
+{
+  vtkNew<vtkPartAwareDistance> distance;
+  vtkNew<vtkPartAwareSegmentation> seg;
+  vtkPartAwareMetricFilter* filters[] = { distance, seg };
+  for (vtkPartAwareMetricFilter* f : filters)
+  {
+    f->SetInputData(Sphere());
+    // the setters do not clamp: a wrong weight is an error at update time, naming it
+    f->SetWeights(0.5, 0.5, 0.0, 0.0);
+    f->SetBeta(7.0);
+    EXPECT_EQ(f->GetBeta(), 7.0);
+    {
+      EventCatcher events(f);
+      f->Update();
+      EXPECT_TRUE(Contains(events.errors, "beta (angular) = 7 is outside [0, 1]"))
+        << f->GetClassName() << events.errors;
+      EXPECT_EQ(f->GetOutput()->GetNumberOfCells(), 0);
+    }
+    f->SetWeights(-0.2, 0.6, 0.0, 0.6);
+    {
+      EventCatcher events(f);
+      f->Update();
+      EXPECT_TRUE(Contains(events.errors, "alpha (geodesic) = -0.2 is outside [0, 1]"))
+        << f->GetClassName() << events.errors;
+      EXPECT_EQ(f->GetOutput()->GetNumberOfCells(), 0);
+    }
+    f->SetWeights(0.5, std::numeric_limits<double>::quiet_NaN(), 0.0, 0.5);
+    {
+      EventCatcher events(f);
+      f->Update();
+      EXPECT_TRUE(Contains(events.errors, "beta (angular)")) << f->GetClassName() << events.errors;
+    }
+    f->SetWeights(0.5, 0.2, 0.0, 0.0);
+    EventCatcher events(f);
+    f->Update();
+    EXPECT_TRUE(Contains(events.errors, "sum to 1 (alpha + beta + gamma + delta = 0.7)"))
+      << f->GetClassName() << events.errors;
+    EXPECT_EQ(f->GetOutput()->GetNumberOfCells(), 0);
+  }
+}
+
+TEST(BadInputMesh, NegativeWeightsAreErrors)
+{
+  // -0.5 + 1.5 sums to 1: clamping would have turned it silently into (0, 1, 0, 0)
+  vtkNew<vtkPartAwareDistance> distance;
+  distance->SetInputData(Sphere());
+  distance->SetWeights(-0.5, 1.5, 0.0, 0.0);
+  EventCatcher events(distance);
+  distance->Update();
+  EXPECT_TRUE(Contains(events.errors, "alpha (geodesic) = -0.5 is outside [0, 1]"))
+    << events.errors;
+  EXPECT_EQ(distance->GetOutput()->GetNumberOfCells(), 0);
+}
+
+TEST(BadInputMesh, SourceFaceOutOfRange)
+{
+  vtkSmartPointer<vtkPolyData> mesh = Octahedron();
+  vtkNew<vtkPartAwareDistance> distance;
+  distance->SetInputData(mesh);
+  distance->SetWeightsToGeodesic();
+  for (vtkIdType bad : { vtkIdType(8), vtkIdType(1000000), vtkIdType(-1) })
+  {
+    distance->SetSourceFace(bad);
+    EventCatcher events(distance);
+    distance->Update();
+    EXPECT_TRUE(Contains(events.errors, "Source face " + std::to_string(bad) +
+                  " is outside [0, 8)"))
+      << events.errors;
+    EXPECT_EQ(distance->GetOutput()->GetNumberOfCells(), 0);
+  }
+  // one bad id among good ones is still an error
+  distance->SetSourceFace(1);
+  distance->AddSourceFace(99);
+  {
+    EventCatcher events(distance);
+    distance->Update();
+    EXPECT_TRUE(Contains(events.errors, "Source face 99")) << events.errors;
+  }
+  distance->RemoveAllSourceFaces();
+  EventCatcher events(distance);
+  distance->Update();
+  EXPECT_TRUE(Contains(events.errors, "No source face")) << events.errors;
+}
+
+TEST(BadInputMesh, MissingUpstreamArrays)
+{
+  {
+    vtkNew<vtkPartAwareVolumetricShapeImage> vsi;
+    vsi->SetInputData(Sphere());
+    EventCatcher events(vsi);
+    vsi->Update();
+    EXPECT_TRUE(Contains(events.errors, "'ReferencePoint'")) << events.errors;
+    EXPECT_EQ(vsi->GetOutput()->GetNumberOfCells(), 0);
+  }
+  {
+    vtkNew<vtkPartAwareDistance> distance;
+    distance->SetInputData(Sphere());
+    distance->SetWeightsToSegmentation(); // gamma > 0
+    EventCatcher events(distance);
+    distance->Update();
+    EXPECT_TRUE(Contains(events.errors, "'VolumetricShapeImage'")) << events.errors;
+  }
+  {
+    vtkNew<vtkPartAwareSegmentation> seg;
+    seg->SetInputData(Sphere());
+    seg->SetWeightsToShapeDiameter(); // delta > 0
+    EventCatcher events(seg);
+    seg->Update();
+    EXPECT_TRUE(Contains(events.errors, "'ShapeDiameter'")) << events.errors;
+    EXPECT_EQ(seg->GetOutput()->GetNumberOfCells(), 0);
+  }
+}
+
+TEST(BadInputMesh, WrongSizedUpstreamArrays)
+{
+  vtkSmartPointer<vtkPolyData> mesh = Sphere();
+  const vtkIdType nf = mesh->GetNumberOfCells();
+  vtkNew<vtkFloatArray> refs;
+  refs->SetName("ReferencePoint");
+  refs->SetNumberOfComponents(3);
+  refs->SetNumberOfTuples(nf - 1); // one short
+  refs->Fill(0.0);
+  mesh->GetCellData()->AddArray(refs);
+  vtkNew<vtkFloatArray> vsiArray;
+  vsiArray->SetName("VolumetricShapeImage");
+  vsiArray->SetNumberOfComponents(50);
+  vsiArray->SetNumberOfTuples(nf + 3); // three too many
+  vsiArray->Fill(1.0);
+  mesh->GetCellData()->AddArray(vsiArray);
+  {
+    vtkNew<vtkPartAwareVolumetricShapeImage> vsi;
+    vsi->SetInputData(mesh);
+    EventCatcher events(vsi);
+    vsi->Update();
+    EXPECT_TRUE(Contains(events.errors, "'ReferencePoint'")) << events.errors;
+  }
+  vtkNew<vtkPartAwareDistance> distance;
+  distance->SetInputData(mesh);
+  EventCatcher events(distance);
+  distance->Update();
+  EXPECT_TRUE(Contains(events.errors, "one tuple per face")) << events.errors;
+}
+
+TEST(BadInputMesh, BadVsiParameters)
+{
+  vtkNew<vtkPartAwareReferencePoints> refs;
+  refs->SetInputData(Sphere());
+  vtkNew<vtkPartAwareVolumetricShapeImage> vsi;
+  vsi->SetInputConnection(refs->GetOutputPort());
+  vsi->SetNumberOfDirections(31);
+  {
+    EventCatcher events(vsi);
+    vsi->Update();
+    EXPECT_TRUE(Contains(events.errors, "must be even")) << events.errors;
+  }
+  vsi->SetNumberOfDirections(20);
+  vsi->SetProbeFace(100000);
+  EventCatcher events(vsi);
+  vsi->Update();
+  EXPECT_TRUE(Contains(events.errors, "ProbeFace 100000 is outside")) << events.errors;
+}
+
+TEST(BadInputMesh, BadPresetName)
+{
+  vtkNew<vtkPartAwareDistance> distance;
+  EventCatcher events(distance);
+  EXPECT_FALSE(distance->SetWeightsToPreset("no-such-metric"));
+  EXPECT_FALSE(distance->SetWeightsToPreset(nullptr));
+  EXPECT_TRUE(events.HasError());
+}

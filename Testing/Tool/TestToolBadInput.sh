@@ -1,0 +1,308 @@
+#!/usr/bin/env bash
+# Usage: TestToolBadInput.sh PARTAWARE DATA_DIR PSB_DIR
+# Issue 7, items 2 and 3, through the command-line tool: every bad-input case gives a specific
+# message and a non-zero exit (or, for the cases that must work, exit 0 with the documented
+# warning), nothing is written to an output path on failure, no temporary file is left behind,
+# and an input file is never overwritten.
+#
+# Cases the library does not handle as the issue asks yet are checked with `known` instead of
+# `expect`: they print "KNOWN ISSUE: ..." and do not fail the test, so that a fix shows up as
+# "FIXED: ..." (turn the line into a plain check then).
+set -u
+tool=$1
+data=$2
+psb=${3:-}
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+pass=0
+fail=0
+known_count=0
+
+# run CMD...: runs it with stdout/stderr in $tmp/out and $tmp/err, exit code in $code
+run() {
+  "$@" >"$tmp/out" 2>"$tmp/err"
+  code=$?
+}
+check() { # check CONDITION-RESULT(0/1) DESCRIPTION
+  if [ "$1" -eq 0 ]; then
+    pass=$((pass + 1))
+  else
+    fail=$((fail + 1))
+    echo "FAIL: $2 (exit $code)"
+    sed 's/^/    /' "$tmp/err" | head -6
+  fi
+}
+# expect CODE DESCRIPTION -- COMMAND...
+expect() {
+  local want=$1 what=$2
+  shift 3
+  run "$@"
+  [ "$code" -eq "$want" ]
+  check $? "$what: expected exit $want"
+}
+# says PATTERN DESCRIPTION: the last command's stderr+stdout contains PATTERN (grep -E)
+says() {
+  grep -qE -- "$1" "$tmp/err" "$tmp/out"
+  check $? "$2: no '$1' in the output"
+}
+# no_output FILE... : none of the files exists
+no_output() {
+  local f
+  for f in "$@"; do
+    [ ! -e "$f" ]
+    check $? "$f was written although the command failed"
+  done
+}
+# clean_folder DIR: no temporary file (*.partaware-tmp, *.tmp.*, .*.tmp-*) left in DIR
+clean_folder() {
+  local left
+  left=$(find "$1" -maxdepth 1 \( -name '*partaware-tmp*' -o -name '*.tmp.*' -o -name '.*.tmp-*' \) | head -3)
+  [ -z "$left" ]
+  check $? "temporary files left in $1: $left"
+}
+# known DESCRIPTION -- COMMAND-THAT-SUCCEEDS-WHEN-FIXED...
+known() {
+  local what=$1
+  shift 2
+  if "$@" >/dev/null 2>&1; then
+    echo "FIXED (make it a plain check): $what"
+    pass=$((pass + 1))
+  else
+    echo "KNOWN ISSUE: $what"
+    known_count=$((known_count + 1))
+  fi
+}
+
+in=$tmp/in
+out=$tmp/out.d
+mkdir -p "$in" "$out"
+
+# --- meshes written here -------------------------------------------------------------------
+octa_v='1 0 0\n-1 0 0\n0 1 0\n0 -1 0\n0 0 1\n0 0 -1\n'
+octa_f='3 0 2 4\n3 2 1 4\n3 1 3 4\n3 3 0 4\n3 2 0 5\n3 1 2 5\n3 3 1 5\n3 0 3 5\n'
+printf "OFF\n6 8 0\n${octa_v}${octa_f}" >"$in/octa.off"
+: >"$in/empty.off"
+printf 'OFF\n3 1 0\n0 0 0\n1 0 0\n' >"$in/truncated.off"
+printf 'OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0                        \n' >"$in/truncated_faces.off"
+printf 'OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n' >"$in/more_faces.off"
+printf 'OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n3 0 2 1\n' >"$in/fewer_faces.off"
+printf 'OFF\n3 1 0\n0 0 0\n1 zero 0\n0 1 0\n3 0 1 2\n' >"$in/nonnumber.off"
+printf 'OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n' >"$in/index.off"
+printf 'OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 -1 2\n' >"$in/negindex.off"
+printf 'OFF\n3 1 0\n0 0 0\nnan 0 0\n0 1 0\n3 0 1 2\n' >"$in/nan.off"
+printf 'OFF\n3 1 0\n0 0 0\n1 -inf 0\n0 1 0\n3 0 1 2\n' >"$in/inf.off"
+printf 'OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n' >"$in/triangle.off"
+printf 'OFF\n8 6 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n' >"$in/cube_quads.off"
+# zero-area sliver on edge (0,2), a duplicate of face 0, a collapsed face
+printf "OFF\n7 11 0\n${octa_v}0.5 0.5 0\n${octa_f}3 0 2 6\n3 0 2 4\n3 0 0 2\n" >"$in/degenerate.off"
+# a fin on edge (0,2): a non-manifold edge
+printf "OFF\n7 9 0\n${octa_v}2 2 0\n${octa_f}3 0 6 2\n" >"$in/nonmanifold.off"
+# an octahedron missing its last face: open
+octa_f7='3 0 2 4\n3 2 1 4\n3 1 3 4\n3 3 0 4\n3 2 0 5\n3 1 2 5\n3 3 1 5\n'
+printf "OFF\n6 7 0\n${octa_v}${octa_f7}" >"$in/open.off"
+# two octahedra 5 apart: two connected components
+octb_v='6 0 0\n4 0 0\n5 1 0\n5 -1 0\n5 0 1\n5 0 -1\n'
+octb_f='3 6 8 10\n3 8 7 10\n3 7 9 10\n3 9 6 10\n3 8 6 11\n3 7 8 11\n3 9 7 11\n3 6 9 11\n'
+printf "OFF\n12 16 0\n${octa_v}${octb_v}${octa_f}${octb_f}" >"$in/two.off"
+printf '0\n0\n0\n0\n1\n1\n1\n1\n' >"$in/octa.seg"
+printf '0\n0\n1\n1\n1\n1\n1\n' >"$in/short.seg"
+printf '0\n0\n1\n1\n1\n1\n1\n1\n0\n' >"$in/long.seg"
+
+parts() { sed -n 's/^parts: //p' "$tmp/out"; }
+# warns PATTERN ARGS...: the tool run with ARGS exits 0 and prints a warning line matching
+# PATTERN (case-insensitive) on stderr
+warns() {
+  local pattern=$1
+  shift
+  "$tool" "$@" --quiet >/dev/null 2>"$tmp/warn" && grep -iE "warning:.*($pattern)" "$tmp/warn" >/dev/null
+}
+
+# --- unreadable meshes: message naming the file and the line, exit 1, nothing written ---------
+for c in "empty:empty file" "truncated:truncated" "truncated_faces:unexpected end of file" \
+  "more_faces:counts wrong" "fewer_faces:after the last of the 1 faces" \
+  "nonnumber:'zero' is not a number" "index:vertex index 3 is out of range" \
+  "negindex:vertex index -1 is out of range" "nan:not finite" "inf:not finite"; do
+  name=${c%%:*}
+  msg=${c#*:}
+  expect 1 "segment $name.off" -- "$tool" segment "$in/$name.off" --parts 2 --seg "$out/$name.seg" \
+    --out "$out/$name.vtp" --quiet
+  says "$name.off:[0-9]+: .*$msg" "segment $name.off message"
+  no_output "$out/$name.seg" "$out/$name.vtp"
+  expect 1 "distance $name.off" -- "$tool" distance "$in/$name.off" --source 0 --out "$out/$name.vtp" --quiet
+  says "$msg" "distance $name.off message"
+  no_output "$out/$name.vtp"
+done
+# the reader's error is shown without VTK's "ERROR: In /path/file.cxx, line N" / "(0x...)" noise
+expect 1 "info truncated.off" -- "$tool" info "$in/truncated.off"
+known "reader errors are shown without VTK's source-file and pointer prefix" -- \
+  bash -c '! grep -qE "ERROR: In |\(0x[0-9a-f]+\)" "$0"' "$tmp/err"
+expect 1 "missing mesh file" -- "$tool" segment "$in/none.off" --seg "$out/none.seg"
+says "no such file" "missing mesh message"
+expect 1 "unknown mesh format" -- "$tool" segment "$in/octa.seg" --seg "$out/x.seg"
+says "unknown mesh format" "unknown format message"
+
+# --- polygons with more than 3 corners: triangulated, with a warning -------------------------
+expect 0 "distance on quads" -- "$tool" distance "$in/cube_quads.off" --source 0 --out "$out/cube.vtp" --quiet
+says "warning: .*triangulation" "quads warning"
+says "faces: 12" "quads triangulated into 12 faces"
+known "segment --out on a quad mesh works (triangulated, with a warning)" -- \
+  "$tool" segment "$in/cube_quads.off" --parts 2 --out "$out/cube_seg.vtp" --quiet
+expect 1 "segment --seg on a quad mesh" -- "$tool" segment "$in/cube_quads.off" --parts 2 --seg "$out/cube.seg" --quiet
+says "triangle mesh" ".seg of a quad mesh message"
+no_output "$out/cube.seg"
+
+# --- zero-area, duplicate and collapsed faces; non-manifold edges: work ----------------------
+expect 0 "segment with degenerate and duplicate faces" -- "$tool" segment "$in/degenerate.off" \
+  --parts 2 --seg "$out/degenerate.seg" --quiet
+[ "$(wc -l <"$out/degenerate.seg")" -eq 11 ]
+check $? "degenerate.seg has one line per face"
+expect 0 "info reports them" -- "$tool" info "$in/degenerate.off"
+says "1 duplicate" "info counts the duplicate face"
+says "with a repeated vertex" "info counts the collapsed face"
+warns "2 degenerate .*faces; 1 duplicate faces" segment "$in/degenerate.off" --parts 2 --seg "$out/k1.seg"
+check $? "segment warns about degenerate and duplicate faces"
+expect 0 "segment with a non-manifold edge" -- "$tool" segment "$in/nonmanifold.off" --parts 2 \
+  --seg "$out/nonmanifold.seg" --quiet
+[ "$(parts)" = 2 ]
+check $? "non-manifold mesh cut into 2 parts"
+warns "1 non-manifold edges" segment "$in/nonmanifold.off" --parts 2 --seg "$out/k2.seg"
+check $? "segment warns about non-manifold edges"
+
+# --- an open mesh: works, warns, rays that miss are ignored ------------------------------------
+expect 0 "segment an open mesh" -- "$tool" segment "$in/open.off" --parts 2 --seg "$out/open.seg" --quiet
+[ "$(wc -l <"$out/open.seg")" -eq 7 ]
+check $? "open.seg has one line per face"
+expect 0 "distance on an open mesh" -- "$tool" distance "$in/open.off" --source 0 --out "$out/open.vtp" --quiet
+says "unreachable faces: 0" "open mesh: every face reached"
+warns "the mesh is open \(3 boundary edges\)" segment "$in/open.off" --parts 2 --seg "$out/k3.seg"
+check $? "an open mesh (one face missing) is warned about"
+
+# --- several connected components ------------------------------------------------------------
+expect 0 "distance across components" -- "$tool" distance "$in/two.off" --source 0 --out "$out/two.vtp" --quiet
+says "unreachable faces: 8" "unreachable faces counted"
+says "warning: .*2 connected components.*infinite" "components warning"
+says "maximum distance: inf" "infinite distance reported"
+for k in 2 3 4; do
+  expect 0 "segment two components into $k" -- "$tool" segment "$in/two.off" --parts $k --seg "$out/two$k.seg" --quiet
+  [ "$(parts)" = $k ]
+  check $? "two components: $k parts"
+  # no label on both octahedra (faces 0-7 and 8-15)
+  shared=$(comm -12 <(head -8 "$out/two$k.seg" | sort -u) <(tail -8 "$out/two$k.seg" | sort -u))
+  [ -z "$shared" ]
+  check $? "two components, k=$k: a part spans both components ($shared)"
+done
+expect 0 "segment two components, k=1" -- "$tool" segment "$in/two.off" --parts 1 --seg "$out/two1.seg" --quiet
+[ "$(parts)" = 2 ]
+check $? "k=1 on two components gives one part per component"
+
+# --- a single triangle; k larger than the number of faces -------------------------------------
+expect 0 "segment a single triangle" -- "$tool" segment "$in/triangle.off" --seg "$out/triangle.seg" --quiet
+[ "$(cat "$out/triangle.seg")" = 0 ]
+check $? "single triangle gets label 0"
+says "warning: .*no valid ray hit" "single triangle: rays miss, warned"
+expect 0 "distance on a single triangle" -- "$tool" distance "$in/triangle.off" --source 0 --out "$out/triangle.vtp" --quiet
+says "maximum distance: 0" "single triangle distance 0"
+expect 1 "k larger than the faces" -- "$tool" segment "$in/octa.off" --parts 9 --seg "$out/k9.seg" --out "$out/k9.vtp" --quiet
+says "NumberOfParts 9 is larger than the number of faces \(8\)" "k message"
+no_output "$out/k9.seg" "$out/k9.vtp"
+expect 1 "k=2 on a single triangle" -- "$tool" segment "$in/triangle.off" --parts 2 --seg "$out/t2.seg" --quiet
+says "larger than the number of faces" "k message on a triangle"
+no_output "$out/t2.seg"
+known "fewer parts than --parts K is warned about (degenerate octahedron: 1 part for K = 2)" -- \
+  warns "fewer parts|parts instead of|of the [0-9]+ parts" segment "$in/degenerate.off" --parts 2 --seg "$out/k4.seg"
+expect 2 "k out of the option range" -- "$tool" segment "$in/octa.off" --parts 100000 --seg "$out/kx.seg"
+says "outside" "k range message"
+
+# --- metric weights -----------------------------------------------------------------------------
+for w in "--alpha -0.1 --beta 0.6 --gamma 0.5:outside \[0, 1\]" \
+  "--alpha 0.5 --beta 0.2:sum to 1" "--alpha 0.5 --beta 0.5 --gamma 0.5:sum to 1" \
+  "--alpha 1.5 --beta -0.5:outside \[0, 1\]" "--gamma nan --alpha 1:needs a number"; do
+  args=${w%%:*}
+  msg=${w#*:}
+  # shellcheck disable=SC2086
+  expect 2 "segment weights $args" -- "$tool" segment "$in/octa.off" $args --seg "$out/w.seg" --quiet
+  says "$msg" "weights message ($args)"
+  # shellcheck disable=SC2086
+  expect 2 "distance weights $args" -- "$tool" distance "$in/octa.off" --source 0 $args --out "$out/w.vtp" --quiet
+  says "$msg" "weights message ($args)"
+done
+no_output "$out/w.seg" "$out/w.vtp"
+expect 2 "unknown metric" -- "$tool" segment "$in/octa.off" --metric foo --seg "$out/w.seg"
+expect 2 "metric and weights together" -- "$tool" segment "$in/octa.off" --metric geodesic --alpha 1 --seg "$out/w.seg"
+
+# --- source face id out of range -------------------------------------------------------------------
+for s in 8 99999999 -1 "0,8"; do
+  expect 1 "source $s" -- "$tool" distance "$in/octa.off" --source "$s" --out "$out/s.vtp" --quiet
+  says "Source face -?[0-9]+ is outside \[0, 8\)" "source $s message"
+done
+no_output "$out/s.vtp"
+expect 2 "source not a number" -- "$tool" distance "$in/octa.off" --source 1.5 --out "$out/s.vtp"
+says "whole numbers" "source number message"
+
+# --- .seg files with the wrong number of lines ------------------------------------------------------
+expect 0 "evaluate a good .seg" -- "$tool" evaluate "$in/octa.off" "$in/octa.seg" "$in/octa.seg"
+says "rand index error: 0.000000" "identical segmentations score 0"
+expect 1 "evaluate a short candidate" -- "$tool" evaluate "$in/octa.off" "$in/short.seg" "$in/octa.seg"
+says "short.seg:8: file ends after 7 labels, the mesh has 8 faces" "short .seg message"
+expect 1 "evaluate a long reference" -- "$tool" evaluate "$in/octa.off" "$in/octa.seg" "$in/long.seg"
+says "long.seg:9: more labels than the mesh's 8 faces" "long .seg message"
+expect 1 "evaluate a missing .seg" -- "$tool" evaluate "$in/octa.off" "$in/none.seg" "$in/octa.seg"
+says "none.seg: cannot open" "missing .seg message"
+
+# --- output paths -------------------------------------------------------------------------------
+for o in "--seg $out/missing/a.seg" "--out $out/missing/a.vtp" "--png $out/missing/a.png"; do
+  # shellcheck disable=SC2086
+  expect 1 "segment $o" -- "$tool" segment "$in/octa.off" --parts 2 $o --quiet
+  says "does not exist" "missing folder message ($o)"
+done
+[ ! -e "$out/missing" ]
+check $? "the missing folder was not created"
+expect 1 "reference-points into a missing folder" -- "$tool" reference-points "$in/octa.off" --out "$out/missing/r.vtp" --quiet
+says "does not exist" "reference-points missing folder message"
+expect 1 "output is a folder" -- "$tool" segment "$in/octa.off" --parts 2 --seg "$out" --quiet
+expect 1 "unknown output format" -- "$tool" segment "$in/octa.off" --parts 2 --out "$out/a.xyz" --quiet
+says "unknown output format" "unknown output format message"
+no_output "$out/a.xyz"
+# a good run writes through a temporary file: nothing else is left in the folder
+expect 0 "segment writes .seg and .vtp" -- "$tool" segment "$in/octa.off" --parts 2 --seg "$out/good.seg" \
+  --out "$out/good.vtp" --quiet
+[ -s "$out/good.seg" ] && [ -s "$out/good.vtp" ]
+check $? "good outputs written"
+expect 0 "distance writes .off" -- "$tool" distance "$in/octa.off" --source 0 --metric geodesic --out "$out/good.off" --quiet
+[ -s "$out/good.off" ]
+check $? "good .off written"
+clean_folder "$out"
+clean_folder "$in"
+# an existing output is replaced only on success: a failing run leaves it as it was
+cp "$out/good.seg" "$tmp/good.seg.before"
+expect 1 "failing run over an existing .seg" -- "$tool" segment "$in/octa.off" --parts 9 --seg "$out/good.seg" --quiet
+cmp -s "$out/good.seg" "$tmp/good.seg.before"
+check $? "an existing output was changed by a failing run"
+
+# --- the input is never overwritten ----------------------------------------------------------------
+cp "$in/octa.off" "$tmp/octa.before"
+expect 1 "segment --out onto its input" -- "$tool" segment "$in/octa.off" --parts 2 --out "$in/octa.off" --quiet
+says "refusing to overwrite the input" "input protection message (--out)"
+expect 1 "segment --seg onto its input" -- "$tool" segment "$in/octa.off" --parts 2 --seg "$in/octa.off" --quiet
+expect 1 "the input under another name" -- "$tool" segment "$in/octa.off" --parts 2 --out "$in/../in/./octa.off" --quiet
+ln -s "$in/octa.off" "$in/link.off"
+expect 1 "the input through a symbolic link" -- "$tool" distance "$in/link.off" --source 0 --metric geodesic --out "$in/octa.off" --quiet
+ln "$in/octa.off" "$in/hard.off"
+expect 1 "the input through a hard link" -- "$tool" distance "$in/octa.off" --source 0 --metric geodesic --out "$in/hard.off" --quiet
+cmp -s "$in/octa.off" "$tmp/octa.before"
+check $? "the input file was changed"
+clean_folder "$in"
+
+# --- a real benchmark mesh end to end, when the benchmark is there ---------------------------------
+if [ -n "$psb" ] && [ -f "$psb/off/341.off" ]; then
+  expect 0 "segment PSB 341" -- "$tool" segment "$psb/off/341.off" --parts 5 --seg "$out/341.seg" --quiet
+  [ "$(wc -l <"$out/341.seg")" -eq "$(sed -n 2p "$psb/off/341.off" | awk '{print $2}')" ]
+  check $? "341.seg has one line per face"
+  expect 1 "evaluate 341 against the wrong mesh" -- "$tool" evaluate "$in/octa.off" "$out/341.seg" "$in/octa.seg"
+  says "more labels than the mesh's 8 faces" "seg of another mesh message"
+else
+  echo "note: benchmark folder '$psb' absent, PSB case skipped"
+fi
+
+echo "$pass passed, $fail failed, $known_count known issues"
+[ "$fail" -eq 0 ]
