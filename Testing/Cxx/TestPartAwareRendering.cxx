@@ -12,6 +12,8 @@
 #include "vtkPartAwareReferencePoints.h"
 #include "vtkPartAwareSegmentation.h"
 
+#include <vtkCellData.h>
+#include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkPNGWriter.h>
 #include <vtkPolyData.h>
@@ -120,14 +122,22 @@ TEST(PartAwareRendering, AWrongColourMapFails)
 
 TEST(PartAwareRendering, SegmentationWithBoundaries)
 {
-  vtkNew<vtkPartAwareSegmentation> seg;
-  seg->SetInputData(TShape());
-  seg->SetWeightsToGeodesicAngular();
-  seg->SetNumberOfParts(2);
-  seg->Update();
-  ASSERT_EQ(seg->GetNumberOfPartsFound(), 2);
+  // labels fixed by geometry (post: centroid below z = 2, bar left / right of x = 0), so the
+  // picture tests the drawing of parts and boundaries, not the clustering
+  vtkSmartPointer<vtkPolyData> mesh = TShape();
+  vtkNew<vtkIntArray> labels;
+  labels->SetName("PartId");
+  labels->SetNumberOfTuples(mesh->GetNumberOfCells());
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  {
+    double b[6];
+    mesh->GetCellBounds(c, b);
+    const double z = 0.5 * (b[4] + b[5]), x = 0.5 * (b[0] + b[1]);
+    labels->SetValue(c, z < 2.0 ? 0 : (x < 0 ? 1 : 2));
+  }
+  mesh->GetCellData()->AddArray(labels);
   RenderPanel p;
-  p.mesh = seg->GetOutput();
+  p.mesh = mesh;
   p.mode = RenderPanel::Mode::Labels;
   p.arrayName = "PartId";
   auto window = BuildRenderWindow({ p }, Options());
