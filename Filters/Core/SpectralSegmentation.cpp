@@ -658,7 +658,7 @@ void LeadingEigenpairs(
 /// spreads over the whole mesh, so the ceiling alone would be wrong.
 constexpr double kNystromEigenvalueCeiling = 1.01;
 constexpr double kSpuriousParticipation = 0.01;
-/// Floor of μ = 1 − λ in EigengapNumberOfParts(): near-disconnected pieces have μ ≈ 0 up to
+/// Floor of μ = 1 − λ of EigengapCriterion::Ratio: near-disconnected pieces have μ ≈ 0 up to
 /// the Nyström error (±0.002 on PSB meshes), which must not make a ratio.
 constexpr double kEigengapFloor = 0.01;
 
@@ -831,7 +831,8 @@ SpectralEmbedding ComputeSpectralEmbedding(const LandmarkDistances& landmarkDist
   return out;
 }
 
-int EigengapNumberOfParts(const Eigen::VectorXd& eigenvalues, int maxParts)
+int EigengapNumberOfParts(
+  const Eigen::VectorXd& eigenvalues, int maxParts, EigengapCriterion criterion)
 {
   const int n = static_cast<int>(eigenvalues.size());
   const int hi = std::min(maxParts, n - 1);
@@ -841,13 +842,16 @@ int EigengapNumberOfParts(const Eigen::VectorXd& eigenvalues, int maxParts)
   }
   const auto mu = [&](int i) { return std::max(1.0 - eigenvalues(i), kEigengapFloor); };
   int best = 2;
-  double ratio = -std::numeric_limits<double>::infinity();
+  double score = -std::numeric_limits<double>::infinity();
   for (int k = 2; k <= hi; ++k)
   {
-    const double r = mu(k) / mu(k - 1); // μ_{k+1} / μ_k, 1-based
-    if (r > ratio)
+    // 1-based: λ_k − λ_{k+1}, or μ_{k+1} / μ_k
+    const double g = criterion == EigengapCriterion::Difference
+      ? eigenvalues(k - 1) - eigenvalues(k)
+      : mu(k) / mu(k - 1);
+    if (g > score)
     {
-      ratio = r;
+      score = g;
       best = k;
     }
   }
@@ -1002,8 +1006,9 @@ SpectralSegmentationResult SpectralSegmentation(const DualGraph& graph,
   result.exact = embedding.exact;
   ReportProgress(progress, 0.8);
 
-  int k = params.numberOfParts > 0 ? params.numberOfParts
-                                   : EigengapNumberOfParts(embedding.eigenvalues, params.maxParts);
+  int k = params.numberOfParts > 0
+    ? params.numberOfParts
+    : EigengapNumberOfParts(embedding.eigenvalues, params.maxParts, params.eigengapCriterion);
   k = std::min(k, static_cast<int>(embedding.vectors.cols()));
   result.clusterCount = k;
 

@@ -74,13 +74,29 @@ enum class NystromMethod
   LandmarkProduct
 };
 
+/// How EigengapNumberOfParts() measures the gap after the k-th eigenvalue.
+enum class EigengapCriterion
+{
+  /// λ_k − λ_{k+1} (LZ04). PSB, part-aware metric, σ = 0.2: Rand Index error 0.164 with the
+  /// automatic k (0.131 with the benchmark's k). Not scale-free: with a narrow kernel on a
+  /// smooth shape the spectrum decays slowly and the largest step can land anywhere (9 parts
+  /// on the test dumbbell at σ = 0.2 mean distance).
+  Difference,
+  /// μ_{k+1} / μ_k with μ_i = max(1 − λ_i, 0.01), the (floored) eigenvalues of the normalised
+  /// Laplacian: scale-free, 2 parts on the test dumbbell at any σ, 5 on PSB table 143
+  /// (top + 4 legs), but on the PSB it prefers too few parts on many-part models (armadillo,
+  /// ant): Rand Index error 0.200.
+  Ratio
+};
+
 /// Parameters of SpectralSegmentation(); the defaults follow Liu & Zhang 2004 where they say
 /// something and our PSB measurements where they do not.
 struct SpectralSegmentationParameters
 {
-  /// number of parts k; 0 = automatic from the eigengap (EigengapNumberOfParts) with
-  /// k in [2, maxParts] (LZ04 §4).
+  /// number of parts k; 0 = automatic from the eigengap (EigengapNumberOfParts with
+  /// eigengapCriterion) with k in [2, maxParts] (LZ04 §4).
   int numberOfParts = 0;
+  EigengapCriterion eigengapCriterion = EigengapCriterion::Difference;
   /// upper bound of the automatic k (and of the number of eigenvectors computed)
   int maxParts = 10;
   /// Nyström sample size s. With #F <= s every face is a landmark and the dense affinity is
@@ -112,7 +128,7 @@ struct SpectralSegmentationParameters
   /// (the two-part membership rule of Katz & Tal 2003 applied to the embedding). Capacities are
   /// BoundaryCutCapacities(convexEta). PSB (as for sigmaScale, σ = 0.25): no refinement
   /// 0.1397, refineEpsilon 0.1 → 0.1387, 0.2 → 0.1370; with σ = 0.2 and 0.2: 0.1305 (the
-  /// movable faces are then 13 % of the area). Geodesic-angular, σ = 1: 0.253 → 0.244.
+  /// movable faces are then 13 % of the faces). Geodesic-angular, σ = 1: 0.253 → 0.244.
   bool refineBoundaries = true;
   double refineEpsilon = 0.2;
   /// faces within this many dual-edge rings of a cluster boundary are also made movable
@@ -173,14 +189,11 @@ struct SpectralEmbedding
 SpectralEmbedding ComputeSpectralEmbedding(const LandmarkDistances& landmarkDistances,
   const SpectralSegmentationParameters& params, int m);
 
-/// Number of parts from the eigengap, measured as a ratio: with μ_i = max(1 − λ_i, 0.01) (the
-/// eigenvalues of the normalised Laplacian, floored), the k in [2, maxParts] maximising
-/// μ_{k+1} / μ_k (1-based, decreasing λ; ties: the smaller k). The plain gap λ_k − λ_{k+1} of
-/// LZ04 is not scale-free: with a narrow kernel the spectrum decays slowly and its largest
-/// step lands anywhere (9 parts on the test dumbbell at σ = 0.2 mean distance, where the
-/// ratio gives 2; PSB table 143 gives 5 = 1 top + 4 legs either way). Needs maxParts + 1
+/// Number of parts from the eigengap: the k in [2, maxParts] with the largest gap by
+/// `criterion` (1-based, decreasing eigenvalues; ties: the smaller k). Needs maxParts + 1
 /// eigenvalues (fewer: the range is cut to what is there, minimum result 1).
-int EigengapNumberOfParts(const Eigen::VectorXd& eigenvalues, int maxParts);
+int EigengapNumberOfParts(const Eigen::VectorXd& eigenvalues, int maxParts,
+  EigengapCriterion criterion = EigengapCriterion::Difference);
 
 /// Row-major point set for KMeans (one point per row).
 using PointMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;

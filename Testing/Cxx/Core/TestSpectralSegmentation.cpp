@@ -327,38 +327,27 @@ TEST(SpectralSegmentation, DumbbellSplitsAtTheNeck)
   ExpectSplitAtNeck(p, plain.labels, 0.0);
 }
 
-TEST(SpectralSegmentation, AutomaticNumberOfPartsOnTheDumbbell)
+TEST(SpectralSegmentation, AutomaticNumberOfPartsIsTwoOnTheDumbbell)
 {
   const Prepared p = Prepare(MakeDumbbell(32, 0.1));
-  // LZ04's kernel width (σ = mean distance): the eigengap gives the two bells.
+  // LZ04: the plain eigengap with LZ04's wide kernel (σ = mean distance); the ratio criterion
+  // with the default, narrow kernel and with the wide one.
   SpectralSegmentationParameters lz04;
   lz04.sigmaScale = 1.0;
-  const SpectralSegmentationResult wide = SpectralSegmentation(p.graph, p.geometry, p.weights, lz04);
-  EXPECT_EQ(wide.clusterCount, 2);
-  ASSERT_EQ(wide.eigenvalues.size(), 11);
-  EXPECT_EQ(EigengapNumberOfParts(wide.eigenvalues, 10), 2);
-  ExpectSplitAtNeck(p, wide.labels, 0.0);
-  for (int i = 1; i < wide.eigenvalues.size(); ++i)
-    EXPECT_LE(wide.eigenvalues(i), wide.eigenvalues(i - 1));
-  // The default, narrower kernel (tuned on the PSB) also sees the neck as a part of its own:
-  // 2 or 3 parts, the bells' outer halves always apart and the neck's middle not in them.
-  const SpectralSegmentationResult r = SpectralSegmentation(p.graph, p.geometry, p.weights);
-  EXPECT_GE(r.clusterCount, 2);
-  EXPECT_LE(r.clusterCount, 3);
-  ExpectSplitAtNeck(p, r.labels, 0.5);
-  std::set<int> outer, middle;
-  for (int f = 0; f < p.mesh.NumberOfFaces(); ++f)
+  SpectralSegmentationParameters ratio;
+  ratio.eigengapCriterion = EigengapCriterion::Ratio;
+  SpectralSegmentationParameters ratioWide = ratio;
+  ratioWide.sigmaScale = 1.0;
+  for (const SpectralSegmentationParameters& params : { lz04, ratio, ratioWide })
   {
-    const double z = std::abs(p.geometry.centroids(f, 2));
-    if (z > 1.0)
-      outer.insert(r.labels[f]);
-    if (z < 0.1)
-      middle.insert(r.labels[f]);
-  }
-  if (r.numberOfParts == 3)
-  {
-    ASSERT_EQ(middle.size(), 1u);
-    EXPECT_EQ(outer.count(*middle.begin()), 0u);
+    const SpectralSegmentationResult r = SpectralSegmentation(p.graph, p.geometry, p.weights, params);
+    EXPECT_EQ(r.clusterCount, 2) << "sigmaScale " << params.sigmaScale;
+    EXPECT_EQ(r.numberOfParts, 2);
+    ASSERT_EQ(r.eigenvalues.size(), 11);
+    EXPECT_EQ(EigengapNumberOfParts(r.eigenvalues, 10, params.eigengapCriterion), 2);
+    ExpectSplitAtNeck(p, r.labels, 0.0);
+    for (int i = 1; i < r.eigenvalues.size(); ++i)
+      EXPECT_LE(r.eigenvalues(i), r.eigenvalues(i - 1));
   }
 }
 
@@ -429,22 +418,26 @@ TEST(SpectralSegmentation, KMeansFindsSeparatedBlobs)
   EXPECT_THROW(KMeans(x, 3, 0, 0), std::invalid_argument);
 }
 
-TEST(SpectralSegmentation, EigengapPicksTheLargestRatioOfLaplacianEigenvalues)
+TEST(SpectralSegmentation, EigengapCriteria)
 {
-  // mu = 1 - lambda, floored at 0.01; k maximises mu_{k+1} / mu_k.
-  Eigen::VectorXd slow(7);
-  slow << 1.0, 0.995, 0.9, 0.8, 0.7, 0.55, 0.3;
-  EXPECT_EQ(EigengapNumberOfParts(slow, 6), 2); // the plain gap lambda_k - lambda_{k+1} gives 6
-  Eigen::VectorXd table(7);
-  table << 1.011, 1.0003, 0.9987, 0.9981, 0.9976, 0.8397, 0.7463; // PSB 143, sigma 0.25
-  EXPECT_EQ(EigengapNumberOfParts(table, 6), 5);
   Eigen::VectorXd ev(8);
   ev << 1.0, 0.99, 0.97, 0.5, 0.45, 0.4, 0.1, 0.05;
   EXPECT_EQ(EigengapNumberOfParts(ev, 7), 3);
   EXPECT_EQ(EigengapNumberOfParts(ev, 2), 2);
+  EXPECT_EQ(EigengapNumberOfParts(ev, 7, EigengapCriterion::Ratio), 3);
   Eigen::VectorXd late(6);
   late << 1.0, 0.9, 0.8, 0.7, 0.1, 0.05;
   EXPECT_EQ(EigengapNumberOfParts(late, 5), 4);
+  // A slowly decaying spectrum: the difference picks the late step, the ratio of
+  // mu = max(1 - lambda, 0.01) the early one.
+  Eigen::VectorXd slow(7);
+  slow << 1.0, 0.995, 0.9, 0.8, 0.7, 0.55, 0.3;
+  EXPECT_EQ(EigengapNumberOfParts(slow, 6), 6);
+  EXPECT_EQ(EigengapNumberOfParts(slow, 6, EigengapCriterion::Ratio), 2);
+  Eigen::VectorXd table(7);
+  table << 1.011, 1.0003, 0.9987, 0.9981, 0.9976, 0.8397, 0.7463; // PSB 143, sigma 0.25
+  EXPECT_EQ(EigengapNumberOfParts(table, 6), 5);
+  EXPECT_EQ(EigengapNumberOfParts(table, 6, EigengapCriterion::Ratio), 5);
 }
 
 TEST(SpectralSegmentation, RejectsBadInputAndHonoursAbort)
