@@ -96,6 +96,13 @@ int vtkPartAwareSegmentation::RequestData(
     vtkErrorMacro(<< e.what());
     return 0;
   }
+  if (this->NumberOfParts > 0 && this->NumberOfPartsFound != this->NumberOfParts)
+  {
+    vtkWarningMacro("Found " << this->NumberOfPartsFound << " parts instead of the "
+                             << this->NumberOfParts
+                             << " asked for: clusters split into several large connected pieces "
+                                "are kept as parts, and parts below MinPartAreaFraction are merged.");
+  }
   output->ShallowCopy(cache.Input().polyData);
   output->GetCellData()->AddArray(partaware::vtk::ToDataArray(labels, this->SegmentArrayName));
   output->GetCellData()->SetActiveScalars(this->SegmentArrayName);

@@ -99,10 +99,12 @@ output folder...), 2 usage error.
   monitor.ThrowIfFailed();
   vtkPolyData* out = seg->GetOutput();
   vtkDataArray* ids = out->GetCellData()->GetArray("PartId");
-  if (!ids || ids->GetNumberOfTuples() != input->GetNumberOfCells())
+  if (!ids)
+    throw std::runtime_error("the segmentation produced no PartId array");
+  if (args.Has("seg") && ids->GetNumberOfTuples() != input->GetNumberOfCells())
     throw std::runtime_error(
       "the segmentation refers to a triangulation of the mesh, not to its faces; .seg output "
-      "needs a triangle mesh");
+      "needs a triangle mesh (use --out for the triangulated mesh with its PartId array)");
   std::vector<int> labels(ids->GetNumberOfTuples());
   for (vtkIdType i = 0; i < ids->GetNumberOfTuples(); ++i)
     labels[i] = static_cast<int>(ids->GetTuple1(i));

@@ -43,9 +43,16 @@ struct ErrorCollector
   static void Callback(vtkObject*, unsigned long, void* clientData, void* callData)
   {
     auto* self = static_cast<ErrorCollector*>(clientData);
+    std::string text = static_cast<const char*>(callData);
+    // drop VTK's "ERROR: In /path/file.cxx, line N\nvtkClass (0x...): " prefix
+    const size_t p = text.find("): ");
+    if (p != std::string::npos)
+      text = text.substr(p + 3);
+    while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
+      text.pop_back();
     if (!self->messages.empty())
       self->messages += "; ";
-    self->messages += static_cast<const char*>(callData);
+    self->messages += text;
   }
 };
 
