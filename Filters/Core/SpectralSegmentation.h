@@ -113,8 +113,10 @@ struct SpectralSegmentationParameters
   /// 0.2 → 0.132; 0.15 → 0.152 (1, 0.5 and 0.15 measured before the Nyström safeguards of
   /// ComputeSpectralEmbedding). Per model the result can flip between neighbouring σ (k-means
   /// basins, near-equal eigenvalues), so differences below ~0.007 are noise. Geodesic-angular
-  /// metric: 0.244 at sigmaScale 1, 0.219 at 0.25.
-  double sigmaScale = 0.2;
+  /// metric: 0.244 at sigmaScale 1, 0.219 at 0.25. With the default global VSI fit
+  /// (VsiGaussianFit::Global) the lead measured 0.3 → 0.133 (twice: 0.134, 0.133) and 0.2 → 0.162,
+  /// hence the default 0.3 (Testing/Benchmark/RESULTS-segmentation.md).
+  double sigmaScale = 0.3;
   /// k-means runs from different k-means++ seeds; the one with the lowest inertia wins
   int kmeansRestarts = 8;
   int kmeansMaxIterations = 100;
