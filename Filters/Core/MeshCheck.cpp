@@ -68,6 +68,10 @@ struct HalfEdge
 template <typename T, typename Less>
 void SortSmallRange(T* begin, T* end, Less less)
 {
+  if (end - begin < 2)
+  {
+    return; // also keeps `begin + 1` from being formed on a null begin (empty vector's data())
+  }
   if (end - begin <= 16)
   {
     for (T* i = begin + 1; i < end; ++i)

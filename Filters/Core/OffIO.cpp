@@ -188,6 +188,10 @@ NumberStatus ToDouble(std::string_view token, double* value)
   if (b < e && *b == '+')
   {
     ++b;
+    if (b < e && (*b == '-' || *b == '+'))
+    {
+      return NumberStatus::NotANumber; // "+-1": from_chars would accept the '-'
+    }
   }
   if (b == e)
   {

@@ -84,9 +84,9 @@ std::vector<int> ReadSegFile(const std::string& path, int expectedFaces)
     }
     const char* first = text.data() + begin;
     const char* last = text.data() + end;
-    if (*first == '+' && last - first > 1)
+    if (*first == '+' && last - first > 1 && first[1] != '-' && first[1] != '+')
     {
-      ++first;
+      ++first; // "+4" is 4; "+-4" stays and from_chars rejects it
     }
     int value = 0;
     const auto [ptr, ec] = std::from_chars(first, last, value);
