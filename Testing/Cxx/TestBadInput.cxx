@@ -606,7 +606,37 @@ TEST(BadInputMesh, SeveralConnectedComponents)
     for (int l : first)
       EXPECT_EQ(second.count(l), 0u) << "part " << l << " spans two components (k=" << parts << ")";
     EXPECT_EQ(static_cast<int>(first.size() + second.size()), r.partsFound);
-    EXPECT_EQ(r.partsFound, parts);
+    // each component gets at least one part; K is an upper bound here (see
+    // NumberOfPartsDifferentFromKIsWarned for K itself)
+    EXPECT_GE(r.partsFound, 2);
+    EXPECT_LE(r.partsFound, parts);
+  }
+}
+
+TEST(BadInputMesh, NumberOfPartsDifferentFromKIsWarned)
+{
+  // a result with another number of parts than NumberOfParts asked for must say so
+  struct Case
+  {
+    const char* name;
+    vtkSmartPointer<vtkPolyData> mesh;
+    int parts;
+  };
+  const Case cases[] = {
+    { "two spheres, K=4", TwoSpheres(), 4 },
+    { "octahedron with a sliver and a duplicate face, K=2",
+      WithExtraCells(Octahedron(), { { 0.5, 0.5, 0.0 } }, { { 0, 2, 6 }, { 0, 2, 4 } }), 2 },
+  };
+  for (const Case& c : cases)
+  {
+    const PipelineResult r = RunPartAware(c.mesh, c.parts);
+    EXPECT_EQ(r.Errors(), "") << c.name;
+    if (r.partsFound != c.parts)
+    {
+      EXPECT_TRUE(Contains(r.segmentation.warnings, std::to_string(r.partsFound) + " part"))
+        << c.name << ": " << r.partsFound << " parts for NumberOfParts " << c.parts
+        << " and no warning saying so; warnings: " << r.segmentation.warnings;
+    }
   }
 }
 

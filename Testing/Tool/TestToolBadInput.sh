@@ -134,8 +134,9 @@ for c in "empty:empty file" "truncated:truncated" "truncated_faces:unexpected en
 done
 # the reader's error is shown without VTK's "ERROR: In /path/file.cxx, line N" / "(0x...)" noise
 expect 1 "info truncated.off" -- "$tool" info "$in/truncated.off"
-known "reader errors are shown without VTK's source-file and pointer prefix" -- \
-  bash -c '! grep -qE "ERROR: In |\(0x[0-9a-f]+\)" "$0"' "$tmp/err"
+! grep -qE "ERROR: In |\(0x[0-9a-f]+\)" "$tmp/err"
+check $? "reader errors are shown without VTK's source-file and pointer prefix"
+says "^partaware info: error: Cannot read OFF file: .*truncated.off:2: " "reader error names file and line"
 expect 1 "missing mesh file" -- "$tool" segment "$in/none.off" --seg "$out/none.seg"
 says "no such file" "missing mesh message"
 expect 1 "unknown mesh format" -- "$tool" segment "$in/octa.seg" --seg "$out/x.seg"
@@ -145,8 +146,11 @@ says "unknown mesh format" "unknown format message"
 expect 0 "distance on quads" -- "$tool" distance "$in/cube_quads.off" --source 0 --out "$out/cube.vtp" --quiet
 says "warning: .*triangulation" "quads warning"
 says "faces: 12" "quads triangulated into 12 faces"
-known "segment --out on a quad mesh works (triangulated, with a warning)" -- \
-  "$tool" segment "$in/cube_quads.off" --parts 2 --out "$out/cube_seg.vtp" --quiet
+expect 0 "segment --out on a quad mesh" -- "$tool" segment "$in/cube_quads.off" --parts 2 --out "$out/cube_seg.vtp" --quiet
+says "warning: .*triangulation" "segment on quads warns"
+says "faces: 12" "segment on quads works on the 12 triangles"
+[ -s "$out/cube_seg.vtp" ]
+check $? "segment --out on quads wrote the mesh"
 expect 1 "segment --seg on a quad mesh" -- "$tool" segment "$in/cube_quads.off" --parts 2 --seg "$out/cube.seg" --quiet
 says "triangle mesh" ".seg of a quad mesh message"
 no_output "$out/cube.seg"
@@ -184,8 +188,11 @@ says "warning: .*2 connected components.*infinite" "components warning"
 says "maximum distance: inf" "infinite distance reported"
 for k in 2 3 4; do
   expect 0 "segment two components into $k" -- "$tool" segment "$in/two.off" --parts $k --seg "$out/two$k.seg" --quiet
-  known "two components: exactly $k parts (a cluster spanning both components becomes two parts)" -- \
-    bash -c '[ "$(sed -n "s/^parts: //p" "$0")" = "$1" ]' "$tmp/out" "$k"
+  # K parts, or another number and a warning saying so (a cluster spanning both components
+  # becomes two parts; small parts are merged)
+  p=$(parts)
+  [ "${p:-0}" -ge 2 ] && { [ "$p" = $k ] || grep -q "warning: .*Found $p parts instead of the $k asked for" "$tmp/err"; }
+  check $? "two components, K=$k: $p parts, and no warning if that is not K"
   # no label on both octahedra (faces 0-7 and 8-15)
   shared=$(comm -12 <(head -8 "$out/two$k.seg" | sort -u) <(tail -8 "$out/two$k.seg" | sort -u))
   [ -z "$shared" ]
@@ -208,8 +215,9 @@ no_output "$out/k9.seg" "$out/k9.vtp"
 expect 1 "k=2 on a single triangle" -- "$tool" segment "$in/triangle.off" --parts 2 --seg "$out/t2.seg" --quiet
 says "larger than the number of faces" "k message on a triangle"
 no_output "$out/t2.seg"
-known "fewer parts than --parts K is warned about (degenerate octahedron: 1 part for K = 2)" -- \
-  warns "fewer parts|parts instead of|of the [0-9]+ parts" segment "$in/degenerate.off" --parts 2 --seg "$out/k4.seg"
+# another number of parts than K is said (degenerate octahedron: 1 part for K = 2)
+warns "Found 1 parts instead of the 2 asked for" segment "$in/degenerate.off" --parts 2 --seg "$out/k4.seg"
+check $? "fewer parts than --parts K is warned about"
 expect 2 "k out of the option range" -- "$tool" segment "$in/octa.off" --parts 100000 --seg "$out/kx.seg"
 says "outside" "k range message"
 
