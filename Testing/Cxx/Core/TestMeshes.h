@@ -3,6 +3,7 @@
 
 #include "Mesh.h"
 
+#include <array>
 #include <cmath>
 #include <map>
 #include <utility>
@@ -117,6 +118,64 @@ inline TriangleMesh MakeLFold(int n)
       m.faces.row(f++) << a, d, b;
       m.faces.row(f++) << b, d, e;
     }
+  return m;
+}
+
+/// Dumbbell: two spheres of radius R joined by a cylinder (the neck) of radius rn and length
+/// `neck`, as a closed surface of revolution about z; the spheres' centres are at
+/// z = ±(neck / 2 + sqrt(R² − rn²)), the neck spans |z| <= neck / 2 and meets the spheres in
+/// two concave creases. `spacing` is the step along the profile, `segments` around the axis.
+inline TriangleMesh MakeDumbbell(int segments, double spacing, double R = 1.0, double rn = 0.3,
+  double neck = 1.0)
+{
+  const double h = std::sqrt(R * R - rn * rn);
+  const double zc = neck / 2 + h;
+  const double phiJ = std::acos(rn / R);
+  std::vector<Eigen::Vector2d> profile; // (r, z) of every ring, poles excluded
+  const int n1 = static_cast<int>(std::ceil(R * (phiJ + M_PI / 2) / spacing));
+  for (int k = 1; k <= n1; ++k)
+  {
+    const double phi = -M_PI / 2 + (phiJ + M_PI / 2) * k / n1;
+    profile.emplace_back(R * std::cos(phi), -zc + R * std::sin(phi));
+  }
+  const int n2 = static_cast<int>(std::ceil(neck / spacing));
+  for (int k = 1; k < n2; ++k)
+    profile.emplace_back(rn, -neck / 2 + neck * k / n2);
+  for (int k = 0; k < n1; ++k)
+  {
+    const double phi = -phiJ + (phiJ + M_PI / 2) * k / n1;
+    profile.emplace_back(R * std::cos(phi), zc + R * std::sin(phi));
+  }
+  const int rings = static_cast<int>(profile.size());
+  TriangleMesh m;
+  m.vertices.resize(rings * segments + 2, 3);
+  for (int i = 0; i < rings; ++i)
+    for (int k = 0; k < segments; ++k)
+    {
+      const double t = 2 * M_PI * k / segments;
+      m.vertices.row(i * segments + k) << profile[i](0) * std::cos(t), profile[i](0) * std::sin(t),
+        profile[i](1);
+    }
+  const int south = rings * segments, north = south + 1;
+  m.vertices.row(south) << 0, 0, -zc - R;
+  m.vertices.row(north) << 0, 0, zc + R;
+  std::vector<std::array<int, 3>> f;
+  for (int k = 0; k < segments; ++k)
+  {
+    const int k1 = (k + 1) % segments;
+    f.push_back({ south, k1, k });
+    for (int i = 0; i + 1 < rings; ++i)
+    {
+      const int a = i * segments + k, b = i * segments + k1;
+      const int c = (i + 1) * segments + k1, d = (i + 1) * segments + k;
+      f.push_back({ a, b, c });
+      f.push_back({ a, c, d });
+    }
+    f.push_back({ north, (rings - 1) * segments + k, (rings - 1) * segments + k1 });
+  }
+  m.faces.resize(f.size(), 3);
+  for (size_t i = 0; i < f.size(); ++i)
+    m.faces.row(i) << f[i][0], f[i][1], f[i][2];
   return m;
 }
 
