@@ -193,23 +193,11 @@ void OnEvent(vtkObject*, unsigned long event, void* clientData, void* callData)
   {
     if (!s->errors.empty())
       s->errors += "\n";
-    std::string text = static_cast<const char*>(callData);
-    // VTK prefixes "ERROR: In file, line N\nvtkClass (0x...): " — keep the message itself
-    const size_t p = text.find("): ");
-    if (p != std::string::npos)
-      text = text.substr(p + 3);
-    while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
-      text.pop_back();
-    s->errors += w->stage + ": " + text;
+    s->errors += w->stage + ": " + VtkMessageText(static_cast<const char*>(callData));
   }
   else if (event == vtkCommand::WarningEvent)
   {
-    std::string text = static_cast<const char*>(callData);
-    const size_t p = text.find("): ");
-    if (p != std::string::npos)
-      text = text.substr(p + 3);
-    while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
-      text.pop_back();
+    const std::string text = VtkMessageText(static_cast<const char*>(callData));
     if (s->lineOpen)
     {
       std::cerr << "\n";

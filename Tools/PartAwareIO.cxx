@@ -43,16 +43,9 @@ struct ErrorCollector
   static void Callback(vtkObject*, unsigned long, void* clientData, void* callData)
   {
     auto* self = static_cast<ErrorCollector*>(clientData);
-    std::string text = static_cast<const char*>(callData);
-    // drop VTK's "ERROR: In /path/file.cxx, line N\nvtkClass (0x...): " prefix
-    const size_t p = text.find("): ");
-    if (p != std::string::npos)
-      text = text.substr(p + 3);
-    while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
-      text.pop_back();
     if (!self->messages.empty())
       self->messages += "; ";
-    self->messages += text;
+    self->messages += VtkMessageText(static_cast<const char*>(callData));
   }
 };
 
@@ -78,6 +71,17 @@ vtkSmartPointer<vtkPolyData> RunReader(vtkAlgorithm* reader, const std::string& 
   return copy;
 }
 } // namespace
+
+std::string VtkMessageText(const char* message)
+{
+  std::string text = message ? message : "";
+  const size_t p = text.find("): ");
+  if (p != std::string::npos)
+    text = text.substr(p + 3);
+  while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
+    text.pop_back();
+  return text;
+}
 
 std::string Extension(const std::string& path)
 {

@@ -24,6 +24,10 @@ vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path);
 /// missing folder.
 void WriteMesh(vtkPolyData* mesh, const std::string& path, const std::string& protectedPath = "");
 
+/// The text of a VTK error or warning event without VTK's "ERROR: In /path/file.cxx, line N\n
+/// vtkClass (0x...): " prefix and trailing newlines.
+std::string VtkMessageText(const char* message);
+
 /// Lower-case extension without the dot ("" when none).
 std::string Extension(const std::string& path);
 
