@@ -110,9 +110,6 @@ std::vector<long> ReferenceLabels(const std::uint8_t* data, std::size_t size)
   std::string line;
   auto flush = [&]() {
     std::size_t b = line.find_first_not_of(" \t\r\v\f");
-    // F2: ReadSegFile skips a '+' and then lets from_chars read "-4", so "+-4" is accepted as -4
-    if (b != std::string::npos && SkipKnownFindings() && line.compare(b, 2, "+-") == 0)
-      ++b;
     if (b != std::string::npos)
       out.push_back(std::strtol(line.c_str() + b, nullptr, 10));
     line.clear();

@@ -26,6 +26,8 @@ log=$build/sanitizers-ctest.log
 mkdir -p "$build"
 
 start=$(date +%s)
+kind="from scratch"
+[ -f "$build/CMakeCache.txt" ] && kind="incremental"
 if [ "${SKIP_BUILD:-0}" != 1 ]; then
   (cd "$root" && BUILD_DIR=$build BUILD_TYPE=RelWithDebInfo \
     CMAKE_ARGS="-DPARTAWARE_SANITIZE=ON -DPARTAWARE_WRAP_PYTHON=OFF -DPARTAWARE_BUILD_BENCHMARKS=OFF" \
@@ -69,7 +71,7 @@ ubsan=$(grep -cE 'runtime error:' "$log" || true)
   echo
   echo "Build: \`-DPARTAWARE_SANITIZE=ON -DPARTAWARE_WRAP_PYTHON=OFF -DPARTAWARE_BUILD_BENCHMARKS=OFF\`,"
   echo "RelWithDebInfo, into \`$(basename "$build")\`: $(( (built - start) / 60 )) min $(( (built - start) % 60 )) s"
-  echo "(0 when SKIP_BUILD=1). Tests: \`ctest -E '^Python\\.|Install\\.'\` under xvfb-run with"
+  echo "($kind build; 0 when SKIP_BUILD=1). Tests: \`ctest -E '^Python\\.|Install\\.|Rendering'\`, then \`ctest -R Rendering\` with leak detection off, under xvfb-run with"
   echo "\`ASAN_OPTIONS=$ASAN_OPTIONS\`,"
   echo "\`UBSAN_OPTIONS=$UBSAN_OPTIONS\`, leak suppressions \`Testing/Reliability/lsan.supp\`:"
   echo "$(( (end - built) / 60 )) min $(( (end - built) % 60 )) s."
