@@ -73,8 +73,9 @@ bool GraphCache::Update(vtkPolyData* input, const MetricWeights& weights,
         return false;
       }
       VsiWeightParameters vp;
-      vp.fit = vsiWeighting == 1 ? VsiGaussianFit::Global
-                                 : (vsiWeighting == 2 ? VsiGaussianFit::None : VsiGaussianFit::PerEdge);
+      static const VsiGaussianFit fits[] = { VsiGaussianFit::PerEdge, VsiGaussianFit::Global,
+        VsiGaussianFit::None, VsiGaussianFit::Clipped };
+      vp.fit = fits[vsiWeighting >= 0 && vsiWeighting < 4 ? vsiWeighting : 3];
       this->Weights.vsi = NormalizeWeights(VsiWeights(reaches.cast<float>(), this->Dual, vp));
       this->VsiWeighting = vsiWeighting;
       this->HasVsi = true;

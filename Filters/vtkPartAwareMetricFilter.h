@@ -122,18 +122,23 @@ public:
   ///@{
   /**
    * How the VSI difference of a dual edge weights its direction pairs (paper §4.3, see
-   * partaware::VsiWeights): 0 = a Gaussian fitted to the edge's own squared reach differences,
-   * outliers above mean + 2 sigma dropped (the most literal reading of the paper); 1 = the same
-   * with one Gaussian fitted to the squared differences of all edges (default); 2 = no weighting
-   * (plain mean). Default 1, chosen on the segmentation benchmark (76 PSB meshes, spectral,
-   * sigma 0.3: Rand Index error 0.134 global, 0.156 per edge, 0.163 none; see
-   * Testing/Benchmark/RESULTS-segmentation.md).
+   * partaware::VsiWeights), in [0, 3]: 0 = a Gaussian fitted to the edge's own squared reach
+   * differences, outliers above mean + 2 sigma dropped (the most literal reading of the paper);
+   * 1 = the same with one Gaussian fitted to the squared differences of all edges, outliers
+   * dropped; 2 = no weighting (plain mean); 3 = the pooled fit of 1, outliers clipped to
+   * mean + 2 sigma instead of dropped, plain mean of the clipped values (default). Default 3,
+   * chosen on the segmentation benchmark (76 PSB meshes, spectral, sigma 0.3: Rand Index error
+   * 0.116 clipped, 0.133 global, 0.160 none in one run; 0.156 per edge in an earlier one; see
+   * Testing/Benchmark/RESULTS-segmentation.md). With 2 the iso-contours of the T shape bunch
+   * on its flat part boundary as in the paper's Fig. 1(d); with the others they rise through a
+   * band around it.
    */
-  vtkSetClampMacro(VsiWeighting, int, 0, 2);
+  vtkSetClampMacro(VsiWeighting, int, 0, 3);
   vtkGetMacro(VsiWeighting, int);
   void SetVsiWeightingToPerEdge() { this->SetVsiWeighting(0); }
   void SetVsiWeightingToGlobal() { this->SetVsiWeighting(1); }
   void SetVsiWeightingToNone() { this->SetVsiWeighting(2); }
+  void SetVsiWeightingToClipped() { this->SetVsiWeighting(3); }
   ///@}
 
 protected:
@@ -148,7 +153,7 @@ protected:
   double Beta = 0.195;
   double Gamma = 0.795;
   double Delta = 0.0;
-  int VsiWeighting = 1;
+  int VsiWeighting = 3;
   char* VolumetricShapeImageArrayName = nullptr;
   char* ShapeDiameterArrayName = nullptr;
 

@@ -40,10 +40,12 @@ std::string MetricOptionsHelp(const std::string& defaultMetric)
   --rays N            reference-point rays per face (default 31)
   --smoothing N       reference-point smoothing passes (default 20)
   --directions M      VSI ray directions, even (default 100)
-  --vsi-weighting W   outlier weighting of the VSI difference (§4.3): global (default: a
+  --vsi-weighting W   outlier weighting of the VSI difference (§4.3): clipped (default: a
                       Gaussian fitted to the squared reach differences of all edges, values
-                      above mean + 2 sd dropped), per-edge (one Gaussian per edge, the paper's
-                      most literal reading) or none (plain mean)
+                      above mean + 2 sd clipped to it, then averaged), global (the same fit,
+                      values above dropped), per-edge (one Gaussian per edge, values above
+                      dropped: the paper's most literal reading) or none (plain mean; the
+                      only one whose T-shape contours bunch on the flat boundary, Fig. 1d)
   --vsi-subset S      ray-cast VSIs for one reference point per grid cell of size S (fraction of
                       the bounding-box diagonal) and interpolate the rest (default 0 = all)
 )";
@@ -100,15 +102,17 @@ MetricSettings ParseMetricOptions(const Arguments& args, const std::string& defa
   if (s.directions % 2)
     throw UsageError("--directions must be even (antipodal pairs)");
   s.subset = args.GetDouble("vsi-subset", 0.0, 0.0, 1.0);
-  const std::string vw = args.Get("vsi-weighting", "global");
+  const std::string vw = args.Get("vsi-weighting", "clipped");
   if (vw == "per-edge")
     s.vsiWeighting = 0;
   else if (vw == "global")
     s.vsiWeighting = 1;
   else if (vw == "none")
     s.vsiWeighting = 2;
+  else if (vw == "clipped")
+    s.vsiWeighting = 3;
   else
-    throw UsageError("--vsi-weighting must be per-edge, global or none");
+    throw UsageError("--vsi-weighting must be clipped, global, per-edge or none");
   return s;
 }
 

@@ -36,7 +36,7 @@ struct MetricSettings
   int smoothing = 20;
   int directions = 100;
   double subset = 0.0;
-  int vsiWeighting = 1; ///< 0 per-edge Gaussian, 1 global Gaussian (default), 2 none
+  int vsiWeighting = 3; ///< 0 per-edge Gaussian, 1 global Gaussian, 2 none, 3 clipped (default)
 };
 
 /// Help text of the metric options (shared by distance, segment, ...).

@@ -912,30 +912,36 @@ KMeansResult KMeans(const PointMatrix& points, int k, int restarts, unsigned see
   return Lloyd(points, std::move(centers), maxIterations);
 }
 
-namespace
-{
 
-/// k-means on the row-normalised k leading eigenvectors (Ng, Jordan, Weiss 2001) of the faces
-/// that have an embedding (others get label -1), and the faces whose embedding is ambiguous
-/// (SpectralSegmentationParameters::refineEpsilon).
-void ClusterEmbedding(const Eigen::MatrixXd& vectors, int k,
-  const SpectralSegmentationParameters& params, std::vector<int>* labels,
-  std::vector<bool>* ambiguous)
+EmbeddingClusters ClusterSpectralEmbedding(const Eigen::MatrixXd& vectors, int k,
+  const Eigen::VectorXd& areas, const SpectralSegmentationParameters& params)
 {
+  constexpr int kOutlierRounds = 3;
   const int nf = static_cast<int>(vectors.rows());
+  if (k < 1 || k > vectors.cols() || areas.size() != nf)
+  {
+    throw std::invalid_argument("ClusterSpectralEmbedding: need 1 <= k <= the embedding "
+                                "dimension and one area per row");
+  }
+  EmbeddingClusters out;
+  std::vector<int>* labels = &out.labels;
+  std::vector<bool>* ambiguous = &out.ambiguous;
+  int* outlierFaces = &out.outlierFaces;
   labels->assign(nf, -1);
   ambiguous->assign(nf, false);
   std::vector<int> faceOfRow;
+  double totalArea = 0.0;
   for (int f = 0; f < nf; ++f)
   {
     if (vectors.row(f).head(k).norm() > 0.0)
     {
       faceOfRow.push_back(f);
+      totalArea += areas(f);
     }
   }
   if (faceOfRow.empty())
   {
-    return;
+    return out;
   }
   PointMatrix y(faceOfRow.size(), k);
   for (size_t r = 0; r < faceOfRow.size(); ++r)
@@ -943,35 +949,78 @@ void ClusterEmbedding(const Eigen::MatrixXd& vectors, int k,
     y.row(r) = vectors.row(faceOfRow[r]).head(k).normalized();
   }
   const int kk = std::min(k, static_cast<int>(faceOfRow.size()));
-  const KMeansResult km = KMeans(y, kk, params.kmeansRestarts, params.seed,
-    params.kmeansMaxIterations, params.numberOfThreads);
+  std::vector<int> active(faceOfRow.size()); // rows of y that k-means sees
+  for (size_t r = 0; r < active.size(); ++r)
+  {
+    active[r] = static_cast<int>(r);
+  }
+  KMeansResult km;
+  for (int round = 0;; ++round)
+  {
+    PointMatrix ya(active.size(), k);
+    for (size_t r = 0; r < active.size(); ++r)
+    {
+      ya.row(r) = y.row(active[r]);
+    }
+    km = KMeans(ya, std::min(kk, static_cast<int>(active.size())), params.kmeansRestarts,
+      params.seed, params.kmeansMaxIterations, params.numberOfThreads);
+    if (round == kOutlierRounds || kk < 2 || !(params.minPartAreaFraction > 0.0))
+    {
+      break;
+    }
+    std::vector<double> clusterArea(km.centers.rows(), 0.0);
+    for (size_t r = 0; r < active.size(); ++r)
+    {
+      clusterArea[km.labels[r]] += areas(faceOfRow[active[r]]);
+    }
+    std::vector<int> kept;
+    for (size_t r = 0; r < active.size(); ++r)
+    {
+      if (clusterArea[km.labels[r]] >= params.minPartAreaFraction * totalArea)
+      {
+        kept.push_back(active[r]);
+      }
+    }
+    if (kept.size() == active.size() || static_cast<int>(kept.size()) < kk)
+    {
+      break;
+    }
+    active = std::move(kept);
+  }
+  *outlierFaces = static_cast<int>(faceOfRow.size() - active.size());
+  std::vector<int> activeIndex(faceOfRow.size(), -1);
+  for (size_t a = 0; a < active.size(); ++a)
+  {
+    activeIndex[active[a]] = static_cast<int>(a);
+  }
   for (size_t r = 0; r < faceOfRow.size(); ++r)
   {
     const int f = faceOfRow[r];
-    (*labels)[f] = km.labels[r];
-    if (kk < 2)
-    {
-      continue;
-    }
     double d1 = std::numeric_limits<double>::infinity(), d2 = d1;
-    for (int c = 0; c < kk; ++c)
+    int nearest = 0;
+    for (int c = 0; c < km.centers.rows(); ++c)
     {
       const double d = (y.row(r) - km.centers.row(c)).norm();
       if (d < d1)
       {
         d2 = d1;
         d1 = d;
+        nearest = c;
       }
       else if (d < d2)
       {
         d2 = d;
       }
     }
-    (*ambiguous)[f] = d1 + d2 > 0.0 && d2 / (d1 + d2) < 0.5 + params.refineEpsilon;
+    // k-means' own label where it saw the face (the same unless Lloyd hit its iteration cap)
+    (*labels)[f] = activeIndex[r] >= 0 ? km.labels[activeIndex[r]] : nearest;
+    if (km.centers.rows() >= 2)
+    {
+      (*ambiguous)[f] = d1 + d2 > 0.0 && d2 / (d1 + d2) < 0.5 + params.refineEpsilon;
+    }
   }
+  return out;
 }
-
-} // namespace
 
 SpectralSegmentationResult SpectralSegmentation(const DualGraph& graph,
   const FaceGeometry& geometry, const Eigen::VectorXd& weights,
@@ -1012,9 +1061,10 @@ SpectralSegmentationResult SpectralSegmentation(const DualGraph& graph,
   k = std::min(k, static_cast<int>(embedding.vectors.cols()));
   result.clusterCount = k;
 
-  std::vector<int> labels;
-  std::vector<bool> fuzzy;
-  ClusterEmbedding(embedding.vectors, k, params, &labels, &fuzzy);
+  EmbeddingClusters clusters = ClusterSpectralEmbedding(embedding.vectors, k, geometry.areas, params);
+  std::vector<int> labels = std::move(clusters.labels);
+  std::vector<bool> fuzzy = std::move(clusters.ambiguous);
+  result.outlierFaces = clusters.outlierFaces;
   ReportProgress(progress, 0.95);
 
   if (params.refineBoundaries && k > 1)

@@ -237,7 +237,36 @@ struct SpectralSegmentationResult
   /// faces made movable for the boundary cut, and those whose label the cut changed
   int fuzzyFaces = 0;
   int refinedFaces = 0;
+  /// faces of degenerate (below minPartAreaFraction) k-means clusters, set aside and re-assigned
+  /// to the nearest centre of a re-run without them (see SpectralSegmentation())
+  int outlierFaces = 0;
 };
+
+/// Result of ClusterSpectralEmbedding().
+struct EmbeddingClusters
+{
+  /// cluster of every row in [0, k), -1 for rows whose embedding is zero
+  std::vector<int> labels;
+  /// rows whose two nearest centres are nearly equidistant (refineEpsilon)
+  std::vector<bool> ambiguous;
+  /// rows set aside as degenerate clusters and given the nearest centre afterwards
+  int outlierFaces = 0;
+};
+
+/// k-means on the row-normalised first k columns of `vectors` (the leading eigenvectors) (Ng, Jordan, Weiss 2001) of the faces
+/// that have an embedding (others get label -1), and the faces whose embedding is ambiguous
+/// (SpectralSegmentationParameters::refineEpsilon).
+///
+/// Degenerate clusters: a cluster whose faces cover less than minPartAreaFraction of the area
+/// would be merged into a neighbour by MergeSmallIslands() and leave fewer parts than k. Such
+/// clusters are embedding outliers (a handful of faces whose rays all missed, a sliver where the
+/// Nyström approximation is poor: PSB 322 came out in one piece because k-means at k = 2 spent
+/// its second centre on 5 such faces). Their faces are set aside and k-means re-runs on the
+/// others (at most kOutlierRounds times); the set-aside faces then take the nearest centre.
+/// Uses kmeansRestarts, seed, kmeansMaxIterations, numberOfThreads, refineEpsilon and
+/// minPartAreaFraction of `params`; `areas` has one entry per row.
+EmbeddingClusters ClusterSpectralEmbedding(const Eigen::MatrixXd& vectors, int k,
+  const Eigen::VectorXd& areas, const SpectralSegmentationParameters& params);
 
 /// Spectral segmentation of a mesh from the distances of the metric given by `weights`
 /// (Liu & Zhang 2004; paper §5.1): landmark distances → affinity → normalised affinity →

@@ -3,6 +3,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -35,7 +36,8 @@ int SquaredDifferences(const float* a, const float* b, int pairs, double* d)
 }
 
 /// The Gaussian-weighted mean of d[0..count) for a fit (mu, sigma); see VsiDifference().
-double WeightedMean(const double* d, int count, double mu, double sigma, double deviations)
+double WeightedMean(const double* d, int count, double mu, double sigma, double deviations,
+  bool clipOutliers)
 {
   if (!(sigma > 0.0))
   {
@@ -49,6 +51,14 @@ double WeightedMean(const double* d, int count, double mu, double sigma, double 
   const double limit = mu + deviations * sigma;
   const double scale = -0.5 / (sigma * sigma);
   double weighted = 0.0, weights = 0.0, plain = 0.0;
+  if (clipOutliers)
+  {
+    for (int k = 0; k < count; ++k)
+    {
+      plain += std::min(d[k], limit);
+    }
+    return plain / count;
+  }
   for (int k = 0; k < count; ++k)
   {
     plain += d[k];
@@ -65,7 +75,7 @@ double WeightedMean(const double* d, int count, double mu, double sigma, double 
 } // namespace
 
 double VsiDifference(const float* reachesI, const float* reachesJ, int pairs,
-  double outlierDeviations, double mu, double sigma)
+  double outlierDeviations, double mu, double sigma, bool clipOutliers)
 {
   if (pairs < 0 || (pairs > 0 && (!reachesI || !reachesJ)))
   {
@@ -106,7 +116,7 @@ double VsiDifference(const float* reachesI, const float* reachesJ, int pairs,
       return mu;
     }
   }
-  return WeightedMean(d.data(), count, mu, sigma, outlierDeviations);
+  return WeightedMean(d.data(), count, mu, sigma, outlierDeviations, clipOutliers);
 }
 
 Eigen::VectorXd VsiWeights(
@@ -137,7 +147,7 @@ Eigen::VectorXd VsiWeights(
   }
 
   double mu = -1.0, sigma = -1.0;
-  if (parameters.fit == VsiGaussianFit::Global)
+  if (parameters.fit == VsiGaussianFit::Global || parameters.fit == VsiGaussianFit::Clipped)
   {
     // Pooled mean and deviation; per-edge partial sums, added in edge order (deterministic).
     Eigen::VectorXd sums(edges), squares(edges);
@@ -204,7 +214,8 @@ Eigen::VectorXd VsiWeights(
   for (int e = 0; e < edges; ++e)
   {
     weights[e] = VsiDifference(reaches.row(graph.edges[e][0]).data(),
-      reaches.row(graph.edges[e][1]).data(), pairs, parameters.outlierDeviations, mu, sigma);
+      reaches.row(graph.edges[e][1]).data(), pairs, parameters.outlierDeviations, mu, sigma,
+      parameters.fit == VsiGaussianFit::Clipped);
   }
   // Edges without a usable pair: the mean of the others (summed in edge order).
   double sum = 0.0;

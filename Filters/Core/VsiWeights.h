@@ -7,24 +7,27 @@
 namespace partaware
 {
 
-/// Where the Gaussian of the outlier weighting is fitted.
+/// Where the Gaussian of the outlier weighting is fitted, and what happens to the outliers.
 enum class VsiGaussianFit
 {
-  /// mu, sigma of the m/2 values d_k of the edge itself (the literal reading).
+  /// mu, sigma of the m/2 values d_k of the edge itself, Gaussian weights, outliers dropped
+  /// (the most literal reading).
   PerEdge,
-  /// mu, sigma of all d_k of all edges pooled (the alternative reading; the default: on the
-  /// segmentation benchmark, 76 PSB meshes, spectral clustering, it gave Rand Index error 0.134
-  /// against 0.156 per edge and 0.163 unweighted — Testing/Benchmark/RESULTS-segmentation.md).
+  /// mu, sigma of all d_k of all edges pooled, Gaussian weights, outliers dropped.
   Global,
   /// No weighting: the plain mean of the d_k (an ablation of the paper's outlier weighting).
-  None
+  None,
+  /// mu, sigma of all d_k of all edges pooled; values above mu + c sigma are clipped to it
+  /// (not dropped) and the mean of the clipped values is taken. The default: the best on the
+  /// segmentation benchmark (see VsiWeights()).
+  Clipped
 };
 
 /// Parameters of VsiWeights().
 struct VsiWeightParameters
 {
-  VsiGaussianFit fit = VsiGaussianFit::Global;
-  /// Values with d_k > mu + outlierDeviations * sigma get weight 0 (paper: 2).
+  VsiGaussianFit fit = VsiGaussianFit::Clipped;
+  /// c: values with d_k > mu + c sigma are outliers (paper: 2), dropped or clipped; >= 0.
   double outlierDeviations = 2.0;
   /// OpenMP threads, >= 0; 0 = the OpenMP default. Results do not depend on it.
   int numberOfThreads = 0;
@@ -50,23 +53,34 @@ struct VsiWeightParameters
 /// With `mu`/`sigma` given (>= 0, i.e. a global fit) they are used instead of the edge's own;
 /// if then every d_k is an outlier (sum_k w_k = 0) the plain mean of the d_k is returned: the
 /// edge is unusual as a whole, which is information to keep rather than to zero.
+///
+/// With `clipOutliers` (VsiGaussianFit::Clipped) no Gaussian weights are used: the result is
+/// the plain mean of min(d_k, mu + c sigma).
 double VsiDifference(const float* reachesI, const float* reachesJ, int pairs,
-  double outlierDeviations = 2.0, double mu = -1.0, double sigma = -1.0);
+  double outlierDeviations = 2.0, double mu = -1.0, double sigma = -1.0,
+  bool clipOutliers = false);
 
 /// Edge weights of the VSI graph G_V: VsiDifference() of the two faces of every dual edge
-/// (paper §4.3), in the order of graph.edges.
+/// (paper §4.3), in the order of graph.edges, with the fit chosen by `parameters.fit`:
 ///
-/// PerEdge (default) is the most literal reading: "such values" are the m/2 d_k of one pair of
-/// VSIs, and the weighting is a robust mean that ignores the few ray pairs that slip through
-/// a gap or graze an edge. A Global fit over all edges makes mu and sigma describe the typical
-/// (smooth, inside-a-part) edge, and then exactly the large differences at part boundaries,
-/// the signal the metric is after, are cut as outliers; None switches the weighting off.
-/// Both are kept for comparison. Measured part-boundary contrast (ROC AUC of edges between
-/// human segments against edges inside segments, PSB 2 22 82 122 182 202 282 382, default
-/// reference points; BenchMetric --contrast): PerEdge 0.909, Global 0.894, None 0.848 (angular
-/// weights 0.823). On the synthetic T shape (TestVsiWeights) the order of PerEdge and None
-/// flips: there only a minority of the pairs changes across the flat boundary, and the cut at
-/// mu + 2 sigma discards such a minority.
+/// - PerEdge, the most literal reading: "such values" are the m/2 d_k of one pair of VSIs, and
+///   the weighting is a robust mean that ignores the few ray pairs that slip through a gap or
+///   graze an edge.
+/// - Global: mu and sigma of all d_k pooled describe the typical (smooth, inside-a-part) edge;
+///   a d_k above mu + c sigma is dropped, unless all of an edge's are (then the plain mean).
+/// - Clipped (default): the same pooled fit, but a d_k above the limit L = mu + c sigma counts
+///   as L:  diff = (1/K) sum_k min(d_k, L). One ray pair that slips through a gap then adds at
+///   most L / K, while a change shared by many pairs (a part boundary) still adds up; dropping
+///   instead (Global) also removes the boundaries where only some pairs change.
+/// - None: the plain mean of the d_k.
+///
+/// Measured (Testing/Benchmark/RESULTS-segmentation.md, 76 PSB meshes, spectral, sigma 0.3,
+/// the same run): Rand Index error Clipped 0.116, Global 0.133, None 0.160 (PerEdge 0.156 in an
+/// earlier run). The flat boundary of the T shape (TestVsiWeights, boundary / inside mean
+/// weight): None 15, PerEdge 3.2, Clipped 2.9, Global 1.2 — across the flat junction only the
+/// one or two ray pairs at zero elevation switch between a post chord and a bar chord, a
+/// minority that every outlier rule trims; None keeps it whole but is the weakest on the
+/// benchmark (noise of single pairs passes through unchecked).
 ///
 /// Edges without any pair with both reaches present get the mean weight of the other edges
 /// (0 when there are none): a neutral value, neither a wall nor a shortcut.

@@ -8,8 +8,11 @@
 //   BenchSegmentation PSB_DIR [--configs C1;C2;...] [--models 1,2,...] [--csv FILE] [--split]
 //
 // A configuration is NAME=METHOD/ALPHA/BETA/GAMMA/SIGMA/LANDMARKS/REFINE[/FIT], METHOD
-// spectral|fuzzy, REFINE 0|1, FIT (the VSI outlier weighting) per-edge (default)|global|none. Without --configs: the part-aware metric (paper weights) and the tuned
-// geodesic-angular baseline (0.2, 0.8), spectral. The metric's ray casting runs once per mesh and
+// spectral|fuzzy, REFINE 0|1, FIT the VSI outlier weighting clipped|global|per-edge|none
+// (default: the library's, VsiWeightParameters), optionally with @C for the outlier limit
+// mu + C sigma (default 2), e.g. clipped@3. Without --configs: the part-aware metric (paper
+// weights, the library's defaults) and the tuned geodesic-angular baseline (0.2, 0.8, sigma
+// 0.15), spectral and fuzzy. The metric's ray casting runs once per mesh and
 // is shared by all configurations.
 #include "DualGraph.h"
 #include "FuzzySegmentation.h"
@@ -45,10 +48,11 @@ struct Config
   std::string name;
   std::string method = "spectral";
   MetricWeights weights;
-  double sigma = 1.0;
-  int landmarks = 300;
+  double sigma = SpectralSegmentationParameters().sigmaScale;
+  int landmarks = SpectralSegmentationParameters().numberOfLandmarks;
   bool refine = true;
-  VsiGaussianFit fit = VsiGaussianFit::PerEdge;
+  VsiGaussianFit fit = VsiWeightParameters().fit;
+  double deviations = 2.0;
 };
 
 Config ParseConfig(const std::string& text)
@@ -65,9 +69,22 @@ Config ParseConfig(const std::string& text)
     f.push_back(item);
   if (f.size() != 7 && f.size() != 8)
     throw std::invalid_argument("config needs 7 or 8 fields: " + text);
+  if (f.size() == 8 && f[7].find('@') != std::string::npos)
+    c.deviations = std::stod(f[7].substr(f[7].find('@') + 1));
   if (f.size() == 8)
-    c.fit = f[7] == "none" ? VsiGaussianFit::None
-                           : (f[7] == "global" ? VsiGaussianFit::Global : VsiGaussianFit::PerEdge);
+  {
+    const std::string fit = f[7].substr(0, f[7].find('@'));
+    if (fit == "none")
+      c.fit = VsiGaussianFit::None;
+    else if (fit == "global")
+      c.fit = VsiGaussianFit::Global;
+    else if (fit == "clipped")
+      c.fit = VsiGaussianFit::Clipped;
+    else if (fit == "per-edge")
+      c.fit = VsiGaussianFit::PerEdge;
+    else
+      throw std::invalid_argument("unknown VSI fit " + fit + " in " + text);
+  }
   c.method = f[0];
   c.weights.geodesic = std::stod(f[1]);
   c.weights.angular = std::stod(f[2]);
@@ -164,8 +181,10 @@ int main(int argc, char* argv[])
   }
   if (configs.empty())
   {
-    configs.push_back(ParseConfig("part-aware=spectral/0.01/0.195/0.795/1/300/1"));
-    configs.push_back(ParseConfig("geodesic-angular=spectral/0.2/0.8/0/1/300/1"));
+    configs.push_back(ParseConfig("part-aware=spectral/0.01/0.195/0.795/0.3/300/1"));
+    configs.push_back(ParseConfig("geodesic-angular=spectral/0.2/0.8/0/0.15/300/1"));
+    configs.push_back(ParseConfig("part-aware-fuzzy=fuzzy/0.01/0.195/0.795/0.3/300/1"));
+    configs.push_back(ParseConfig("geodesic-angular-fuzzy=fuzzy/0.2/0.8/0/0.15/300/1"));
   }
   std::vector<int> nseg;
   {
@@ -207,7 +226,7 @@ int main(int argc, char* argv[])
     bool needVsi = false;
     for (const Config& c : configs)
       needVsi = needVsi || c.weights.vsi > 0;
-    std::map<int, Eigen::VectorXd> vsiByFit;
+    std::map<int, Eigen::VectorXd> vsiByFit; // by fit * 1000 + deviations * 100
     if (needVsi)
     {
       const auto caster = CreateRayCaster("embree", mesh);
@@ -217,11 +236,12 @@ int main(int argc, char* argv[])
         mesh, refs.points, *caster, VolumetricShapeImageParameters());
       for (const Config& c : configs)
       {
-        const int key = static_cast<int>(c.fit);
+        const int key = static_cast<int>(c.fit) * 1000 + static_cast<int>(c.deviations * 100);
         if (c.weights.vsi > 0 && !vsiByFit.count(key))
         {
           VsiWeightParameters vp;
           vp.fit = c.fit;
+          vp.outlierDeviations = c.deviations;
           vsiByFit[key] = NormalizeWeights(VsiWeights(vsi.reaches, graph, vp));
         }
       }
@@ -231,7 +251,7 @@ int main(int argc, char* argv[])
     for (const Config& c : configs)
     {
       if (c.weights.vsi > 0)
-        terms.vsi = vsiByFit.at(static_cast<int>(c.fit));
+        terms.vsi = vsiByFit.at(static_cast<int>(c.fit) * 1000 + static_cast<int>(c.deviations * 100));
       const Eigen::VectorXd w = BlendEdgeWeights(terms, c.weights);
       const double s0 = Now();
       std::vector<int> labels;

@@ -215,8 +215,9 @@ no_output "$out/k9.seg" "$out/k9.vtp"
 expect 1 "k=2 on a single triangle" -- "$tool" segment "$in/triangle.off" --parts 2 --seg "$out/t2.seg" --quiet
 says "larger than the number of faces" "k message on a triangle"
 no_output "$out/t2.seg"
-# another number of parts than K is said (degenerate octahedron: 1 part for K = 2)
-warns "Found 1 parts instead of the 2 asked for" segment "$in/degenerate.off" --parts 2 --seg "$out/k4.seg"
+# another number of parts than K is said (degenerate octahedron, K = 10 of its 11 faces: the
+# clusters of its zero-area faces are merged away, 7 parts remain)
+warns "Found [0-9] parts instead of the 10 asked for" segment "$in/degenerate.off" --parts 10 --seg "$out/k4.seg"
 check $? "fewer parts than --parts K is warned about"
 expect 2 "k out of the option range" -- "$tool" segment "$in/octa.off" --parts 100000 --seg "$out/kx.seg"
 says "outside" "k range message"

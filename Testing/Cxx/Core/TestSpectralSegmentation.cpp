@@ -362,6 +362,47 @@ TEST(SpectralSegmentation, KMeansFindsSeparatedBlobs)
   EXPECT_THROW(KMeans(x, 3, 0, 0), std::invalid_argument);
 }
 
+TEST(SpectralSegmentation, DegenerateClustersAreSetAside)
+{
+  // Two groups of 500 rows at angles 0 and 10 degrees on the unit circle and 3 outlier rows
+  // at 180 degrees: for k = 2, k-means' best split is {both groups} against {the outliers}
+  // (inertia ~ 1000 sin^2 5deg = 7.6 against ~ 3 * 3.9 = 11.8 the other way), and the outlier
+  // cluster (0.3 % of the area, below minPartAreaFraction 0.5 %) would be merged away, leaving
+  // one part. The outliers must be set aside and the groups split.
+  const int per = 500;
+  Eigen::MatrixXd v(2 * per + 3, 2);
+  std::mt19937 rng(3);
+  std::normal_distribution<double> noise(0.0, 0.002);
+  const double pi = std::acos(-1.0);
+  for (int i = 0; i < 2 * per; ++i)
+  {
+    const double a = (i < per ? 0.0 : 10.0) * pi / 180.0 + noise(rng);
+    v.row(i) << std::cos(a), std::sin(a);
+  }
+  for (int i = 0; i < 3; ++i)
+    v.row(2 * per + i) << -1.0, 0.001 * i;
+  const Eigen::VectorXd areas = Eigen::VectorXd::Ones(v.rows());
+  SpectralSegmentationParameters p;
+  p.minPartAreaFraction = 0.0; // the plain k-means result first
+  const EmbeddingClusters plain = ClusterSpectralEmbedding(v, 2, areas, p);
+  EXPECT_EQ(plain.outlierFaces, 0);
+  EXPECT_EQ(plain.labels[0], plain.labels[per]) << "premise: k-means alone isolates the outliers";
+  EXPECT_NE(plain.labels[0], plain.labels[2 * per]);
+
+  p.minPartAreaFraction = 0.005;
+  const EmbeddingClusters c = ClusterSpectralEmbedding(v, 2, areas, p);
+  EXPECT_EQ(c.outlierFaces, 3);
+  for (int i = 0; i < 2 * per; ++i)
+    ASSERT_EQ(c.labels[i], c.labels[i < per ? 0 : per]) << i;
+  EXPECT_NE(c.labels[0], c.labels[per]);
+  for (int i = 0; i < 3; ++i) // nearest centre: the 10-degree group is nearer to 180 degrees
+    EXPECT_EQ(c.labels[2 * per + i], c.labels[per]);
+  p.numberOfThreads = 1;
+  EXPECT_EQ(ClusterSpectralEmbedding(v, 2, areas, p).labels, c.labels);
+  EXPECT_THROW(ClusterSpectralEmbedding(v, 3, areas, p), std::invalid_argument);
+  EXPECT_THROW(ClusterSpectralEmbedding(v, 2, Eigen::VectorXd::Ones(3), p), std::invalid_argument);
+}
+
 TEST(SpectralSegmentation, EigengapCriteria)
 {
   Eigen::VectorXd ev(8);

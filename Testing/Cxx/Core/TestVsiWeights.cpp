@@ -157,6 +157,17 @@ TEST(VsiWeights, GlobalFitUsesPooledStatistics)
   EXPECT_DOUBLE_EQ(p[0], 1.0);
   const double w0 = std::exp(-9.0 / 36.0), w9 = std::exp(-36.0 / 36.0);
   EXPECT_NEAR(p[1], 9.0 * w9 / (2 * w0 + w9), 1e-12);
+  // clipped (the default): the same pooled fit, but 9 is clipped to the limit 2 + 2 sqrt(10)
+  // instead of dropped, and the values are averaged: edge 0 -> 1, edge 1 -> limit / 3.
+  VsiWeightParameters clipped;
+  clipped.fit = VsiGaussianFit::Clipped;
+  const Eigen::VectorXd c = VsiWeights(m, g, clipped);
+  EXPECT_DOUBLE_EQ(c[0], 1.0);
+  EXPECT_NEAR(c[1], (2.0 + 2.0 * std::sqrt(10.0)) / 3.0, 1e-12);
+  // a looser limit (3 deviations: 11.5 > 9) keeps the value: the plain mean 3
+  clipped.outlierDeviations = 3.0;
+  EXPECT_NEAR(VsiWeights(m, g, clipped)[1], 3.0, 1e-12);
+  EXPECT_EQ(VsiWeightParameters().fit, VsiGaussianFit::Clipped);
 }
 
 TEST(VsiWeights, UnweightedIsThePlainMean)
@@ -184,8 +195,8 @@ TEST(VsiWeights, ThreadIndependentAndDeterministic)
       reaches(f, k) = (f * 50 + k) % 37 == 0 ? kNaN : u(rng);
     }
   }
-  for (const VsiGaussianFit fit :
-    { VsiGaussianFit::PerEdge, VsiGaussianFit::Global, VsiGaussianFit::None })
+  for (const VsiGaussianFit fit : { VsiGaussianFit::PerEdge, VsiGaussianFit::Global,
+         VsiGaussianFit::None, VsiGaussianFit::Clipped })
   {
     VsiWeightParameters one, two;
     one.fit = two.fit = fit;
@@ -376,11 +387,13 @@ TEST(VsiWeights, TShapeFlatPartBoundary)
   const double ratio = mean(perEdge, boundary) / mean(perEdge, inside);
   const double globalRatio = mean(global, boundary) / mean(global, inside);
   const double plainRatio = mean(plain, boundary) / mean(plain, inside);
+  const Eigen::VectorXd clipped = VsiWeights(vsi.reaches, graph, VsiWeightParameters());
+  const double clippedRatio = mean(clipped, boundary) / mean(clipped, inside);
   std::printf("T shape: %d faces, %d boundary / %d inside edges; per-edge fit: boundary mean "
               "%.4g, inside mean %.4g, ratio %.1f; global fit: ratio %.1f; unweighted: ratio "
-              "%.1f; angular on boundary %.3g\n",
+              "%.1f; clipped (default): ratio %.1f; angular on boundary %.3g\n",
     mesh.NumberOfFaces(), int(boundary.size()), int(inside.size()), mean(perEdge, boundary),
-    mean(perEdge, inside), ratio, globalRatio, plainRatio, mean(angular, boundary));
+    mean(perEdge, inside), ratio, globalRatio, plainRatio, clippedRatio, mean(angular, boundary));
   // Demanded ratio: 2.5 (measured 3.2 with the default parameters; 4.1 with 10 passes and 8
   // Euclidean neighbours, 2.6 with 3 passes and 8).
   // Why not 10: inside a box part the reach along a fixed direction does not change when the
@@ -392,9 +405,14 @@ TEST(VsiWeights, TShapeFlatPartBoundary)
   // fewer than ~20 % of the pairs carry it. That is also why the unweighted mean separates
   // the T better, while the global fit, whose mu and sigma describe typical edges, cuts the
   // boundary edges' large values as outliers and loses the contrast entirely.
+  // The default (clipped: pooled fit, outliers clipped to mu + 2 sigma, not dropped) keeps most
+  // of the per-edge contrast (measured 2.9): the clip caps the few large d_k at the limit but
+  // still counts them, so it demands the same 2.5; dropping them (global) must lose it.
   EXPECT_GT(ratio, 2.5);
+  EXPECT_GT(clippedRatio, 2.5);
   EXPECT_GT(plainRatio, ratio);
-  EXPECT_LT(globalRatio, 0.5 * ratio);
+  EXPECT_GT(plainRatio, clippedRatio);
+  EXPECT_LT(globalRatio, 0.5 * clippedRatio);
 }
 
 } // namespace
