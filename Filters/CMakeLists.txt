@@ -6,6 +6,8 @@ set(classes
   vtkPartAwareVolumetricShapeImage
   vtkPartAwareDistance
   vtkPartAwareSegmentation
+  vtkPartAwareSampling
+  vtkPartAwareSampleTessellation
 )
 set(private_sources
   PartAwareMeshAdapter.cxx

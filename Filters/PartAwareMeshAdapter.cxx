@@ -1,6 +1,7 @@
 #include "PartAwareMeshAdapter.h"
 
 #include "MeshCheck.h"
+#include "Progress.h"
 
 #include <vtkAlgorithm.h>
 #include <vtkCellArray.h>
@@ -13,6 +14,7 @@
 #include <vtkTriangleFilter.h>
 
 #include <cmath>
+#include <exception>
 #include <sstream>
 
 namespace partaware
@@ -157,6 +159,24 @@ std::function<bool(double)> MakeProgressCallback(vtkAlgorithm* algorithm, double
     algorithm->UpdateProgress(base + span * fraction);
     return algorithm->GetAbortExecute() == 0;
   };
+}
+
+bool RunCore(vtkAlgorithm* algorithm, const std::function<void()>& work)
+{
+  try
+  {
+    work();
+    return true;
+  }
+  catch (const Aborted&)
+  {
+    vtkWarningWithObjectMacro(algorithm, "Aborted.");
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorWithObjectMacro(algorithm, << e.what());
+  }
+  return false;
 }
 
 vtkSmartPointer<vtkDataArray> ToDataArray(const Eigen::MatrixXd& values, const char* name)

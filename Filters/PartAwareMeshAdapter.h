@@ -42,6 +42,11 @@ bool ToTriangleMesh(vtkPolyData* input, TriangulatedInput& result, std::string& 
 std::function<bool(double)> MakeProgressCallback(vtkAlgorithm* algorithm, double base = 0.0,
   double span = 1.0);
 
+/// Runs `work` (a call into the core) and reports what it throws on `algorithm`, as a filter's
+/// RequestData must: partaware::Aborted as the warning "Aborted.", any other exception as an
+/// error with its text. Returns false when it threw (the filter then returns 0).
+bool RunCore(vtkAlgorithm* algorithm, const std::function<void()>& work);
+
 /// Copies a #F x k matrix into a new vtkDoubleArray named `name` (k components).
 vtkSmartPointer<vtkDataArray> ToDataArray(const Eigen::MatrixXd& values, const char* name);
 vtkSmartPointer<vtkDataArray> ToDataArray(const std::vector<double>& values, const char* name);

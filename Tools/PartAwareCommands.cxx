@@ -300,6 +300,8 @@ Commands:
                                 surface metric (§3, §4.4)
   segment MESH                  segmentation into parts (spectral, Liu & Zhang 2004; or fuzzy
                                 clustering with minimum cuts, Katz & Tal 2003) (§5.1)
+  sample MESH --out OUT.vtp     max-min sampling of the faces under the part-aware metric, and
+                                a triangle mesh over the samples (§5.3)
   evaluate MESH CAND.seg REF.seg...
                                 Princeton Segmentation Benchmark scores of a segmentation
   render MESH                   picture of a mesh, a distance field or a segmentation
@@ -360,7 +362,7 @@ int Main(int argc, char** argv)
   const std::map<std::string, Command> commands = { { "info", &CommandInfo },
     { "distance", &CommandDistance }, { "reference-points", &CommandReferencePoints },
     { "segment", &CommandSegment }, { "evaluate", &CommandEvaluate },
-    { "render", &CommandRender } };
+    { "render", &CommandRender }, { "sample", &CommandSample } };
   auto it = commands.find(command);
   if (it == commands.end())
   {

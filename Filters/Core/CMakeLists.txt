@@ -37,6 +37,9 @@ set(PARTAWARE_CORE_SOURCES
   ReferencePoints.cpp
   VolumetricShapeImage.cpp
   VsiWeights.cpp
+  FarthestPointSampling.cpp
+  SampleTessellation.cpp
+  SamplingEvaluation.cpp
 )
 set(PARTAWARE_CORE_HEADERS
   SegmentationEvaluation.h
@@ -55,6 +58,9 @@ set(PARTAWARE_CORE_HEADERS
   ReferencePoints.h
   VolumetricShapeImage.h
   VsiWeights.h
+  FarthestPointSampling.h
+  SampleTessellation.h
+  SamplingEvaluation.h
 )
 
 include(GNUInstallDirs)

@@ -21,3 +21,7 @@ if(CGAL_FOUND)
   add_executable(BenchShapeDiameter BenchShapeDiameter.cpp)
   target_link_libraries(BenchShapeDiameter PRIVATE partaware_core CGAL::CGAL)
 endif()
+
+# Part-aware against geodesic max-min sampling near part boundaries (helper "sampling").
+add_executable(BenchSampling BenchSampling.cpp)
+target_link_libraries(BenchSampling PRIVATE partaware_core)

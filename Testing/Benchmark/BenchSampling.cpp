@@ -1,0 +1,180 @@
+// Part-aware against geodesic max-min sampling (paper §5.3): do the samples concentrate near part
+// boundaries, even flat ones? Prints a Markdown table (Testing/Benchmark/RESULTS-sampling.md).
+//
+// For each mesh: the reference segmentation (the T shape: post below z = 2, bar above; a PSB
+// mesh: its first human segmentation seg/N/N_0.seg), its cuts (dual edges between faces of
+// different labels), and the band of faces within a dual-graph geodesic distance of w times the
+// bounding-box diagonal of a cut (w = 2 %, 3 %, 5 %). Score of a sampling: the fraction of the
+// samples in the band divided by the band's area fraction ("concentration": 1 = spread by area).
+// Both samplings take the same count (the rate times #faces).
+//
+// Usage: BenchSampling T_SHAPE.off PSB_DIR [--models 1,61,...] [--rate R]
+#include "DualGraph.h"
+#include "FarthestPointSampling.h"
+#include "OffIO.h"
+#include "PartAwareMetric.h"
+#include "RayCaster.h"
+#include "ReferencePoints.h"
+#include "SampleTessellation.h"
+#include "SamplingEvaluation.h"
+#include "SegIO.h"
+#include "VolumetricShapeImage.h"
+#include "VsiWeights.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+#include <string>
+#include <vector>
+
+using namespace partaware;
+
+namespace
+{
+double Now()
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+    .count();
+}
+
+struct Totals
+{
+  double partAware = 0.0, geodesic = 0.0;
+  int n = 0, wins = 0;
+};
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  if (argc < 3)
+  {
+    std::fprintf(stderr, "usage: %s T_SHAPE.off PSB_DIR [--models 1,61] [--rate R]\n", argv[0]);
+    return 2;
+  }
+  const std::string tShape = argv[1], psb = argv[2];
+  std::vector<int> models = { 1, 61, 81, 101, 141, 181 };
+  double rate = 0.1;
+  for (int i = 3; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    if (a == "--models" && i + 1 < argc)
+    {
+      models.clear();
+      std::stringstream ss(argv[++i]);
+      std::string item;
+      while (std::getline(ss, item, ','))
+        models.push_back(std::stoi(item));
+    }
+    else if (a == "--rate" && i + 1 < argc)
+      rate = std::atof(argv[++i]);
+    else
+    {
+      std::fprintf(stderr, "unknown argument %s\n", a.c_str());
+      return 2;
+    }
+  }
+  std::vector<std::string> names = { "T shape" };
+  for (int m : models)
+    names.push_back("PSB " + std::to_string(m));
+  const double bands[] = { 0.02, 0.03, 0.05 };
+  Totals totals[3];
+
+  std::printf("Sampling rate %.3g (same count for both metrics); concentration = (samples in the "
+              "band / samples) / (band area / area).\n\n",
+    rate);
+  std::printf("| mesh | faces | samples | band | band area | part-aware in band | part-aware "
+              "conc. | geodesic in band | geodesic conc. | PA / geo | PA s | tess. triangles "
+              "(skipped vertices) |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  for (size_t i = 0; i < names.size(); ++i)
+  {
+    const bool isT = i == 0;
+    const std::string path = isT ? tShape : psb + "/off/" + std::to_string(models[i - 1]) + ".off";
+    TriangleMesh mesh;
+    try
+    {
+      mesh = TriangulatePolygons(ReadOffFile(path)).mesh;
+    }
+    catch (const std::exception& e)
+    {
+      std::fprintf(stderr, "skipping %s: %s\n", names[i].c_str(), e.what());
+      continue;
+    }
+    const FaceGeometry geometry = ComputeFaceGeometry(mesh);
+    const DualGraph graph = BuildDualGraph(mesh);
+    std::vector<int> labels(mesh.NumberOfFaces());
+    if (isT)
+      for (int f = 0; f < mesh.NumberOfFaces(); ++f)
+        labels[f] = geometry.centroids(f, 2) < 2.0 ? 0 : 1;
+    else
+    {
+      const std::string id = std::to_string(models[i - 1]);
+      labels = ReadSegFile(psb + "/seg/" + id + "/" + id + "_0.seg", mesh.NumberOfFaces());
+    }
+    EdgeWeightSet terms = SurfaceEdgeWeights(mesh, geometry, graph);
+    const auto caster = CreateRayCaster("embree", mesh);
+    if (!caster)
+    {
+      std::fprintf(stderr, "built without Embree\n");
+      return 1;
+    }
+    const ReferencePoints refs =
+      ComputeReferencePoints(mesh, geometry, graph, *caster, ReferencePointParameters());
+    const VolumetricShapeImages vsi = ComputeVolumetricShapeImages(
+      mesh, refs.points, *caster, VolumetricShapeImageParameters());
+    terms.vsi = NormalizeWeights(VsiWeights(vsi.reaches, graph, VsiWeightParameters()));
+    FarthestPointSamplingParameters p;
+    p.samplingRate = rate;
+    const double t0 = Now();
+    const FarthestPointSamplingResult pa =
+      FarthestPointSampling(graph, BlendEdgeWeights(terms, MetricWeights::Preset("sampling")), p);
+    const double seconds = Now() - t0;
+    const FarthestPointSamplingResult geo =
+      FarthestPointSampling(graph, BlendEdgeWeights(terms, MetricWeights::Preset("geodesic")), p);
+    const SampleTessellation tess = TessellateSamples(mesh, geometry, pa.samples, pa.region);
+    const double diagonal = BoundingBoxDiagonal(mesh);
+    for (int b = 0; b < 3; ++b)
+    {
+      const std::vector<char> band =
+        BoundaryBand(mesh, geometry, graph, labels, bands[b] * diagonal);
+      const BoundaryBandScore a = ScoreBoundaryBand(geometry, band, pa.samples);
+      const BoundaryBandScore g = ScoreBoundaryBand(geometry, band, geo.samples);
+      auto row = [&](const std::string& name, const BoundaryBandScore& x,
+                   const BoundaryBandScore& y) {
+        std::printf("| %s | %d | %zu | %.0f %% | %.3f | %d | %.2f | %d | %.2f | %.2f | %.2f | "
+                    "%lld (%d) |\n",
+          name.c_str(), mesh.NumberOfFaces(), pa.samples.size(), 100 * bands[b], x.areaFraction,
+          x.samplesInBand, x.concentration, y.samplesInBand, y.concentration,
+          x.concentration / y.concentration, seconds,
+          static_cast<long long>(tess.triangles.rows()), tess.skippedVertices);
+      };
+      row(names[i], a, g);
+      if (isT)
+      {
+        // the flat part of the band: front and back faces (normal +-y), no crease at all
+        std::vector<char> flat = band;
+        for (int f = 0; f < mesh.NumberOfFaces(); ++f)
+          flat[f] = band[f] && std::abs(geometry.normals(f, 1)) > 0.99;
+        row("T shape, flat front/back only", ScoreBoundaryBand(geometry, flat, pa.samples),
+          ScoreBoundaryBand(geometry, flat, geo.samples));
+      }
+      if (!isT)
+      {
+        totals[b].partAware += a.concentration;
+        totals[b].geodesic += g.concentration;
+        totals[b].wins += a.concentration > g.concentration ? 1 : 0;
+        ++totals[b].n;
+      }
+    }
+    std::fflush(stdout);
+  }
+  std::printf("\n| band | PSB meshes | mean part-aware conc. | mean geodesic conc. | part-aware "
+              "higher |\n|---|---|---|---|---|\n");
+  for (int b = 0; b < 3; ++b)
+    if (totals[b].n > 0)
+      std::printf("| %.0f %% | %d | %.2f | %.2f | %d of %d |\n", 100 * bands[b], totals[b].n,
+        totals[b].partAware / totals[b].n, totals[b].geodesic / totals[b].n, totals[b].wins,
+        totals[b].n);
+  return 0;
+}
