@@ -7,6 +7,7 @@
 #include "vtkPartAwareSampleTessellation.h"
 #include "vtkPartAwareSampling.h"
 
+#include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -69,11 +70,17 @@ Options:
   --compare-geodesic  the picture gets a second panel: geodesic max-min sampling, same count
   --size WxH, --view V, --up A   picture size and camera (see partaware render --help)
   --quiet             no progress line
+Prints the number of faces, samples and connected components, the first sample, the covering
+radius (the largest metric distance of a face to its nearest sample) and the metric; with
+--tessellation its vertex and triangle counts (triple points, fans, skipped vertices,
+duplicates).
+
 )";
   help += MetricOptionsHelp("sampling");
   help += R"(
 Exit status: 0 success, 1 failure (unreadable mesh, more samples than faces, fewer samples than
-connected components, missing output folder...), 2 usage error. Nothing is written on failure.
+connected components, missing output folder...), 2 usage error. Nothing is written when the mesh
+cannot be read or the sampling fails.
 )";
   std::set<std::string> valued = { "count", "rate", "first", "out", "samples", "tessellation",
     "png", "size", "view", "up" };
@@ -144,12 +151,13 @@ connected components, missing output folder...), 2 usage error. Nothing is writt
   }
 
   vtkPolyData* samples = sampling->GetOutput(1);
-  vtkDataArray* radius = samples->GetPointData()->GetArray("SelectionDistance");
+  double radius[2];
+  sampling->GetOutput(0)->GetCellData()->GetArray("PartAwareSampleDistance")->GetRange(radius);
   std::cout << "faces: " << sampling->GetOutput(0)->GetNumberOfCells()
             << "\nsamples: " << sampling->GetNumberOfSamplesTaken()
             << "\ncomponents: " << sampling->GetNumberOfComponents()
             << "\nfirst sample: " << static_cast<int>(samples->GetPointData()->GetArray("FaceId")->GetTuple1(0))
-            << "\ncovering radius: " << radius->GetTuple1(radius->GetNumberOfTuples() - 1)
+            << "\ncovering radius: " << radius[1]
             << "\nmetric: " << metric.name << " (alpha " << metric.weights.geodesic << " beta "
             << metric.weights.angular << " gamma " << metric.weights.vsi << " delta "
             << metric.weights.sdf << ")\n";
@@ -176,7 +184,8 @@ connected components, missing output folder...), 2 usage error. Nothing is writt
     std::vector<RenderPanel> panels = { SamplingPanel(sampling, "") };
     if (args.Has("compare-geodesic"))
     {
-      panels[0].title = metric.name + " max-min sampling";
+      panels[0].title = (metric.name == "sampling" ? std::string("part-aware (sampling preset)")
+                                                    : metric.name) + " max-min sampling";
       panels.push_back(SamplingPanel(geodesic, "geodesic max-min sampling"));
     }
     RenderToPng(panels, render, args.Get("png"));

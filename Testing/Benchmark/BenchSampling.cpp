@@ -18,6 +18,7 @@
 #include "SampleTessellation.h"
 #include "SamplingEvaluation.h"
 #include "SegIO.h"
+#include "ShortestPaths.h"
 #include "VolumetricShapeImage.h"
 #include "VsiWeights.h"
 
@@ -37,6 +38,27 @@ double Now()
 {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
     .count();
+}
+
+/// Max-min sampling by full recomputation: a multi-source Dijkstra from all samples per step
+/// (the reference the incremental algorithm is timed against; same samples, see the tests).
+std::vector<int> NaiveSampling(const DualGraph& graph, const Eigen::VectorXd& w, int first, int count)
+{
+  const ShortestPaths paths(graph, w);
+  std::vector<int> samples = { first };
+  std::vector<char> taken(graph.numberOfFaces, 0);
+  taken[first] = 1;
+  while (static_cast<int>(samples.size()) < count)
+  {
+    const std::vector<double> d = paths.Distances(samples);
+    int best = -1;
+    for (int f = 0; f < graph.numberOfFaces; ++f)
+      if (!taken[f] && (best < 0 || d[f] > d[best]))
+        best = f;
+    taken[best] = 1;
+    samples.push_back(best);
+  }
+  return samples;
 }
 
 struct Totals
@@ -80,6 +102,20 @@ int main(int argc, char* argv[])
     names.push_back("PSB " + std::to_string(m));
   const double bands[] = { 0.02, 0.03, 0.05 };
   Totals totals[3];
+  struct Timing
+  {
+    std::string name;
+    int faces, samples;
+    double incremental, naive;
+    bool same;
+  };
+  std::vector<Timing> timing;
+  struct Control
+  {
+    std::string name;
+    double partAware, geodesic;
+  };
+  std::vector<Control> controls;
 
   std::printf("Sampling rate %.3g (same count for both metrics); concentration = (samples in the "
               "band / samples) / (band area / area).\n\n",
@@ -133,6 +169,15 @@ int main(int argc, char* argv[])
     const FarthestPointSamplingResult geo =
       FarthestPointSampling(graph, BlendEdgeWeights(terms, MetricWeights::Preset("geodesic")), p);
     const SampleTessellation tess = TessellateSamples(mesh, geometry, pa.samples, pa.region);
+    if (i < 2) // timing against full recomputation on the first two meshes
+    {
+      const double n0 = Now();
+      const std::vector<int> naive = NaiveSampling(graph,
+        BlendEdgeWeights(terms, MetricWeights::Preset("sampling")), pa.samples[0],
+        static_cast<int>(pa.samples.size()));
+      timing.push_back({ names[i], mesh.NumberOfFaces(), static_cast<int>(pa.samples.size()),
+        seconds, Now() - n0, naive == pa.samples });
+    }
     const double diagonal = BoundingBoxDiagonal(mesh);
     for (int b = 0; b < 3; ++b)
     {
@@ -167,6 +212,26 @@ int main(int argc, char* argv[])
         ++totals[b].n;
       }
     }
+    // control: "cuts" that are not part boundaries, three planes through the area-weighted
+    // centre (normal x, y, z), 3 % band
+    {
+      Eigen::RowVector3d centre = Eigen::RowVector3d::Zero();
+      for (int f = 0; f < mesh.NumberOfFaces(); ++f)
+        centre += geometry.areas(f) * geometry.centroids.row(f);
+      centre /= geometry.areas.sum();
+      Control c{ names[i], 0.0, 0.0 };
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        std::vector<int> halves(mesh.NumberOfFaces());
+        for (int f = 0; f < mesh.NumberOfFaces(); ++f)
+          halves[f] = geometry.centroids(f, axis) < centre(axis) ? 0 : 1;
+        const std::vector<char> band =
+          BoundaryBand(mesh, geometry, graph, halves, 0.03 * diagonal);
+        c.partAware += ScoreBoundaryBand(geometry, band, pa.samples).concentration / 3;
+        c.geodesic += ScoreBoundaryBand(geometry, band, geo.samples).concentration / 3;
+      }
+      controls.push_back(c);
+    }
     std::fflush(stdout);
   }
   std::printf("\n| band | PSB meshes | mean part-aware conc. | mean geodesic conc. | part-aware "
@@ -176,5 +241,17 @@ int main(int argc, char* argv[])
       std::printf("| %.0f %% | %d | %.2f | %.2f | %d of %d |\n", 100 * bands[b], totals[b].n,
         totals[b].partAware / totals[b].n, totals[b].geodesic / totals[b].n, totals[b].wins,
         totals[b].n);
+  std::printf("\nControl: the same score for three planes through the area-weighted centre "
+              "(normals x, y, z) instead of the part boundaries, 3 %% band, mean of the three:\n\n"
+              "| mesh | part-aware conc. | geodesic conc. |\n|---|---|---|\n");
+  for (const Control& c : controls)
+    std::printf("| %s | %.2f | %.2f |\n", c.name.c_str(), c.partAware, c.geodesic);
+  std::printf("\nIncremental max-min sampling against full recomputation (one multi-source "
+              "Dijkstra per sample), part-aware metric, one thread:\n\n| mesh | faces | samples "
+              "| incremental s | full recomputation s | speed-up | same samples |\n"
+              "|---|---|---|---|---|---|---|\n");
+  for (const Timing& t : timing)
+    std::printf("| %s | %d | %d | %.3f | %.2f | %.0f | %s |\n", t.name.c_str(), t.faces,
+      t.samples, t.incremental, t.naive, t.naive / t.incremental, t.same ? "yes" : "no");
   return 0;
 }

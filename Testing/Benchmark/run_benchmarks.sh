@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs the benchmark programs and writes Testing/Benchmark/RESULTS-<what>.md with the machine
-# noted. Usage: Testing/Benchmark/run_benchmarks.sh [BUILD_DIR] [metric|segmentation|all]
+# noted. Usage: Testing/Benchmark/run_benchmarks.sh [BUILD_DIR] [metric|segmentation|sampling|all]
 # (a build with ./dev.sh build first). Benchmarks are not tests: they print tables, nothing fails.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -47,6 +47,27 @@ if [ "$what" = segmentation ] || [ "$what" = all ]; then
     echo "segmentations (partaware evaluate's metrics), averaged per model, then over models."
     echo "s/mesh: segmentation time, plus the reference points and VSIs for the part-aware metric."
     "$build/bin/BenchSegmentation" "$psb" --split ${BENCH_CONFIGS:+--configs "$BENCH_CONFIGS"}
+  } > "$out" 2>/dev/null
+  echo "wrote $out"
+fi
+if [ "$what" = sampling ] || [ "$what" = all ]; then
+  out=Testing/Benchmark/RESULTS-sampling.md
+  {
+    echo "# Part-aware against geodesic max-min sampling near part boundaries (paper §5.3)"
+    echo
+    machine
+    echo
+    echo "BenchSampling: for the T shape (parts: post below z = 2, bar above) and six PSB meshes"
+    echo "(parts: the first human segmentation, seg/N/N_0.seg), the band is the faces within a"
+    echo "dual-graph geodesic distance of 2, 3 or 5 % of the bounding-box diagonal from a cut (a dual"
+    echo "edge between faces of different labels). Concentration = (samples in the band / samples) /"
+    echo "(band area / total area): 1 when samples are spread by area. Both samplings take 10 % of"
+    echo "the faces; part-aware = the sampling preset (alpha 0.01, gamma 0.99, default reference"
+    echo "points and VSIs), geodesic = alpha 1. 'PA s': the part-aware sampling alone (metric"
+    echo "excluded), one thread. Tessellation: vtkPartAwareSampleTessellation's triangles over the"
+    echo "part-aware samples (skipped vertices = holes)."
+    echo
+    OMP_NUM_THREADS=2 "$build/bin/BenchSampling" Data/t_shape.off "$psb"
   } > "$out" 2>/dev/null
   echo "wrote $out"
 fi
