@@ -11,6 +11,8 @@
 #include "PartAwareTestUtilities.h"
 
 #include <vtkAppendPolyData.h>
+#include <vtkCallbackCommand.h>
+#include <vtkCommand.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
@@ -284,4 +286,74 @@ TEST(PartAwareSampleTessellation, InputWithoutSampleArraysIsAnError)
   tessellation->Update();
   EXPECT_NE(events.errors.find("outside"), std::string::npos) << events.errors;
   EXPECT_EQ(tessellation->GetOutput()->GetNumberOfPoints(), 0);
+}
+
+namespace
+{
+/// Counts ProgressEvents; asks the algorithm to stop at the first one past `abortAt`.
+struct ProgressWatch
+{
+  int events = 0;
+  double last = -1.0, abortAt = 2.0;
+  bool increasing = true;
+  static void Callback(vtkObject* caller, unsigned long, void* clientData, void* callData)
+  {
+    auto* self = static_cast<ProgressWatch*>(clientData);
+    const double p = *static_cast<double*>(callData);
+    self->increasing = self->increasing && p >= self->last;
+    self->last = p;
+    ++self->events;
+    if (p > self->abortAt)
+      static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
+  }
+};
+} // namespace
+
+TEST(PartAwareSampling, ProgressEventsAndAbort)
+{
+  vtkNew<vtkPartAwareSampling> sampling;
+  sampling->SetInputData(Sphere());
+  sampling->SetWeightsToGeodesic();
+  sampling->SetSamplingRate(0.5);
+  ProgressWatch watch;
+  vtkNew<vtkCallbackCommand> command;
+  command->SetCallback(&ProgressWatch::Callback);
+  command->SetClientData(&watch);
+  sampling->AddObserver(vtkCommand::ProgressEvent, command);
+  sampling->Update();
+  EXPECT_GT(watch.events, 50); // one per 1 % of the samples, plus the start and the end
+  EXPECT_TRUE(watch.increasing);
+  EXPECT_DOUBLE_EQ(watch.last, 1.0);
+  // stopping half-way: a warning, no output
+  watch = ProgressWatch();
+  watch.abortAt = 0.5;
+  sampling->SetSamplingRate(0.4);
+  EventCatcher events(sampling);
+  sampling->Update();
+  EXPECT_NE(events.warnings.find("Aborted"), std::string::npos) << events.warnings;
+  EXPECT_LT(watch.last, 0.6);
+  EXPECT_EQ(sampling->GetOutput(1)->GetNumberOfPoints(), 0);
+}
+
+TEST(PartAwareSampling, ChangingTheCountDoesNotRecomputeTheVsi)
+{
+  vtkNew<vtkPartAwareOFFReader> reader;
+  reader->SetFileName(PARTAWARE_DATA_DIR "/t_shape.off");
+  vtkNew<vtkPartAwareReferencePoints> refs;
+  refs->SetInputConnection(reader->GetOutputPort());
+  vtkNew<vtkPartAwareVolumetricShapeImage> vsi;
+  vsi->SetInputConnection(refs->GetOutputPort(0));
+  vtkNew<vtkPartAwareSampling> sampling;
+  sampling->SetInputConnection(vsi->GetOutputPort(0));
+  sampling->SetNumberOfSamples(30);
+  sampling->Update();
+  const std::vector<double> first30 = CellValues(sampling->GetOutput(1), "FaceId");
+  const vtkMTimeType vsiTime = vsi->GetOutput(0)->GetMTime();
+  sampling->SetNumberOfSamples(60);
+  sampling->Update();
+  EXPECT_EQ(vsi->GetOutput(0)->GetMTime(), vsiTime); // the ray casting did not run again
+  const std::vector<double> first60 = CellValues(sampling->GetOutput(1), "FaceId");
+  ASSERT_EQ(first60.size(), 60u);
+  // max-min is greedy: the first 30 of 60 samples are the 30 samples
+  EXPECT_EQ(std::vector<double>(first60.begin(), first60.begin() + 30), first30);
 }

@@ -59,6 +59,13 @@ absent "$tmp/t.vtp" "no tessellation after too many samples"
 want 1 "outside \[0, 4400\)" "first sample out of range" -- "$tool" sample "$t" --metric geodesic --first 4400 --out "$o"
 absent "$o" "no output after a bad first sample"
 want 1 "does not exist" "missing output folder" -- "$tool" sample "$t" --metric geodesic --out "$tmp/none/s.vtp"
+printf 'OFF\n3 1 0\n0 0 0\nnan 0 0\n0 1 0\n3 0 1 2\n' >"$tmp/nan.off"
+want 1 "not finite" "NaN coordinates" -- "$tool" sample "$tmp/nan.off" --metric geodesic --out "$o"
+absent "$o" "no output after NaN input"
+printf 'OFF\n6 2 0\n0 0 0\n1 0 0\n0 1 0\n5 0 0\n6 0 0\n5 1 0\n3 0 1 2\n3 3 4 5\n' >"$tmp/two.off"
+want 1 "connected components" "one sample for two components" -- "$tool" sample "$tmp/two.off" --metric geodesic --count 1 --out "$o"
+want 0 "components: 2" "two samples for two components" -- "$tool" sample "$tmp/two.off" --metric geodesic --count 2 --out "$o"
+rm -f "$o"
 want 1 "no such file" "missing mesh" -- "$tool" sample "$tmp/none.off" --out "$o"
 
 want 0 "samples: 50" "geodesic sampling" -- "$tool" sample "$t" --metric geodesic --count 50 --first 7 \
