@@ -9,6 +9,7 @@
 // Both samplings take the same count (the rate times #faces).
 //
 // Usage: BenchSampling T_SHAPE.off PSB_DIR [--models 1,61,...] [--rate R]
+//        [--vsi-fit global|per-edge|none]
 #include "DualGraph.h"
 #include "FarthestPointSampling.h"
 #include "OffIO.h"
@@ -78,6 +79,7 @@ int main(int argc, char* argv[])
   const std::string tShape = argv[1], psb = argv[2];
   std::vector<int> models = { 1, 61, 81, 101, 141, 181 };
   double rate = 0.1;
+  VsiWeightParameters vsiParameters; // --vsi-fit global (default) | per-edge | none
   for (int i = 3; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -91,6 +93,12 @@ int main(int argc, char* argv[])
     }
     else if (a == "--rate" && i + 1 < argc)
       rate = std::atof(argv[++i]);
+    else if (a == "--vsi-fit" && i + 1 < argc)
+    {
+      const std::string f = argv[++i];
+      vsiParameters.fit = f == "none" ? VsiGaussianFit::None
+                                      : (f == "per-edge" ? VsiGaussianFit::PerEdge : VsiGaussianFit::Global);
+    }
     else
     {
       std::fprintf(stderr, "unknown argument %s\n", a.c_str());
@@ -159,7 +167,7 @@ int main(int argc, char* argv[])
       ComputeReferencePoints(mesh, geometry, graph, *caster, ReferencePointParameters());
     const VolumetricShapeImages vsi = ComputeVolumetricShapeImages(
       mesh, refs.points, *caster, VolumetricShapeImageParameters());
-    terms.vsi = NormalizeWeights(VsiWeights(vsi.reaches, graph, VsiWeightParameters()));
+    terms.vsi = NormalizeWeights(VsiWeights(vsi.reaches, graph, vsiParameters));
     FarthestPointSamplingParameters p;
     p.samplingRate = rate;
     const double t0 = Now();
