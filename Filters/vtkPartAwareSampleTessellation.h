@@ -7,7 +7,8 @@
  * Voronoi regions (partaware::TessellateSamples): one output point per sample, at the centroid
  * of its face, and one triangle wherever three regions meet at a mesh vertex, oriented like the
  * surface (counter-clockwise seen from outside); a vertex where four or more regions meet in a
- * cycle gives a fan of triangles; a triangle that another vertex already produced is dropped.
+ * cycle gives a polygon, triangulated by ear clipping after all triple points so that it closes
+ * gaps rather than opening them; a triangle that another vertex already produced is dropped.
  *
  * Limits: the result can have holes (a vertex around which a region appears twice, a boundary
  * or non-manifold vertex: counted in GetNumberOfSkippedVertices()) and non-manifold edges where
@@ -40,7 +41,7 @@ public:
   ///@{
   /**
    * Counts of the last update: mesh vertices where three regions meet, where four or more meet
-   * (fan-triangulated), that were skipped (holes), and triangles dropped as duplicates.
+   * (polygons, ear-clipped), that were skipped (holes), and triangles dropped as duplicates.
    */
   vtkGetMacro(NumberOfTripleVertices, int);
   vtkGetMacro(NumberOfPolygonVertices, int);

@@ -62,7 +62,7 @@ Options:
   --samples FILE      the samples as points at their face centroids (.vtp), with point arrays
                       FaceId, SampleOrder and SelectionDistance (covering radius when chosen)
   --tessellation FILE a triangle mesh over the samples: the dual of their regions (one triangle
-                      where three regions meet at a mesh vertex, fans where four or more meet,
+                      where three regions meet at a mesh vertex, ear-clipped polygons where 4+ meet,
                       oriented like the surface, duplicates removed; holes where a region
                       appears twice around a vertex)
   --png FILE          picture: the regions in distinct colours with black borders, samples as
@@ -72,7 +72,7 @@ Options:
   --quiet             no progress line
 Prints the number of faces, samples and connected components, the first sample, the covering
 radius (the largest metric distance of a face to its nearest sample) and the metric; with
---tessellation its vertex and triangle counts (triple points, fans, skipped vertices,
+--tessellation its vertex and triangle counts (triple points, polygons, skipped vertices,
 duplicates).
 
 )";
@@ -174,7 +174,7 @@ cannot be read or the sampling fails.
               << " vertices, " << tessellation->GetOutput()->GetNumberOfCells()
               << " triangles (" << tessellation->GetNumberOfTripleVertices()
               << " triple points, " << tessellation->GetNumberOfPolygonVertices()
-              << " fans, " << tessellation->GetNumberOfSkippedVertices() << " skipped, "
+              << " polygons, " << tessellation->GetNumberOfSkippedVertices() << " skipped, "
               << tessellation->GetNumberOfDuplicateTriangles() << " duplicates)\n";
     WriteMesh(tessellation->GetOutput(), args.Get("tessellation"), meshPath);
     std::cout << "wrote: " << args.Get("tessellation") << "\n";

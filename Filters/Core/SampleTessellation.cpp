@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <array>
+#include <map>
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace partaware
 {
@@ -134,6 +136,8 @@ SampleTessellation TessellateSamples(const TriangleMesh& mesh, const FaceGeometr
 
   std::vector<std::array<int, 3>> triangles;
   std::set<std::array<int, 3>> seen;
+  std::map<std::pair<int, int>, int> edgeUse; // triangles on each undirected edge
+  auto edgeKey = [](int a, int b) { return std::make_pair(std::min(a, b), std::max(a, b)); };
   auto add = [&](int a, int b, int c) {
     std::array<int, 3> key = { a, b, c };
     std::sort(key.begin(), key.end());
@@ -143,7 +147,12 @@ SampleTessellation TessellateSamples(const TriangleMesh& mesh, const FaceGeometr
       return;
     }
     triangles.push_back({ a, b, c });
+    ++edgeUse[edgeKey(a, b)];
+    ++edgeUse[edgeKey(b, c)];
+    ++edgeUse[edgeKey(c, a)];
   };
+  // pass 1: triple points give their triangle; polygons (4+ regions) wait for pass 2
+  std::vector<std::vector<int>> polygons;
   std::vector<int> faces;
   for (int v = 0; v < nv; ++v)
   {
@@ -174,10 +183,37 @@ SampleTessellation TessellateSamples(const TriangleMesh& mesh, const FaceGeometr
     }
     ++result.polygonVertices;
     std::rotate(cycle.begin(), std::min_element(cycle.begin(), cycle.end()), cycle.end());
-    for (size_t i = 1; i + 1 < cycle.size(); ++i)
+    polygons.push_back(std::move(cycle));
+  }
+  // pass 2: ear clipping; an ear's new diagonal should close a gap (an edge with one triangle)
+  // rather than open one (an unused edge), and never make an edge non-manifold (two triangles
+  // already); then the shorter diagonal; then the first ear
+  for (std::vector<int>& polygon : polygons)
+  {
+    while (polygon.size() > 3)
     {
-      add(cycle[0], cycle[i], cycle[i + 1]);
+      const size_t m = polygon.size();
+      size_t best = 0;
+      int bestClass = -1;
+      double bestLength = 0.0;
+      for (size_t i = 0; i < m; ++i)
+      {
+        const int a = polygon[(i + m - 1) % m], c = polygon[(i + 1) % m];
+        const auto use = edgeUse.find(edgeKey(a, c));
+        const int n = use == edgeUse.end() ? 0 : use->second;
+        const int cls = n >= 2 ? 0 : (n == 1 ? 2 : 1);
+        const double length = (result.vertices.row(a) - result.vertices.row(c)).norm();
+        if (cls > bestClass || (cls == bestClass && length < bestLength))
+        {
+          best = i;
+          bestClass = cls;
+          bestLength = length;
+        }
+      }
+      add(polygon[(best + m - 1) % m], polygon[best], polygon[(best + 1) % m]);
+      polygon.erase(polygon.begin() + static_cast<std::ptrdiff_t>(best));
     }
+    add(polygon[0], polygon[1], polygon[2]);
   }
   result.triangles.resize(static_cast<Eigen::Index>(triangles.size()), 3);
   for (size_t t = 0; t < triangles.size(); ++t)

@@ -19,7 +19,8 @@ struct SampleTessellation
   Triangles triangles;
   /// Mesh vertices where exactly three regions meet (one triangle each, before deduplication).
   int tripleVertices = 0;
-  /// Mesh vertices where four or more regions meet in a simple cycle (fan-triangulated).
+  /// Mesh vertices where four or more regions meet in a simple cycle (triangulated by ear
+  /// clipping, see TessellateSamples).
   int polygonVertices = 0;
   /// Mesh vertices around which a region appears twice (not separated by a simple cycle), or
   /// whose faces do not form one closed, consistently oriented fan (boundary, non-manifold):
@@ -39,8 +40,14 @@ struct SampleTessellation
 /// - Three distinct regions (a, b, c): the triangle (a, b, c) in that cyclic order, so its
 ///   normal points the way the surface's does.
 /// - Four or more distinct regions in a simple cycle (a metric Voronoi vertex of degree >= 4,
-///   common on regular grids where distances tie): the polygon is fan-triangulated from its
-///   lowest region index, so no hole is left.
+///   common on regular grids where distances tie, and where part-aware samples crowd so that
+///   regions shrink to single faces): the polygon is triangulated in a second pass, after all
+///   triple points, by ear clipping in its cyclic order. Each step cuts the ear whose new
+///   diagonal closes a gap (an edge that already bounds one triangle) rather than opening one
+///   (an unused edge), and never one that already bounds two (it would become non-manifold);
+///   ties go to the shorter diagonal, then to the first ear from the lowest region index. This
+///   halves the defects of a plain fan on PSB meshes (e.g. PSB 1, 941 part-aware samples:
+///   boundary / non-manifold edges 25 / 15 with fans, 9 / 8 with this).
 /// - A region that appears twice around v (two regions interleave, e.g. a region wrapping
 ///   around a thin feature), a boundary vertex, a non-manifold or inconsistently oriented fan:
 ///   no triangle (counted in skippedVertices).

@@ -23,6 +23,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <map>
 #include <set>
 #include <vector>
 
@@ -38,6 +40,30 @@ vtkSmartPointer<vtkPolyData> Sphere(double cx = 0.0)
   s->SetPhiResolution(30);
   s->Update();
   return s->GetOutput();
+}
+
+/// Edges of a triangle mesh used by one triangle (boundary) and by more than two (non-manifold).
+std::pair<int, int> DefectEdges(vtkPolyData* mesh)
+{
+  std::map<std::pair<vtkIdType, vtkIdType>, int> use;
+  vtkIdType npts;
+  const vtkIdType* ids;
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  {
+    mesh->GetCellPoints(c, npts, ids);
+    for (vtkIdType k = 0; k < npts; ++k)
+    {
+      const vtkIdType a = ids[k], b = ids[(k + 1) % npts];
+      ++use[{ std::min(a, b), std::max(a, b) }];
+    }
+  }
+  int boundary = 0, nonManifold = 0;
+  for (const auto& [edge, n] : use)
+  {
+    boundary += n == 1 ? 1 : 0;
+    nonManifold += n > 2 ? 1 : 0;
+  }
+  return { boundary, nonManifold };
 }
 
 std::vector<double> CellValues(vtkPolyData* pd, const char* name)
@@ -261,8 +287,37 @@ TEST(PartAwareSampling, SameResultOnOneAndTwoThreads)
     EXPECT_TRUE(key[0] != key[1] && key[1] != key[2]);
     EXPECT_TRUE(keys.insert(key).second);
   }
-  std::printf("T shape tessellation: %lld triangles, %d skipped vertices\n",
-    static_cast<long long>(t->GetNumberOfCells()), one.skipped);
+  const auto [boundary, nonManifold] = DefectEdges(t);
+  std::printf("T shape tessellation: %lld triangles, %d skipped vertices, %d boundary and %d "
+              "non-manifold edges\n",
+    static_cast<long long>(t->GetNumberOfCells()), one.skipped, boundary, nonManifold);
+  EXPECT_EQ(one.skipped, 0); // measured: a closed manifold with 2V - 4 triangles
+  EXPECT_EQ(boundary, 0);
+  EXPECT_EQ(nonManifold, 0);
+  EXPECT_EQ(t->GetNumberOfCells(), 2 * 440 - 4);
+}
+
+TEST(PartAwareSampleTessellation, FewDefectsOnAPsbMesh)
+{
+  const std::string psb = partaware::test::PsbDir();
+  if (psb.empty() || !std::ifstream(psb + "/off/1.off"))
+    GTEST_SKIP() << "PSB not found (PARTAWARE_PSB_DIR='" << psb << "')";
+  vtkNew<vtkPartAwareOFFReader> reader;
+  reader->SetFileName((psb + "/off/1.off").c_str());
+  vtkNew<vtkPartAwareReferencePoints> refs;
+  refs->SetInputConnection(reader->GetOutputPort());
+  vtkNew<vtkPartAwareVolumetricShapeImage> vsi;
+  vsi->SetInputConnection(refs->GetOutputPort(0));
+  vtkNew<vtkPartAwareSampling> sampling;
+  sampling->SetInputConnection(vsi->GetOutputPort(0));
+  vtkNew<vtkPartAwareSampleTessellation> tessellation;
+  tessellation->SetInputConnection(sampling->GetOutputPort(0));
+  tessellation->Update();
+  const auto [boundary, nonManifold] = DefectEdges(tessellation->GetOutput());
+  // measured on PSB 1 (941 samples, 2796 edges): 9 boundary and 8 non-manifold edges, against
+  // 25 and 15 when 4+-region polygons were fan-triangulated from their lowest index
+  EXPECT_LE(boundary + nonManifold, 20);
+  EXPECT_EQ(tessellation->GetOutput()->GetNumberOfPoints(), 941);
 }
 
 TEST(PartAwareSampleTessellation, InputWithoutSampleArraysIsAnError)
