@@ -79,6 +79,30 @@ std::vector<double> CellValues(vtkPolyData* pd, const char* name)
 }
 } // namespace
 
+namespace
+{
+/// reader -> reference points -> VSI -> sampling (defaults) -> tessellation, ray casting on
+/// `threads` threads (0 = all); nothing updated yet.
+struct Pipeline
+{
+  explicit Pipeline(const std::string& path, int threads = 0)
+  {
+    reader->SetFileName(path.c_str());
+    refs->SetInputConnection(reader->GetOutputPort());
+    refs->SetNumberOfThreads(threads);
+    vsi->SetInputConnection(refs->GetOutputPort(0));
+    vsi->SetNumberOfThreads(threads);
+    sampling->SetInputConnection(vsi->GetOutputPort(0));
+    tessellation->SetInputConnection(sampling->GetOutputPort(0));
+  }
+  vtkNew<vtkPartAwareOFFReader> reader;
+  vtkNew<vtkPartAwareReferencePoints> refs;
+  vtkNew<vtkPartAwareVolumetricShapeImage> vsi;
+  vtkNew<vtkPartAwareSampling> sampling;
+  vtkNew<vtkPartAwareSampleTessellation> tessellation;
+};
+} // namespace
+
 TEST(PartAwareSampling, ArraysPortsAndRegionsOnSphere)
 {
   vtkNew<vtkPartAwareSampling> sampling;
@@ -233,18 +257,9 @@ struct PipelineRun
 /// casting on `threads` threads; fresh filters every time.
 PipelineRun RunTShape(int threads)
 {
-  vtkNew<vtkPartAwareOFFReader> reader;
-  reader->SetFileName(PARTAWARE_DATA_DIR "/t_shape.off");
-  vtkNew<vtkPartAwareReferencePoints> refs;
-  refs->SetInputConnection(reader->GetOutputPort());
-  refs->SetNumberOfThreads(threads);
-  vtkNew<vtkPartAwareVolumetricShapeImage> vsi;
-  vsi->SetInputConnection(refs->GetOutputPort(0));
-  vsi->SetNumberOfThreads(threads);
-  vtkNew<vtkPartAwareSampling> sampling;
-  sampling->SetInputConnection(vsi->GetOutputPort(0));
-  vtkNew<vtkPartAwareSampleTessellation> tessellation;
-  tessellation->SetInputConnection(sampling->GetOutputPort(0));
+  Pipeline p(PARTAWARE_DATA_DIR "/t_shape.off", threads);
+  vtkPartAwareSampling* sampling = p.sampling;
+  vtkPartAwareSampleTessellation* tessellation = p.tessellation;
   tessellation->Update();
   PipelineRun run;
   run.faceId = CellValues(sampling->GetOutput(1), "FaceId");
@@ -302,16 +317,8 @@ TEST(PartAwareSampleTessellation, FewDefectsOnAPsbMesh)
   const std::string psb = partaware::test::PsbDir();
   if (psb.empty() || !std::ifstream(psb + "/off/1.off"))
     GTEST_SKIP() << "PSB not found (PARTAWARE_PSB_DIR='" << psb << "')";
-  vtkNew<vtkPartAwareOFFReader> reader;
-  reader->SetFileName((psb + "/off/1.off").c_str());
-  vtkNew<vtkPartAwareReferencePoints> refs;
-  refs->SetInputConnection(reader->GetOutputPort());
-  vtkNew<vtkPartAwareVolumetricShapeImage> vsi;
-  vsi->SetInputConnection(refs->GetOutputPort(0));
-  vtkNew<vtkPartAwareSampling> sampling;
-  sampling->SetInputConnection(vsi->GetOutputPort(0));
-  vtkNew<vtkPartAwareSampleTessellation> tessellation;
-  tessellation->SetInputConnection(sampling->GetOutputPort(0));
+  Pipeline p(psb + "/off/1.off");
+  vtkPartAwareSampleTessellation* tessellation = p.tessellation;
   tessellation->Update();
   const auto [boundary, nonManifold] = DefectEdges(tessellation->GetOutput());
   // measured on PSB 1 (941 samples, 2796 edges): 9 boundary and 8 non-manifold edges, against
@@ -392,14 +399,9 @@ TEST(PartAwareSampling, ProgressEventsAndAbort)
 
 TEST(PartAwareSampling, ChangingTheCountDoesNotRecomputeTheVsi)
 {
-  vtkNew<vtkPartAwareOFFReader> reader;
-  reader->SetFileName(PARTAWARE_DATA_DIR "/t_shape.off");
-  vtkNew<vtkPartAwareReferencePoints> refs;
-  refs->SetInputConnection(reader->GetOutputPort());
-  vtkNew<vtkPartAwareVolumetricShapeImage> vsi;
-  vsi->SetInputConnection(refs->GetOutputPort(0));
-  vtkNew<vtkPartAwareSampling> sampling;
-  sampling->SetInputConnection(vsi->GetOutputPort(0));
+  Pipeline p(PARTAWARE_DATA_DIR "/t_shape.off");
+  vtkPartAwareSampling* sampling = p.sampling;
+  vtkPartAwareVolumetricShapeImage* vsi = p.vsi;
   sampling->SetNumberOfSamples(30);
   sampling->Update();
   const std::vector<double> first30 = CellValues(sampling->GetOutput(1), "FaceId");
