@@ -24,6 +24,7 @@
 #include <vtkWindowToImageFilter.h>
 #include <vtkIntArray.h>
 #include <vtkGeometryFilter.h>
+#include <vtkImageData.h>
 #include <vtkIdList.h>
 #include <vtkCellArray.h>
 #include <vtkPoints.h>
@@ -81,6 +82,30 @@ void ViewDirection(const std::string& view, double dir[3], double up[3])
     throw std::runtime_error("unknown view '" + view + "' (known: iso, x, -x, y, -y, z, -z)");
   }
   vtkMath::Normalize(dir);
+}
+
+/// The camera direction of `view` and the view-up axis `upName` ("" = the view's default).
+void CameraAxes(const std::string& view, const std::string& upName, double dir[3], double up[3])
+{
+  ViewDirection(view, dir, up);
+  if (upName == "x" || upName == "y" || upName == "z")
+  {
+    up[0] = upName == "x";
+    up[1] = upName == "y";
+    up[2] = upName == "z";
+    if (std::abs(vtkMath::Dot(up, dir)) > 0.99)
+    {
+      // looking along the up axis: take the next axis as up
+      const double u0 = up[0];
+      up[0] = up[2];
+      up[2] = up[1];
+      up[1] = u0;
+    }
+  }
+  else if (!upName.empty())
+  {
+    throw std::runtime_error("unknown up axis '" + upName + "' (known: x, y, z)");
+  }
 }
 
 /// Black lines along the edges between faces of different labels.
@@ -266,7 +291,8 @@ void AddPanel(vtkRenderer* renderer, const RenderPanel& panel, const RenderOptio
     const double diag =
       std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
     vtkNew<vtkSphereSource> sphere;
-    sphere->SetRadius(diag * (panel.points->GetNumberOfPoints() > 2000 ? 0.0025 : 0.006));
+    const double automatic = panel.points->GetNumberOfPoints() > 2000 ? 0.0025 : 0.006;
+    sphere->SetRadius(diag * (panel.pointRadius > 0 ? panel.pointRadius : automatic));
     sphere->SetThetaResolution(8);
     sphere->SetPhiResolution(6);
     vtkNew<vtkGlyph3DMapper> glyphs;
@@ -304,35 +330,20 @@ vtkSmartPointer<vtkRenderWindow> BuildRenderWindow(
   {
     throw std::runtime_error("picture size must be within 16..8192 pixels");
   }
-  double dir[3], up[3];
-  ViewDirection(options.view, dir, up);
-  if (options.up == "x" || options.up == "y" || options.up == "z")
-  {
-    up[0] = options.up == "x";
-    up[1] = options.up == "y";
-    up[2] = options.up == "z";
-    if (std::abs(vtkMath::Dot(up, dir)) > 0.99)
-    {
-      // looking along the up axis: take the next axis as up
-      const double u0 = up[0];
-      up[0] = up[2];
-      up[2] = up[1];
-      up[1] = u0;
-    }
-  }
-  else if (!options.up.empty())
-  {
-    throw std::runtime_error("unknown up axis '" + options.up + "' (known: x, y, z)");
-  }
-
   auto window = vtkSmartPointer<vtkRenderWindow>::New();
   window->SetOffScreenRendering(1);
   window->SetMultiSamples(0);
   const int n = static_cast<int>(panels.size());
-  window->SetSize(options.width * n, options.height);
+  const int columns = options.columns > 0 ? std::min(options.columns, n) : n;
+  const int rows = (n + columns - 1) / columns;
+  window->SetSize(options.width * columns, options.height * rows);
   for (int i = 0; i < n; ++i)
   {
-    // each panel's camera frames its own mesh's bounding sphere from the same direction
+    // each panel's camera frames its own mesh's bounding sphere, from the options' direction
+    // unless the panel names its own
+    double dir[3], up[3];
+    CameraAxes(panels[i].view.empty() ? options.view : panels[i].view,
+      panels[i].up.empty() ? options.up : panels[i].up, dir, up);
     double b[6];
     panels[i].mesh->GetBounds(b);
     double center[3], radius = 0;
@@ -353,7 +364,11 @@ vtkSmartPointer<vtkRenderWindow> BuildRenderWindow(
     camera->OrthogonalizeViewUp();
     camera->SetClippingRange(std::max(distance - 2 * radius, distance * 0.01), distance + 2 * radius);
     vtkNew<vtkRenderer> renderer;
-    renderer->SetViewport(static_cast<double>(i) / n, 0, static_cast<double>(i + 1) / n, 1);
+    // rows from the top, panels from the left
+    const int row = i / columns, column = i % columns;
+    renderer->SetViewport(static_cast<double>(column) / columns,
+      static_cast<double>(rows - 1 - row) / rows, static_cast<double>(column + 1) / columns,
+      static_cast<double>(rows - row) / rows);
     renderer->SetBackground(1, 1, 1);
     renderer->SetActiveCamera(camera);
     AddPanel(renderer, panels[i], options, lut);
@@ -363,17 +378,24 @@ vtkSmartPointer<vtkRenderWindow> BuildRenderWindow(
   return window;
 }
 
-void RenderToPng(
-  const std::vector<RenderPanel>& panels, const RenderOptions& options, const std::string& path)
+vtkSmartPointer<vtkImageData> RenderToImage(
+  const std::vector<RenderPanel>& panels, const RenderOptions& options)
 {
   vtkSmartPointer<vtkRenderWindow> window = BuildRenderWindow(panels, options);
   vtkNew<vtkWindowToImageFilter> grab;
   grab->SetInput(window);
   grab->ReadFrontBufferOff();
   grab->Update();
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->DeepCopy(grab->GetOutput());
+  return image;
+}
+
+void WritePng(vtkImageData* image, const std::string& path)
+{
   const std::string tmp = path + ".partaware-tmp.png";
   vtkNew<vtkPNGWriter> writer;
-  writer->SetInputConnection(grab->GetOutputPort());
+  writer->SetInputData(image);
   writer->SetFileName(tmp.c_str());
   writer->Write();
   std::error_code ec;
@@ -387,6 +409,12 @@ void RenderToPng(
   {
     throw std::runtime_error(path + ": cannot rename the temporary picture (" + ec.message() + ")");
   }
+}
+
+void RenderToPng(
+  const std::vector<RenderPanel>& panels, const RenderOptions& options, const std::string& path)
+{
+  WritePng(RenderToImage(panels, options), path);
 }
 
 } // namespace tool

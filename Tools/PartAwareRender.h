@@ -10,7 +10,8 @@
 // direction `view` (default "iso" = (1, 0.6, 1.4) normalised; "x", "y", "z", "-x", "-y", "-z"
 // look along that axis towards the centre) with view-up `up` (default +y), zoomed so the mesh's
 // bounding sphere fills the panel (30° view angle), white background, no multisampling, fixed
-// size. Each panel of a side-by-side picture uses the same direction, framed on its own mesh.
+// size. Each panel of a side-by-side picture uses the same direction (unless the panel sets its
+// own), framed on its own mesh; with RenderOptions::columns the panels form a grid.
 #pragma once
 
 #include <vtkSmartPointer.h>
@@ -18,6 +19,7 @@
 #include <string>
 #include <vector>
 
+class vtkImageData;
 class vtkPolyData;
 class vtkRenderWindow;
 
@@ -40,7 +42,10 @@ struct RenderPanel
   int contours = 10;            ///< ScalarField: iso-contours from 0 to the maximum (0 = none)
   vtkSmartPointer<vtkPolyData> points; ///< optional dots drawn over the surface
   double pointColor[3] = { 0.1, 0.2, 0.9 };
+  double pointRadius = 0; ///< dot radius, fraction of the bounding-box diagonal (0 = automatic)
   std::string title;
+  std::string view; ///< camera direction of this panel ("" = RenderOptions::view)
+  std::string up;   ///< view-up axis of this panel ("" = RenderOptions::up)
 };
 
 struct RenderOptions
@@ -50,6 +55,7 @@ struct RenderOptions
   std::string view = "iso";
   std::string up = "y"; ///< view-up axis: x, y or z (the bundled T and snake are z-up)
   bool surfaceOpacityForPoints = false; ///< draw the surface translucent so inner dots show
+  int columns = 0; ///< panels per row (0 = all in one row); rows fill from the top
 };
 
 /// The hue ramp of scalar fields; only tests change it (to show that an image test catches a
@@ -70,6 +76,15 @@ vtkSmartPointer<vtkRenderWindow> BuildRenderWindow(const std::vector<RenderPanel
 /// std::runtime_error on a bad view name, an unknown array, or a write failure.
 void RenderToPng(const std::vector<RenderPanel>& panels, const RenderOptions& options,
   const std::string& path);
+
+/// The panels side by side as an RGB image (what RenderToPng writes), for composing pictures
+/// (e.g. grids of panels, Examples/Cxx/PaperFigures.cxx). Needs an X display.
+vtkSmartPointer<vtkImageData> RenderToImage(
+  const std::vector<RenderPanel>& panels, const RenderOptions& options);
+
+/// Writes `image` as a PNG at `path`: to a temporary file first, then renamed over `path`.
+/// Throws std::runtime_error when it cannot be written.
+void WritePng(vtkImageData* image, const std::string& path);
 
 } // namespace tool
 } // namespace partaware
