@@ -2,6 +2,9 @@
 # PartAware developer script: the README's two commands.
 #   ./dev.sh demo    install what is missing, build, run the main job on a bundled mesh -> out/
 #   ./dev.sh test    install what is missing, build, run every test (ctest)
+#   ./dev.sh figures install what is missing, build, write the paper's figures -> out/figures
+#                    (./dev.sh figures --readme also refreshes the README's copies in
+#                    Examples/Images)
 #   ./dev.sh build   install what is missing and build only
 #   ./dev.sh deps    install the Debian packages only
 # Environment: BUILD_DIR (default build), JOBS (default nproc), BUILD_TYPE (default Release),
@@ -70,6 +73,15 @@ demo() {
   with_display "$tool" segment "$mesh" --parts 2 --seg out/t_shape.seg --out out/t_shape_parts.vtp \
     --png out/t_shape_parts.png "${view[@]}"
   echo "dev.sh: results in out/ (t_shape.seg, t_shape_parts.vtp/.png, t_shape_distances.png, ...)"
+  write_figures
+}
+
+# The paper's figures (Figs. 1, 3, 6, 7, 9; Examples/Cxx/PaperFigures.cxx) -> out/figures; the
+# benchmark figures need ../shared/psb (or PARTAWARE_PSB_DIR) and are skipped without it.
+write_figures() {
+  local readme=()
+  if [ "${1:-}" = "--readme" ]; then readme=(--small Examples/Images --small-width 800); fi
+  with_display "$BUILD_DIR/bin/PaperFigures" --data Data --out out/figures "${readme[@]}"
 }
 
 run_tests() {
@@ -82,6 +94,7 @@ case "${1:-}" in
   deps) deps ;;
   build) build ;;
   demo) demo ;;
+  figures) build; write_figures "${2:-}" ;;
   test) run_tests ;;
-  *) echo "usage: ./dev.sh demo|test|build|deps" >&2; exit 2 ;;
+  *) echo "usage: ./dev.sh demo|test|figures [--readme]|build|deps" >&2; exit 2 ;;
 esac

@@ -16,3 +16,10 @@ if(PARTAWARE_BUILD_TESTING)
       PASS_REGULAR_EXPRESSION "faces 4512, dual edges 6768")
   endif()
 endif()
+
+# The paper's figures (Figs. 1, 3, 6, 7, 9) as PNG files: `./dev.sh figures`. Renders with the
+# tool's picture code (Tools/PartAwareRender.h). Its test: Testing/Python (Examples.PaperFigures).
+add_executable(PaperFigures PaperFigures.cxx)
+target_link_libraries(PaperFigures PRIVATE partaware_tool_support VTK::FiltersCore)
+vtk_module_autoinit(TARGETS PaperFigures
+  MODULES PartAware::Filters VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType)

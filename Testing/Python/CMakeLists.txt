@@ -22,3 +22,10 @@ endfunction()
 partaware_add_example_test(Distance part_aware_distance.py)
 partaware_add_example_test(Segmentation part_aware_segmentation.py)
 partaware_add_python_test(TestPythonRendering)
+
+# The paper's figures (Examples/Cxx/PaperFigures, `./dev.sh figures`): a quick run into a scratch
+# folder; the PNGs must exist, have the grid's size and show pictures (CheckPaperFigures.py).
+add_test(NAME Examples.PaperFigures
+  COMMAND ${PARTAWARE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/CheckPaperFigures.py
+    $<TARGET_FILE:PaperFigures> ${PARTAWARE_DATA_DIR} ${PARTAWARE_PSB_DIR})
+set_tests_properties(Examples.PaperFigures PROPERTIES TIMEOUT 900)
