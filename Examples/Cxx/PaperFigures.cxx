@@ -443,7 +443,7 @@ void Figures::Fig7()
     vtkSmartPointer<vtkPolyData> dot = m.Dots({ source });
     for (size_t r = 0; r < std::size(rows); ++r)
     {
-      const std::string title = std::string(c.name) + ": " + rows[r].first;
+      const std::string title = std::string(c.name) + "\n" + rows[r].first;
       grid[r].push_back(
         { this->FieldPanel(m.DistanceField(rows[r].second, source), title, 0, dot), &m });
     }
@@ -474,7 +474,7 @@ void Figures::Fig9()
       std::string title = std::string(c.name) + " k=" + (k ? std::to_string(k) : "auto");
       if (found != k)
         title += " (" + std::to_string(found) + " found)";
-      grid[r].push_back({ this->LabelPanel(parts, title + ": " + metrics[r].first), &m });
+      grid[r].push_back({ this->LabelPanel(parts, title + "\n" + metrics[r].first), &m });
     }
   }
   this->Write(grid, "fig9_segmentations.png", "Fig. 9 (segmentations)", Since(start));
