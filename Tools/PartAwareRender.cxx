@@ -374,6 +374,17 @@ vtkSmartPointer<vtkRenderWindow> BuildRenderWindow(
     AddPanel(renderer, panels[i], options, lut);
     window->AddRenderer(renderer);
   }
+  for (int i = n; i < rows * columns; ++i)
+  {
+    // an empty cell of the grid: background, like the panels'
+    const int row = i / columns, column = i % columns;
+    vtkNew<vtkRenderer> renderer;
+    renderer->SetViewport(static_cast<double>(column) / columns,
+      static_cast<double>(rows - 1 - row) / rows, static_cast<double>(column + 1) / columns,
+      static_cast<double>(rows - row) / rows);
+    renderer->SetBackground(1, 1, 1);
+    window->AddRenderer(renderer);
+  }
   window->Render();
   return window;
 }

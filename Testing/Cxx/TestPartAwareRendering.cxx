@@ -13,6 +13,7 @@
 #include "vtkPartAwareSegmentation.h"
 
 #include <vtkCellData.h>
+#include <vtkImageData.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkPNGWriter.h>
@@ -23,8 +24,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <vector>
 
 namespace fs = std::filesystem;
 using namespace partaware::tool;
@@ -156,4 +159,55 @@ TEST(PartAwareRendering, ReferencePoints)
   o.surfaceOpacityForPoints = true;
   auto window = BuildRenderWindow({ p }, o);
   EXPECT_EQ(Compare(window, "TestPartAwareRendering_ReferencePoints"), vtkTesting::PASSED);
+}
+
+namespace
+{
+/// The RGB bytes of the side x side tile (column, row counted from the top) of `image`.
+std::vector<unsigned char> Tile(vtkImageData* image, int column, int row, int side)
+{
+  int dims[3];
+  image->GetDimensions(dims);
+  std::vector<unsigned char> tile;
+  const int y0 = dims[1] - (row + 1) * side; // vtkImageData rows go bottom-up
+  for (int y = y0; y < y0 + side; ++y)
+    for (int x = column * side; x < (column + 1) * side; ++x)
+      for (int c = 0; c < 3; ++c)
+        tile.push_back(static_cast<unsigned char*>(image->GetScalarPointer(x, y, 0))[c]);
+  return tile;
+}
+} // namespace
+
+TEST(PartAwareRendering, GridOfPanelsWithTheirOwnCameras)
+{
+  // three panels in two columns: rows fill from the top, the fourth cell stays background, and a
+  // panel's own view replaces the options' view
+  const int side = 96;
+  RenderPanel front = DistancePanel();
+  RenderPanel above = front;
+  above.view = "z";
+  above.up = "y";
+  RenderOptions o = Options();
+  o.width = o.height = side;
+  o.columns = 2;
+  vtkSmartPointer<vtkImageData> image = RenderToImage({ front, above, front }, o);
+  int dims[3];
+  image->GetDimensions(dims);
+  ASSERT_EQ(dims[0], 2 * side);
+  ASSERT_EQ(dims[1], 2 * side);
+  const auto topLeft = Tile(image, 0, 0, side), topRight = Tile(image, 1, 0, side);
+  const auto bottomLeft = Tile(image, 0, 1, side), bottomRight = Tile(image, 1, 1, side);
+  // the same panel and camera in another cell: the same tile, up to a few rasterised pixels
+  size_t differing = 0, different = 0;
+  for (size_t i = 0; i < topLeft.size(); ++i)
+  {
+    differing += topLeft[i] != bottomLeft[i];
+    different += topLeft[i] != topRight[i];
+  }
+  EXPECT_LT(differing, topLeft.size() / 1000) << "the bottom-left tile is not the first panel";
+  EXPECT_GT(different, topLeft.size() / 20) << "the panel's own view was ignored";
+  const auto white = [](unsigned char v) { return v == 255; };
+  EXPECT_TRUE(std::all_of(bottomRight.begin(), bottomRight.end(), white))
+    << "the empty cell is not background (rows filled from the bottom?)";
+  EXPECT_FALSE(std::all_of(topLeft.begin(), topLeft.end(), white));
 }
