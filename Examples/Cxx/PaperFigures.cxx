@@ -17,6 +17,7 @@
 // message. Every filter runs with its defaults except the blend weights of each panel (and the
 // spectral sigma of the geodesic+angular baseline), so the figures follow the library's tuning:
 // re-run `./dev.sh figures` after a change of defaults. Needs an X display (xvfb-run -a).
+#include "PartAwareMetric.h"
 #include "PartAwarePipeline.h"
 #include "PartAwareRender.h"
 
@@ -52,17 +53,22 @@ using partaware::tool::RenderPanel;
 namespace
 {
 
-/// Blend weights of eq. 3 (alpha geodesic, beta angular, gamma VSI, delta SDF).
-struct Weights
+/// Blend weights of eq. 3 (geodesic alpha, angular beta, VSI gamma, SDF delta). The presets come
+/// from the library (partaware::MetricWeights::Preset), so the figures follow its tuning.
+using Weights = partaware::MetricWeights;
+Weights Only(double Weights::*term)
 {
-  double alpha, beta, gamma, delta;
-};
-const Weights kGeodesic = { 1, 0, 0, 0 };
-const Weights kAngular = { 0, 1, 0, 0 };
-const Weights kGeodesicAngular = { 0.2, 0.8, 0, 0 }; // the tool's geodesic-angular preset
-const Weights kPartAware = { 0.01, 0.195, 0.795, 0 }; // §5.1, the segmentation setting
-const Weights kVsi = { 0, 0, 1, 0 };
-const Weights kSdf = { 0, 0, 0, 1 };
+  Weights w;
+  w.geodesic = w.angular = w.vsi = w.sdf = 0;
+  w.*term = 1;
+  return w;
+}
+const Weights kGeodesic = Only(&Weights::geodesic);
+const Weights kAngular = Only(&Weights::angular);
+const Weights kVsi = Only(&Weights::vsi);
+const Weights kSdf = Only(&Weights::sdf);
+const Weights kGeodesicAngular = Weights::Preset("geodesic-angular"); // Katz & Tal's mix
+const Weights kPartAware = Weights::Preset("part-aware");             // §5.1, segmentation
 
 /// Spectral sigma of the geodesic+angular baseline: the value tuned for it on the benchmark
 /// (Testing/Benchmark/RESULTS-segmentation.md); the part-aware metric keeps the filter default.
@@ -128,7 +134,7 @@ public:
   /// A copy of the mesh with the cell and point array "PartAwareDistance" from `source`.
   vtkSmartPointer<vtkPolyData> DistanceField(const Weights& w, int source)
   {
-    this->Distance->SetWeights(w.alpha, w.beta, w.gamma, w.delta);
+    this->Distance->SetWeights(w.geodesic, w.angular, w.vsi, w.sdf);
     this->Distance->SetSourceFace(source);
     return this->Result(this->Distance, "PartAwareDistance", "distance");
   }
@@ -136,7 +142,7 @@ public:
   /// A copy of the mesh with the cell array "PartId" of a spectral segmentation into k parts.
   vtkSmartPointer<vtkPolyData> Segments(const Weights& w, int k, double sigma)
   {
-    this->Segmentation->SetWeights(w.alpha, w.beta, w.gamma, w.delta);
+    this->Segmentation->SetWeights(w.geodesic, w.angular, w.vsi, w.sdf);
     this->Segmentation->SetNumberOfParts(k);
     this->Segmentation->SetSigmaScale(sigma);
     return this->Result(this->Segmentation, "PartId", "segmentation");
@@ -326,22 +332,20 @@ void Figures::Write(const std::vector<std::vector<std::pair<RenderPanel, Model*>
   std::vector<std::pair<std::string, int>> targets = { { this->S.out, this->S.width } };
   if (!this->S.small.empty())
     targets.emplace_back(this->S.small, this->S.smallWidth);
-  size_t columns = 0;
-  for (const auto& row : rows)
-    columns = std::max(columns, row.size());
+  const size_t columns = rows.front().size();
   // one render window per picture (VTK 9.1 under Xvfb fails after about 20 windows in a process)
   std::vector<RenderPanel> panels;
   for (const auto& row : rows)
-    for (size_t c = 0; c < columns; ++c)
+  {
+    if (row.size() != columns)
+      throw std::logic_error(file + ": the rows of a figure must have the same length");
+    for (const auto& [panel, model] : row)
     {
-      RenderPanel p = c < row.size() ? row[c].first : RenderPanel();
-      Model* model = c < row.size() ? row[c].second : row.front().second;
-      if (!p.mesh)
-        p.mesh = model->Mesh(); // an empty cell of the grid: the model in grey
-      p.view = model->View;
-      p.up = model->Up;
-      panels.push_back(p);
+      panels.push_back(panel);
+      panels.back().view = model->View;
+      panels.back().up = model->Up;
     }
+  }
   for (const auto& [folder, width] : targets)
   {
     RenderOptions o;
