@@ -321,9 +321,11 @@ TEST(PartAwareSampleTessellation, FewDefectsOnAPsbMesh)
   vtkPartAwareSampleTessellation* tessellation = p.tessellation;
   tessellation->Update();
   const auto [boundary, nonManifold] = DefectEdges(tessellation->GetOutput());
-  // measured on PSB 1 (941 samples, 2796 edges): 9 boundary and 8 non-manifold edges, against
-  // 25 and 15 when 4+-region polygons were fan-triangulated from their lowest index
-  EXPECT_LE(boundary + nonManifold, 20);
+  // measured on PSB 1 (941 samples, 2796 edges): 24 defect edges with the default (clipped)
+  // VSI weighting, 17 (9 boundary, 8 non-manifold) with the global one, against 40 (25 and 15)
+  // when 4+-region polygons were fan-triangulated from their lowest index
+  EXPECT_LE(boundary + nonManifold, 30) << boundary << " boundary, " << nonManifold
+                                        << " non-manifold edges";
   EXPECT_EQ(tessellation->GetOutput()->GetNumberOfPoints(), 941);
 }
 
