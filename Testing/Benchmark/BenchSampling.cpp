@@ -9,7 +9,7 @@
 // Both samplings take the same count (the rate times #faces).
 //
 // Usage: BenchSampling T_SHAPE.off PSB_DIR [--models 1,61,...] [--rate R]
-//        [--vsi-fit global|per-edge|none]
+//        [--vsi-fit clipped|global|per-edge|none]
 #include "DualGraph.h"
 #include "FarthestPointSampling.h"
 #include "OffIO.h"
@@ -79,7 +79,7 @@ int main(int argc, char* argv[])
   const std::string tShape = argv[1], psb = argv[2];
   std::vector<int> models = { 1, 61, 81, 101, 141, 181 };
   double rate = 0.1;
-  VsiWeightParameters vsiParameters; // --vsi-fit global (default) | per-edge | none
+  VsiWeightParameters vsiParameters; // --vsi-fit clipped (default) | global | per-edge | none
   for (int i = 3; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -96,8 +96,19 @@ int main(int argc, char* argv[])
     else if (a == "--vsi-fit" && i + 1 < argc)
     {
       const std::string f = argv[++i];
-      vsiParameters.fit = f == "none" ? VsiGaussianFit::None
-                                      : (f == "per-edge" ? VsiGaussianFit::PerEdge : VsiGaussianFit::Global);
+      if (f == "none")
+        vsiParameters.fit = VsiGaussianFit::None;
+      else if (f == "per-edge")
+        vsiParameters.fit = VsiGaussianFit::PerEdge;
+      else if (f == "global")
+        vsiParameters.fit = VsiGaussianFit::Global;
+      else if (f == "clipped")
+        vsiParameters.fit = VsiGaussianFit::Clipped;
+      else
+      {
+        std::fprintf(stderr, "unknown --vsi-fit %s\n", f.c_str());
+        return 2;
+      }
     }
     else
     {

@@ -67,12 +67,12 @@ if [ "$what" = sampling ] || [ "$what" = all ]; then
     echo "excluded), one thread. Tessellation: vtkPartAwareSampleTessellation's triangles over the"
     echo "part-aware samples (skipped vertices = holes)."
     echo
-    echo "## Default metric (VSI difference weighted 'global')"
+    echo "## Default metric (VSI difference weighted 'clipped')"
     echo
     OMP_NUM_THREADS=2 "$build/bin/BenchSampling" Data/t_shape.off "$psb"
-    for fit in none per-edge; do
+    for fit in global none per-edge; do
       echo
-      echo "## The same with the VSI difference weighted '$fit' (--vsi-fit $fit; default above: global)"
+      echo "## The same with the VSI difference weighted '$fit' (--vsi-fit $fit; default above: clipped)"
       echo
       OMP_NUM_THREADS=2 "$build/bin/BenchSampling" Data/t_shape.off "$psb" --vsi-fit "$fit"
     done
