@@ -60,16 +60,22 @@ partaware::vtk::GraphCache& vtkPartAwareMetricFilter::Graph()
 
 bool vtkPartAwareMetricFilter::UpdateMetricGraph(vtkPolyData* input)
 {
+  return this->UpdateMetricGraph(input, this->Alpha, this->Beta, this->Gamma, this->Delta);
+}
+
+bool vtkPartAwareMetricFilter::UpdateMetricGraph(
+  vtkPolyData* input, double alpha, double beta, double gamma, double delta)
+{
   if (!input || input->GetNumberOfCells() == 0)
   {
     vtkErrorMacro("The input mesh is empty.");
     return false;
   }
   partaware::MetricWeights weights;
-  weights.geodesic = this->Alpha;
-  weights.angular = this->Beta;
-  weights.vsi = this->Gamma;
-  weights.sdf = this->Delta;
+  weights.geodesic = alpha;
+  weights.angular = beta;
+  weights.vsi = gamma;
+  weights.sdf = delta;
   std::string error, warning;
   if (!this->Cache->Update(input, weights, this->VolumetricShapeImageArrayName,
         this->ShapeDiameterArrayName, this->VsiWeighting, error, warning))

@@ -142,6 +142,8 @@ protected:
 
   /// Brings the metric graph up to date for `input`; false after a vtkErrorMacro.
   bool UpdateMetricGraph(vtkPolyData* input);
+  /// The same with explicit weights instead of Alpha..Delta (e.g. a fixed geodesic metric).
+  bool UpdateMetricGraph(vtkPolyData* input, double alpha, double beta, double gamma, double delta);
   partaware::vtk::GraphCache& Graph();
 
   double Alpha = 0.01;

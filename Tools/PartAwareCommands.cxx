@@ -303,6 +303,8 @@ Commands:
   evaluate MESH CAND.seg REF.seg...
                                 Princeton Segmentation Benchmark scores of a segmentation
   render MESH                   picture of a mesh, a distance field or a segmentation
+  retrieve QUERY --database DIR the meshes of DIR ranked by shape-distribution distance to
+                                QUERY (part-aware, geodesic or Euclidean D2 histograms) (§5.4)
 
 Run `partaware COMMAND --help` for a command's options.
 Mesh files: .off .ply .obj .stl .vtp .vtk (by extension). Outputs: .vtp .vtk .ply .stl .off.
@@ -360,7 +362,7 @@ int Main(int argc, char** argv)
   const std::map<std::string, Command> commands = { { "info", &CommandInfo },
     { "distance", &CommandDistance }, { "reference-points", &CommandReferencePoints },
     { "segment", &CommandSegment }, { "evaluate", &CommandEvaluate },
-    { "render", &CommandRender } };
+    { "render", &CommandRender }, { "retrieve", &CommandRetrieve } };
   auto it = commands.find(command);
   if (it == commands.end())
   {

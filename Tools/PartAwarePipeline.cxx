@@ -35,7 +35,12 @@ std::string MetricOptionsHelp(const std::string& defaultMetric)
   --alpha A --beta B --gamma C --delta D
                       explicit weights in [0,1] summing to 1, instead of --metric (the ones
                       not given are 0)
-  --threads N         OpenMP threads (default 0 = all cores; results do not depend on it)
+)" + RayCastingOptionsHelp();
+}
+
+std::string RayCastingOptionsHelp()
+{
+  return R"(  --threads N         OpenMP threads (default 0 = all cores; results do not depend on it)
   --backend B         ray casting: embree (default) or vtk (vtkStaticCellLocator)
   --rays N            reference-point rays per face (default 31)
   --smoothing N       reference-point smoothing passes (default 20)
@@ -51,8 +56,15 @@ std::string MetricOptionsHelp(const std::string& defaultMetric)
 
 void AddMetricOptions(std::set<std::string>& valued)
 {
-  for (const char* o : { "metric", "alpha", "beta", "gamma", "delta", "threads", "backend", "rays",
-         "smoothing", "directions", "vsi-subset", "vsi-weighting" })
+  for (const char* o : { "metric", "alpha", "beta", "gamma", "delta" })
+    valued.insert(o);
+  AddRayCastingOptions(valued);
+}
+
+void AddRayCastingOptions(std::set<std::string>& valued)
+{
+  for (const char* o :
+    { "threads", "backend", "rays", "smoothing", "directions", "vsi-subset", "vsi-weighting" })
     valued.insert(o);
 }
 
@@ -92,6 +104,12 @@ MetricSettings ParseMetricOptions(const Arguments& args, const std::string& defa
     if (!invalid.empty())
       throw UsageError(invalid);
   }
+  ParseRayCastingOptions(args, s);
+  return s;
+}
+
+void ParseRayCastingOptions(const Arguments& args, MetricSettings& s)
+{
   s.threads = args.GetInt("threads", 0, 0, 1024);
   s.backend = ParseBackend(args.Get("backend", "embree"));
   s.rays = args.GetInt("rays", 31, 1, 1000);
@@ -109,7 +127,6 @@ MetricSettings ParseMetricOptions(const Arguments& args, const std::string& defa
     s.vsiWeighting = 2;
   else
     throw UsageError("--vsi-weighting must be per-edge, global or none");
-  return s;
 }
 
 RenderOptions ParseRenderOptions(const Arguments& args)

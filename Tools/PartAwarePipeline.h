@@ -43,6 +43,11 @@ struct MetricSettings
 std::string MetricOptionsHelp(const std::string& defaultMetric = "part-aware");
 void AddMetricOptions(std::set<std::string>& valued);
 MetricSettings ParseMetricOptions(const Arguments& args, const std::string& defaultMetric = "part-aware");
+/// The ray-casting and VSI part of the metric options (--threads --backend --rays --smoothing
+/// --directions --vsi-weighting --vsi-subset), for commands that choose the weights themselves.
+std::string RayCastingOptionsHelp();
+void AddRayCastingOptions(std::set<std::string>& valued);
+void ParseRayCastingOptions(const Arguments& args, MetricSettings& settings);
 RenderOptions ParseRenderOptions(const Arguments& args);
 int ParseBackend(const std::string& name);
 

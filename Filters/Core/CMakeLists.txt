@@ -37,6 +37,7 @@ set(PARTAWARE_CORE_SOURCES
   ReferencePoints.cpp
   VolumetricShapeImage.cpp
   VsiWeights.cpp
+  ShapeDistribution.cpp
 )
 set(PARTAWARE_CORE_HEADERS
   SegmentationEvaluation.h
@@ -55,6 +56,7 @@ set(PARTAWARE_CORE_HEADERS
   ReferencePoints.h
   VolumetricShapeImage.h
   VsiWeights.h
+  ShapeDistribution.h
 )
 
 include(GNUInstallDirs)

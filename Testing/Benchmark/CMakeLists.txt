@@ -21,3 +21,7 @@ if(CGAL_FOUND)
   add_executable(BenchShapeDiameter BenchShapeDiameter.cpp)
   target_link_libraries(BenchShapeDiameter PRIVATE partaware_core CGAL::CGAL)
 endif()
+
+# Shape retrieval by shape distributions on the PSB subset (helper "retrieval"; paper §5.4).
+add_executable(BenchRetrieval BenchRetrieval.cpp)
+target_link_libraries(BenchRetrieval PRIVATE partaware_core)

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs the benchmark programs and writes Testing/Benchmark/RESULTS-<what>.md with the machine
-# noted. Usage: Testing/Benchmark/run_benchmarks.sh [BUILD_DIR] [metric|segmentation|all]
+# noted. Usage: Testing/Benchmark/run_benchmarks.sh [BUILD_DIR] [metric|segmentation|retrieval|all]
 # (a build with ./dev.sh build first). Benchmarks are not tests: they print tables, nothing fails.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -47,6 +47,23 @@ if [ "$what" = segmentation ] || [ "$what" = all ]; then
     echo "segmentations (partaware evaluate's metrics), averaged per model, then over models."
     echo "s/mesh: segmentation time, plus the reference points and VSIs for the part-aware metric."
     "$build/bin/BenchSegmentation" "$psb" --split ${BENCH_CONFIGS:+--configs "$BENCH_CONFIGS"}
+  } > "$out" 2>/dev/null
+  echo "wrote $out"
+fi
+if [ "$what" = retrieval ] || [ "$what" = all ]; then
+  out=Testing/Benchmark/RESULTS-retrieval.md
+  start=$(date +%s)
+  {
+    echo "# Shape retrieval by shape distributions on the PSB subset (76 meshes, paper §5.4)"
+    echo
+    machine
+    echo
+    echo "BenchRetrieval (2 threads): the descriptors of vtkPartAwareShapeDistribution /"
+    echo "\`partaware retrieve\` with their defaults, leave-one-out over the 19 categories."
+    echo
+    "$build/bin/BenchRetrieval" "$psb" --threads 2
+    echo
+    echo "Wall time of the whole run: $(( $(date +%s) - start )) s; load average after: $(cut -d' ' -f1-3 /proc/loadavg)."
   } > "$out" 2>/dev/null
   echo "wrote $out"
 fi

@@ -1,0 +1,131 @@
+#!/usr/bin/env bash
+# Usage: TestToolRetrieve.sh PARTAWARE DATA_DIR
+# partaware retrieve: good and bad arguments, the ranking of a small database (a rotated and
+# scaled copy of the query ranks first), malformed database meshes skipped with a warning, and
+# the descriptor cache (reused, invalidated by a changed file, a corrupt entry recomputed, an
+# unwritable cache folder tolerated, --no-cache).
+set -u
+tool=$1
+data=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+pass=0
+fail=0
+
+# t CODE PATTERN DESCRIPTION -- COMMAND...: exit code CODE and, unless PATTERN is "", PATTERN
+# (grep -E) in stdout+stderr
+t() {
+  local want=$1 pattern=$2 what=$3
+  shift 4
+  "$@" >"$tmp/out" 2>"$tmp/err"
+  local got=$?
+  if [ "$got" -ne "$want" ]; then
+    fail=$((fail + 1))
+    echo "FAIL: $what: exit $got, expected $want"
+    sed 's/^/    /' "$tmp/err" | head -5
+  elif [ -n "$pattern" ] && ! grep -qE -- "$pattern" "$tmp/out" "$tmp/err"; then
+    fail=$((fail + 1))
+    echo "FAIL: $what: no '$pattern' in the output"
+    sed 's/^/    /' "$tmp/out" "$tmp/err" | head -8
+  else
+    pass=$((pass + 1))
+  fi
+}
+ok() { # ok CONDITION-RESULT DESCRIPTION
+  if [ "$1" -eq 0 ]; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL: $2"; fi
+}
+# first_match: the file name on the first ranking line of the last output
+first_match() { awk '$1 == "1" && NF == 3 { print $3; exit }' "$tmp/out"; }
+
+# the database: the snake, a rotated (x,y,z -> y,z,x) and 2x scaled copy of the T, a box-like
+# copy squashed along z (another shape), and the T itself as query outside the folder
+db=$tmp/db
+mkdir "$db"
+cp "$data/snake.off" "$db/snake.off"
+awk 'BEGIN { n = -1 } /^#/ { next } NR == 1 { print; next }
+  n < 0 { nv = $1; print; n = 0; next }
+  n < nv { print 2 * $2, 2 * $3, 2 * $1; n++; next } { print }' "$data/t_shape.off" >"$db/t_copy.off"
+awk 'BEGIN { n = -1 } /^#/ { next } NR == 1 { print; next }
+  n < 0 { nv = $1; print; n = 0; next }
+  n < nv { print $1, $2, 0.2 * $3; n++; next } { print }' "$data/t_shape.off" >"$db/flat.off"
+q=$data/t_shape.off
+
+t 0 "retrieve QUERY --database DIR" "main help lists retrieve" -- "$tool" --help
+t 0 "\.partaware-cache" "help documents the cache" -- "$tool" retrieve --help
+t 0 "emd .*earth mover" "help documents the distances" -- "$tool" retrieve --help
+t 2 "exactly one QUERY" "no query" -- "$tool" retrieve --database "$db"
+t 2 "--database DIR is required" "no database" -- "$tool" retrieve "$q"
+t 2 "--metric must be" "bad metric" -- "$tool" retrieve "$q" --database "$db" --metric retrieval
+t 2 "unknown histogram distance" "bad distance" -- "$tool" retrieve "$q" --database "$db" --distance l2
+t 2 "outside" "negative --top" -- "$tool" retrieve "$q" --database "$db" --top -1
+t 2 "outside" "too few samples" -- "$tool" retrieve "$q" --database "$db" --samples 1
+t 2 "whole number" "bins not a number" -- "$tool" retrieve "$q" --database "$db" --bins x
+t 2 "unknown option --frob" "unknown option" -- "$tool" retrieve "$q" --database "$db" --frob
+t 1 "is not a folder" "missing database" -- "$tool" retrieve "$q" --database "$tmp/none"
+mkdir "$tmp/empty"
+touch "$tmp/empty/notes.txt"
+t 1 "holds no mesh" "empty database" -- "$tool" retrieve "$q" --database "$tmp/empty"
+t 1 "none.off" "missing query" -- "$tool" retrieve "$tmp/none.off" --database "$db" --metric d2
+
+# rankings: the copy first under every metric
+for m in d2 geodesic part-aware; do
+  t 0 "ranked: 3" "retrieve --metric $m" -- "$tool" retrieve "$q" --database "$db" --metric $m --quiet
+  [ "$(first_match)" = t_copy.off ]
+  ok $? "--metric $m ranks the rotated, scaled copy first (got $(first_match))"
+done
+t 0 "from cache: 3" "second run reads the cache" -- "$tool" retrieve "$q" --database "$db" --metric d2 --quiet
+cp "$tmp/out" "$tmp/cached.out"
+t 0 "skipped: 0" "distance l1" -- "$tool" retrieve "$q" --database "$db" --metric d2 --distance l1 --top 1 --quiet
+[ "$(grep -c '^ *[0-9]  ' "$tmp/out")" -eq 1 ]
+ok $? "--top 1 prints one match"
+
+# a corrupt cache entry is recomputed (same ranking), then valid again
+d2entry=$(grep -l "metric=d2 " "$db"/.partaware-cache/snake.off.*.txt)
+geoentry=$(grep -l "metric=geodesic " "$db"/.partaware-cache/snake.off.*.txt)
+[ -f "$d2entry" ] && [ -f "$geoentry" ]
+ok $? "one cache entry per mesh and metric"
+sed -i '5s/.*/0.5/' "$d2entry"
+t 0 "corrupt or stale: recomputing" "corrupt cache entry" -- "$tool" retrieve "$q" --database "$db" --metric d2 --quiet
+diff <(grep '^ *[0-9]  ' "$tmp/out") <(grep '^ *[0-9]  ' "$tmp/cached.out") >/dev/null
+ok $? "ranking after recomputing equals the cached one"
+t 0 "from cache: 3" "rewritten entry is used" -- "$tool" retrieve "$q" --database "$db" --metric d2 --quiet
+printf 'garbage\n' >"$geoentry"
+t 0 "from cache: 2" "truncated cache entry ignored" -- "$tool" retrieve "$q" --database "$db" --metric geodesic --quiet
+# a changed mesh file invalidates its entry (size or mtime in the key)
+printf '# touched\n' >>"$db/snake.off"
+t 0 "from cache: 2" "changed file is recomputed" -- "$tool" retrieve "$q" --database "$db" --metric d2 --quiet
+# other parameters are other entries
+t 0 "from cache: 0" "another seed is another entry" -- "$tool" retrieve "$q" --database "$db" --metric d2 --seed 2 --quiet
+
+# a malformed mesh is skipped with a warning
+printf 'OFF\n3 1 0\n0 0 0\n1 0 0\n' >"$db/bad.off"
+t 0 "warning: skipping bad.off" "malformed database mesh" -- "$tool" retrieve "$q" --database "$db" --metric d2 --quiet
+grep -q "skipped: 1" "$tmp/out"
+ok $? "the malformed mesh is counted as skipped"
+# the query itself inside the database is left out
+t 0 "ranked: 2" "query inside the database" -- "$tool" retrieve "$db/t_copy.off" --database "$db" --metric d2 --quiet
+! grep -q "  t_copy.off" "$tmp/out"
+ok $? "the query is not ranked against itself"
+
+# an unwritable cache folder (a file stands in its place): works without the cache
+db2=$tmp/db2
+mkdir "$db2"
+cp "$db/t_copy.off" "$db/snake.off" "$db2/"
+: >"$db2/.partaware-cache"
+t 0 "working without the cache" "unwritable cache" -- "$tool" retrieve "$q" --database "$db2" --metric d2 --quiet
+grep -q "ranked: 2" "$tmp/out"
+ok $? "unwritable cache still ranks"
+db3=$tmp/db3
+mkdir "$db3"
+cp "$db/t_copy.off" "$db3/"
+t 0 "from cache: 0" "--no-cache" -- "$tool" retrieve "$q" --database "$db3" --metric d2 --no-cache --quiet
+[ ! -e "$db3/.partaware-cache" ]
+ok $? "--no-cache writes no cache"
+# only malformed meshes: nothing to rank
+mkdir "$tmp/bad"
+cp "$db/bad.off" "$tmp/bad/"
+t 1 "no mesh of the database could be measured" "database of malformed meshes" -- "$tool" retrieve "$q" --database "$tmp/bad" --metric d2 --quiet
+ls "$db/.partaware-cache" | grep -q partaware-tmp && ok 1 "temporary cache file left" || ok 0 ""
+
+echo "$pass passed, $fail failed"
+[ "$fail" -eq 0 ]

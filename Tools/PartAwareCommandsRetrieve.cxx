@@ -1,0 +1,431 @@
+// partaware retrieve: shape retrieval by shape distributions (paper §5.4).
+#include "PartAwareCommands.h"
+#include "PartAwareIO.h"
+#include "PartAwarePipeline.h"
+
+#include "ShapeDistribution.h"
+
+#include "vtkPartAwareShapeDistribution.h"
+
+#include <vtkDataArray.h>
+#include <vtkNew.h>
+#include <vtkPolyData.h>
+#include <vtkTable.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include <system_error>
+
+namespace fs = std::filesystem;
+
+namespace partaware
+{
+namespace tool
+{
+
+namespace
+{
+
+const char* kRetrieveHelp = R"(Usage: partaware retrieve QUERY --database DIR [options]
+
+Ranks the meshes of DIR by how similar their shape distribution is to QUERY's (paper §5.4;
+Osada et al., "Shape Distributions", 2002) and prints them, most similar first.
+
+The shape distribution of a mesh: S faces drawn with probability proportional to their area
+(std::mt19937_64 seeded with --seed; the draw depends on the geometry, not on the face order),
+the distances of all S(S-1)/2 pairs of samples divided by their mean (so the scale does not
+matter), binned into B bins on [0, R] means; pairs beyond R go to the last bin. Pairs in
+different connected components are left out (graph metrics only) and counted.
+
+Required:
+  QUERY               the query mesh (.off .ply .obj .stl .vtp .vtk)
+  --database DIR      a folder of meshes (same extensions; not recursive; files that are not
+                      meshes by extension are ignored). A mesh that cannot be read or measured
+                      is skipped with a warning; the file QUERY itself, if it is in DIR, is
+                      left out of the ranking.
+Options:
+  --metric M          the pair distance (default part-aware):
+                        part-aware  the part-aware metric with the paper's retrieval weights
+                                    (alpha 0.02, beta 0, gamma 0.98; reference points and VSIs
+                                    are ray-cast first)
+                        geodesic    dual-graph geodesic distance (alpha 1)
+                        d2          Euclidean distance of face centroids (Osada's D2)
+  --distance D        histogram distance (default emd):
+                        emd         earth mover's distance, the L1 distance of the cumulative
+                                    histograms times the bin width (in means, within [0, R]);
+                                    a small shift of mass costs little, so it is the most
+                                    robust to remeshing and sampling noise
+                        l1          sum of |p - q| (within [0, 2])
+                        chi2        1/2 sum of (p - q)^2 / (p + q) (within [0, 1])
+  --top N             print the N best matches (default 10; 0 = all)
+  --samples S         sampled faces (default 512, range 2..100000)
+  --bins B            histogram bins (default 64, range 1..10000)
+  --range R           histogram end in means (default 4, range 0.01..1000)
+  --seed N            sampling seed (default 1, range 0..2147483647)
+  --no-cache          neither read nor write the descriptor cache
+  --quiet             no progress lines
+Ray casting and VSIs (part-aware only):
+)";
+
+const char* kRetrieveHelpEnd = R"(
+Cache: the descriptors of the database meshes are kept in DIR/.partaware-cache/, one text file
+per mesh and parameter set, named after the mesh and a hash of the key. The key holds the mesh
+file's name, size and modification time and every parameter that changes the descriptor (metric,
+samples, bins, range, seed, rays, smoothing, directions, VSI weighting and subset, backend;
+not --threads: the result does not depend on it). A cache file whose key, format or checksum does
+not match is recomputed and rewritten, never trusted. When DIR is not writable the command works
+without the cache and says so. The query's descriptor is always computed.
+
+Output: one line per match: rank, histogram distance, file name; then the number of meshes
+ranked, skipped and read from the cache.
+
+Exit status: 0 success, 1 failure (QUERY unreadable, DIR missing or without a usable mesh),
+2 usage error.
+)";
+
+struct DescriptorSettings
+{
+  std::string metric = "part-aware";
+  MetricSettings ray;
+  int samples = 512;
+  int bins = 64;
+  double range = 4.0;
+  int seed = 1;
+
+  /// Everything that changes the descriptor (not the thread count).
+  std::string Key() const
+  {
+    std::ostringstream k;
+    k << std::setprecision(17) << "metric=" << this->metric << " samples=" << this->samples
+      << " bins=" << this->bins << " range=" << this->range << " seed=" << this->seed;
+    if (this->metric == "part-aware")
+      k << " rays=" << this->ray.rays << " smoothing=" << this->ray.smoothing
+        << " directions=" << this->ray.directions << " vsi-weighting=" << this->ray.vsiWeighting
+        << " vsi-subset=" << this->ray.subset << " backend=" << this->ray.backend;
+    return k.str();
+  }
+};
+
+struct Descriptor
+{
+  std::vector<double> frequency;
+  long long skippedPairs = 0;
+};
+
+/// The shape distribution of `mesh`; throws std::runtime_error with the pipeline's errors.
+Descriptor ComputeDescriptor(vtkPolyData* mesh, const DescriptorSettings& s, bool quiet,
+  const std::string& label)
+{
+  PipelineMonitor monitor(quiet);
+  MetricSettings metric = s.ray;
+  metric.weights = MetricWeights::Preset(s.metric == "part-aware" ? "retrieval" : "geodesic");
+  MetricPipeline pipeline(mesh, metric, monitor);
+  vtkNew<vtkPartAwareShapeDistribution> sd;
+  sd->SetInputConnection(pipeline.Output());
+  sd->SetWeights(metric.weights.geodesic, metric.weights.angular, metric.weights.vsi,
+    metric.weights.sdf);
+  sd->SetVsiWeighting(metric.vsiWeighting);
+  sd->SetDescriptor(s.metric == "part-aware"
+      ? vtkPartAwareShapeDistribution::PART_AWARE
+      : (s.metric == "geodesic" ? vtkPartAwareShapeDistribution::GEODESIC
+                                : vtkPartAwareShapeDistribution::EUCLIDEAN_D2));
+  sd->SetNumberOfSamples(s.samples);
+  sd->SetNumberOfBins(s.bins);
+  sd->SetRange(s.range);
+  sd->SetSeed(s.seed);
+  sd->SetNumberOfThreads(metric.threads);
+  monitor.Watch(sd, label + "shape distribution");
+  sd->Update();
+  monitor.EndLine();
+  monitor.ThrowIfFailed();
+  vtkTable* table = sd->GetOutputTable();
+  vtkDataArray* f = table ? vtkDataArray::SafeDownCast(table->GetColumnByName("Frequency")) : nullptr;
+  if (!f || f->GetNumberOfTuples() != s.bins)
+    throw std::runtime_error("the shape distribution filter gave no Frequency column");
+  Descriptor d;
+  for (vtkIdType i = 0; i < f->GetNumberOfTuples(); ++i)
+    d.frequency.push_back(f->GetTuple1(i));
+  d.skippedPairs = static_cast<long long>(sd->GetNumberOfSkippedPairs());
+  return d;
+}
+
+std::uint64_t Fnv1a(const std::string& text)
+{
+  std::uint64_t h = 1469598103934665603ULL;
+  for (unsigned char c : text)
+  {
+    h ^= c;
+    h *= 1099511628211ULL;
+  }
+  return h;
+}
+
+std::string Hex(std::uint64_t v)
+{
+  char buffer[17];
+  std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(v));
+  return buffer;
+}
+
+const char* kCacheMagic = "partaware-shape-distribution 1";
+
+/// The cache of one database folder; disabled when the folder cannot be written.
+class DescriptorCache
+{
+public:
+  DescriptorCache(const fs::path& database, bool enabled)
+    : Folder(database / ".partaware-cache")
+    , Enabled(enabled)
+  {
+    if (!enabled)
+      return;
+    std::error_code ec;
+    fs::create_directories(this->Folder, ec);
+    const fs::path probe = this->Folder / ".write-test";
+    bool writable = !ec;
+    if (writable)
+    {
+      std::ofstream out(probe);
+      writable = static_cast<bool>(out << "ok\n");
+    }
+    fs::remove(probe, ec);
+    if (!writable)
+    {
+      this->Writable = false;
+      std::cerr << "partaware retrieve: warning: cannot write the cache folder "
+                << this->Folder.string() << ": working without the cache\n";
+    }
+  }
+
+  /// The file's key: name, size, modification time and the parameters.
+  static std::string FileKey(const fs::path& file, const DescriptorSettings& s)
+  {
+    std::ostringstream k;
+    k << "file=" << file.filename().string() << " size=" << fs::file_size(file)
+      << " mtime=" << fs::last_write_time(file).time_since_epoch().count() << " " << s.Key();
+    return k.str();
+  }
+
+  fs::path PathOf(const fs::path& file, const std::string& key) const
+  {
+    return this->Folder / (file.filename().string() + "." + Hex(Fnv1a(key)) + ".txt");
+  }
+
+  /// True and `d` filled when a valid entry exists; a corrupt entry is reported and ignored.
+  bool Read(const fs::path& file, const std::string& key, int bins, Descriptor& d) const
+  {
+    if (!this->Enabled)
+      return false;
+    const fs::path path = this->PathOf(file, key);
+    std::ifstream in(path);
+    if (!in)
+      return false;
+    std::string magic, keyLine, body, line;
+    std::getline(in, magic);
+    std::getline(in, keyLine);
+    std::vector<double> values;
+    std::string checksum;
+    bool valid = magic == kCacheMagic && keyLine == "key " + key;
+    long long skipped = -1;
+    while (valid && std::getline(in, line))
+    {
+      if (line.rfind("checksum ", 0) == 0)
+      {
+        checksum = line.substr(9);
+        break;
+      }
+      body += line + "\n";
+      std::istringstream ls(line);
+      std::string word;
+      ls >> word;
+      if (word == "skipped" && (ls >> skipped))
+        continue;
+      char* end = nullptr;
+      const double v = std::strtod(line.c_str(), &end);
+      if (line.empty() || *end != '\0' || !std::isfinite(v) || v < 0.0)
+        valid = false;
+      values.push_back(v);
+    }
+    double sum = 0.0;
+    for (double v : values)
+      sum += v;
+    valid = valid && checksum == Hex(Fnv1a(magic + "\n" + keyLine + "\n" + body)) &&
+      static_cast<int>(values.size()) == bins && skipped >= 0 && std::abs(sum - 1.0) < 1e-9;
+    if (!valid)
+    {
+      std::cerr << "partaware retrieve: warning: cache file " << path.string()
+                << " is corrupt or stale: recomputing it\n";
+      return false;
+    }
+    d.frequency = values;
+    d.skippedPairs = skipped;
+    return true;
+  }
+
+  void Write(const fs::path& file, const std::string& key, const Descriptor& d) const
+  {
+    if (!this->Enabled || !this->Writable)
+      return;
+    std::ostringstream body;
+    body << std::setprecision(17) << "skipped " << d.skippedPairs << "\n";
+    for (double v : d.frequency)
+      body << v << "\n";
+    const std::string head = std::string(kCacheMagic) + "\nkey " + key + "\n";
+    const fs::path path = this->PathOf(file, key);
+    const fs::path tmp = path.string() + ".partaware-tmp";
+    {
+      std::ofstream out(tmp);
+      out << head << body.str() << "checksum " << Hex(Fnv1a(head + body.str())) << "\n";
+      if (!out)
+      {
+        std::cerr << "partaware retrieve: warning: could not write " << path.string() << "\n";
+        return;
+      }
+    }
+    std::error_code ec;
+    fs::rename(tmp, path, ec);
+    if (ec)
+      fs::remove(tmp, ec);
+  }
+
+private:
+  fs::path Folder;
+  bool Enabled = true;
+  bool Writable = true;
+};
+
+bool IsMeshFile(const fs::path& p)
+{
+  static const std::set<std::string> extensions = { "off", "ply", "obj", "stl", "vtp", "vtk" };
+  return extensions.count(Extension(p.string())) > 0;
+}
+
+} // namespace
+
+int CommandRetrieve(int argc, char** argv)
+{
+  std::set<std::string> valued = { "database", "metric", "distance", "top", "samples", "bins",
+    "range", "seed" };
+  AddRayCastingOptions(valued);
+  Arguments args(argc, argv, 2, valued, { "help", "quiet", "no-cache" });
+  if (args.Has("help"))
+  {
+    std::cout << kRetrieveHelp << RayCastingOptionsHelp() << kRetrieveHelpEnd;
+    return 0;
+  }
+  if (args.Positional().size() != 1)
+    throw UsageError("retrieve takes exactly one QUERY mesh");
+  if (!args.Has("database"))
+    throw UsageError("--database DIR is required");
+  DescriptorSettings settings;
+  settings.metric = args.Get("metric", "part-aware");
+  if (settings.metric != "part-aware" && settings.metric != "geodesic" && settings.metric != "d2")
+    throw UsageError("--metric must be part-aware, geodesic or d2, not '" + settings.metric + "'");
+  HistogramMetric distance;
+  try
+  {
+    distance = HistogramMetricFromName(args.Get("distance", "emd"));
+  }
+  catch (const std::invalid_argument& e)
+  {
+    throw UsageError(e.what());
+  }
+  const int top = args.GetInt("top", 10, 0, 1000000000);
+  settings.samples = args.GetInt("samples", 512, 2, 100000);
+  settings.bins = args.GetInt("bins", 64, 1, 10000);
+  settings.range = args.GetDouble("range", 4.0, 0.01, 1000.0);
+  settings.seed = args.GetInt("seed", 1, 0, 2147483647);
+  ParseRayCastingOptions(args, settings.ray);
+  const bool quiet = args.Has("quiet");
+
+  const fs::path database = args.Get("database");
+  std::error_code ec;
+  if (!fs::is_directory(database, ec))
+    throw std::runtime_error("the database " + database.string() + " is not a folder");
+  std::vector<fs::path> files;
+  for (const auto& entry : fs::directory_iterator(database, ec))
+    if (entry.is_regular_file() && IsMeshFile(entry.path()))
+      files.push_back(entry.path());
+  if (ec)
+    throw std::runtime_error("cannot list " + database.string() + ": " + ec.message());
+  std::sort(files.begin(), files.end());
+  const fs::path queryPath = args.Positional()[0];
+  files.erase(std::remove_if(files.begin(), files.end(),
+                [&](const fs::path& f) {
+                  std::error_code e;
+                  return fs::equivalent(f, queryPath, e);
+                }),
+    files.end());
+  if (files.empty())
+    throw std::runtime_error("the database " + database.string() +
+      " holds no mesh (.off .ply .obj .stl .vtp .vtk) other than the query");
+
+  vtkSmartPointer<vtkPolyData> query = ReadMesh(queryPath.string());
+  const Descriptor q = ComputeDescriptor(query, settings, quiet, "query: ");
+  const double binWidth = settings.range / settings.bins;
+
+  DescriptorCache cache(database, !args.Has("no-cache"));
+  struct Match
+  {
+    double distance;
+    std::string name;
+  };
+  std::vector<Match> matches;
+  int skipped = 0, cached = 0;
+  for (size_t i = 0; i < files.size(); ++i)
+  {
+    const fs::path& file = files[i];
+    const std::string name = file.filename().string();
+    if (!quiet)
+      std::cerr << "partaware: database " << i + 1 << "/" << files.size() << " " << name << "\n";
+    Descriptor d;
+    try
+    {
+      const std::string key = DescriptorCache::FileKey(file, settings);
+      if (cache.Read(file, key, settings.bins, d))
+        ++cached;
+      else
+      {
+        d = ComputeDescriptor(ReadMesh(file.string()), settings, true, name + ": ");
+        cache.Write(file, key, d);
+      }
+    }
+    catch (const std::exception& e)
+    {
+      std::cerr << "partaware retrieve: warning: skipping " << name << ": " << e.what() << "\n";
+      ++skipped;
+      continue;
+    }
+    matches.push_back({ CompareHistograms(q.frequency, d.frequency, distance, binWidth), name });
+  }
+  if (matches.empty())
+    throw std::runtime_error("no mesh of the database could be measured");
+  std::stable_sort(matches.begin(), matches.end(),
+    [](const Match& a, const Match& b) { return a.distance < b.distance; });
+
+  std::cout << "query: " << queryPath.string() << " (" << query->GetNumberOfCells() << " faces)\n"
+            << "descriptor: " << settings.metric << ", " << settings.samples << " samples, "
+            << settings.bins << " bins on [0, " << settings.range << "] means, seed "
+            << settings.seed << "\n"
+            << "distance: " << HistogramMetricName(distance) << "\n";
+  if (q.skippedPairs > 0)
+    std::cout << "query pairs skipped (different components): " << q.skippedPairs << "\n";
+  std::cout << "rank  distance    mesh\n";
+  const size_t shown = top == 0 ? matches.size() : std::min<size_t>(top, matches.size());
+  for (size_t r = 0; r < shown; ++r)
+    std::cout << std::setw(4) << r + 1 << "  " << std::fixed << std::setprecision(6)
+              << matches[r].distance << "  " << matches[r].name << "\n";
+  std::cout << "ranked: " << matches.size() << "\nskipped: " << skipped
+            << "\nfrom cache: " << cached << "\n";
+  return 0;
+}
+
+} // namespace tool
+} // namespace partaware
