@@ -57,12 +57,14 @@ Options:
                                     are ray-cast first)
                         geodesic    dual-graph geodesic distance (alpha 1)
                         d2          Euclidean distance of face centroids (Osada's D2)
-  --distance D        histogram distance (default emd):
+  --distance D        histogram distance (default l1):
+                        l1          sum of |p - q| (within [0, 2]); the default: it ranked
+                                    best on the PSB subset (Testing/Benchmark/
+                                    RESULTS-retrieval.md)
                         emd         earth mover's distance, the L1 distance of the cumulative
                                     histograms times the bin width (in means, within [0, R]);
                                     a small shift of mass costs little, so it is the most
-                                    robust to remeshing and sampling noise
-                        l1          sum of |p - q| (within [0, 2])
+                                    robust to remeshing and sampling noise, but it ranked worse
                         chi2        1/2 sum of (p - q)^2 / (p + q) (within [0, 1])
   --top N             print the N best matches (default 10; 0 = all)
   --samples S         sampled faces (default 512, range 2..100000)
@@ -331,7 +333,7 @@ int CommandRetrieve(int argc, char** argv)
   HistogramMetric distance;
   try
   {
-    distance = HistogramMetricFromName(args.Get("distance", "emd"));
+    distance = HistogramMetricFromName(args.Get("distance", "l1"));
   }
   catch (const std::invalid_argument& e)
   {

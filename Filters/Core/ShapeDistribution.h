@@ -91,9 +91,14 @@ ShapeDistribution ComputeD2ShapeDistribution(const FaceGeometry& geometry,
 ///   in [0, R];
 /// - L1: sum_k |p_k - q_k|, in [0, 2];
 /// - ChiSquare: 1/2 sum_k (p_k - q_k)^2 / (p_k + q_k) over bins where p_k + q_k > 0, in [0, 1].
-/// EMD is the default for retrieval: a small change of scale or sampling moves mass into a
-/// neighbouring bin, which costs L1 and chi-square as much as moving it across the histogram,
-/// while EMD charges the distance moved, so it degrades gracefully with the bin size.
+/// Which to use: a small change of scale or sampling moves mass into a neighbouring bin, which
+/// costs L1 and chi-square as much as moving it across the histogram, while EMD charges the
+/// distance moved, so EMD is the most stable under remeshing (the invariance tests use it). For
+/// ranking, though, L1 did better on the PSB subset (leave-one-out MAP, seed 1: part-aware
+/// 0.472 against 0.457 with EMD, geodesic 0.431 against 0.351, D2 0.512 against 0.415; see
+/// Testing/Benchmark/RESULTS-retrieval.md): EMD compares mean-normalised CDFs, which differ
+/// little between shapes, whereas L1 sees the peaks of the histograms. `partaware retrieve`
+/// therefore defaults to L1.
 enum class HistogramMetric
 {
   EMD,

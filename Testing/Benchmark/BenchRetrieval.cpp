@@ -6,8 +6,11 @@
 // nearest-neighbour accuracy, first tier and mean average precision per descriptor and
 // histogram distance, per-category first tier, and the costs.
 //
-//   BenchRetrieval PSB_DIR [--samples S] [--bins B] [--range R] [--seed N] [--threads N]
+//   BenchRetrieval PSB_DIR [--samples S] [--bins B] [--range R] [--seeds N,M,...] [--threads N]
 //                  [--models 1,2,...]
+//
+// With several seeds the tables are printed for the first; the others give a table of the
+// overall scores per seed (the sampling noise of the scores; the ray casting is shared).
 //
 // The descriptors are computed as vtkPartAwareShapeDistribution / `partaware retrieve` compute
 // them (same core functions, same defaults: reference points and VSIs with their defaults, VSI
@@ -23,6 +26,7 @@
 #include "VsiWeights.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -102,6 +106,7 @@ int main(int argc, char* argv[])
   const std::string psb = argv[1];
   ShapeDistributionParameters params;
   std::vector<int> models;
+  std::vector<std::uint64_t> seeds;
   for (int i = 2; i + 1 < argc; i += 2)
   {
     const std::string a = argv[i], v = argv[i + 1];
@@ -111,8 +116,13 @@ int main(int argc, char* argv[])
       params.numberOfBins = std::stoi(v);
     else if (a == "--range")
       params.range = std::stod(v);
-    else if (a == "--seed")
-      params.seed = std::stoull(v);
+    else if (a == "--seeds")
+    {
+      std::stringstream ss(v);
+      std::string item;
+      while (std::getline(ss, item, ','))
+        seeds.push_back(std::stoull(item));
+    }
     else if (a == "--threads")
       params.numberOfThreads = std::stoi(v);
     else if (a == "--models")
@@ -140,10 +150,15 @@ int main(int argc, char* argv[])
         models.push_back(std::stoi(e.path().stem().string()));
     std::sort(models.begin(), models.end());
   }
+  if (seeds.empty())
+    seeds.push_back(1);
+  params.seed = seeds[0];
+  const int nseeds = static_cast<int>(seeds.size());
   const double start = Now();
   const int n = static_cast<int>(models.size());
   std::vector<int> cls(n);
-  std::vector<std::vector<double>> hist[3];
+  // hist[seed][descriptor][model]
+  std::vector<std::array<std::vector<std::vector<double>>, 3>> hist(nseeds);
   double seconds[3] = { 0, 0, 0 }, metricSeconds = 0;
   long long pairs[3] = { 0, 0, 0 }, beyond[3] = { 0, 0, 0 }, skipped[3] = { 0, 0, 0 };
   long long faces = 0;
@@ -168,28 +183,29 @@ int main(int argc, char* argv[])
       terms.vsi = NormalizeWeights(VsiWeights(vsi.reaches, graph, vp));
     }
     metricSeconds += Now() - t0;
-    ShapeDistribution d[3];
-    t0 = Now();
+    const ShortestPaths partAware(graph, BlendEdgeWeights(terms, MetricWeights::Preset("retrieval")));
+    const ShortestPaths geodesic(graph, BlendEdgeWeights(terms, MetricWeights::Preset("geodesic")));
+    for (int si = 0; si < nseeds; ++si)
     {
-      const ShortestPaths partAware(graph, BlendEdgeWeights(terms, MetricWeights::Preset("retrieval")));
-      d[0] = ComputeShapeDistribution(geometry, partAware, params);
-    }
-    seconds[0] += Now() - t0;
-    t0 = Now();
-    {
-      const ShortestPaths geodesic(graph, BlendEdgeWeights(terms, MetricWeights::Preset("geodesic")));
-      d[1] = ComputeShapeDistribution(geometry, geodesic, params);
-    }
-    seconds[1] += Now() - t0;
-    t0 = Now();
-    d[2] = ComputeD2ShapeDistribution(geometry, params);
-    seconds[2] += Now() - t0;
-    for (int k = 0; k < 3; ++k)
-    {
-      hist[k].push_back(d[k].frequency);
-      pairs[k] += d[k].numberOfPairs;
-      beyond[k] += d[k].numberOfPairsBeyondRange;
-      skipped[k] += d[k].numberOfSkippedPairs;
+      ShapeDistributionParameters p = params;
+      p.seed = seeds[si];
+      ShapeDistribution d[3];
+      t0 = Now();
+      d[0] = ComputeShapeDistribution(geometry, partAware, p);
+      seconds[0] += Now() - t0;
+      t0 = Now();
+      d[1] = ComputeShapeDistribution(geometry, geodesic, p);
+      seconds[1] += Now() - t0;
+      t0 = Now();
+      d[2] = ComputeD2ShapeDistribution(geometry, p);
+      seconds[2] += Now() - t0;
+      for (int k = 0; k < 3; ++k)
+      {
+        hist[si][k].push_back(d[k].frequency);
+        pairs[k] += d[k].numberOfPairs;
+        beyond[k] += d[k].numberOfPairsBeyondRange;
+        skipped[k] += d[k].numberOfSkippedPairs;
+      }
     }
     std::fprintf(stderr, "model %3d (%s, %d faces): done, %.0f s so far\n", models[m],
       kCategories[cls[m]], mesh.NumberOfFaces(), Now() - start);
@@ -199,61 +215,107 @@ int main(int argc, char* argv[])
   std::printf("Leave-one-out retrieval over %d meshes (%zu categories as classes), %d samples, "
               "%d bins on [0, %g] means, seed %llu.\n\n",
     n, std::set<int>(cls.begin(), cls.end()).size(), params.numberOfSamples, params.numberOfBins,
-    params.range, static_cast<unsigned long long>(params.seed));
+    params.range, static_cast<unsigned long long>(seeds[0]));
   std::printf("NN: the nearest other mesh is in the query's class; first tier: the fraction of\n"
               "the query's class found among the first |class| - 1 results; MAP: mean average\n"
-              "precision over the ranking of all other meshes.\n\n");
-  std::printf("| descriptor | histogram distance | NN | first tier | MAP |\n|---|---|---|---|---|\n");
-  const HistogramMetric metrics[] = { HistogramMetric::EMD, HistogramMetric::L1,
+              "precision over the ranking of all other meshes. Articulated: the categories whose\n"
+              "members differ by bending (Human, Ant, Octopus, Teddy, Hand, Plier, Fish, Bird,\n"
+              "Armadillo, FourLeg); rigid: the others (Cup, Glasses, Airplane, Chair, Table,\n"
+              "Bust, Mech, Bearing, Vase).\n\n");
+  const HistogramMetric metrics[] = { HistogramMetric::L1, HistogramMetric::EMD,
     HistogramMetric::ChiSquare };
-  std::map<std::pair<int, int>, std::vector<Scores>> perQuery;
+  const std::set<int> articulated = { 0, 4, 6, 8, 9, 10, 11, 12, 14, 19 };
+  // perQuery[seed][(descriptor, metric)][query]
+  std::vector<std::map<std::pair<int, int>, std::vector<Scores>>> perQuery(nseeds);
+  for (int si = 0; si < nseeds; ++si)
+    for (HistogramMetric metric : metrics)
+      for (int k = 0; k < 3; ++k)
+        for (int q = 0; q < n; ++q)
+          perQuery[si][{ k, static_cast<int>(metric) }].push_back(
+            Score(q, hist[si][k], cls, metric, binWidth));
+  auto mean = [&](const std::vector<Scores>& all, int group) {
+    Scores m;
+    int count = 0;
+    for (int q = 0; q < n; ++q)
+    {
+      const bool isArticulated = articulated.count(cls[q]) > 0;
+      if (group == 1 && !isArticulated)
+        continue;
+      if (group == 2 && isArticulated)
+        continue;
+      m.nn += all[q].nn;
+      m.firstTier += all[q].firstTier;
+      m.map += all[q].map;
+      ++count;
+    }
+    m.nn /= count;
+    m.firstTier /= count;
+    m.map /= count;
+    return m;
+  };
+  std::printf("| descriptor | histogram distance | NN | first tier | MAP | MAP articulated | MAP "
+              "rigid |\n|---|---|---|---|---|---|---|\n");
   for (HistogramMetric metric : metrics)
     for (int k = 0; k < 3; ++k)
     {
-      Scores mean;
-      auto& all = perQuery[{ k, static_cast<int>(metric) }];
-      for (int q = 0; q < n; ++q)
-      {
-        const Scores s = Score(q, hist[k], cls, metric, binWidth);
-        all.push_back(s);
-        mean.nn += s.nn / n;
-        mean.firstTier += s.firstTier / n;
-        mean.map += s.map / n;
-      }
-      std::printf("| %s | %s | %.3f | %.3f | %.3f |\n", kDescriptors[k],
-        HistogramMetricName(metric).c_str(), mean.nn, mean.firstTier, mean.map);
+      const auto& all = perQuery[0][{ k, static_cast<int>(metric) }];
+      const Scores m = mean(all, 0), a = mean(all, 1), r = mean(all, 2);
+      std::printf("| %s | %s | %.3f | %.3f | %.3f | %.3f | %.3f |\n", kDescriptors[k],
+        HistogramMetricName(metric).c_str(), m.nn, m.firstTier, m.map, a.map, r.map);
     }
   std::printf("\nChance level (random ranking, 4 meshes a class, 75 ranked): NN 0.04, first "
               "tier 0.04, MAP 0.090 (simulated).\n");
+  if (nseeds > 1)
+  {
+    std::printf("\n### The same with other sampling seeds (MAP; ray casting shared)\n\n| seed |");
+    for (HistogramMetric metric : metrics)
+      for (int k = 0; k < 3; ++k)
+        std::printf(" %s %s |", kDescriptors[k], HistogramMetricName(metric).c_str());
+    std::printf("\n|---|");
+    for (int c = 0; c < 9; ++c)
+      std::printf("---|");
+    std::printf("\n");
+    for (int si = 0; si < nseeds; ++si)
+    {
+      std::printf("| %llu |", static_cast<unsigned long long>(seeds[si]));
+      for (HistogramMetric metric : metrics)
+        for (int k = 0; k < 3; ++k)
+          std::printf(" %.3f |", mean(perQuery[si][{ k, static_cast<int>(metric) }], 0).map);
+      std::printf("\n");
+    }
+  }
 
-  std::printf("\n### First tier per category (EMD)\n\n| category | part-aware | geodesic | D2 |\n"
-              "|---|---|---|---|\n");
   std::vector<int> classes(cls.begin(), cls.end());
   std::sort(classes.begin(), classes.end());
   classes.erase(std::unique(classes.begin(), classes.end()), classes.end());
+  std::printf("\n### First tier per category (seed %llu)\n\n| category | part-aware l1 | "
+              "geodesic l1 | D2 l1 | part-aware emd | geodesic emd | D2 emd |\n"
+              "|---|---|---|---|---|---|---|\n",
+    static_cast<unsigned long long>(seeds[0]));
   for (int c : classes)
   {
-    std::printf("| %s |", kCategories[c]);
-    for (int k = 0; k < 3; ++k)
-    {
-      const auto& all = perQuery[{ k, static_cast<int>(HistogramMetric::EMD) }];
-      double sum = 0;
-      int count = 0;
-      for (int q = 0; q < n; ++q)
-        if (cls[q] == c)
-        {
-          sum += all[q].firstTier;
-          ++count;
-        }
-      std::printf(" %.2f |", sum / count);
-    }
+    std::printf("| %s%s |", kCategories[c], articulated.count(c) ? " (art.)" : "");
+    for (HistogramMetric metric : { HistogramMetric::L1, HistogramMetric::EMD })
+      for (int k = 0; k < 3; ++k)
+      {
+        const auto& all = perQuery[0][{ k, static_cast<int>(metric) }];
+        double sum = 0;
+        int count = 0;
+        for (int q = 0; q < n; ++q)
+          if (cls[q] == c)
+          {
+            sum += all[q].firstTier;
+            ++count;
+          }
+        std::printf(" %.2f |", sum / count);
+      }
     std::printf("\n");
   }
 
-  std::printf("\n### Costs and histogram range\n\n| descriptor | s/mesh | pairs beyond R | "
+  std::printf("\n### Costs and histogram range\n\n| descriptor | s/mesh per seed | pairs beyond R | "
               "pairs skipped (components) |\n|---|---|---|---|\n");
   for (int k = 0; k < 3; ++k)
-    std::printf("| %s | %.2f%s | %.3f%% | %.3f%% |\n", kDescriptors[k], seconds[k] / n,
+    std::printf("| %s | %.2f%s | %.3f%% | %.3f%% |\n", kDescriptors[k], seconds[k] / n / nseeds,
       k == 0 ? " (+ ray casting)" : "", 100.0 * beyond[k] / pairs[k],
       100.0 * skipped[k] / (pairs[k] + skipped[k]));
   std::printf("\nReference points + VSIs (part-aware only): %.2f s/mesh. %lld faces in all. "

@@ -61,7 +61,7 @@ if [ "$what" = retrieval ] || [ "$what" = all ]; then
     echo "BenchRetrieval (2 threads): the descriptors of vtkPartAwareShapeDistribution /"
     echo "\`partaware retrieve\` with their defaults, leave-one-out over the 19 categories."
     echo
-    "$build/bin/BenchRetrieval" "$psb" --threads 2
+    "$build/bin/BenchRetrieval" "$psb" --threads 2 --seeds 1,2
     echo
     echo "Wall time of the whole run: $(( $(date +%s) - start )) s; load average after: $(cut -d' ' -f1-3 /proc/loadavg)."
   } > "$out" 2>/dev/null

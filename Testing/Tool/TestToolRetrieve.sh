@@ -75,7 +75,8 @@ for m in d2 geodesic part-aware; do
 done
 t 0 "from cache: 3" "second run reads the cache" -- "$tool" retrieve "$q" --database "$db" --metric d2 --quiet
 cp "$tmp/out" "$tmp/cached.out"
-t 0 "skipped: 0" "distance l1" -- "$tool" retrieve "$q" --database "$db" --metric d2 --distance l1 --top 1 --quiet
+t 0 "distance: l1" "l1 is the default distance" -- "$tool" retrieve "$q" --database "$db" --metric d2 --quiet
+t 0 "skipped: 0" "distance emd" -- "$tool" retrieve "$q" --database "$db" --metric d2 --distance emd --top 1 --quiet
 [ "$(grep -c '^ *[0-9]  ' "$tmp/out")" -eq 1 ]
 ok $? "--top 1 prints one match"
 
