@@ -73,7 +73,7 @@ Options:
   --seed N            sampling seed (default 1, range 0..2147483647)
   --no-cache          neither read nor write the descriptor cache
   --quiet             no progress lines
-Ray casting and VSIs (part-aware only):
+Threads (all metrics), ray casting and VSIs (part-aware only):
 )";
 
 const char* kRetrieveHelpEnd = R"(

@@ -24,15 +24,17 @@ struct ShapeDistributionParameters
 {
   /// S, the number of faces sampled (area-weighted, with replacement), in [2, 100000]. The
   /// histogram counts the S(S-1)/2 pairs of samples; graph metrics run one Dijkstra per sample.
-  /// 512 keeps the histogram's sampling noise (L1 between two seeds) near 0.1 with 64 bins while
-  /// the graph metrics cost 512 Dijkstra runs per mesh (about 2 s for 20K faces on one core).
+  /// With 512 samples and 64 bins two seeds differ by L1 0.02-0.07 (geodesic and D2 on the T
+  /// and the snake; the snake is 0.44-0.48 from the T), while the graph metrics
+  /// cost 512 Dijkstra runs per mesh (2.7 s per PSB mesh of 20K faces on average, 2 threads
+  /// under load; RESULTS-retrieval.md).
   int numberOfSamples = 512;
   /// B, the number of bins, in [1, 10000].
   int numberOfBins = 64;
   /// R: the histogram covers [0, R] in units of the mean pair distance (the scale
   /// normalisation); pairs beyond R go to the last bin. In (0, 1000]. Default 4: a bin is 1/16
-  /// of the mean; on the PSB subset fewer than 1% of the pairs lie beyond 4 means under each of
-  /// the three metrics.
+  /// of the mean; on the PSB subset at most 0.01% of the pairs lie beyond 4 means (part-aware
+  /// 0.001%, geodesic 0.005%, D2 0%).
   double range = 4.0;
   /// Seed of the std::mt19937_64 that draws the samples. The samples depend on the seed and the
   /// geometry only (not on the face order, nor on the thread count).
@@ -94,11 +96,12 @@ ShapeDistribution ComputeD2ShapeDistribution(const FaceGeometry& geometry,
 /// Which to use: a small change of scale or sampling moves mass into a neighbouring bin, which
 /// costs L1 and chi-square as much as moving it across the histogram, while EMD charges the
 /// distance moved, so EMD is the most stable under remeshing (the invariance tests use it). For
-/// ranking, though, L1 did better on the PSB subset (leave-one-out MAP, seed 1: part-aware
-/// 0.472 against 0.457 with EMD, geodesic 0.431 against 0.351, D2 0.512 against 0.415; see
-/// Testing/Benchmark/RESULTS-retrieval.md): EMD compares mean-normalised CDFs, which differ
-/// little between shapes, whereas L1 sees the peaks of the histograms. `partaware retrieve`
-/// therefore defaults to L1.
+/// ranking, though, L1 did better on the PSB subset (leave-one-out MAP, L1 against EMD, seed 1:
+/// part-aware 0.472 / 0.457, geodesic 0.431 / 0.351, D2 0.512 / 0.415; seed 2: 0.488 / 0.462,
+/// 0.386 / 0.338, 0.449 / 0.366; Testing/Benchmark/RESULTS-retrieval.md): EMD compares
+/// mean-normalised CDFs, which differ little between shapes, whereas L1 sees the peaks of the
+/// histograms. `partaware retrieve` therefore defaults to L1 (chosen on the data it is scored
+/// on: there is no held-out set).
 enum class HistogramMetric
 {
   EMD,
