@@ -71,9 +71,9 @@ public:
   ///@{
   /**
    * S, the number of sampled faces (S(S-1)/2 pairs; one Dijkstra each for the graph metrics).
-   * Range [2, 100000]; default 512.
+   * Range [2, 10000] (the pairs are kept in memory: 4 S^2 bytes); default 512.
    */
-  vtkSetClampMacro(NumberOfSamples, int, 2, 100000);
+  vtkSetClampMacro(NumberOfSamples, int, 2, 10000);
   vtkGetMacro(NumberOfSamples, int);
   ///@}
 

@@ -67,7 +67,7 @@ Options:
                                     robust to remeshing and sampling noise, but it ranked worse
                         chi2        1/2 sum of (p - q)^2 / (p + q) (within [0, 1])
   --top N             print the N best matches (default 10; 0 = all)
-  --samples S         sampled faces (default 512, range 2..100000)
+  --samples S         sampled faces (default 512, range 2..10000)
   --bins B            histogram bins (default 64, range 1..10000)
   --range R           histogram end in means (default 4, range 0.01..1000)
   --seed N            sampling seed (default 1, range 0..2147483647)
@@ -340,7 +340,7 @@ int CommandRetrieve(int argc, char** argv)
     throw UsageError(e.what());
   }
   const int top = args.GetInt("top", 10, 0, 1000000000);
-  settings.samples = args.GetInt("samples", 512, 2, 100000);
+  settings.samples = args.GetInt("samples", 512, 2, 10000);
   settings.bins = args.GetInt("bins", 64, 1, 10000);
   settings.range = args.GetDouble("range", 4.0, 0.01, 1000.0);
   settings.seed = args.GetInt("seed", 1, 0, 2147483647);

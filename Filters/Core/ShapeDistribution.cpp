@@ -16,8 +16,8 @@ namespace partaware
 std::string ShapeDistributionParameters::Validate() const
 {
   std::ostringstream msg;
-  if (this->numberOfSamples < 2 || this->numberOfSamples > 100000)
-    msg << "the number of samples must lie in [2, 100000], not " << this->numberOfSamples;
+  if (this->numberOfSamples < 2 || this->numberOfSamples > 10000)
+    msg << "the number of samples must lie in [2, 10000], not " << this->numberOfSamples;
   else if (this->numberOfBins < 1 || this->numberOfBins > 10000)
     msg << "the number of bins must lie in [1, 10000], not " << this->numberOfBins;
   else if (!(this->range > 0.0 && this->range <= 1000.0))
@@ -75,21 +75,29 @@ std::vector<int> SampleFacesByArea(const FaceGeometry& geometry, int count, std:
 namespace
 {
 
-/// Normalises the counted pair distances by their mean and bins them.
-ShapeDistribution MakeHistogram(std::vector<int> samples, const std::vector<double>& pairs,
-  long long skipped, const ShapeDistributionParameters& params)
+/// rows[i] holds the distances from sample i to samples i+1 .. S-1. Leaves out (and counts) the
+/// infinite ones, normalises the others by their mean and bins them.
+ShapeDistribution MakeHistogram(std::vector<int> samples,
+  const std::vector<std::vector<double>>& rows, const ShapeDistributionParameters& params)
 {
   ShapeDistribution out;
   out.samples = std::move(samples);
-  out.numberOfSkippedPairs = skipped;
-  out.numberOfPairs = static_cast<long long>(pairs.size());
-  if (pairs.empty())
+  double sum = 0.0;
+  for (const auto& row : rows)
+    for (double d : row)
+    {
+      if (std::isfinite(d))
+      {
+        sum += d;
+        ++out.numberOfPairs;
+      }
+      else
+        ++out.numberOfSkippedPairs;
+    }
+  if (out.numberOfPairs == 0)
     throw std::invalid_argument(
       "no pair of sampled faces lies in one connected component: the shape distribution is empty");
-  double sum = 0.0;
-  for (double d : pairs)
-    sum += d;
-  out.meanDistance = sum / static_cast<double>(pairs.size());
+  out.meanDistance = sum / static_cast<double>(out.numberOfPairs);
   if (!(out.meanDistance > 0.0) || !std::isfinite(out.meanDistance))
     throw std::invalid_argument(
       "the mean distance between the sampled faces is 0 or not finite: cannot normalise the "
@@ -97,23 +105,26 @@ ShapeDistribution MakeHistogram(std::vector<int> samples, const std::vector<doub
   const int bins = params.numberOfBins;
   const double scale = bins / (params.range * out.meanDistance);
   std::vector<long long> counts(bins, 0);
-  for (double d : pairs)
-  {
-    const double x = d * scale;
-    int k = static_cast<int>(x);
-    if (x >= bins)
+  for (const auto& row : rows)
+    for (double d : row)
     {
-      k = bins - 1;
-      if (d > params.range * out.meanDistance)
-        ++out.numberOfPairsBeyondRange;
+      if (!std::isfinite(d))
+        continue;
+      const double x = d * scale;
+      int k = static_cast<int>(x);
+      if (x >= bins)
+      {
+        k = bins - 1;
+        if (d > params.range * out.meanDistance)
+          ++out.numberOfPairsBeyondRange;
+      }
+      ++counts[std::max(0, k)];
     }
-    ++counts[std::max(0, k)];
-  }
   out.frequency.resize(bins);
   out.binCenters.resize(bins);
   for (int k = 0; k < bins; ++k)
   {
-    out.frequency[k] = static_cast<double>(counts[k]) / static_cast<double>(pairs.size());
+    out.frequency[k] = static_cast<double>(counts[k]) / static_cast<double>(out.numberOfPairs);
     out.binCenters[k] = (k + 0.5) * params.range / bins;
   }
   return out;
@@ -156,18 +167,7 @@ ShapeDistribution ComputeShapeDistribution(const FaceGeometry& geometry, const S
     }
     ReportProgress(progress, 0.95 * end / s);
   }
-  std::vector<double> pairs;
-  pairs.reserve(static_cast<size_t>(s) * (s - 1) / 2);
-  long long skipped = 0;
-  for (const auto& row : rows)
-    for (double d : row)
-    {
-      if (std::isfinite(d))
-        pairs.push_back(d);
-      else
-        ++skipped;
-    }
-  ShapeDistribution out = MakeHistogram(std::move(samples), pairs, skipped, params);
+  ShapeDistribution out = MakeHistogram(std::move(samples), rows, params);
   ReportProgress(progress, 1.0);
   return out;
 }
@@ -179,13 +179,15 @@ ShapeDistribution ComputeD2ShapeDistribution(const FaceGeometry& geometry,
   std::vector<int> samples = SampleFacesByArea(geometry, params.numberOfSamples, params.seed);
   ReportProgress(progress, 0.0);
   const int s = static_cast<int>(samples.size());
-  std::vector<double> pairs;
-  pairs.reserve(static_cast<size_t>(s) * (s - 1) / 2);
+  std::vector<std::vector<double>> rows(s);
   for (int i = 0; i < s; ++i)
+  {
+    rows[i].reserve(s - i - 1);
     for (int j = i + 1; j < s; ++j)
-      pairs.push_back(
+      rows[i].push_back(
         (geometry.centroids.row(samples[i]) - geometry.centroids.row(samples[j])).norm());
-  ShapeDistribution out = MakeHistogram(std::move(samples), pairs, 0, params);
+  }
+  ShapeDistribution out = MakeHistogram(std::move(samples), rows, params);
   ReportProgress(progress, 1.0);
   return out;
 }

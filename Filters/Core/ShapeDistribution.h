@@ -22,11 +22,12 @@ namespace partaware
 /// Parameters of ComputeShapeDistribution() / ComputeD2ShapeDistribution().
 struct ShapeDistributionParameters
 {
-  /// S, the number of faces sampled (area-weighted, with replacement), in [2, 100000]. The
-  /// histogram counts the S(S-1)/2 pairs of samples; graph metrics run one Dijkstra per sample.
+  /// S, the number of faces sampled (area-weighted, with replacement), in [2, 10000]. The
+  /// histogram counts the S(S-1)/2 pairs of samples (they are kept in memory: 4 S^2 bytes, 400 MB
+  /// at the maximum); graph metrics run one Dijkstra per sample.
   /// With 512 samples and 64 bins two seeds differ by L1 0.02-0.07 (geodesic and D2 on the T
   /// and the snake; the snake is 0.44-0.48 from the T), while the graph metrics
-  /// cost 512 Dijkstra runs per mesh (2.7 s per PSB mesh of 20K faces on average, 2 threads
+  /// cost 512 Dijkstra runs per mesh (2.1 s per PSB mesh of 20K faces on average, 2 threads
   /// under load; RESULTS-retrieval.md).
   int numberOfSamples = 512;
   /// B, the number of bins, in [1, 10000].

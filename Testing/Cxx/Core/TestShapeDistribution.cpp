@@ -312,7 +312,7 @@ TEST(ShapeDistribution, BadParametersAndInputAreErrors)
     EXPECT_THROW(ComputeD2ShapeDistribution(g, p), std::invalid_argument);
   };
   bad([](ShapeDistributionParameters& p) { p.numberOfSamples = 1; });
-  bad([](ShapeDistributionParameters& p) { p.numberOfSamples = 100001; });
+  bad([](ShapeDistributionParameters& p) { p.numberOfSamples = 10001; });
   bad([](ShapeDistributionParameters& p) { p.numberOfBins = 0; });
   bad([](ShapeDistributionParameters& p) { p.range = 0.0; });
   bad([](ShapeDistributionParameters& p) { p.range = NAN; });
