@@ -8,6 +8,7 @@ set(classes
   vtkPartAwareSegmentation
   vtkPartAwareSampling
   vtkPartAwareSampleTessellation
+  vtkPartAwareShapeDistribution
 )
 set(private_sources
   PartAwareMeshAdapter.cxx

@@ -7,7 +7,8 @@ add_library(partaware_tool_support STATIC
   PartAwareCommands.cxx
   PartAwareCommandsRender.cxx
   PartAwareCommandsSegment.cxx
-  PartAwareCommandsSample.cxx)
+  PartAwareCommandsSample.cxx
+  PartAwareCommandsRetrieve.cxx)
 target_include_directories(partaware_tool_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(partaware_tool_support PRIVATE PARTAWARE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(partaware_tool_support PUBLIC

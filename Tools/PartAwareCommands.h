@@ -71,6 +71,7 @@ int CommandSegment(int argc, char** argv);
 int CommandEvaluate(int argc, char** argv);
 int CommandRender(int argc, char** argv);
 int CommandSample(int argc, char** argv);
+int CommandRetrieve(int argc, char** argv);
 
 } // namespace tool
 } // namespace partaware

@@ -40,6 +40,7 @@ set(PARTAWARE_CORE_SOURCES
   FarthestPointSampling.cpp
   SampleTessellation.cpp
   SamplingEvaluation.cpp
+  ShapeDistribution.cpp
 )
 set(PARTAWARE_CORE_HEADERS
   SegmentationEvaluation.h
@@ -61,6 +62,7 @@ set(PARTAWARE_CORE_HEADERS
   FarthestPointSampling.h
   SampleTessellation.h
   SamplingEvaluation.h
+  ShapeDistribution.h
 )
 
 include(GNUInstallDirs)

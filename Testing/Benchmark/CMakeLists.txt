@@ -25,3 +25,6 @@ endif()
 # Part-aware against geodesic max-min sampling near part boundaries (helper "sampling").
 add_executable(BenchSampling BenchSampling.cpp)
 target_link_libraries(BenchSampling PRIVATE partaware_core)
+# Shape retrieval by shape distributions on the PSB subset (helper "retrieval"; paper §5.4).
+add_executable(BenchRetrieval BenchRetrieval.cpp)
+target_link_libraries(BenchRetrieval PRIVATE partaware_core)

@@ -30,3 +30,4 @@ add_test(NAME Examples.PaperFigures
   COMMAND ${PARTAWARE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/CheckPaperFigures.py
     $<TARGET_FILE:PaperFigures> ${PARTAWARE_DATA_DIR} ${PARTAWARE_PSB_DIR})
 set_tests_properties(Examples.PaperFigures PROPERTIES TIMEOUT 900)
+partaware_add_python_test(TestPythonShapeDistribution)

@@ -1,0 +1,325 @@
+// Shape retrieval on the Princeton Segmentation Benchmark subset (paper §5.4): the shape
+// distribution of every mesh under the part-aware metric (retrieval weights 0.02, 0, 0.98),
+// the dual-graph geodesic metric and Euclidean D2, then leave-one-out retrieval with the
+// benchmark's categories as classes (model ids 1-20 class 0, 21-40 class 1, ...): each mesh is
+// the query once, the other 75 are ranked by histogram distance. Prints markdown tables of
+// nearest-neighbour accuracy, first tier and mean average precision per descriptor and
+// histogram distance, per-category first tier, and the costs.
+//
+//   BenchRetrieval PSB_DIR [--samples S] [--bins B] [--range R] [--seeds N,M,...] [--threads N]
+//                  [--models 1,2,...]
+//
+// With several seeds the tables are printed for the first; the others give a table of the
+// overall scores per seed (the sampling noise of the scores; the ray casting is shared).
+//
+// The descriptors are computed as vtkPartAwareShapeDistribution / `partaware retrieve` compute
+// them (same core functions, same defaults: reference points and VSIs with their defaults, VSI
+// weighting "global").
+#include "DualGraph.h"
+#include "OffIO.h"
+#include "PartAwareMetric.h"
+#include "RayCaster.h"
+#include "ReferencePoints.h"
+#include "ShapeDistribution.h"
+#include "ShortestPaths.h"
+#include "VolumetricShapeImage.h"
+#include "VsiWeights.h"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <numeric>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+using namespace partaware;
+
+namespace
+{
+const char* kCategories[] = { "Human", "Cup", "Glasses", "Airplane", "Ant", "Chair", "Octopus",
+  "Table", "Teddy", "Hand", "Plier", "Fish", "Bird", "(none)", "Armadillo", "Bust", "Mech",
+  "Bearing", "Vase", "FourLeg" };
+const char* kDescriptors[] = { "part-aware", "geodesic", "D2" };
+
+double Now()
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+struct Scores
+{
+  double nn = 0, firstTier = 0, map = 0;
+};
+
+/// Leave-one-out scores of one query against the others: ranked by distance (ties by index).
+Scores Score(int query, const std::vector<std::vector<double>>& hist, const std::vector<int>& cls,
+  HistogramMetric metric, double binWidth)
+{
+  const int n = static_cast<int>(hist.size());
+  std::vector<std::pair<double, int>> ranked;
+  for (int j = 0; j < n; ++j)
+    if (j != query)
+      ranked.push_back({ CompareHistograms(hist[query], hist[j], metric, binWidth), j });
+  std::sort(ranked.begin(), ranked.end());
+  int relevant = 0;
+  for (int j = 0; j < n; ++j)
+    relevant += (j != query && cls[j] == cls[query]) ? 1 : 0;
+  Scores s;
+  if (relevant == 0)
+    return s;
+  s.nn = cls[ranked[0].second] == cls[query] ? 1.0 : 0.0;
+  int hits = 0;
+  double precisionSum = 0.0;
+  for (size_t r = 0; r < ranked.size(); ++r)
+  {
+    if (cls[ranked[r].second] == cls[query])
+    {
+      ++hits;
+      precisionSum += static_cast<double>(hits) / (r + 1);
+      if (static_cast<int>(r) < relevant)
+        s.firstTier += 1.0;
+    }
+  }
+  s.firstTier /= relevant;
+  s.map = precisionSum / relevant;
+  return s;
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  if (argc < 2)
+  {
+    std::fprintf(stderr,
+      "usage: %s PSB_DIR [--samples S] [--bins B] [--range R] [--seed N] [--threads N] "
+      "[--models 1,2,...]\n",
+      argv[0]);
+    return 2;
+  }
+  const std::string psb = argv[1];
+  ShapeDistributionParameters params;
+  std::vector<int> models;
+  std::vector<std::uint64_t> seeds;
+  for (int i = 2; i + 1 < argc; i += 2)
+  {
+    const std::string a = argv[i], v = argv[i + 1];
+    if (a == "--samples")
+      params.numberOfSamples = std::stoi(v);
+    else if (a == "--bins")
+      params.numberOfBins = std::stoi(v);
+    else if (a == "--range")
+      params.range = std::stod(v);
+    else if (a == "--seeds")
+    {
+      std::stringstream ss(v);
+      std::string item;
+      while (std::getline(ss, item, ','))
+        seeds.push_back(std::stoull(item));
+    }
+    else if (a == "--threads")
+      params.numberOfThreads = std::stoi(v);
+    else if (a == "--models")
+    {
+      std::stringstream ss(v);
+      std::string item;
+      while (std::getline(ss, item, ','))
+        models.push_back(std::stoi(item));
+    }
+    else
+    {
+      std::fprintf(stderr, "unknown argument %s\n", a.c_str());
+      return 2;
+    }
+  }
+  if ((argc - 2) % 2)
+  {
+    std::fprintf(stderr, "every option needs a value\n");
+    return 2;
+  }
+  if (models.empty())
+  {
+    for (const auto& e : fs::directory_iterator(psb + "/off"))
+      if (e.path().extension() == ".off")
+        models.push_back(std::stoi(e.path().stem().string()));
+    std::sort(models.begin(), models.end());
+  }
+  if (seeds.empty())
+    seeds.push_back(1);
+  params.seed = seeds[0];
+  const int nseeds = static_cast<int>(seeds.size());
+  const double start = Now();
+  const int n = static_cast<int>(models.size());
+  std::vector<int> cls(n);
+  // hist[seed][descriptor][model]
+  std::vector<std::array<std::vector<std::vector<double>>, 3>> hist(nseeds);
+  double seconds[3] = { 0, 0, 0 }, metricSeconds = 0;
+  long long pairs[3] = { 0, 0, 0 }, beyond[3] = { 0, 0, 0 }, skipped[3] = { 0, 0, 0 };
+  long long faces = 0;
+  for (int m = 0; m < n; ++m)
+  {
+    cls[m] = (models[m] - 1) / 20;
+    const std::string id = std::to_string(models[m]);
+    const TriangleMesh mesh = TriangulatePolygons(ReadOffFile(psb + "/off/" + id + ".off")).mesh;
+    faces += mesh.NumberOfFaces();
+    const FaceGeometry geometry = ComputeFaceGeometry(mesh);
+    const DualGraph graph = BuildDualGraph(mesh);
+    EdgeWeightSet terms = SurfaceEdgeWeights(mesh, geometry, graph);
+    double t0 = Now();
+    {
+      const auto caster = CreateRayCaster("embree", mesh);
+      const ReferencePoints refs =
+        ComputeReferencePoints(mesh, geometry, graph, *caster, ReferencePointParameters());
+      const VolumetricShapeImages vsi = ComputeVolumetricShapeImages(
+        mesh, refs.points, *caster, VolumetricShapeImageParameters());
+      VsiWeightParameters vp;
+      vp.fit = VsiGaussianFit::Global; // the filters' default (VsiWeighting 1)
+      terms.vsi = NormalizeWeights(VsiWeights(vsi.reaches, graph, vp));
+    }
+    metricSeconds += Now() - t0;
+    const ShortestPaths partAware(graph, BlendEdgeWeights(terms, MetricWeights::Preset("retrieval")));
+    const ShortestPaths geodesic(graph, BlendEdgeWeights(terms, MetricWeights::Preset("geodesic")));
+    for (int si = 0; si < nseeds; ++si)
+    {
+      ShapeDistributionParameters p = params;
+      p.seed = seeds[si];
+      ShapeDistribution d[3];
+      t0 = Now();
+      d[0] = ComputeShapeDistribution(geometry, partAware, p);
+      seconds[0] += Now() - t0;
+      t0 = Now();
+      d[1] = ComputeShapeDistribution(geometry, geodesic, p);
+      seconds[1] += Now() - t0;
+      t0 = Now();
+      d[2] = ComputeD2ShapeDistribution(geometry, p);
+      seconds[2] += Now() - t0;
+      for (int k = 0; k < 3; ++k)
+      {
+        hist[si][k].push_back(d[k].frequency);
+        pairs[k] += d[k].numberOfPairs;
+        beyond[k] += d[k].numberOfPairsBeyondRange;
+        skipped[k] += d[k].numberOfSkippedPairs;
+      }
+    }
+    std::fprintf(stderr, "model %3d (%s, %d faces): done, %.0f s so far\n", models[m],
+      kCategories[cls[m]], mesh.NumberOfFaces(), Now() - start);
+  }
+
+  const double binWidth = params.range / params.numberOfBins;
+  std::printf("Leave-one-out retrieval over %d meshes (%zu categories as classes), %d samples, "
+              "%d bins on [0, %g] means, seed %llu.\n\n",
+    n, std::set<int>(cls.begin(), cls.end()).size(), params.numberOfSamples, params.numberOfBins,
+    params.range, static_cast<unsigned long long>(seeds[0]));
+  std::printf("NN: the nearest other mesh is in the query's class; first tier: the fraction of\n"
+              "the query's class found among the first |class| - 1 results; MAP: mean average\n"
+              "precision over the ranking of all other meshes. Articulated: the categories whose\n"
+              "members differ by bending (Human, Ant, Octopus, Teddy, Hand, Plier, Fish, Bird,\n"
+              "Armadillo, FourLeg); rigid: the others (Cup, Glasses, Airplane, Chair, Table,\n"
+              "Bust, Mech, Bearing, Vase).\n\n");
+  const HistogramMetric metrics[] = { HistogramMetric::L1, HistogramMetric::EMD,
+    HistogramMetric::ChiSquare };
+  const std::set<int> articulated = { 0, 4, 6, 8, 9, 10, 11, 12, 14, 19 };
+  // perQuery[seed][(descriptor, metric)][query]
+  std::vector<std::map<std::pair<int, int>, std::vector<Scores>>> perQuery(nseeds);
+  for (int si = 0; si < nseeds; ++si)
+    for (HistogramMetric metric : metrics)
+      for (int k = 0; k < 3; ++k)
+        for (int q = 0; q < n; ++q)
+          perQuery[si][{ k, static_cast<int>(metric) }].push_back(
+            Score(q, hist[si][k], cls, metric, binWidth));
+  auto mean = [&](const std::vector<Scores>& all, int group) {
+    Scores m;
+    int count = 0;
+    for (int q = 0; q < n; ++q)
+    {
+      const bool isArticulated = articulated.count(cls[q]) > 0;
+      if (group == 1 && !isArticulated)
+        continue;
+      if (group == 2 && isArticulated)
+        continue;
+      m.nn += all[q].nn;
+      m.firstTier += all[q].firstTier;
+      m.map += all[q].map;
+      ++count;
+    }
+    m.nn /= count;
+    m.firstTier /= count;
+    m.map /= count;
+    return m;
+  };
+  std::printf("| descriptor | histogram distance | NN | first tier | MAP | MAP articulated | MAP "
+              "rigid |\n|---|---|---|---|---|---|---|\n");
+  for (HistogramMetric metric : metrics)
+    for (int k = 0; k < 3; ++k)
+    {
+      const auto& all = perQuery[0][{ k, static_cast<int>(metric) }];
+      const Scores m = mean(all, 0), a = mean(all, 1), r = mean(all, 2);
+      std::printf("| %s | %s | %.3f | %.3f | %.3f | %.3f | %.3f |\n", kDescriptors[k],
+        HistogramMetricName(metric).c_str(), m.nn, m.firstTier, m.map, a.map, r.map);
+    }
+  std::printf("\nChance level (random ranking, 4 meshes a class, 75 ranked): NN 0.04, first "
+              "tier 0.04, MAP 0.090 (simulated).\n");
+  if (nseeds > 1)
+  {
+    std::printf("\n### The same with other sampling seeds (MAP; ray casting shared)\n\n| seed |");
+    for (HistogramMetric metric : metrics)
+      for (int k = 0; k < 3; ++k)
+        std::printf(" %s %s |", kDescriptors[k], HistogramMetricName(metric).c_str());
+    std::printf("\n|---|");
+    for (int c = 0; c < 9; ++c)
+      std::printf("---|");
+    std::printf("\n");
+    for (int si = 0; si < nseeds; ++si)
+    {
+      std::printf("| %llu |", static_cast<unsigned long long>(seeds[si]));
+      for (HistogramMetric metric : metrics)
+        for (int k = 0; k < 3; ++k)
+          std::printf(" %.3f |", mean(perQuery[si][{ k, static_cast<int>(metric) }], 0).map);
+      std::printf("\n");
+    }
+  }
+
+  std::vector<int> classes(cls.begin(), cls.end());
+  std::sort(classes.begin(), classes.end());
+  classes.erase(std::unique(classes.begin(), classes.end()), classes.end());
+  std::printf("\n### First tier per category (seed %llu)\n\n| category | part-aware l1 | "
+              "geodesic l1 | D2 l1 | part-aware emd | geodesic emd | D2 emd |\n"
+              "|---|---|---|---|---|---|---|\n",
+    static_cast<unsigned long long>(seeds[0]));
+  for (int c : classes)
+  {
+    std::printf("| %s%s |", kCategories[c], articulated.count(c) ? " (art.)" : "");
+    for (HistogramMetric metric : { HistogramMetric::L1, HistogramMetric::EMD })
+      for (int k = 0; k < 3; ++k)
+      {
+        const auto& all = perQuery[0][{ k, static_cast<int>(metric) }];
+        double sum = 0;
+        int count = 0;
+        for (int q = 0; q < n; ++q)
+          if (cls[q] == c)
+          {
+            sum += all[q].firstTier;
+            ++count;
+          }
+        std::printf(" %.2f |", sum / count);
+      }
+    std::printf("\n");
+  }
+
+  std::printf("\n### Costs and histogram range\n\n| descriptor | s/mesh per seed | pairs beyond R | "
+              "pairs skipped (components) |\n|---|---|---|---|\n");
+  for (int k = 0; k < 3; ++k)
+    std::printf("| %s | %.2f%s | %.3f%% | %.3f%% |\n", kDescriptors[k], seconds[k] / n / nseeds,
+      k == 0 ? " (+ ray casting)" : "", 100.0 * beyond[k] / pairs[k],
+      100.0 * skipped[k] / (pairs[k] + skipped[k]));
+  std::printf("\nReference points + VSIs (part-aware only): %.2f s/mesh. %lld faces in all. "
+              "Total run time %.0f s.\n",
+    metricSeconds / n, faces, Now() - start);
+  return 0;
+}
