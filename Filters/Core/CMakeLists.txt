@@ -37,6 +37,8 @@ set(PARTAWARE_CORE_SOURCES
   ReferencePoints.cpp
   VolumetricShapeImage.cpp
   VsiWeights.cpp
+  VertexGraph.cpp
+  SpectralRegistration.cpp
 )
 set(PARTAWARE_CORE_HEADERS
   SegmentationEvaluation.h
@@ -55,6 +57,9 @@ set(PARTAWARE_CORE_HEADERS
   ReferencePoints.h
   VolumetricShapeImage.h
   VsiWeights.h
+  KdTree.h
+  VertexGraph.h
+  SpectralRegistration.h
 )
 
 include(GNUInstallDirs)

@@ -75,27 +75,36 @@ DualGraph BuildDualGraph(const TriangleMesh& mesh)
   g.numberOfFaces = nf;
   g.edges.resize(dual.size());
   g.sharedEdges.resize(dual.size());
-  std::vector<int> degree(nf + 1, 0);
   for (size_t e = 0; e < dual.size(); ++e)
   {
     g.edges[e] = { dual[e].i, dual[e].j };
     g.sharedEdges[e] = { dual[e].a, dual[e].b };
-    ++degree[dual[e].i];
-    ++degree[dual[e].j];
   }
-  g.offsets.assign(nf + 1, 0);
-  for (int f = 0; f < nf; ++f)
+  BuildAdjacency(g);
+  return g;
+}
+
+void BuildAdjacency(DualGraph& g)
+{
+  const int n = g.numberOfFaces;
+  std::vector<int> degree(n + 1, 0);
+  for (const auto& e : g.edges)
+  {
+    ++degree[e[0]];
+    ++degree[e[1]];
+  }
+  g.offsets.assign(n + 1, 0);
+  for (int f = 0; f < n; ++f)
   {
     g.offsets[f + 1] = g.offsets[f] + degree[f];
   }
-  g.adjacentEdges.resize(g.offsets[nf]);
+  g.adjacentEdges.resize(g.offsets[n]);
   std::vector<int> fill(g.offsets.begin(), g.offsets.end() - 1);
-  for (size_t e = 0; e < dual.size(); ++e)
+  for (size_t e = 0; e < g.edges.size(); ++e)
   {
-    g.adjacentEdges[fill[dual[e].i]++] = static_cast<int>(e);
-    g.adjacentEdges[fill[dual[e].j]++] = static_cast<int>(e);
+    g.adjacentEdges[fill[g.edges[e][0]]++] = static_cast<int>(e);
+    g.adjacentEdges[fill[g.edges[e][1]]++] = static_cast<int>(e);
   }
-  return g;
 }
 
 Eigen::VectorXd GeodesicWeights(

@@ -33,6 +33,10 @@ struct DualGraph
 /// Builds the dual graph (deterministic: edges sorted by (face i, face j)).
 DualGraph BuildDualGraph(const TriangleMesh& mesh);
 
+/// Fills g.offsets and g.adjacentEdges (the CSR adjacency) from g.numberOfFaces and g.edges:
+/// the edges of each node in increasing edge order.
+void BuildAdjacency(DualGraph& g);
+
 /// Geodesic weight of each dual edge: |c_i - m_e| + |c_j - m_e| with c the face centroids and
 /// m_e the midpoint of the shared mesh edge (paper §3, after Katz & Tal 2003).
 Eigen::VectorXd GeodesicWeights(

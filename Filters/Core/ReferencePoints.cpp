@@ -1,6 +1,8 @@
 // PartAware core: shape diameter and reference points (paper §4.2).
 #include "ReferencePoints.h"
 
+#include "KdTree.h"
+
 #include <omp.h>
 
 #include <algorithm>
@@ -130,142 +132,6 @@ void ParallelChunks(int count, int chunkSize, int threads, const ProgressCallbac
       progress, progressBegin + (progressEnd - progressBegin) * (block + 1) / double(blocks));
   }
 }
-
-// ---- kd-tree ---------------------------------------------------------------------------------
-
-/// A static 3-d tree over the rows of a Points matrix: nodes split at the median of the widest
-/// axis, leaves of up to kLeafSize points. Built once; Query() is const and thread-safe.
-class KdTree
-{
-public:
-  explicit KdTree(const Points& points)
-    : Data(points)
-    , Order(points.rows())
-  {
-    std::iota(Order.begin(), Order.end(), 0);
-    if (!Order.empty())
-    {
-      Nodes.reserve(2 * Order.size() / kLeafSize + 2);
-      Build(0, static_cast<int>(Order.size()));
-    }
-    // Leaf points stored contiguously in tree order (cache-friendly scans).
-    Sorted.resize(Order.size(), 3);
-    for (std::size_t i = 0; i < Order.size(); ++i)
-    {
-      Sorted.row(i) = Data.row(Order[i]);
-    }
-  }
-
-  /// The data indices in tree order: spatially coherent, a good order to run queries in.
-  const std::vector<int>& TreeOrder() const { return Order; }
-
-  /// The k nearest data rows to q, nearest first, ties by lower index, skipping row `skip`.
-  void Query(
-    const Eigen::Vector3d& q, int k, int skip, std::vector<std::pair<double, int>>& best) const
-  {
-    best.clear();
-    if (Nodes.empty() || k <= 0)
-    {
-      return;
-    }
-    Search(0, q, k, skip, best);
-  }
-
-private:
-  static constexpr int kLeafSize = 8;
-  struct Node
-  {
-    int begin, end; // range in Order
-    int left = -1;  // child nodes (-1 for a leaf)
-    int right = -1;
-    int axis = 0;
-    double split = 0.0; // points of `left` have coordinate <= split, `right` >= split
-  };
-
-  int Build(int begin, int end)
-  {
-    const int id = static_cast<int>(Nodes.size());
-    Nodes.push_back(Node{ begin, end });
-    if (end - begin <= kLeafSize)
-    {
-      return id;
-    }
-    Eigen::Vector3d lo = Data.row(Order[begin]).transpose();
-    Eigen::Vector3d hi = lo;
-    for (int i = begin + 1; i < end; ++i)
-    {
-      lo = lo.cwiseMin(Data.row(Order[i]).transpose());
-      hi = hi.cwiseMax(Data.row(Order[i]).transpose());
-    }
-    int axis = 0;
-    (hi - lo).maxCoeff(&axis);
-    const int mid = begin + (end - begin) / 2;
-    // Deterministic median: order by (coordinate, index).
-    std::nth_element(Order.begin() + begin, Order.begin() + mid, Order.begin() + end,
-      [&](int a, int b)
-      {
-        const double ca = Data(a, axis), cb = Data(b, axis);
-        return ca < cb || (ca == cb && a < b);
-      });
-    const double split = Data(Order[mid], axis);
-    const int left = Build(begin, mid);
-    const int right = Build(mid, end);
-    Node& node = Nodes[id];
-    node.left = left;
-    node.right = right;
-    node.axis = axis;
-    node.split = split;
-    return id;
-  }
-
-  static bool Better(const std::pair<double, int>& a, const std::pair<double, int>& b)
-  {
-    return a.first < b.first || (a.first == b.first && a.second < b.second);
-  }
-
-  void Search(int id, const Eigen::Vector3d& q, int k, int skip,
-    std::vector<std::pair<double, int>>& best) const
-  {
-    const Node& node = Nodes[id];
-    if (node.left < 0)
-    {
-      for (int i = node.begin; i < node.end; ++i)
-      {
-        const int index = Order[i];
-        if (index == skip)
-        {
-          continue;
-        }
-        const std::pair<double, int> candidate(
-          (Sorted.row(i).transpose() - q).squaredNorm(), index);
-        if (static_cast<int>(best.size()) < k || Better(candidate, best.back()))
-        {
-          auto at = std::upper_bound(best.begin(), best.end(), candidate, Better);
-          best.insert(at, candidate);
-          if (static_cast<int>(best.size()) > k)
-          {
-            best.pop_back();
-          }
-        }
-      }
-      return;
-    }
-    const double delta = q[node.axis] - node.split;
-    const int nearSide = delta <= 0.0 ? node.left : node.right;
-    const int farSide = delta <= 0.0 ? node.right : node.left;
-    Search(nearSide, q, k, skip, best);
-    // <= keeps equal-distance candidates with a lower index reachable (deterministic ties).
-    if (static_cast<int>(best.size()) < k || delta * delta <= best.back().first)
-    {
-      Search(farSide, q, k, skip, best);
-    }
-  }
-
-  const Points& Data;
-  std::vector<int> Order;
-  std::vector<Node> Nodes;
-  Points Sorted;
-};
 
 // ---- steps of ComputeReferencePoints -----------------------------------------------------------
 
@@ -468,7 +334,7 @@ Eigen::Matrix<int, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> NearestNeigh
   {
     return result;
   }
-  const KdTree tree(data);
+  const KdTree<3> tree(data);
   const int threads = ThreadCount(numberOfThreads);
   const bool sameRows = queries.rows() == data.rows();
 #pragma omp parallel num_threads(threads)

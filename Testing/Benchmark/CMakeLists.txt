@@ -21,3 +21,7 @@ if(CGAL_FOUND)
   add_executable(BenchShapeDiameter BenchShapeDiameter.cpp)
   target_link_libraries(BenchShapeDiameter PRIVATE partaware_core CGAL::CGAL)
 endif()
+
+# Spectral registration on PSB humans with known correspondences (registration helper).
+add_executable(BenchRegistration BenchRegistration.cpp)
+target_link_libraries(BenchRegistration PRIVATE partaware_core)
