@@ -6,6 +6,7 @@ set(classes
   vtkPartAwareVolumetricShapeImage
   vtkPartAwareDistance
   vtkPartAwareSegmentation
+  vtkPartAwareRegistration
 )
 set(private_sources
   PartAwareMeshAdapter.cxx

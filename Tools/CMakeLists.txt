@@ -6,7 +6,8 @@ add_library(partaware_tool_support STATIC
   PartAwarePipeline.cxx
   PartAwareCommands.cxx
   PartAwareCommandsRender.cxx
-  PartAwareCommandsSegment.cxx)
+  PartAwareCommandsSegment.cxx
+  PartAwareCommandsRegister.cxx)
 target_include_directories(partaware_tool_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(partaware_tool_support PRIVATE PARTAWARE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(partaware_tool_support PUBLIC

@@ -303,6 +303,8 @@ Commands:
   evaluate MESH CAND.seg REF.seg...
                                 Princeton Segmentation Benchmark scores of a segmentation
   render MESH                   picture of a mesh, a distance field or a segmentation
+  register SOURCE TARGET        vertex correspondence by spectral registration with the
+                                part-aware metric on vertices (§5.2)
 
 Run `partaware COMMAND --help` for a command's options.
 Mesh files: .off .ply .obj .stl .vtp .vtk (by extension). Outputs: .vtp .vtk .ply .stl .off.
@@ -360,7 +362,7 @@ int Main(int argc, char** argv)
   const std::map<std::string, Command> commands = { { "info", &CommandInfo },
     { "distance", &CommandDistance }, { "reference-points", &CommandReferencePoints },
     { "segment", &CommandSegment }, { "evaluate", &CommandEvaluate },
-    { "render", &CommandRender } };
+    { "render", &CommandRender }, { "register", &CommandRegister } };
   auto it = commands.find(command);
   if (it == commands.end())
   {

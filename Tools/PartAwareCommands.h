@@ -70,6 +70,7 @@ int CommandReferencePoints(int argc, char** argv);
 int CommandSegment(int argc, char** argv);
 int CommandEvaluate(int argc, char** argv);
 int CommandRender(int argc, char** argv);
+int CommandRegister(int argc, char** argv);
 
 } // namespace tool
 } // namespace partaware

@@ -214,6 +214,20 @@ void AddPanel(vtkRenderer* renderer, const RenderPanel& panel, const RenderOptio
       renderer->AddActor(lines);
     }
   }
+  else if (panel.mode == RenderPanel::Mode::PointColours)
+  {
+    vtkDataArray* colours = mesh->GetPointData()->GetArray(panel.arrayName.c_str());
+    if (!colours || colours->GetNumberOfComponents() != 3 ||
+      colours->GetDataType() != VTK_UNSIGNED_CHAR)
+    {
+      throw std::runtime_error("no 3-component unsigned char point array '" + panel.arrayName +
+        "' of colours");
+    }
+    mapper->ScalarVisibilityOn();
+    mapper->SetScalarModeToUsePointFieldData();
+    mapper->SelectColorArray(panel.arrayName.c_str());
+    mapper->SetColorModeToDirectScalars();
+  }
   else if (panel.mode == RenderPanel::Mode::Labels)
   {
     vtkDataArray* labels = mesh->GetCellData()->GetArray(panel.arrayName.c_str());

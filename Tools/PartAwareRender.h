@@ -32,7 +32,8 @@ struct RenderPanel
   {
     Plain,       ///< grey surface
     ScalarField, ///< hue ramp of a cell or point array + iso-contours
-    Labels       ///< distinct colour per integer label + boundaries
+    Labels,      ///< distinct colour per integer label + boundaries
+    PointColours ///< RGB straight from a 3-component unsigned char point array
   };
   vtkSmartPointer<vtkPolyData> mesh;
   Mode mode = Mode::Plain;
