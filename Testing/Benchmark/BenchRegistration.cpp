@@ -12,7 +12,9 @@
 // the mean of the vertices at 0.16-0.18 from the tip, its axis the unit vector joint -> tip.
 // Error of a source vertex: the geodesic distance (Dijkstra along the target's mesh edges)
 // between the target vertex found and the true one, divided by the target's geodesic diameter
-// (double-sweep estimate); mean and 90th percentile over every 20th source vertex.
+// (double-sweep estimate); mean and 90th percentile over every 20th source vertex. Times: the
+// registration from the two face VSI sets (vertex metric, embeddings, ICP; the ray casting of
+// the VSIs is not included), and the part of it spent before the ICP.
 //
 //   BenchRegistration PSB_DIR [--models 1,2,3,4] [--threads N] [--landmarks S] [--dimension K]
 //                     [--sigma X]
@@ -246,8 +248,8 @@ int main(int argc, char** argv)
               "%.2f\n\n",
     params.numberOfLandmarks, params.embeddingDimension, params.sigmaScale, params.icpIterations,
     params.trimFraction);
-  std::printf("| model | pair | source V | target V | metric | mean error | 90th pct | time (s) |\n"
-              "|---|---|---|---|---|---|---|---|\n");
+  std::printf("| model | pair | source V | target V | metric | mean error | 90th pct | time (s) | "
+              "of which embeddings |\n|---|---|---|---|---|---|---|---|---|\n");
   std::map<std::string, std::vector<Errors>> summary;
   for (int id : models)
   {
@@ -290,15 +292,22 @@ int main(int argc, char** argv)
           std::make_pair(std::string("geodesic+VSI"), partAware) })
       {
         const auto start = std::chrono::steady_clock::now();
+        double embeddingSeconds = -1.0; // when the progress reaches the ICP (0.8)
+        const auto clock = [&](double f) {
+          if (f >= 0.8 && embeddingSeconds < 0)
+            embeddingSeconds =
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+          return true;
+        };
         const ShapeRegistration r = RegisterShapes(
-          pair.source, sourceReaches, pair.target, targetReaches, weights, params);
+          pair.source, sourceReaches, pair.target, targetReaches, weights, params, clock);
         const double seconds =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         const Errors e = Evaluate(target, r.registration.correspondence, pair.truth);
         summary[pair.name + " " + name].push_back(e);
-        std::printf("| %d | %s | %d | %d | %s | %.3f | %.3f | %.1f |\n", id, pair.name.c_str(),
-          pair.source.NumberOfVertices(), pair.target.NumberOfVertices(), name.c_str(), e.mean,
-          e.p90, seconds);
+        std::printf("| %d | %s | %d | %d | %s | %.3f | %.3f | %.1f | %.1f |\n", id,
+          pair.name.c_str(), pair.source.NumberOfVertices(), pair.target.NumberOfVertices(),
+          name.c_str(), e.mean, e.p90, seconds, embeddingSeconds);
         std::fflush(stdout);
       }
     }

@@ -11,38 +11,8 @@ trap 'rm -rf "$tmp"' EXIT
 pass=0
 fail=0
 
-# expect CODE DESCRIPTION -- COMMAND...   (stderr of the command is kept in $tmp/err)
-expect() {
-  local want=$1 what=$2
-  shift 3
-  "$@" >"$tmp/out" 2>"$tmp/err"
-  local got=$?
-  if [ "$got" -eq "$want" ]; then
-    pass=$((pass + 1))
-  else
-    fail=$((fail + 1))
-    echo "FAIL: $what: exit $got, expected $want"
-    sed 's/^/    /' "$tmp/err" | head -5
-  fi
-}
-# expect_text PATTERN DESCRIPTION: the last command's stderr+stdout contains PATTERN
-expect_text() {
-  if grep -q -- "$1" "$tmp/err" "$tmp/out"; then
-    pass=$((pass + 1))
-  else
-    fail=$((fail + 1))
-    echo "FAIL: $2: no '$1' in the output"
-    sed 's/^/    /' "$tmp/err" | head -5
-  fi
-}
-expect_absent() {
-  if [ -e "$1" ]; then
-    fail=$((fail + 1))
-    echo "FAIL: $2: $1 was written"
-  else
-    pass=$((pass + 1))
-  fi
-}
+# expect, expect_text, expect_absent
+source "$(dirname "$0")/ToolTestLib.sh"
 
 t="$data/t_shape.off"
 expect 0 "help" -- "$tool" --help

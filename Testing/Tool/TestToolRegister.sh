@@ -1,0 +1,133 @@
+#!/usr/bin/env bash
+# Usage: TestToolRegister.sh PARTAWARE DATA_DIR PYTHON
+# partaware register: results, exit codes, messages, and that nothing is written on failure.
+set -u
+tool=$1
+data=$2
+python=$3
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+pass=0
+fail=0
+
+# expect, expect_text, expect_absent
+source "$(dirname "$0")/ToolTestLib.sh"
+# check_identity FILE: every CorrespondingVertex equals its point id (read with VTK's Python)
+check_identity() {
+  if "$python" - "$1" >"$tmp/py" 2>&1 <<'PY'
+import sys
+from vtkmodules.vtkIOXMLPython import vtkXMLPolyDataReader
+r = vtkXMLPolyDataReader()
+r.SetFileName(sys.argv[1])
+r.Update()
+pd = r.GetOutput()
+c = pd.GetPointData().GetArray("CorrespondingVertex")
+d = pd.GetPointData().GetArray("CorrespondenceDistance")
+col = pd.GetPointData().GetArray("CorrespondenceColour")
+n = pd.GetNumberOfPoints()
+assert n > 0 and c is not None and d is not None and col is not None, "arrays missing"
+assert c.GetNumberOfTuples() == n and col.GetNumberOfComponents() == 3
+bad = [i for i in range(n) if int(c.GetTuple1(i)) != i]
+assert not bad, "%d vertices not mapped to themselves, e.g. %s" % (len(bad), bad[:5])
+assert max(d.GetTuple1(i) for i in range(n)) < 1e-9, "non-zero residual"
+PY
+  then
+    pass=$((pass + 1))
+  else
+    fail=$((fail + 1))
+    echo "FAIL: identity correspondence in $1"
+    sed 's/^/    /' "$tmp/py" | head -5
+  fi
+}
+
+t="$data/t_shape.off"
+s="$data/snake.off"
+expect 0 "help" -- "$tool" register --help
+expect_text "CorrespondingVertex" "help documents the output array"
+expect_text "alpha A --gamma C" "help documents the weights"
+expect 0 "main help lists register" -- "$tool" --help
+expect_text "register SOURCE TARGET" "main help entry"
+
+# identity pair, geodesic only (no ray casting) and the default part-aware weights
+expect 0 "T with itself, geodesic" -- "$tool" register "$t" "$t" --alpha 1 --gamma 0 --quiet --out "$tmp/tt.vtp"
+expect_text "metric: custom (alpha 1 gamma 0)" "prints the metric"
+check_identity "$tmp/tt.vtp"
+expect 0 "T with itself, part-aware" -- "$tool" register "$t" "$t" --out "$tmp/tv.vtp" --png "$tmp/tv.png" --size 200x200
+expect_text "metric: registration (alpha 0.1 gamma 0.9)" "the default metric is the registration preset"
+expect_text "registration" "progress line names the stage"
+check_identity "$tmp/tv.vtp"
+if [ -s "$tmp/tv.png" ]; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL: no picture"; fi
+# two different shapes
+expect 0 "T to snake" -- "$tool" register "$t" "$s" --metric geodesic --landmarks 100 --dimension 4 --quiet --out "$tmp/ts.vtp"
+expect_text "target vertices: 2258" "target vertex count"
+expect_text "candidates: " "candidates printed"
+
+# usage errors: exit 2, nothing written
+expect 2 "one mesh" -- "$tool" register "$t" --out "$tmp/u1.vtp"
+expect_absent "$tmp/u1.vtp" "one mesh"
+expect 2 "no output" -- "$tool" register "$t" "$t"
+expect 2 "beta" -- "$tool" register "$t" "$t" --alpha 0.5 --beta 0.5 --out "$tmp/u2.vtp"
+expect_text "no angular or SDF term" "beta message"
+expect 2 "segmentation preset" -- "$tool" register "$t" "$t" --metric segmentation --out "$tmp/u2.vtp"
+expect 2 "weights not summing to 1" -- "$tool" register "$t" "$t" --alpha 0.5 --gamma 0.6 --out "$tmp/u2.vtp"
+expect_text "sum to 1" "sum message"
+expect 2 "dimension out of range" -- "$tool" register "$t" "$t" --dimension 11 --out "$tmp/u2.vtp"
+expect 2 "trim out of range" -- "$tool" register "$t" "$t" --trim 0 --out "$tmp/u2.vtp"
+expect_absent "$tmp/u2.vtp" "usage errors"
+
+# failures: exit 1, nothing written
+expect 1 "missing mesh" -- "$tool" register "$t" "$tmp/none.off" --out "$tmp/f1.vtp"
+expect_absent "$tmp/f1.vtp" "missing mesh"
+expect 1 "missing output folder" -- "$tool" register "$t" "$t" --out "$tmp/no/dir/f.vtp"
+# two disjoint tetrahedra: two connected components
+cat >"$tmp/two.off" <<'OFF'
+OFF
+8 8 0
+0 0 0
+1 0 0
+0 1 0
+0 0 1
+5 0 0
+6 0 0
+5 1 0
+5 0 1
+3 0 2 1
+3 0 1 3
+3 0 3 2
+3 1 2 3
+3 4 6 5
+3 4 5 7
+3 4 7 6
+3 5 6 7
+OFF
+expect 1 "disconnected target" -- "$tool" register "$t" "$tmp/two.off" --alpha 1 --gamma 0 --dimension 2 --out "$tmp/f2.vtp"
+expect_text "connected components" "disconnected message"
+expect_absent "$tmp/f2.vtp" "disconnected target"
+# a cube of quads
+cat >"$tmp/quads.off" <<'OFF'
+OFF
+8 6 0
+0 0 0
+1 0 0
+1 1 0
+0 1 0
+0 0 1
+1 0 1
+1 1 1
+0 1 1
+4 0 3 2 1
+4 4 5 6 7
+4 0 1 5 4
+4 1 2 6 5
+4 2 3 7 6
+4 3 0 4 7
+OFF
+expect 1 "quad mesh" -- "$tool" register "$tmp/quads.off" "$t" --alpha 1 --gamma 0 --dimension 2 --out "$tmp/f3.vtp"
+expect_text "not a triangle mesh" "quad message"
+expect_absent "$tmp/f3.vtp" "quad mesh"
+# the input is never overwritten
+cp "$t" "$tmp/copy.off"
+expect 1 "output over the input" -- "$tool" register "$tmp/copy.off" "$t" --alpha 1 --gamma 0 --out "$tmp/copy.off"
+
+echo "register tool tests: $pass passed, $fail failed"
+[ "$fail" -eq 0 ]
