@@ -28,6 +28,9 @@ constexpr int kScoreTargetSamples = 2000;
 constexpr int kRefinedCandidates = 8;
 constexpr int kRefineSamples = 2000;
 constexpr int kRefineIterations = 15;
+constexpr int kFinalSamples = 5000;
+/// ICP stops when the rotation changes by less than this (Frobenius norm) in one iteration.
+constexpr double kRotationTolerance = 1e-9;
 
 int ThreadCount(int requested)
 {
@@ -109,10 +112,12 @@ double Icp(const PointMatrix& source, const std::vector<int>& rows, const PointM
       m.noalias() += target.row(nearest[i]).transpose() * source.row(rows[i]);
     }
     Eigen::JacobiSVD<Eigen::MatrixXd> svd(m, Eigen::ComputeFullU | Eigen::ComputeFullV);
-    rotation = svd.matrixU() * svd.matrixV().transpose();
+    const Eigen::MatrixXd updated = svd.matrixU() * svd.matrixV().transpose();
+    const double change = (updated - rotation).norm();
+    rotation = updated;
     previous.swap(nearest);
     NearestAligned(source, rows, rotation, tree, threads, nearest, squared);
-    if (nearest == previous)
+    if (nearest == previous || change < kRotationTolerance)
     {
       ++done;
       break;
@@ -344,15 +349,16 @@ EmbeddingRegistration RegisterEmbeddings(const ShapeEmbedding& source,
   }
   bestRotation = initialRotation(candidates[best]);
 
-  // Stage 3: the final ICP on every source vertex.
+  // Stage 3: the final ICP on up to kFinalSamples source vertices, then every source vertex's
+  // nearest target vertex.
   EmbeddingRegistration out;
   out.candidates = nc;
   out.permutation = candidates[best].order;
   out.signs = candidates[best].signs;
+  const double meanSquared = Icp(p, StrideSample(ns, kFinalSamples), q, tree,
+    params.icpIterations, params.trimFraction, threads, bestRotation, &out.iterations);
   std::vector<int> all(ns);
   std::iota(all.begin(), all.end(), 0);
-  const double meanSquared = Icp(p, all, q, tree, params.icpIterations, params.trimFraction,
-    threads, bestRotation, &out.iterations);
   out.trimmedRms = std::sqrt(meanSquared);
   out.rotation = bestRotation;
   std::vector<double> squared;

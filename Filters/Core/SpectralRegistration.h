@@ -95,7 +95,7 @@ struct EmbeddingRegistration
   int candidates = 0;
   /// ICP iterations of the final alignment
   int iterations = 0;
-  /// root of the trimmed mean squared residual after the final alignment
+  /// root of the trimmed mean squared residual of the final ICP's vertices
   double trimmedRms = 0.0;
 };
 
@@ -107,11 +107,12 @@ struct EmbeddingRegistration
 /// All candidates are scored by the trimmed mean squared nearest-neighbour distance of a
 /// subsample of ~500 source vertices to ~2000 target vertices; the best 8 run a short ICP
 /// (15 iterations, ~2000 source vertices against all target vertices); the best of those
-/// (ties: the earlier candidate) starts the final ICP on all source vertices. Each ICP
+/// (ties: the earlier candidate) starts the final ICP on up to 5000 source vertices (every
+/// ⌈#V/5000⌉-th), after which every source vertex takes its nearest target vertex. Each ICP
 /// iteration: nearest target vertex of every aligned source vertex (KdTree, exact), keep the
 /// trimFraction with the smallest residuals, rotation by orthogonal Procrustes (SVD of
 /// Σ q pᵀ; reflections allowed, the embeddings' signs are arbitrary anyway); it stops when no
-/// correspondence changes. No translation: both embeddings have degree-weighted mean 0.
+/// correspondence changes or the rotation changes by less than 1e-9. No translation: both embeddings have degree-weighted mean 0.
 /// Nearest-neighbour queries run in parallel, every sum in a fixed order: the result does not
 /// depend on the thread count. Identical embeddings give the identity correspondence.
 /// @pre same k >= 1 on both sides, both non-empty, params valid (std::invalid_argument).

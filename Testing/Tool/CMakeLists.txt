@@ -3,4 +3,4 @@ add_test(NAME Tool.ExitCodesAndOutputs
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/TestToolExitCodes.sh $<TARGET_FILE:partaware>
     ${PARTAWARE_DATA_DIR} ${PARTAWARE_PSB_DIR})
 add_test(NAME Tool.BadInput COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/TestToolBadInput.sh $<TARGET_FILE:partaware> ${PARTAWARE_DATA_DIR} ${PARTAWARE_PSB_DIR})
-add_test(NAME Tool.Register COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/TestToolRegister.sh $<TARGET_FILE:partaware> ${PARTAWARE_DATA_DIR} ${Python3_EXECUTABLE})
+add_test(NAME Tool.Register COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/TestToolRegister.sh $<TARGET_FILE:partaware> ${PARTAWARE_DATA_DIR} /usr/bin/python3)

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Usage: TestToolRegister.sh PARTAWARE DATA_DIR PYTHON
+# Usage: TestToolRegister.sh PARTAWARE DATA_DIR PYTHON (an interpreter that sees python3-vtk9)
 # partaware register: results, exit codes, messages, and that nothing is written on failure.
 set -u
 tool=$1
@@ -16,7 +16,7 @@ source "$(dirname "$0")/ToolTestLib.sh"
 check_identity() {
   if "$python" - "$1" >"$tmp/py" 2>&1 <<'PY'
 import sys
-from vtkmodules.vtkIOXMLPython import vtkXMLPolyDataReader
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 r = vtkXMLPolyDataReader()
 r.SetFileName(sys.argv[1])
 r.Update()
@@ -80,7 +80,7 @@ expect 1 "missing mesh" -- "$tool" register "$t" "$tmp/none.off" --out "$tmp/f1.
 expect_absent "$tmp/f1.vtp" "missing mesh"
 expect 1 "missing output folder" -- "$tool" register "$t" "$t" --out "$tmp/no/dir/f.vtp"
 # two disjoint tetrahedra: two connected components
-cat >"$tmp/two.off" <<'OFF'
+cat >"$tmp/two.off" <<'EOM'
 OFF
 8 8 0
 0 0 0
@@ -99,12 +99,12 @@ OFF
 3 4 5 7
 3 4 7 6
 3 5 6 7
-OFF
+EOM
 expect 1 "disconnected target" -- "$tool" register "$t" "$tmp/two.off" --alpha 1 --gamma 0 --dimension 2 --out "$tmp/f2.vtp"
 expect_text "connected components" "disconnected message"
 expect_absent "$tmp/f2.vtp" "disconnected target"
 # a cube of quads
-cat >"$tmp/quads.off" <<'OFF'
+cat >"$tmp/quads.off" <<'EOM'
 OFF
 8 6 0
 0 0 0
@@ -121,7 +121,7 @@ OFF
 4 1 2 6 5
 4 2 3 7 6
 4 3 0 4 7
-OFF
+EOM
 expect 1 "quad mesh" -- "$tool" register "$tmp/quads.off" "$t" --alpha 1 --gamma 0 --dimension 2 --out "$tmp/f3.vtp"
 expect_text "not a triangle mesh" "quad message"
 expect_absent "$tmp/f3.vtp" "quad mesh"
