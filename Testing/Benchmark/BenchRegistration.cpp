@@ -7,9 +7,11 @@
 //   remesh   source = a midpoint-subdivided copy (4x the faces), target = the original; truth:
 //            an original vertex is itself, an edge-midpoint vertex the lower-index endpoint of its
 //            edge (both endpoints are equally near).
-// The limb: the vertex farthest (along mesh edges) from the vertex nearest the centroid is its
-// tip; the limb is the vertices within 0.18 of the geodesic diameter of the tip; its joint is
-// the mean of the vertices at 0.16-0.18 from the tip, its axis the unit vector joint -> tip.
+// Two limbs per model, each stretched and posed on its own: the first limb's tip is the vertex
+// farthest (along mesh edges) from the vertex nearest the centroid, the second's the vertex
+// farthest from both; the limb is the vertices within 0.18 of the geodesic diameter of the tip;
+// its joint is the mean of the vertices at 0.16-0.18 from the tip, its axis the unit vector
+// joint -> tip.
 // Error of a source vertex: the geodesic distance (Dijkstra along the target's mesh edges)
 // between the target vertex found and the true one, divided by the target's geodesic diameter
 // (double-sweep estimate); mean and 90th percentile over every 20th source vertex. Times: the
@@ -67,14 +69,20 @@ struct Limb
   Eigen::Vector3d joint, axis;
 };
 
-Limb FindLimb(const TriangleMesh& mesh, const Geodesics& g)
+/// Limb `which` (0 or 1) of the mesh: limb 0's tip is the vertex farthest (along mesh edges)
+/// from the vertex nearest the centroid, limb 1's the vertex farthest from both of those.
+Limb FindLimb(const TriangleMesh& mesh, const Geodesics& g, int which)
 {
   const Eigen::RowVector3d centre = mesh.vertices.colwise().mean();
   int middle = 0;
   (mesh.vertices.rowwise() - centre).rowwise().squaredNorm().minCoeff(&middle);
+  const auto farthest = [](const std::vector<double>& d) {
+    return static_cast<int>(std::max_element(d.begin(), d.end()) - d.begin());
+  };
   const std::vector<double> fromMiddle = g.paths->Distances({ middle });
-  const int tip = static_cast<int>(
-    std::max_element(fromMiddle.begin(), fromMiddle.end()) - fromMiddle.begin());
+  int tip = farthest(fromMiddle);
+  if (which == 1)
+    tip = farthest(g.paths->Distances({ middle, tip }));
   const std::vector<double> fromTip = g.paths->Distances({ tip });
   Limb limb;
   limb.inside.assign(mesh.NumberOfVertices(), 0);
@@ -262,26 +270,30 @@ int main(int argc, char** argv)
       continue;
     }
     const Geodesics original(mesh);
-    const Limb limb = FindLimb(mesh, original);
     std::vector<int> identity(mesh.NumberOfVertices());
     for (int v = 0; v < mesh.NumberOfVertices(); ++v)
       identity[v] = v;
     std::vector<int> subdivisionTruth;
     struct Pair
     {
-      std::string name;
+      std::string kind, name;
       TriangleMesh source, target;
       std::vector<int> truth;
     };
     std::vector<Pair> pairs;
-    pairs.push_back({ "stretch", mesh, Stretch(mesh, limb, 1.5), identity });
-    pairs.push_back({ "pose", mesh, Bend(mesh, limb, 60.0), identity });
+    for (int which = 0; which < 2; ++which)
+    {
+      const Limb limb = FindLimb(mesh, original, which);
+      const std::string limbName = " limb " + std::to_string(which + 1);
+      pairs.push_back({ "stretch", "stretch" + limbName, mesh, Stretch(mesh, limb, 1.5), identity });
+      pairs.push_back({ "pose", "pose" + limbName, mesh, Bend(mesh, limb, 60.0), identity });
+    }
     TriangleMesh fine = Subdivide(mesh, subdivisionTruth);
-    pairs.push_back({ "remesh", fine, mesh, subdivisionTruth });
+    pairs.push_back({ "remesh", "remesh", fine, mesh, subdivisionTruth });
     const ReachMatrix originalReaches = FaceReaches(mesh, params.numberOfThreads);
     for (const Pair& pair : pairs)
     {
-      const bool sourceIsOriginal = pair.name != "remesh";
+      const bool sourceIsOriginal = pair.kind != "remesh";
       const ReachMatrix sourceReaches =
         sourceIsOriginal ? originalReaches : FaceReaches(pair.source, params.numberOfThreads);
       const ReachMatrix targetReaches =
@@ -304,7 +316,7 @@ int main(int argc, char** argv)
         const double seconds =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         const Errors e = Evaluate(target, r.registration.correspondence, pair.truth);
-        summary[pair.name + " " + name].push_back(e);
+        summary[pair.kind + " " + name].push_back(e);
         std::printf("| %d | %s | %d | %d | %s | %.3f | %.3f | %.1f | %.1f |\n", id,
           pair.name.c_str(), pair.source.NumberOfVertices(), pair.target.NumberOfVertices(),
           name.c_str(), e.mean, e.p90, seconds, embeddingSeconds);
@@ -312,19 +324,36 @@ int main(int argc, char** argv)
       }
     }
   }
-  std::printf("\nMean over the models (geodesic error / geodesic diameter):\n\n"
-              "| pair | metric | mean error | mean 90th pct |\n|---|---|---|---|\n");
+  // A pair whose mean error exceeds kFlipError has (nearly always) matched the shape to its
+  // mirror image: the left-right symmetry of a human is intrinsic, so neither metric can tell
+  // the two apart; these are counted and also left out of a second mean.
+  constexpr double kFlipError = 0.15;
+  std::printf("\nMean over the pairs (geodesic error / geodesic diameter); \"flipped\": pairs "
+              "with a mean error above %.2f (mirror-image matches), and the means without "
+              "them:\n\n| pair | metric | pairs | mean error | mean 90th pct | flipped | mean "
+              "error, not flipped | mean 90th pct, not flipped |\n|---|---|---|---|---|---|---|---|\n",
+    kFlipError);
   for (const auto& [key, list] : summary)
   {
-    double mean = 0, p90 = 0;
+    double mean = 0, p90 = 0, meanKept = 0, p90Kept = 0;
+    int flipped = 0;
     for (const Errors& e : list)
     {
       mean += e.mean / list.size();
       p90 += e.p90 / list.size();
+      if (e.mean > kFlipError)
+        ++flipped;
+      else
+      {
+        meanKept += e.mean;
+        p90Kept += e.p90;
+      }
     }
+    const int kept = static_cast<int>(list.size()) - flipped;
     const size_t space = key.find(' ');
-    std::printf("| %s | %s | %.3f | %.3f |\n", key.substr(0, space).c_str(),
-      key.substr(space + 1).c_str(), mean, p90);
+    std::printf("| %s | %s | %zu | %.3f | %.3f | %d | %.3f | %.3f |\n", key.substr(0, space).c_str(),
+      key.substr(space + 1).c_str(), list.size(), mean, p90, flipped,
+      kept ? meanKept / kept : 0.0, kept ? p90Kept / kept : 0.0);
   }
   return 0;
 }

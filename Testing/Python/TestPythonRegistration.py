@@ -76,7 +76,7 @@ emb = reg.GetOutput(1).GetPointData().GetArray("Embedding")
 check(emb is not None and emb.GetNumberOfComponents() == 6, "embedding array of dimension 6")
 check(len(progress) > 2 and progress[-1] == 1.0, "progress events")
 
-# bad input: a quad plane (not a triangle mesh) and a missing VSI array
+# bad input: a quad plane (not a triangle mesh), a missing VSI array, mismatched VSIs
 errors = []
 bad = vtkPartAwareRegistration()
 bad.AddObserver(vtkCommand.ErrorEvent, lambda o, e: errors.append(e))
@@ -91,6 +91,16 @@ bad.SetSourceConnection(reader.GetOutputPort())  # no VSI array, Gamma 0.9
 bad.Update()
 check(len(errors) >= 1, "missing VSI array is an error")
 errors.clear()
+few = vtkPartAwareVolumetricShapeImage()  # 50 directions against the source's 100
+few.SetInputConnection(target_stage[0].GetOutputPort(0))
+few.SetNumberOfDirections(50)
+bad.SetSourceConnection(source_stage[1].GetOutputPort(0))
+bad.SetTargetConnection(few.GetOutputPort(0))
+bad.Update()
+check(len(errors) >= 1, "VSIs with different numbers of directions are an error")
+errors.clear()
+bad.SetSourceConnection(reader.GetOutputPort())
+bad.SetTargetConnection(reader.GetOutputPort())
 bad.SetAlpha(1.0)
 bad.SetGamma(0.0)
 bad.Update()
