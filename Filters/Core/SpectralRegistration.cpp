@@ -23,6 +23,8 @@ using Tree = KdTree<Eigen::Dynamic>;
 
 constexpr int kMaxDimension = 10;
 constexpr int kMaxOrders = 16;
+/// Orders × sign patterns are capped here (k = 10 leaves 4 orders, k <= 8 all 16).
+constexpr int kMaxCandidates = 4096;
 constexpr int kScoreSourceSamples = 500;
 constexpr int kScoreTargetSamples = 2000;
 constexpr int kRefinedCandidates = 8;
@@ -133,7 +135,7 @@ double Icp(const PointMatrix& source, const std::vector<int>& rows, const PointM
 /// Column orders to try: the identity and every combination of swaps of non-overlapping
 /// neighbouring pairs whose eigenvalues are within `tolerance` on either shape.
 std::vector<std::vector<int>> CandidateOrders(
-  const Eigen::VectorXd& a, const Eigen::VectorXd& b, double tolerance)
+  const Eigen::VectorXd& a, const Eigen::VectorXd& b, double tolerance, int maxOrders)
 {
   const int k = static_cast<int>(a.size());
   std::vector<int> swappable;
@@ -149,7 +151,7 @@ std::vector<std::vector<int>> CandidateOrders(
   }
   std::vector<std::vector<int>> orders;
   const int combos = 1 << std::min<int>(static_cast<int>(swappable.size()), 4);
-  for (int mask = 0; mask < combos && static_cast<int>(orders.size()) < kMaxOrders; ++mask)
+  for (int mask = 0; mask < combos && static_cast<int>(orders.size()) < maxOrders; ++mask)
   {
     std::vector<int> order(k);
     std::iota(order.begin(), order.end(), 0);
@@ -279,7 +281,8 @@ EmbeddingRegistration RegisterEmbeddings(const ShapeEmbedding& source,
 
   // Candidates: column orders × sign patterns, as initial signed permutations.
   const std::vector<std::vector<int>> orders =
-    CandidateOrders(source.eigenvalues, target.eigenvalues, params.swapTolerance);
+    CandidateOrders(source.eigenvalues, target.eigenvalues, params.swapTolerance,
+      std::max(1, std::min(kMaxOrders, kMaxCandidates >> k)));
   struct Candidate
   {
     std::vector<int> order, signs;

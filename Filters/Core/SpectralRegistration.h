@@ -103,7 +103,8 @@ struct EmbeddingRegistration
 ///
 /// Sign and order ambiguities of eigenvectors: the columns are matched by eigenvalue order;
 /// every sign pattern (2^k) and, where two neighbouring eigenvalues are within swapTolerance,
-/// both orders of the pair (at most 16 orders) give a candidate initial signed permutation.
+/// both orders of the pair (at most 16 orders, and at most 4096 candidates in all) give a
+/// candidate initial signed permutation.
 /// All candidates are scored by the trimmed mean squared nearest-neighbour distance of a
 /// subsample of ~500 source vertices to ~2000 target vertices; the best 8 run a short ICP
 /// (15 iterations, ~2000 source vertices against all target vertices); the best of those

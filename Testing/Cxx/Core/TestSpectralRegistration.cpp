@@ -196,6 +196,19 @@ TEST(SpectralRegistration, EmbeddingIsNormalisedAndRotationOrthogonal)
   }
 }
 
+TEST(SpectralRegistration, LargestDimensionKeepsTheCandidateCap)
+{
+  const TriangleMesh m = Blob(2); // 162 vertices: exact
+  SpectralRegistrationParameters p = Params(500);
+  p.embeddingDimension = 10;
+  const ShapeRegistration r = RegisterShapes(m, ReachMatrix(), m, ReachMatrix(), Weights(1, 0), p);
+  EXPECT_EQ(r.source.coordinates.cols(), 10);
+  EXPECT_LE(r.registration.candidates, 4096);
+  EXPECT_EQ(r.registration.candidates % 1024, 0);
+  for (int v = 0; v < m.NumberOfVertices(); ++v)
+    ASSERT_EQ(r.registration.correspondence[v], v);
+}
+
 TEST(SpectralRegistration, BadInputThrows)
 {
   const TriangleMesh m = Blob(2);
