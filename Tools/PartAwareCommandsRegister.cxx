@@ -93,6 +93,8 @@ Options:
   --directions M      VSI ray directions, even (default 100)
   --vsi-subset S      ray-cast VSIs for one reference point per grid cell of size S (fraction of
                       the bounding-box diagonal) and interpolate the rest (default 0 = all)
+The VSI difference of two vertices uses the global Gaussian outlier weighting (§4.3; the
+--vsi-weighting option of the other commands is not offered) and enters as its square root.
 Printed: vertex counts, metric, candidates, ICP iterations, trimmed RMS residual, the mean
 CorrespondenceDistance, and how many distinct target vertices are used.
 Exit status: 0 success, 1 failure (unreadable mesh, not a triangle mesh, several connected
@@ -111,6 +113,8 @@ components, missing output folder...), 2 usage error. Nothing is written on fail
     throw UsageError("register takes exactly two meshes, SOURCE and TARGET");
   if (!args.Has("out") && !args.Has("png"))
     throw UsageError("give at least one of --out, --png");
+  if (args.Has("vsi-weighting"))
+    throw UsageError("register uses the global VSI weighting; --vsi-weighting is not an option here");
   if (args.Has("beta") || args.Has("delta"))
     throw UsageError("register has no angular or SDF term: use --alpha and --gamma only");
   const MetricSettings metric = ParseMetricOptions(args, "registration");
