@@ -86,6 +86,7 @@ int vtkPartAwareRegistration::RequestData(
 {
   this->NumberOfCandidates = this->NumberOfIterations = 0;
   this->TrimmedResidual = 0.0;
+  this->SigmaScaleUsed = 0.0;
   vtkPolyData* inputs[2] = { vtkPolyData::GetData(inputVector[0], 0),
     vtkPolyData::GetData(inputVector[1], 0) };
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
@@ -183,6 +184,7 @@ int vtkPartAwareRegistration::RequestData(
   this->NumberOfCandidates = r.registration.candidates;
   this->NumberOfIterations = r.registration.iterations;
   this->TrimmedResidual = r.registration.trimmedRms;
+  this->SigmaScaleUsed = r.sigmaScale;
 
   const vtkIdType nv = meshes[0].mesh.NumberOfVertices();
   output->ShallowCopy(inputs[0]);

@@ -93,7 +93,10 @@ public:
   ///@{
   /**
    * Width of the Gaussian affinity as a multiple of the mean landmark distance. Range
-   * [0.001, 100]; default 0.5.
+   * [0.001, 100]; default 1 (0.5 gave more mirror-image matches on the benchmark). When the
+   * affinity of either mesh has fewer than EmbeddingDimension + 1 significant eigenvalues
+   * (a kernel too wide for the shape) both are embedded again with half the width, at most
+   * three times; GetSigmaScaleUsed() tells the width used.
    */
   vtkSetClampMacro(SigmaScale, double, 0.001, 100.0);
   vtkGetMacro(SigmaScale, double);
@@ -139,6 +142,9 @@ public:
   vtkGetMacro(NumberOfCandidates, int);
   vtkGetMacro(NumberOfIterations, int);
   vtkGetMacro(TrimmedResidual, double);
+  /** The kernel width used by the last update: SigmaScale, or SigmaScale / 2, / 4, / 8 when the
+   * affinity had too few significant eigenvalues for EmbeddingDimension. */
+  vtkGetMacro(SigmaScaleUsed, double);
 
 protected:
   vtkPartAwareRegistration();
@@ -151,7 +157,7 @@ protected:
   double Gamma = 0.9;
   int NumberOfLandmarks = 300;
   int EmbeddingDimension = 6;
-  double SigmaScale = 0.5;
+  double SigmaScale = 1.0;
   int MaximumIterations = 30;
   double TrimFraction = 0.9;
   int NumberOfThreads = 0;
@@ -160,6 +166,7 @@ protected:
   int NumberOfCandidates = 0;
   int NumberOfIterations = 0;
   double TrimmedResidual = 0.0;
+  double SigmaScaleUsed = 0.0;
 
 private:
   vtkPartAwareRegistration(const vtkPartAwareRegistration&) = delete;

@@ -74,7 +74,9 @@ Options:
   --landmarks S       landmark vertices per mesh for Nyström (default 300; a mesh with at most S
                       vertices is decomposed exactly)
   --dimension K       embedding dimension, 1..10 (default 6; the sign search tries 2^K starts)
-  --sigma X           affinity width as a multiple of the mean landmark distance (default 0.5)
+  --sigma X           affinity width as a multiple of the mean landmark distance (default 1;
+                      halved, at most 3 times, when it is too wide for the shapes: the width
+                      used is printed)
   --iterations N      final ICP iterations (default 30)
   --trim F            fraction of the pairs each ICP iteration fits, 0.05..1 (default 0.9)
   --out FILE          the source mesh with point arrays CorrespondingVertex (target vertex id),
@@ -95,7 +97,7 @@ Options:
                       the bounding-box diagonal) and interpolate the rest (default 0 = all)
 The VSI difference of two vertices uses the global Gaussian outlier weighting (§4.3; the
 --vsi-weighting option of the other commands is not offered) and enters as its square root.
-Printed: vertex counts, metric, candidates, ICP iterations, trimmed RMS residual, the mean
+Printed: vertex counts, metric, kernel width used, candidates, ICP iterations, trimmed RMS residual, the mean
 CorrespondenceDistance, and how many distinct target vertices are used.
 Exit status: 0 success, 1 failure (unreadable mesh, not a triangle mesh, several connected
 components, missing output folder...), 2 usage error. Nothing is written on failure.
@@ -125,7 +127,7 @@ components, missing output folder...), 2 usage error. Nothing is written on fail
   const RenderOptions render = ParseRenderOptions(args);
   const int landmarks = args.GetInt("landmarks", 300, 1, 100000);
   const int dimension = args.GetInt("dimension", 6, 1, 10);
-  const double sigma = args.GetDouble("sigma", 0.5, 0.001, 100.0);
+  const double sigma = args.GetDouble("sigma", 1.0, 0.001, 100.0);
   const int iterations = args.GetInt("iterations", 30, 0, 1000);
   const double trim = args.GetDouble("trim", 0.9, 0.05, 1.0);
   const std::string sourcePath = args.Positional()[0], targetPath = args.Positional()[1];
@@ -186,7 +188,8 @@ components, missing output folder...), 2 usage error. Nothing is written on fail
   std::cout << "source vertices: " << out->GetNumberOfPoints()
             << "\ntarget vertices: " << targetMesh->GetNumberOfPoints() << "\nmetric: "
             << metric.name << " (alpha " << metric.weights.geodesic << " gamma "
-            << metric.weights.vsi << ")\ncandidates: " << reg->GetNumberOfCandidates()
+            << metric.weights.vsi << ")\nkernel width: " << reg->GetSigmaScaleUsed()
+            << " x mean distance\ncandidates: " << reg->GetNumberOfCandidates()
             << "\nicp iterations: " << reg->GetNumberOfIterations()
             << "\ntrimmed rms residual: " << reg->GetTrimmedResidual()
             << "\nmean correspondence distance: " << meanDistance

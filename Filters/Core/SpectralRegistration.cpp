@@ -33,6 +33,10 @@ constexpr int kRefineIterations = 15;
 constexpr int kFinalSamples = 5000;
 /// ICP stops when the rotation changes by less than this (Frobenius norm) in one iteration.
 constexpr double kRotationTolerance = 1e-9;
+/// Eigenvalues below this fraction of the largest are taken as zero (rank of the affinity).
+constexpr double kRankTolerance = 1e-6;
+/// RegisterShapes halves sigmaScale at most this many times for a rank-deficient affinity.
+constexpr int kMaxSigmaHalvings = 3;
 
 int ThreadCount(int requested)
 {
@@ -235,6 +239,17 @@ ShapeEmbedding ComputeShapeEmbedding(const DualGraph& vertexGraph, const Eigen::
     "ComputeShapeEmbedding: only " + std::to_string(m) + " eigenvectors for dimension " +
       std::to_string(k) + " (use fewer dimensions or more landmarks)");
 
+  // A wide kernel on a small or smooth shape leaves the affinity with fewer significant
+  // eigenvalues than asked for; their vectors are numerical noise (or zero).
+  for (int j = 1; j <= k; ++j)
+  {
+    if (!(spectral.eigenvalues(j) > kRankTolerance * std::abs(spectral.eigenvalues(0))))
+    {
+      throw RankDeficientAffinity("ComputeShapeEmbedding: the affinity has only " +
+        std::to_string(j) + " significant eigenvalues, fewer than the embedding dimension + 1 = " +
+        std::to_string(k + 1) + " (lower sigmaScale or embeddingDimension)");
+    }
+  }
   // v_0 is positive (Perron); its sign from the solver is not. A floor guards against
   // vertices that the Nyström approximation leaves with a tiny v_0.
   Eigen::VectorXd v0 = spectral.vectors.col(0);
@@ -402,15 +417,30 @@ ShapeRegistration RegisterShapes(const TriangleMesh& sourceMesh, const ReachMatr
         ": " + problem);
   }
   const auto sub = [&](double begin, double end) { return SubProgress(progress, begin, end); };
-  ShapeRegistration out;
   const DualGraph sourceGraph = BuildVertexGraph(sourceMesh);
-  out.source = ComputeShapeEmbedding(sourceGraph,
-    VertexMetricWeights(
-      sourceMesh, sourceGraph, sourceReaches, weights, VsiWeightParameters(), params.vsiRootDifference), params, sub(0.0, 0.4));
   const DualGraph targetGraph = BuildVertexGraph(targetMesh);
-  out.target = ComputeShapeEmbedding(targetGraph,
-    VertexMetricWeights(
-      targetMesh, targetGraph, targetReaches, weights, VsiWeightParameters(), params.vsiRootDifference), params, sub(0.4, 0.8));
+  const Eigen::VectorXd sourceWeights = VertexMetricWeights(sourceMesh, sourceGraph, sourceReaches,
+    weights, VsiWeightParameters(), params.vsiRootDifference);
+  const Eigen::VectorXd targetWeights = VertexMetricWeights(targetMesh, targetGraph, targetReaches,
+    weights, VsiWeightParameters(), params.vsiRootDifference);
+  ShapeRegistration out;
+  SpectralRegistrationParameters attempt = params;
+  for (int halvings = 0;; ++halvings)
+  {
+    try
+    {
+      out.source = ComputeShapeEmbedding(sourceGraph, sourceWeights, attempt, sub(0.0, 0.4));
+      out.target = ComputeShapeEmbedding(targetGraph, targetWeights, attempt, sub(0.4, 0.8));
+      break;
+    }
+    catch (const RankDeficientAffinity&)
+    {
+      if (halvings == kMaxSigmaHalvings)
+        throw;
+      attempt.sigmaScale *= 0.5; // the same width for both shapes
+    }
+  }
+  out.sigmaScale = attempt.sigmaScale;
   out.registration = RegisterEmbeddings(out.source, out.target, params, sub(0.8, 1.0));
   return out;
 }

@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 
+#include <stdexcept>
 #include <vector>
 
 namespace partaware
@@ -26,9 +27,13 @@ struct SpectralRegistrationParameters
   /// constant one is skipped). Jain & Zhang use a handful; the sign ambiguity costs 2^k
   /// candidates, so k is limited to [1, 10].
   int embeddingDimension = 6;
-  /// Gaussian affinity exp(−d² / (2σ²)), σ = sigmaScale × the mean landmark distance. A wide
-  /// kernel keeps the leading eigenvectors smooth, low-frequency functions.
-  double sigmaScale = 0.5;
+  /// Gaussian affinity exp(−d² / (2σ²)), σ = sigmaScale × the mean landmark distance (1: the
+  /// mean distance, the usual choice of Liu & Zhang). A wide kernel keeps the leading
+  /// eigenvectors smooth, low-frequency functions. Measured (BenchRegistration, 4 PSB humans,
+  /// 20 known-truth pairs per metric): 0.5 matched 3 + 1 of the stretched pairs and 0 + 2 of the
+  /// posed ones (geodesic + part-aware) to the mirror image; 1.0 none, with lower errors on every
+  /// pair type (Testing/Benchmark/RESULTS-registration.md).
+  double sigmaScale = 1.0;
   NystromMethod nystromMethod = NystromMethod::OneShot;
   /// ICP iterations of the final alignment (it stops earlier when no correspondence changes).
   int icpIterations = 30;
@@ -53,6 +58,14 @@ struct SpectralRegistrationParameters
   std::string Validate() const;
 };
 
+/// Thrown by ComputeShapeEmbedding when the affinity has fewer than embeddingDimension + 1
+/// significant eigenvalues (a kernel too wide for the shape).
+class RankDeficientAffinity : public std::invalid_argument
+{
+public:
+  using std::invalid_argument::invalid_argument;
+};
+
 /// A spectral embedding of one shape's vertices.
 struct ShapeEmbedding
 {
@@ -73,8 +86,10 @@ struct ShapeEmbedding
 /// The embedding of the shape whose metric is the vertex graph with edge weights `weights`
 /// (VertexMetricWeights). Landmark distances: ComputeLandmarkDistances; eigenpairs:
 /// ComputeSpectralEmbedding (Gaussian kernel, params.nystromMethod).
-/// @pre the graph is connected and has at least embeddingDimension + 2 nodes, params valid
-///      (std::invalid_argument otherwise).
+/// @pre the graph is connected and has at least embeddingDimension + 2 nodes, params valid,
+///      (std::invalid_argument otherwise); RankDeficientAffinity when the affinity has fewer
+///      than embeddingDimension + 1 eigenvalues above 1e-6 of the largest (a kernel too wide
+///      for the shape: sigmaScale 2 on PSB humans leaves 5, 1 on the bundled T shape too few).
 ShapeEmbedding ComputeShapeEmbedding(const DualGraph& vertexGraph, const Eigen::VectorXd& weights,
   const SpectralRegistrationParameters& params, const ProgressCallback& progress = nullptr);
 
@@ -127,6 +142,9 @@ struct ShapeRegistration
   ShapeEmbedding source;
   ShapeEmbedding target;
   EmbeddingRegistration registration;
+  /// the kernel width used (params.sigmaScale, or a half, quarter, eighth of it, see
+  /// RegisterShapes)
+  double sigmaScale = 0.0;
 };
 
 /// The full pipeline on two meshes: vertex graphs (BuildVertexGraph), vertex metric weights
@@ -137,6 +155,9 @@ struct ShapeRegistration
 ///      vertices (a vertex no face uses counts as a component), at least
 ///      embeddingDimension + 2 vertices each; weights valid with angular = sdf = 0
 ///      (std::invalid_argument otherwise).
+/// When an affinity is rank-deficient (RankDeficientAffinity) both embeddings are recomputed
+/// with sigmaScale halved, at most three times (then the exception propagates); the width used
+/// is ShapeRegistration::sigmaScale.
 /// Progress: source embedding 0–0.4, target 0.4–0.8, registration 0.8–1.
 ShapeRegistration RegisterShapes(const TriangleMesh& sourceMesh, const ReachMatrix& sourceReaches,
   const TriangleMesh& targetMesh, const ReachMatrix& targetReaches, const MetricWeights& weights,

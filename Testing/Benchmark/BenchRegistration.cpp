@@ -311,8 +311,17 @@ int main(int argc, char** argv)
               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
           return true;
         };
-        const ShapeRegistration r = RegisterShapes(
-          pair.source, sourceReaches, pair.target, targetReaches, weights, params, clock);
+        ShapeRegistration r;
+        try
+        {
+          r = RegisterShapes(
+            pair.source, sourceReaches, pair.target, targetReaches, weights, params, clock);
+        }
+        catch (const std::exception& error)
+        {
+          std::printf("| %d | %s | failed: %s |\n", id, pair.name.c_str(), error.what());
+          continue;
+        }
         const double seconds =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         const Errors e = Evaluate(target, r.registration.correspondence, pair.truth);

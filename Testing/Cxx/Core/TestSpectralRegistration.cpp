@@ -80,10 +80,13 @@ std::pair<double, double> IdentityError(const TriangleMesh& target, const std::v
   return { sum / count, worst };
 }
 
+/// The blob is small and smooth: with the default kernel width (the mean distance) its affinity
+/// has too few significant eigenvalues for 6 dimensions, so the tests use half of it.
 SpectralRegistrationParameters Params(int landmarks)
 {
   SpectralRegistrationParameters p;
   p.numberOfLandmarks = landmarks;
+  p.sigmaScale = 0.5;
   return p;
 }
 
@@ -209,6 +212,24 @@ TEST(SpectralRegistration, LargestDimensionKeepsTheCandidateCap)
     ASSERT_EQ(r.registration.correspondence[v], v);
 }
 
+TEST(SpectralRegistration, TooWideKernelIsHalved)
+{
+  // the default width (1 x the mean distance) is too wide for the small blob: both shapes are
+  // embedded again with half the width, and the identity is still found
+  const TriangleMesh m = Blob(3);
+  SpectralRegistrationParameters p = Params(120);
+  p.sigmaScale = 1.0;
+  const ShapeRegistration r = RegisterShapes(m, ReachMatrix(), m, ReachMatrix(), Weights(1, 0), p);
+  EXPECT_LT(r.sigmaScale, 1.0);
+  EXPECT_GE(r.sigmaScale, 0.125);
+  EXPECT_EQ(r.source.sigma, r.target.sigma);
+  for (int v = 0; v < m.NumberOfVertices(); ++v)
+    ASSERT_EQ(r.registration.correspondence[v], v);
+  // without the fallback the embedding itself refuses
+  const DualGraph g = BuildVertexGraph(m);
+  EXPECT_THROW(ComputeShapeEmbedding(g, EdgeLengthWeights(m, g), p), RankDeficientAffinity);
+}
+
 TEST(SpectralRegistration, BadInputThrows)
 {
   const TriangleMesh m = Blob(2);
@@ -232,6 +253,18 @@ TEST(SpectralRegistration, BadInputThrows)
   bad.embeddingDimension = 11;
   EXPECT_THROW(RegisterShapes(m, ReachMatrix(), m, ReachMatrix(), Weights(1, 0), bad),
     std::invalid_argument);
+  // a kernel so wide that the affinity has fewer than k + 1 significant eigenvalues
+  bad = Params(50);
+  bad.sigmaScale = 20.0;
+  try
+  {
+    RegisterShapes(m, ReachMatrix(), m, ReachMatrix(), Weights(1, 0), bad);
+    ADD_FAILURE() << "no exception for a rank-deficient affinity";
+  }
+  catch (const std::invalid_argument& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("significant eigenvalues"), std::string::npos) << e.what();
+  }
   bad = Params(50);
   bad.trimFraction = 0.0;
   EXPECT_FALSE(bad.Validate().empty());
