@@ -416,7 +416,14 @@ ShapeRegistration RegisterShapes(const TriangleMesh& sourceMesh, const ReachMatr
     Check(problem.empty(), std::string("RegisterShapes: ") + (side == 0 ? "source" : "target") +
         ": " + problem);
   }
-  const auto sub = [&](double begin, double end) { return SubProgress(progress, begin, end); };
+  // a retry with a narrower kernel starts the embeddings again: keep the reported fraction
+  // from going back
+  double reported = 0.0;
+  const ProgressCallback monotone = !progress ? ProgressCallback() : [&](double f) {
+    reported = std::max(reported, f);
+    return progress(reported);
+  };
+  const auto sub = [&](double begin, double end) { return SubProgress(monotone, begin, end); };
   const DualGraph sourceGraph = BuildVertexGraph(sourceMesh);
   const DualGraph targetGraph = BuildVertexGraph(targetMesh);
   const Eigen::VectorXd sourceWeights = VertexMetricWeights(sourceMesh, sourceGraph, sourceReaches,

@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 
@@ -219,7 +220,15 @@ TEST(SpectralRegistration, TooWideKernelIsHalved)
   const TriangleMesh m = Blob(3);
   SpectralRegistrationParameters p = Params(120);
   p.sigmaScale = 1.0;
-  const ShapeRegistration r = RegisterShapes(m, ReachMatrix(), m, ReachMatrix(), Weights(1, 0), p);
+  std::vector<double> fractions;
+  const ShapeRegistration r =
+    RegisterShapes(m, ReachMatrix(), m, ReachMatrix(), Weights(1, 0), p, [&](double f) {
+      fractions.push_back(f);
+      return true;
+    });
+  ASSERT_FALSE(fractions.empty());
+  EXPECT_TRUE(std::is_sorted(fractions.begin(), fractions.end())) << "progress went back";
+  EXPECT_DOUBLE_EQ(fractions.back(), 1.0);
   EXPECT_LT(r.sigmaScale, 1.0);
   EXPECT_GE(r.sigmaScale, 0.125);
   EXPECT_EQ(r.source.sigma, r.target.sigma);
