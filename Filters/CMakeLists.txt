@@ -9,6 +9,7 @@ set(classes
   vtkPartAwareSampling
   vtkPartAwareSampleTessellation
   vtkPartAwareShapeDistribution
+  vtkPartAwareRegistration
 )
 set(private_sources
   PartAwareMeshAdapter.cxx

@@ -307,6 +307,8 @@ Commands:
   render MESH                   picture of a mesh, a distance field or a segmentation
   retrieve QUERY --database DIR the meshes of DIR ranked by shape-distribution distance to
                                 QUERY (part-aware, geodesic or Euclidean D2 histograms) (§5.4)
+  register SOURCE TARGET        vertex correspondence by spectral registration with the
+                                part-aware metric on vertices (§5.2)
 
 Run `partaware COMMAND --help` for a command's options.
 Mesh files: .off .ply .obj .stl .vtp .vtk (by extension). Outputs: .vtp .vtk .ply .stl .off.
@@ -365,7 +367,7 @@ int Main(int argc, char** argv)
     { "distance", &CommandDistance }, { "reference-points", &CommandReferencePoints },
     { "segment", &CommandSegment }, { "evaluate", &CommandEvaluate },
     { "render", &CommandRender }, { "sample", &CommandSample },
-    { "retrieve", &CommandRetrieve } };
+    { "retrieve", &CommandRetrieve }, { "register", &CommandRegister } };
   auto it = commands.find(command);
   if (it == commands.end())
   {

@@ -72,6 +72,7 @@ int CommandEvaluate(int argc, char** argv);
 int CommandRender(int argc, char** argv);
 int CommandSample(int argc, char** argv);
 int CommandRetrieve(int argc, char** argv);
+int CommandRegister(int argc, char** argv);
 
 } // namespace tool
 } // namespace partaware

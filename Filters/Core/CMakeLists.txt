@@ -41,6 +41,8 @@ set(PARTAWARE_CORE_SOURCES
   SampleTessellation.cpp
   SamplingEvaluation.cpp
   ShapeDistribution.cpp
+  VertexGraph.cpp
+  SpectralRegistration.cpp
 )
 set(PARTAWARE_CORE_HEADERS
   SegmentationEvaluation.h
@@ -63,6 +65,9 @@ set(PARTAWARE_CORE_HEADERS
   SampleTessellation.h
   SamplingEvaluation.h
   ShapeDistribution.h
+  KdTree.h
+  VertexGraph.h
+  SpectralRegistration.h
 )
 
 include(GNUInstallDirs)

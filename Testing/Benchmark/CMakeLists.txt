@@ -28,3 +28,6 @@ target_link_libraries(BenchSampling PRIVATE partaware_core)
 # Shape retrieval by shape distributions on the PSB subset (helper "retrieval"; paper §5.4).
 add_executable(BenchRetrieval BenchRetrieval.cpp)
 target_link_libraries(BenchRetrieval PRIVATE partaware_core)
+# Spectral registration on PSB humans with known correspondences (registration helper).
+add_executable(BenchRegistration BenchRegistration.cpp)
+target_link_libraries(BenchRegistration PRIVATE partaware_core)

@@ -31,3 +31,4 @@ add_test(NAME Examples.PaperFigures
     $<TARGET_FILE:PaperFigures> ${PARTAWARE_DATA_DIR} ${PARTAWARE_PSB_DIR})
 set_tests_properties(Examples.PaperFigures PROPERTIES TIMEOUT 900)
 partaware_add_python_test(TestPythonShapeDistribution)
+partaware_add_python_test(TestPythonRegistration)
