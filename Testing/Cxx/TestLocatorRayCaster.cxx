@@ -5,6 +5,9 @@
 #include "PartAwareLocatorRayCaster.h"
 #include "RayCaster.h"
 
+#include "Core/TestMeshes.h"
+#include "Core/TestRayHelpers.h"
+
 #include <vtkCellArray.h>
 #include <vtkNew.h>
 #include <vtkPoints.h>
@@ -15,12 +18,10 @@
 
 #include <omp.h>
 
-#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <limits>
-#include <map>
 #include <random>
 #include <sstream>
 #include <stdexcept>
@@ -34,76 +35,10 @@ using partaware::Ray;
 using partaware::RayCaster;
 using partaware::RayHit;
 using partaware::TriangleMesh;
+using namespace partaware::test; // TestMeshes.h, TestRayHelpers.h
 using Vec = Eigen::Vector3d;
 
 constexpr float kInf = std::numeric_limits<float>::infinity();
-
-TriangleMesh UnitCube()
-{
-  TriangleMesh m;
-  m.vertices.resize(8, 3);
-  for (int i = 0; i < 8; ++i)
-  {
-    m.vertices.row(i) << (i & 1), (i >> 1) & 1, (i >> 2) & 1;
-  }
-  m.faces.resize(12, 3);
-  m.faces << 0, 2, 3, 0, 3, 1, 4, 5, 7, 4, 7, 6, 0, 1, 5, 0, 5, 4, 2, 6, 7, 2, 7, 3, 0, 4, 6, 0,
-    6, 2, 1, 3, 7, 1, 7, 5;
-  return m;
-}
-
-/// Icosahedron subdivided `levels` times, vertices on the unit sphere.
-TriangleMesh Icosphere(int levels)
-{
-  const double t = (1.0 + std::sqrt(5.0)) / 2.0;
-  std::vector<Vec> v = { { -1, t, 0 }, { 1, t, 0 }, { -1, -t, 0 }, { 1, -t, 0 }, { 0, -1, t },
-    { 0, 1, t }, { 0, -1, -t }, { 0, 1, -t }, { t, 0, -1 }, { t, 0, 1 }, { -t, 0, -1 },
-    { -t, 0, 1 } };
-  std::vector<std::array<int, 3>> f = { { 0, 11, 5 }, { 0, 5, 1 }, { 0, 1, 7 }, { 0, 7, 10 },
-    { 0, 10, 11 }, { 1, 5, 9 }, { 5, 11, 4 }, { 11, 10, 2 }, { 10, 7, 6 }, { 7, 1, 8 },
-    { 3, 9, 4 }, { 3, 4, 2 }, { 3, 2, 6 }, { 3, 6, 8 }, { 3, 8, 9 }, { 4, 9, 5 }, { 2, 4, 11 },
-    { 6, 2, 10 }, { 8, 6, 7 }, { 9, 8, 1 } };
-  for (Vec& p : v)
-  {
-    p.normalize();
-  }
-  for (int level = 0; level < levels; ++level)
-  {
-    std::map<std::pair<int, int>, int> midpoint;
-    auto mid = [&](int a, int b) {
-      const auto key = std::make_pair(std::min(a, b), std::max(a, b));
-      const auto it = midpoint.find(key);
-      if (it != midpoint.end())
-      {
-        return it->second;
-      }
-      v.push_back((v[a] + v[b]).normalized());
-      return midpoint[key] = static_cast<int>(v.size()) - 1;
-    };
-    std::vector<std::array<int, 3>> next;
-    for (const auto& tri : f)
-    {
-      const int ab = mid(tri[0], tri[1]), bc = mid(tri[1], tri[2]), ca = mid(tri[2], tri[0]);
-      next.push_back({ tri[0], ab, ca });
-      next.push_back({ tri[1], bc, ab });
-      next.push_back({ tri[2], ca, bc });
-      next.push_back({ ab, bc, ca });
-    }
-    f.swap(next);
-  }
-  TriangleMesh m;
-  m.vertices.resize(static_cast<int>(v.size()), 3);
-  for (int i = 0; i < static_cast<int>(v.size()); ++i)
-  {
-    m.vertices.row(i) = v[i];
-  }
-  m.faces.resize(static_cast<int>(f.size()), 3);
-  for (int i = 0; i < static_cast<int>(f.size()); ++i)
-  {
-    m.faces.row(i) << f[i][0], f[i][1], f[i][2];
-  }
-  return m;
-}
 
 /// Tiny OFF reader for the PSB files ("OFF", "V F E", vertices, "3 a b c" faces).
 bool ReadOff(const std::string& path, TriangleMesh& mesh)
@@ -154,101 +89,9 @@ vtkSmartPointer<vtkPolyData> ToPolyData(const TriangleMesh& mesh)
   return pd;
 }
 
-Ray MakeRay(const Vec& origin, const Vec& direction, int ignoreFace = -1, float tNear = 0.0f,
-  float tFar = kInf)
-{
-  const Vec d = direction.normalized();
-  Ray r;
-  for (int k = 0; k < 3; ++k)
-  {
-    r.origin[k] = static_cast<float>(origin[k]);
-    r.direction[k] = static_cast<float>(d[k]);
-  }
-  r.ignoreFace = ignoreFace;
-  r.tNear = tNear;
-  r.tFar = tFar;
-  return r;
-}
-
-Vec Centroid(const TriangleMesh& m, int f)
-{
-  return (Vec(m.vertices.row(m.faces(f, 0))) + Vec(m.vertices.row(m.faces(f, 1))) +
-           Vec(m.vertices.row(m.faces(f, 2)))) /
-    3.0;
-}
-
-Vec Normal(const TriangleMesh& m, int f)
-{
-  const Vec a = m.vertices.row(m.faces(f, 0)), b = m.vertices.row(m.faces(f, 1)),
-            c = m.vertices.row(m.faces(f, 2));
-  return (b - a).cross(c - a).normalized();
-}
-
-Vec RandomUnit(std::mt19937& rng)
-{
-  std::normal_distribution<double> g;
-  Vec v;
-  do
-  {
-    v = Vec(g(rng), g(rng), g(rng));
-  } while (v.norm() < 1e-6);
-  return v.normalized();
-}
-
-/// Möller–Trumbore in double: ray parameter of the hit with triangle f, or +inf.
-double TriangleHit(const TriangleMesh& m, int f, const Ray& ray)
-{
-  const Vec o(ray.origin[0], ray.origin[1], ray.origin[2]);
-  const Vec d(ray.direction[0], ray.direction[1], ray.direction[2]);
-  const Vec a = m.vertices.row(m.faces(f, 0)), b = m.vertices.row(m.faces(f, 1)),
-            c = m.vertices.row(m.faces(f, 2));
-  const Vec e1 = b - a, e2 = c - a, p = d.cross(e2);
-  const double det = e1.dot(p);
-  if (std::abs(det) < 1e-300)
-  {
-    return std::numeric_limits<double>::infinity();
-  }
-  const Vec s = o - a;
-  const double u = s.dot(p) / det;
-  const Vec q = s.cross(e1);
-  const double v = d.dot(q) / det;
-  if (u < 0.0 || v < 0.0 || u + v > 1.0)
-  {
-    return std::numeric_limits<double>::infinity();
-  }
-  return e2.dot(q) / det;
-}
-
-RayHit BruteForce(const TriangleMesh& m, const Ray& ray)
-{
-  RayHit h;
-  double best = std::numeric_limits<double>::infinity();
-  for (int f = 0; f < m.NumberOfFaces(); ++f)
-  {
-    const double t = TriangleHit(m, f, ray);
-    if (f != ray.ignoreFace && t >= ray.tNear && t <= ray.tFar && t < best)
-    {
-      best = t;
-      h.face = f;
-    }
-  }
-  h.distance = h.face < 0 ? kInf : static_cast<float>(best);
-  return h;
-}
-
 std::vector<RayHit> CastAll(const RayCaster& caster, const std::vector<Ray>& rays, int threads)
 {
-  std::vector<RayHit> hits(rays.size());
-  const long batch = 50;
-  const long batches = (static_cast<long>(rays.size()) + batch - 1) / batch;
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
-  for (long b = 0; b < batches; ++b)
-  {
-    const long begin = b * batch;
-    const long n = std::min(batch, static_cast<long>(rays.size()) - begin);
-    caster.Intersect(rays.data() + begin, hits.data() + begin, static_cast<std::size_t>(n));
-  }
-  return hits;
+  return partaware::test::CastAll(caster, rays, threads, 50);
 }
 
 /// The two workloads of the metric: SDF-like rays (from each face centroid into a cone around
@@ -285,26 +128,26 @@ TEST(LocatorRayCaster, RejectsInvalidInput)
   vtkNew<vtkPolyData> empty;
   EXPECT_THROW(LocatorRayCaster(empty.Get()), std::invalid_argument);
 
-  vtkSmartPointer<vtkPolyData> withLine = ToPolyData(UnitCube());
+  vtkSmartPointer<vtkPolyData> withLine = ToPolyData(MakeUnitCube());
   vtkNew<vtkCellArray> lines;
   const vtkIdType line[2] = { 0, 1 };
   lines->InsertNextCell(2, line);
   withLine->SetLines(lines);
   EXPECT_THROW(LocatorRayCaster(withLine.Get()), std::invalid_argument);
 
-  vtkSmartPointer<vtkPolyData> withQuad = ToPolyData(UnitCube());
+  vtkSmartPointer<vtkPolyData> withQuad = ToPolyData(MakeUnitCube());
   const vtkIdType quad[4] = { 0, 1, 3, 2 };
   withQuad->GetPolys()->InsertNextCell(4, quad);
   EXPECT_THROW(LocatorRayCaster(withQuad.Get()), std::invalid_argument);
 
-  vtkSmartPointer<vtkPolyData> withNaN = ToPolyData(UnitCube());
+  vtkSmartPointer<vtkPolyData> withNaN = ToPolyData(MakeUnitCube());
   withNaN->GetPoints()->SetPoint(3, std::nan(""), 0.0, 0.0);
   EXPECT_THROW(LocatorRayCaster(withNaN.Get()), std::invalid_argument);
 }
 
 TEST(LocatorRayCaster, CubeDistancesMissesAndIgnoreFace)
 {
-  const TriangleMesh cube = UnitCube();
+  const TriangleMesh cube = MakeUnitCube();
   const vtkSmartPointer<vtkPolyData> pd = ToPolyData(cube);
   const LocatorRayCaster caster(pd);
   EXPECT_EQ(caster.Name(), "vtk-static-cell-locator");
@@ -360,7 +203,7 @@ TEST(LocatorRayCaster, CubeDistancesMissesAndIgnoreFace)
 
 TEST(LocatorRayCaster, AgreesWithBruteForceAndIsThreadSafe)
 {
-  const TriangleMesh sphere = Icosphere(3); // 1280 faces
+  const TriangleMesh sphere = MakeIcosphere(3); // 1280 faces
   const vtkSmartPointer<vtkPolyData> pd = ToPolyData(sphere);
   const LocatorRayCaster caster(pd);
   std::mt19937 rng(99);
@@ -435,7 +278,7 @@ TEST(LocatorRayCaster, AgreesWithEmbreeOnASphere)
   {
     GTEST_SKIP() << "core built without Embree";
   }
-  ExpectBackendsAgree(Icosphere(4), 20000, "Sphere");
+  ExpectBackendsAgree(MakeIcosphere(4), 20000, "Sphere");
 }
 
 TEST(LocatorRayCaster, AgreesWithEmbreeOnPsbMeshes)

@@ -14,6 +14,25 @@ namespace partaware
 namespace test
 {
 
+/// Unit cube [0,1]^3, 12 triangles, counter-clockwise seen from outside.
+inline TriangleMesh MakeUnitCube()
+{
+  TriangleMesh m;
+  m.vertices.resize(8, 3);
+  for (int i = 0; i < 8; ++i)
+  {
+    m.vertices.row(i) << (i & 1), (i >> 1) & 1, (i >> 2) & 1;
+  }
+  m.faces.resize(12, 3);
+  m.faces << 0, 2, 3, 0, 3, 1, // z = 0
+    4, 5, 7, 4, 7, 6,          // z = 1
+    0, 1, 5, 0, 5, 4,          // y = 0
+    2, 6, 7, 2, 7, 3,          // y = 1
+    0, 4, 6, 0, 6, 2,          // x = 0
+    1, 3, 7, 1, 7, 5;          // x = 1
+  return m;
+}
+
 /// Square [0,size]^2 in the z = 0 plane, n x n cells, each cut along alternating diagonals
 /// ("union-jack" pattern, which keeps dual-graph paths close to straight in every direction).
 inline TriangleMesh MakeGrid(int n, double size = 1.0)

@@ -3,15 +3,15 @@
 // (Möller–Trumbore in double over every triangle) on random rays. Every Embree query mode and
 // self-hit policy is run through the same checks.
 #include "RayCaster.h"
+#include "TestMeshes.h"
+#include "TestRayHelpers.h"
 
 #include <gtest/gtest.h>
 
 #include <omp.h>
 
-#include <array>
 #include <cmath>
 #include <limits>
-#include <map>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -27,146 +27,10 @@ using partaware::Ray;
 using partaware::RayCaster;
 using partaware::RayHit;
 using partaware::TriangleMesh;
+using namespace partaware::test; // TestMeshes.h, TestRayHelpers.h
 using Vec = Eigen::Vector3d;
 
 constexpr float kInf = std::numeric_limits<float>::infinity();
-
-/// Unit cube [0,1]^3, 12 triangles, counter-clockwise seen from outside.
-TriangleMesh UnitCube()
-{
-  TriangleMesh m;
-  m.vertices.resize(8, 3);
-  for (int i = 0; i < 8; ++i)
-  {
-    m.vertices.row(i) << (i & 1), (i >> 1) & 1, (i >> 2) & 1;
-  }
-  m.faces.resize(12, 3);
-  m.faces << 0, 2, 3, 0, 3, 1, // z = 0
-    4, 5, 7, 4, 7, 6,          // z = 1
-    0, 1, 5, 0, 5, 4,          // y = 0
-    2, 6, 7, 2, 7, 3,          // y = 1
-    0, 4, 6, 0, 6, 2,          // x = 0
-    1, 3, 7, 1, 7, 5;          // x = 1
-  return m;
-}
-
-/// Icosahedron subdivided `levels` times (each triangle into 4), vertices on the unit sphere.
-TriangleMesh Icosphere(int levels)
-{
-  const double t = (1.0 + std::sqrt(5.0)) / 2.0;
-  std::vector<Vec> v = { { -1, t, 0 }, { 1, t, 0 }, { -1, -t, 0 }, { 1, -t, 0 }, { 0, -1, t },
-    { 0, 1, t }, { 0, -1, -t }, { 0, 1, -t }, { t, 0, -1 }, { t, 0, 1 }, { -t, 0, -1 },
-    { -t, 0, 1 } };
-  std::vector<std::array<int, 3>> f = { { 0, 11, 5 }, { 0, 5, 1 }, { 0, 1, 7 }, { 0, 7, 10 },
-    { 0, 10, 11 }, { 1, 5, 9 }, { 5, 11, 4 }, { 11, 10, 2 }, { 10, 7, 6 }, { 7, 1, 8 },
-    { 3, 9, 4 }, { 3, 4, 2 }, { 3, 2, 6 }, { 3, 6, 8 }, { 3, 8, 9 }, { 4, 9, 5 }, { 2, 4, 11 },
-    { 6, 2, 10 }, { 8, 6, 7 }, { 9, 8, 1 } };
-  for (Vec& p : v)
-  {
-    p.normalize();
-  }
-  for (int level = 0; level < levels; ++level)
-  {
-    std::map<std::pair<int, int>, int> midpoint;
-    auto mid = [&](int a, int b) {
-      const auto key = std::make_pair(std::min(a, b), std::max(a, b));
-      const auto it = midpoint.find(key);
-      if (it != midpoint.end())
-      {
-        return it->second;
-      }
-      v.push_back((v[a] + v[b]).normalized());
-      return midpoint[key] = static_cast<int>(v.size()) - 1;
-    };
-    std::vector<std::array<int, 3>> next;
-    for (const auto& tri : f)
-    {
-      const int ab = mid(tri[0], tri[1]), bc = mid(tri[1], tri[2]), ca = mid(tri[2], tri[0]);
-      next.push_back({ tri[0], ab, ca });
-      next.push_back({ tri[1], bc, ab });
-      next.push_back({ tri[2], ca, bc });
-      next.push_back({ ab, bc, ca });
-    }
-    f.swap(next);
-  }
-  TriangleMesh m;
-  m.vertices.resize(static_cast<int>(v.size()), 3);
-  for (int i = 0; i < static_cast<int>(v.size()); ++i)
-  {
-    m.vertices.row(i) = v[i];
-  }
-  m.faces.resize(static_cast<int>(f.size()), 3);
-  for (int i = 0; i < static_cast<int>(f.size()); ++i)
-  {
-    m.faces.row(i) << f[i][0], f[i][1], f[i][2];
-  }
-  return m;
-}
-
-Ray MakeRay(const Vec& origin, const Vec& direction, int ignoreFace = -1, float tNear = 0.0f,
-  float tFar = kInf)
-{
-  const Vec d = direction.normalized();
-  Ray r;
-  for (int k = 0; k < 3; ++k)
-  {
-    r.origin[k] = static_cast<float>(origin[k]);
-    r.direction[k] = static_cast<float>(d[k]);
-  }
-  r.ignoreFace = ignoreFace;
-  r.tNear = tNear;
-  r.tFar = tFar;
-  return r;
-}
-
-/// Möller–Trumbore in double: parameter t of the hit of the ray with triangle f, or +inf.
-double TriangleHit(const TriangleMesh& m, int f, const Ray& ray)
-{
-  const Vec o(ray.origin[0], ray.origin[1], ray.origin[2]);
-  const Vec d(ray.direction[0], ray.direction[1], ray.direction[2]);
-  const Vec a = m.vertices.row(m.faces(f, 0)), b = m.vertices.row(m.faces(f, 1)),
-            c = m.vertices.row(m.faces(f, 2));
-  const Vec e1 = b - a, e2 = c - a, p = d.cross(e2);
-  const double det = e1.dot(p);
-  if (std::abs(det) < 1e-300)
-  {
-    return std::numeric_limits<double>::infinity();
-  }
-  const Vec s = o - a;
-  const double u = s.dot(p) / det;
-  const Vec q = s.cross(e1);
-  const double v = d.dot(q) / det;
-  const double t = e2.dot(q) / det;
-  if (u < 0.0 || v < 0.0 || u + v > 1.0)
-  {
-    return std::numeric_limits<double>::infinity();
-  }
-  return t;
-}
-
-/// Nearest hit over all triangles in [tNear, tFar], skipping ignoreFace.
-RayHit BruteForce(const TriangleMesh& m, const Ray& ray)
-{
-  double best = std::numeric_limits<double>::infinity();
-  int face = -1;
-  for (int f = 0; f < m.NumberOfFaces(); ++f)
-  {
-    if (f == ray.ignoreFace)
-    {
-      continue;
-    }
-    const double t = TriangleHit(m, f, ray);
-    if (t >= ray.tNear && t <= ray.tFar && t < best)
-    {
-      best = t;
-      face = f;
-    }
-  }
-  RayHit h;
-  h.face = face;
-  h.distance = face < 0 ? kInf : static_cast<float>(best);
-  return h;
-}
 
 RayHit Cast(const RayCaster& caster, const Ray& ray)
 {
@@ -179,17 +43,7 @@ RayHit Cast(const RayCaster& caster, const Ray& ray)
 /// width, so partial packets are exercised).
 std::vector<RayHit> CastAll(const RayCaster& caster, const std::vector<Ray>& rays, int threads)
 {
-  std::vector<RayHit> hits(rays.size());
-  const long batch = 37;
-  const long batches = (static_cast<long>(rays.size()) + batch - 1) / batch;
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
-  for (long b = 0; b < batches; ++b)
-  {
-    const long begin = b * batch;
-    const long n = std::min(batch, static_cast<long>(rays.size()) - begin);
-    caster.Intersect(rays.data() + begin, hits.data() + begin, static_cast<std::size_t>(n));
-  }
-  return hits;
+  return partaware::test::CastAll(caster, rays, threads, 37);
 }
 
 /// True when every vertex of face f has coordinate `axis` equal to `value`.
@@ -205,37 +59,12 @@ bool FaceOnPlane(const TriangleMesh& m, int f, int axis, double value)
   return true;
 }
 
-Vec Centroid(const TriangleMesh& m, int f)
-{
-  return (Vec(m.vertices.row(m.faces(f, 0))) + Vec(m.vertices.row(m.faces(f, 1))) +
-           Vec(m.vertices.row(m.faces(f, 2)))) /
-    3.0;
-}
-
-Vec Normal(const TriangleMesh& m, int f)
-{
-  const Vec a = m.vertices.row(m.faces(f, 0)), b = m.vertices.row(m.faces(f, 1)),
-            c = m.vertices.row(m.faces(f, 2));
-  return (b - a).cross(c - a).normalized();
-}
-
-Vec RandomUnit(std::mt19937& rng)
-{
-  std::normal_distribution<double> g;
-  Vec v;
-  do
-  {
-    v = Vec(g(rng), g(rng), g(rng));
-  } while (v.norm() < 1e-6);
-  return v.normalized();
-}
-
 //------------------------------------------------------------------------------------------------
 // Factory and input validation (need only the default configuration).
 
 TEST(RayCaster, FactoryKnowsEmbreeOnlyWhenBuiltWithIt)
 {
-  const TriangleMesh cube = UnitCube();
+  const TriangleMesh cube = MakeUnitCube();
   EXPECT_EQ(partaware::CreateRayCaster("no-such-backend", cube), nullptr);
   const auto caster = partaware::CreateRayCaster("embree", cube);
   if (!partaware::HasEmbree())
@@ -254,13 +83,13 @@ TEST(RayCaster, InvalidMeshesThrowInvalidArgument)
     GTEST_SKIP() << "core built without Embree";
   }
   EXPECT_THROW(partaware::CreateRayCaster("embree", TriangleMesh()), std::invalid_argument);
-  TriangleMesh badIndex = UnitCube();
+  TriangleMesh badIndex = MakeUnitCube();
   badIndex.faces(3, 1) = 8;
   EXPECT_THROW(partaware::CreateRayCaster("embree", badIndex), std::invalid_argument);
-  TriangleMesh nan = UnitCube();
+  TriangleMesh nan = MakeUnitCube();
   nan.vertices(2, 0) = std::nan("");
   EXPECT_THROW(partaware::CreateRayCaster("embree", nan), std::invalid_argument);
-  TriangleMesh tooBigForFloat = UnitCube();
+  TriangleMesh tooBigForFloat = MakeUnitCube();
   tooBigForFloat.vertices(5, 2) = 1e39;
   EXPECT_THROW(partaware::CreateRayCaster("embree", tooBigForFloat), std::invalid_argument);
 }
@@ -275,7 +104,7 @@ TEST(RayCaster, EmbreeErrorsBecomeExceptions)
   p.deviceConfig = "verbose=not-a-number"; // rtcNewDevice rejects this configuration
   try
   {
-    partaware::CreateEmbreeRayCaster(UnitCube(), p);
+    partaware::CreateEmbreeRayCaster(MakeUnitCube(), p);
     FAIL() << "expected std::runtime_error";
   }
   catch (const std::runtime_error& e)
@@ -290,7 +119,7 @@ TEST(RayCaster, EmptyBatchIsANoOp)
   {
     GTEST_SKIP() << "core built without Embree";
   }
-  const auto caster = partaware::CreateRayCaster("embree", UnitCube());
+  const auto caster = partaware::CreateRayCaster("embree", MakeUnitCube());
   caster->Intersect(nullptr, nullptr, 0);
 }
 
@@ -355,7 +184,7 @@ protected:
 
 TEST_P(EmbreeRayCasterTest, CubeAnalyticDistances)
 {
-  const TriangleMesh cube = UnitCube();
+  const TriangleMesh cube = MakeUnitCube();
   const auto caster = Make(cube);
   const Vec center(0.5, 0.5, 0.5);
   std::vector<Ray> rays;
@@ -400,7 +229,7 @@ TEST_P(EmbreeRayCasterTest, CubeAnalyticDistances)
 
 TEST_P(EmbreeRayCasterTest, MissesReportNoFaceAndInfiniteDistance)
 {
-  const TriangleMesh cube = UnitCube();
+  const TriangleMesh cube = MakeUnitCube();
   const auto caster = Make(cube);
   const std::vector<Ray> rays = {
     MakeRay(Vec(0.5, 0.5, -1.0), Vec(0, 0, -1)),            // pointing away
@@ -423,7 +252,7 @@ TEST_P(EmbreeRayCasterTest, MissesReportNoFaceAndInfiniteDistance)
 
 TEST_P(EmbreeRayCasterTest, IgnoreFaceIsNeverReported)
 {
-  const TriangleMesh cube = UnitCube();
+  const TriangleMesh cube = MakeUnitCube();
   const auto caster = Make(cube);
   // A ray through the bottom wall: ignoring the triangle it enters by gives the top wall.
   const Ray up = MakeRay(Vec(0.3, 0.6, -2.0), Vec(0, 0, 1));
@@ -455,7 +284,7 @@ TEST_P(EmbreeRayCasterTest, IgnoreFaceIsNeverReported)
 
 TEST_P(EmbreeRayCasterTest, IcosphereAnalyticDistances)
 {
-  const TriangleMesh sphere = Icosphere(3); // 1280 faces
+  const TriangleMesh sphere = MakeIcosphere(3); // 1280 faces
   const auto caster = Make(sphere);
   // From the centre towards each face centroid: that face, at |centroid|.
   std::vector<Ray> rays;
@@ -500,7 +329,7 @@ TEST_P(EmbreeRayCasterTest, IcosphereAnalyticDistances)
 
 TEST_P(EmbreeRayCasterTest, OneAndTwoThreadsGiveIdenticalHits)
 {
-  const TriangleMesh sphere = Icosphere(4);
+  const TriangleMesh sphere = MakeIcosphere(4);
   const auto caster = Make(sphere);
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> radius(0.0, 0.9);
@@ -528,7 +357,7 @@ TEST_P(EmbreeRayCasterTest, OneAndTwoThreadsGiveIdenticalHits)
 
 TEST_P(EmbreeRayCasterTest, AgreesWithBruteForceOnRandomRays)
 {
-  const TriangleMesh sphere = Icosphere(4); // 5120 faces
+  const TriangleMesh sphere = MakeIcosphere(4); // 5120 faces
   const auto caster = Make(sphere);
   std::mt19937 rng(12345);
   std::uniform_real_distribution<double> radius(0.0, 0.95);
