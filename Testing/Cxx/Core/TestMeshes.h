@@ -5,6 +5,8 @@
 
 #include <array>
 #include <cmath>
+#include <cstddef>
+#include <functional>
 #include <map>
 #include <utility>
 #include <vector>
@@ -196,6 +198,131 @@ inline TriangleMesh MakeDumbbell(int segments, double spacing, double R = 1.0, d
   for (size_t i = 0; i < f.size(); ++i)
     m.faces.row(i) << f[i][0], f[i][1], f[i][2];
   return m;
+}
+
+/// Builds a mesh out of unit squares of the integer lattice scaled by h. AddSquare(p, axis,
+/// positive) adds the square with corner p spanning the axes u = (axis + 1) % 3 and
+/// v = (axis + 2) % 3, as two triangles facing +axis when `positive`, -axis otherwise.
+/// Lattice points become vertices in the order they are first used.
+class LatticeSquares
+{
+public:
+  explicit LatticeSquares(double h)
+    : H(h)
+  {
+  }
+
+  void AddSquare(const std::array<int, 3>& p, int axis, bool positive)
+  {
+    const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+    const int corner[4][2] = { { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 } };
+    int id[4];
+    for (int q = 0; q < 4; ++q)
+    {
+      std::array<int, 3> c = p;
+      c[u] += corner[q][0];
+      c[v] += corner[q][1];
+      id[q] = this->Vertex(c);
+    }
+    // (u, v, axis) is right-handed: corners 0,1,2,3 are counter-clockwise seen from +axis.
+    if (positive)
+    {
+      this->Faces.push_back({ id[0], id[1], id[2] });
+      this->Faces.push_back({ id[0], id[2], id[3] });
+    }
+    else
+    {
+      this->Faces.push_back({ id[0], id[2], id[1] });
+      this->Faces.push_back({ id[0], id[3], id[2] });
+    }
+  }
+
+  TriangleMesh Mesh() const
+  {
+    TriangleMesh m;
+    m.vertices.resize(this->Vertices.size(), 3);
+    for (std::size_t i = 0; i < this->Vertices.size(); ++i)
+    {
+      m.vertices.row(i) = this->Vertices[i].transpose();
+    }
+    m.faces.resize(this->Faces.size(), 3);
+    for (std::size_t i = 0; i < this->Faces.size(); ++i)
+    {
+      m.faces.row(i) << this->Faces[i][0], this->Faces[i][1], this->Faces[i][2];
+    }
+    return m;
+  }
+
+private:
+  int Vertex(const std::array<int, 3>& p)
+  {
+    auto it = this->Index.find(p);
+    if (it != this->Index.end())
+    {
+      return it->second;
+    }
+    this->Vertices.emplace_back(this->H * p[0], this->H * p[1], this->H * p[2]);
+    return this->Index[p] = static_cast<int>(this->Vertices.size()) - 1;
+  }
+
+  double H;
+  std::map<std::array<int, 3>, int> Index;
+  std::vector<Eigen::Vector3d> Vertices;
+  std::vector<std::array<int, 3>> Faces;
+};
+
+/// Closed surface of a union of unit voxels (i, j, k) for which solid() is true, i, j, k in
+/// [lo, hi), scaled by h: every voxel face between a solid and an empty voxel becomes two
+/// triangles with an outward normal. Manifold for unions of boxes that touch along faces.
+inline TriangleMesh MakeVoxelSurface(const std::function<bool(int, int, int)>& solid,
+  std::array<int, 3> lo, std::array<int, 3> hi, double h)
+{
+  auto inside = [&](const std::array<int, 3>& p) {
+    for (int c = 0; c < 3; ++c)
+    {
+      if (p[c] < lo[c] || p[c] >= hi[c])
+      {
+        return false;
+      }
+    }
+    return solid(p[0], p[1], p[2]);
+  };
+  LatticeSquares squares(h);
+  for (int i = lo[0]; i < hi[0]; ++i)
+    for (int j = lo[1]; j < hi[1]; ++j)
+      for (int k = lo[2]; k < hi[2]; ++k)
+      {
+        if (!inside({ i, j, k }))
+        {
+          continue;
+        }
+        for (int axis = 0; axis < 3; ++axis)
+        {
+          for (int side = 0; side < 2; ++side)
+          {
+            std::array<int, 3> n{ i, j, k };
+            n[axis] += side ? 1 : -1;
+            if (inside(n))
+            {
+              continue;
+            }
+            // the voxel face in the plane axis = (side ? +1 : 0), facing away from the voxel
+            std::array<int, 3> p{ i, j, k };
+            p[axis] += side;
+            squares.AddSquare(p, axis, side == 1);
+          }
+        }
+      }
+  return squares.Mesh();
+}
+
+/// T shape: bar x in [-2, 2], z in [2, 3] on a stem x in [-0.5, 0.5], z in [0, 2]; y in
+/// [-0.5, 0.5]; cells of 0.1. The front and back faces (y = +-0.5) are one plane across the
+/// junction: there the part boundary z = 2, |x| < 0.5 is flat.
+inline TriangleMesh MakeTShape()
+{
+  return MakeVoxelSurface([](int i, int, int k) { return k >= 20 || (i >= -5 && i < 5); },
+    { -20, -5, 0 }, { 20, 5, 30 }, 0.1);
 }
 
 } // namespace test

@@ -5,9 +5,8 @@
 #include "RayCaster.h"
 #include "ReferencePoints.h"
 
-#include <array>
-
 #include "TestMeshes.h"
+#include "TestRayHelpers.h"
 
 #include <gtest/gtest.h>
 
@@ -15,8 +14,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <functional>
-#include <map>
 #include <memory>
 #include <random>
 #include <stdexcept>
@@ -26,82 +23,13 @@
 namespace
 {
 using namespace partaware;
+using test::BruteForceCaster;
+using test::FailingCaster;
+using test::MakeCaster;
+using test::MakeTShape;
+using test::MakeVoxelSurface;
 
 constexpr double kPi = 3.14159265358979323846;
-
-/// Reference backend: every ray against every triangle (Moeller-Trumbore in double precision).
-class BruteForceCaster final : public RayCaster
-{
-public:
-  explicit BruteForceCaster(const TriangleMesh& mesh)
-    : Mesh(mesh)
-  {
-  }
-  void Intersect(const Ray* rays, RayHit* hits, std::size_t count) const override
-  {
-    for (std::size_t r = 0; r < count; ++r)
-    {
-      const Eigen::Vector3d o(rays[r].origin[0], rays[r].origin[1], rays[r].origin[2]);
-      const Eigen::Vector3d d(rays[r].direction[0], rays[r].direction[1], rays[r].direction[2]);
-      double best = rays[r].tFar;
-      int face = -1;
-      for (int f = 0; f < Mesh.NumberOfFaces(); ++f)
-      {
-        if (f == rays[r].ignoreFace)
-        {
-          continue;
-        }
-        const Eigen::Vector3d a = Mesh.vertices.row(Mesh.faces(f, 0)).transpose();
-        const Eigen::Vector3d e1 = Mesh.vertices.row(Mesh.faces(f, 1)).transpose() - a;
-        const Eigen::Vector3d e2 = Mesh.vertices.row(Mesh.faces(f, 2)).transpose() - a;
-        const Eigen::Vector3d p = d.cross(e2);
-        const double det = e1.dot(p);
-        if (std::abs(det) < 1e-300)
-        {
-          continue;
-        }
-        const Eigen::Vector3d s = o - a;
-        const double u = s.dot(p) / det;
-        const Eigen::Vector3d q = s.cross(e1);
-        const double v = d.dot(q) / det;
-        const double t = e2.dot(q) / det;
-        if (u >= 0 && v >= 0 && u + v <= 1 && t >= rays[r].tNear && t <= best)
-        {
-          best = t;
-          face = f;
-        }
-      }
-      hits[r].face = face;
-      hits[r].distance =
-        face >= 0 ? static_cast<float>(best) : std::numeric_limits<float>::infinity();
-    }
-  }
-  std::string Name() const override { return "brute-force"; }
-
-private:
-  const TriangleMesh& Mesh;
-};
-
-/// A backend that fails: its exception must reach the caller (not terminate in OpenMP).
-class FailingCaster final : public RayCaster
-{
-public:
-  void Intersect(const Ray*, RayHit*, std::size_t) const override
-  {
-    throw std::runtime_error("backend failure");
-  }
-  std::string Name() const override { return "failing"; }
-};
-
-/// Embree when the core has it, else the brute-force caster.
-std::unique_ptr<RayCaster> MakeCaster(const TriangleMesh& mesh)
-{
-  if (auto caster = CreateRayCaster("embree", mesh))
-  {
-    return caster;
-  }
-  return std::make_unique<BruteForceCaster>(mesh);
-}
 
 /// Closed cylinder of radius r around the z axis, z in [0, length], `segments` around,
 /// `rings` bands along the axis, fan caps; outward normals.
@@ -139,104 +67,6 @@ TriangleMesh MakeClosedCylinder(double r, double length, int segments, int rings
     m.faces.row(f++) << ringVertices + 1, rings * segments + a, rings * segments + b; // top
   }
   return m;
-}
-
-/// Closed surface of a union of unit voxels (i, j, k) for which solid() is true, i, j, k in
-/// [lo, hi), scaled by h: every voxel face between a solid and an empty voxel becomes two
-/// triangles with an outward normal. Manifold for unions of boxes that touch along faces.
-TriangleMesh MakeVoxelSurface(const std::function<bool(int, int, int)>& solid,
-  std::array<int, 3> lo, std::array<int, 3> hi, double h)
-{
-  std::map<std::array<int, 3>, int> index;
-  std::vector<Eigen::Vector3d> vertices;
-  std::vector<std::array<int, 3>> faces;
-  auto vertex = [&](int i, int j, int k)
-  {
-    const std::array<int, 3> key{ i, j, k };
-    auto it = index.find(key);
-    if (it != index.end())
-    {
-      return it->second;
-    }
-    vertices.emplace_back(h * i, h * j, h * k);
-    return index[key] = static_cast<int>(vertices.size()) - 1;
-  };
-  auto inside = [&](int i, int j, int k)
-  {
-    return i >= lo[0] && i < hi[0] && j >= lo[1] && j < hi[1] && k >= lo[2] && k < hi[2] &&
-      solid(i, j, k);
-  };
-  for (int i = lo[0]; i < hi[0]; ++i)
-    for (int j = lo[1]; j < hi[1]; ++j)
-      for (int k = lo[2]; k < hi[2]; ++k)
-      {
-        if (!inside(i, j, k))
-        {
-          continue;
-        }
-        for (int axis = 0; axis < 3; ++axis)
-        {
-          for (int side = 0; side < 2; ++side)
-          {
-            std::array<int, 3> n{ i, j, k };
-            n[axis] += side ? 1 : -1;
-            if (inside(n[0], n[1], n[2]))
-            {
-              continue;
-            }
-            // The face square: corners in the plane axis = (side ? +1 : 0), counter-clockwise
-            // seen from outside.
-            const int u = (axis + 1) % 3, v = (axis + 2) % 3;
-            std::array<std::array<int, 3>, 4> c;
-            const int corner[4][2] = { { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 } };
-            for (int q = 0; q < 4; ++q)
-            {
-              std::array<int, 3> p{ i, j, k };
-              p[axis] += side;
-              p[u] += corner[q][0];
-              p[v] += corner[q][1];
-              c[q] = p;
-            }
-            int id[4];
-            for (int q = 0; q < 4; ++q)
-            {
-              id[q] = vertex(c[q][0], c[q][1], c[q][2]);
-            }
-            // (u, v, axis) is right-handed: corners 0,1,2,3 are counter-clockwise seen from
-            // +axis, so they face outwards on side 1 and must be reversed on side 0.
-            if (side)
-            {
-              faces.push_back({ id[0], id[1], id[2] });
-              faces.push_back({ id[0], id[2], id[3] });
-            }
-            else
-            {
-              faces.push_back({ id[0], id[2], id[1] });
-              faces.push_back({ id[0], id[3], id[2] });
-            }
-          }
-        }
-      }
-  TriangleMesh m;
-  m.vertices.resize(vertices.size(), 3);
-  for (std::size_t i = 0; i < vertices.size(); ++i)
-  {
-    m.vertices.row(i) = vertices[i].transpose();
-  }
-  m.faces.resize(faces.size(), 3);
-  for (std::size_t i = 0; i < faces.size(); ++i)
-  {
-    m.faces.row(i) << faces[i][0], faces[i][1], faces[i][2];
-  }
-  return m;
-}
-
-/// T shape: bar x in [-2, 2], z in [2, 3] on a stem x in [-0.5, 0.5], z in [0, 2]; y in
-/// [-0.5, 0.5]; cells of 0.1.
-TriangleMesh MakeTShape()
-{
-  return MakeVoxelSurface([](int i, int, int k) { return k >= 20 || (i >= -5 && i < 5); },
-    { -20, -5, 0 }, { 20, 5, 30 }, 0.1);
 }
 
 /// Point-in-mesh by ray parity: crossings of a ray in a fixed, axis-skew direction.

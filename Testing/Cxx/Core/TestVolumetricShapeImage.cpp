@@ -6,13 +6,13 @@
 #include <array>
 
 #include "TestMeshes.h"
+#include "TestRayHelpers.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <map>
 #include <memory>
 #include <random>
 #include <stdexcept>
@@ -21,99 +21,17 @@
 namespace
 {
 using namespace partaware;
+using test::BruteForceCaster;
+using test::FailingCaster;
+using test::MakeCaster;
 
 constexpr double kPi = 3.14159265358979323846;
-
-/// Reference backend: every ray against every triangle (Moeller-Trumbore in double precision).
-class BruteForceCaster final : public RayCaster
-{
-public:
-  explicit BruteForceCaster(const TriangleMesh& mesh)
-    : Mesh(mesh)
-  {
-  }
-  void Intersect(const Ray* rays, RayHit* hits, std::size_t count) const override
-  {
-    for (std::size_t r = 0; r < count; ++r)
-    {
-      const Eigen::Vector3d o(rays[r].origin[0], rays[r].origin[1], rays[r].origin[2]);
-      const Eigen::Vector3d d(rays[r].direction[0], rays[r].direction[1], rays[r].direction[2]);
-      double best = rays[r].tFar;
-      int face = -1;
-      for (int f = 0; f < Mesh.NumberOfFaces(); ++f)
-      {
-        if (f == rays[r].ignoreFace)
-        {
-          continue;
-        }
-        const Eigen::Vector3d a = Mesh.vertices.row(Mesh.faces(f, 0)).transpose();
-        const Eigen::Vector3d e1 = Mesh.vertices.row(Mesh.faces(f, 1)).transpose() - a;
-        const Eigen::Vector3d e2 = Mesh.vertices.row(Mesh.faces(f, 2)).transpose() - a;
-        const Eigen::Vector3d p = d.cross(e2);
-        const double det = e1.dot(p);
-        if (std::abs(det) < 1e-300)
-        {
-          continue;
-        }
-        const Eigen::Vector3d s = o - a;
-        const double u = s.dot(p) / det;
-        const Eigen::Vector3d q = s.cross(e1);
-        const double v = d.dot(q) / det;
-        const double t = e2.dot(q) / det;
-        if (u >= 0 && v >= 0 && u + v <= 1 && t >= rays[r].tNear && t <= best)
-        {
-          best = t;
-          face = f;
-        }
-      }
-      hits[r].face = face;
-      hits[r].distance =
-        face >= 0 ? static_cast<float>(best) : std::numeric_limits<float>::infinity();
-    }
-  }
-  std::string Name() const override { return "brute-force"; }
-
-private:
-  const TriangleMesh& Mesh;
-};
-
-/// A backend that fails: its exception must reach the caller (not terminate in OpenMP).
-class FailingCaster final : public RayCaster
-{
-public:
-  void Intersect(const Ray*, RayHit*, std::size_t) const override
-  {
-    throw std::runtime_error("backend failure");
-  }
-  std::string Name() const override { return "failing"; }
-};
-
-std::unique_ptr<RayCaster> MakeCaster(const TriangleMesh& mesh)
-{
-  if (auto caster = CreateRayCaster("embree", mesh))
-  {
-    return caster;
-  }
-  return std::make_unique<BruteForceCaster>(mesh);
-}
 
 /// Axis-aligned box [0,a] x [0,b] x [0,c] with cells of size h (integers a/h, ...), two
 /// triangles per cell, outward normals; withoutTop drops the faces of the plane z = c.
 TriangleMesh MakeBox(int nx, int ny, int nz, double h, bool withoutTop = false)
 {
-  std::vector<Eigen::Vector3d> vertices;
-  std::vector<std::array<int, 3>> faces;
-  std::map<std::array<int, 3>, int> index;
-  auto vertex = [&](std::array<int, 3> p)
-  {
-    auto it = index.find(p);
-    if (it != index.end())
-    {
-      return it->second;
-    }
-    vertices.emplace_back(h * p[0], h * p[1], h * p[2]);
-    return index[p] = static_cast<int>(vertices.size()) - 1;
-  };
+  test::LatticeSquares squares(h);
   const std::array<int, 3> n{ nx, ny, nz };
   for (int axis = 0; axis < 3; ++axis)
   {
@@ -128,42 +46,16 @@ TriangleMesh MakeBox(int nx, int ny, int nz, double h, bool withoutTop = false)
       {
         for (int j = 0; j < n[v]; ++j)
         {
-          int id[4];
-          const int corner[4][2] = { { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 } };
-          for (int q = 0; q < 4; ++q)
-          {
-            std::array<int, 3> p{};
-            p[axis] = side * n[axis];
-            p[u] = i + corner[q][0];
-            p[v] = j + corner[q][1];
-            id[q] = vertex(p);
-          }
-          if (side)
-          {
-            faces.push_back({ id[0], id[1], id[2] });
-            faces.push_back({ id[0], id[2], id[3] });
-          }
-          else
-          {
-            faces.push_back({ id[0], id[2], id[1] });
-            faces.push_back({ id[0], id[3], id[2] });
-          }
+          std::array<int, 3> p{};
+          p[axis] = side * n[axis];
+          p[u] = i;
+          p[v] = j;
+          squares.AddSquare(p, axis, side == 1);
         }
       }
     }
   }
-  TriangleMesh m;
-  m.vertices.resize(vertices.size(), 3);
-  for (std::size_t i = 0; i < vertices.size(); ++i)
-  {
-    m.vertices.row(i) = vertices[i].transpose();
-  }
-  m.faces.resize(faces.size(), 3);
-  for (std::size_t i = 0; i < faces.size(); ++i)
-  {
-    m.faces.row(i) << faces[i][0], faces[i][1], faces[i][2];
-  }
-  return m;
+  return squares.Mesh();
 }
 
 /// Exit distance from p (inside the box [0,size]) along unit d, and the axis of the exit plane.

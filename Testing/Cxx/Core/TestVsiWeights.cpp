@@ -7,17 +7,13 @@
 #include "VolumetricShapeImage.h"
 #include "VsiWeights.h"
 
-#include <array>
-
 #include "TestMeshes.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <limits>
-#include <map>
 #include <numeric>
 #include <random>
 #include <vector>
@@ -231,103 +227,15 @@ TEST(SdfWeights, AbsoluteDiameterDifferences)
 
 // ---- the T shape -------------------------------------------------------------------------------
 
-/// Closed surface of a union of voxels (i, j, k) in [lo, hi) for which solid() holds, scale h,
-/// two triangles per voxel face, outward normals.
-TriangleMesh MakeVoxelSurface(const std::function<bool(int, int, int)>& solid,
-  std::array<int, 3> lo, std::array<int, 3> hi, double h)
-{
-  std::map<std::array<int, 3>, int> index;
-  std::vector<Eigen::Vector3d> vertices;
-  std::vector<std::array<int, 3>> faces;
-  auto vertex = [&](const std::array<int, 3>& p)
-  {
-    auto it = index.find(p);
-    if (it != index.end())
-    {
-      return it->second;
-    }
-    vertices.emplace_back(h * p[0], h * p[1], h * p[2]);
-    return index[p] = static_cast<int>(vertices.size()) - 1;
-  };
-  auto inside = [&](const std::array<int, 3>& p)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      if (p[c] < lo[c] || p[c] >= hi[c])
-      {
-        return false;
-      }
-    }
-    return solid(p[0], p[1], p[2]);
-  };
-  const int corner[4][2] = { { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 } };
-  for (int i = lo[0]; i < hi[0]; ++i)
-    for (int j = lo[1]; j < hi[1]; ++j)
-      for (int k = lo[2]; k < hi[2]; ++k)
-      {
-        if (!inside({ i, j, k }))
-        {
-          continue;
-        }
-        for (int axis = 0; axis < 3; ++axis)
-        {
-          for (int side = 0; side < 2; ++side)
-          {
-            std::array<int, 3> n{ i, j, k };
-            n[axis] += side ? 1 : -1;
-            if (inside(n))
-            {
-              continue;
-            }
-            const int u = (axis + 1) % 3, v = (axis + 2) % 3;
-            int id[4];
-            for (int q = 0; q < 4; ++q)
-            {
-              std::array<int, 3> p{ i, j, k };
-              p[axis] += side;
-              p[u] += corner[q][0];
-              p[v] += corner[q][1];
-              id[q] = vertex(p);
-            }
-            if (side)
-            {
-              faces.push_back({ id[0], id[1], id[2] });
-              faces.push_back({ id[0], id[2], id[3] });
-            }
-            else
-            {
-              faces.push_back({ id[0], id[2], id[1] });
-              faces.push_back({ id[0], id[3], id[2] });
-            }
-          }
-        }
-      }
-  TriangleMesh m;
-  m.vertices.resize(vertices.size(), 3);
-  for (std::size_t i = 0; i < vertices.size(); ++i)
-  {
-    m.vertices.row(i) = vertices[i].transpose();
-  }
-  m.faces.resize(faces.size(), 3);
-  for (std::size_t i = 0; i < faces.size(); ++i)
-  {
-    m.faces.row(i) << faces[i][0], faces[i][1], faces[i][2];
-  }
-  return m;
-}
-
 TEST(VsiWeights, TShapeFlatPartBoundary)
 {
   if (!HasEmbree())
   {
     GTEST_SKIP() << "needs the Embree backend (about 0.7M rays)";
   }
-  // Bar x in [-2, 2], z in [2, 3] on a stem x in [-0.5, 0.5], z in [0, 2], depth y in
-  // [-0.5, 0.5], cells of 0.1. The front and back faces (y = +-0.5) are one plane across the
-  // junction: there the part boundary z = 2, |x| < 0.5 is flat.
-  const TriangleMesh mesh =
-    MakeVoxelSurface([](int i, int, int k) { return k >= 20 || (i >= -5 && i < 5); },
-      { -20, -5, 0 }, { 20, 5, 30 }, 0.1);
+  // The T (see test::MakeTShape): the front and back faces (y = +-0.5) are one plane across
+  // the junction: there the part boundary z = 2, |x| < 0.5 is flat.
+  const TriangleMesh mesh = test::MakeTShape();
   const FaceGeometry geometry = ComputeFaceGeometry(mesh);
   const DualGraph graph = BuildDualGraph(mesh);
   const auto caster = CreateRayCaster("embree", mesh);
