@@ -9,6 +9,7 @@
 #include "ShortestPaths.h"
 #include "SpectralSegmentation.h"
 #include "TestMeshes.h"
+#include "TestSegmentationHelpers.h"
 
 #include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
@@ -25,7 +26,11 @@ using namespace partaware;
 namespace
 {
 
+using partaware::test::ExpectSplitAtNeck;
 using partaware::test::MakeDumbbell;
+using partaware::test::Prepare;
+using partaware::test::Prepared;
+using partaware::test::TwoSpheres;
 
 double SignedVolume(const TriangleMesh& m)
 {
@@ -35,37 +40,6 @@ double SignedVolume(const TriangleMesh& m)
            .dot(m.vertices.row(m.faces(f, 1)).cross(m.vertices.row(m.faces(f, 2)))) /
       6.0;
   return v;
-}
-
-struct Prepared
-{
-  TriangleMesh mesh;
-  DualGraph graph;
-  FaceGeometry geometry;
-  Eigen::VectorXd weights;
-};
-
-/// Geodesic-angular weights (the KT03 / LZ04 surface metric) of a mesh.
-Prepared Prepare(TriangleMesh mesh)
-{
-  Prepared p;
-  p.mesh = std::move(mesh);
-  p.graph = BuildDualGraph(p.mesh);
-  p.geometry = ComputeFaceGeometry(p.mesh);
-  p.weights = BlendEdgeWeights(SurfaceEdgeWeights(p.mesh, p.geometry, p.graph),
-    MetricWeights::Preset("geodesic-angular"));
-  return p;
-}
-
-TriangleMesh TwoSpheres()
-{
-  const TriangleMesh a = test::MakeIcosphere(2), b = test::MakeIcosphere(2, 0.7);
-  TriangleMesh m;
-  m.vertices.resize(a.NumberOfVertices() + b.NumberOfVertices(), 3);
-  m.vertices << a.vertices, (b.vertices.rowwise() + Eigen::RowVector3d(4, 0, 0));
-  m.faces.resize(a.NumberOfFaces() + b.NumberOfFaces(), 3);
-  m.faces << a.faces, (b.faces.array() + a.NumberOfVertices()).matrix();
-  return m;
 }
 
 /// Rand index between two labellings (fraction of face pairs on which they agree).
@@ -88,24 +62,6 @@ double RandIndex(const std::vector<int>& x, const std::vector<int>& y)
   for (auto& [k, n] : joint)
     sj += pairs(n);
   return 1.0 - (sa + sb - 2 * sj) / pairs(static_cast<double>(x.size()));
-}
-
-/// Checks that the dumbbell is cut in its neck: all faces of one sphere (|z| beyond the creases
-/// by `margin`) in one part, all of the other sphere in another.
-void ExpectSplitAtNeck(const Prepared& p, const std::vector<int>& labels, double margin)
-{
-  std::set<int> low, high;
-  for (int f = 0; f < p.mesh.NumberOfFaces(); ++f)
-  {
-    const double z = p.geometry.centroids(f, 2);
-    if (z < -0.5 - margin)
-      low.insert(labels[f]);
-    if (z > 0.5 + margin)
-      high.insert(labels[f]);
-  }
-  ASSERT_EQ(low.size(), 1u);
-  ASSERT_EQ(high.size(), 1u);
-  EXPECT_NE(*low.begin(), *high.begin());
 }
 
 } // namespace
@@ -461,26 +417,16 @@ TEST(SpectralSegmentation, RejectsBadInputAndHonoursAbort)
 // weights, k from nseg-by-model.txt; prints timing and the Rand Index error vs the humans.
 TEST(SpectralSegmentation, PsbModelOne)
 {
-  const char* dir = std::getenv("PARTAWARE_PSB_DIR");
-  if (!dir || !std::filesystem::exists(std::filesystem::path(dir) / "off" / "1.off"))
+  const std::string dir = test::PsbDirWithModelOne();
+  if (dir.empty())
   {
     GTEST_SKIP() << "PARTAWARE_PSB_DIR not set or without off/1.off";
   }
-  const std::filesystem::path psb(dir);
-  const Triangulation tri = TriangulatePolygons(ReadOffFile((psb / "off" / "1.off").string()));
-  std::ifstream nseg(psb / "nseg-by-model.txt");
-  int k = 0;
-  nseg >> k;
-  ASSERT_GE(k, 1);
-  std::vector<std::vector<int>> humans;
-  for (int i = 0;; ++i)
-  {
-    const auto path = psb / "seg" / "1" / ("1_" + std::to_string(i) + ".seg");
-    if (!std::filesystem::exists(path))
-      break;
-    humans.push_back(ReadSegFile(path.string(), tri.mesh.NumberOfFaces()));
-  }
-  ASSERT_FALSE(humans.empty());
+  test::PsbModelOne model;
+  ASSERT_NO_FATAL_FAILURE(test::LoadPsbModelOne(dir, model));
+  const Triangulation& tri = model.tri;
+  const int k = model.k;
+  const std::vector<std::vector<int>>& humans = model.humans;
 
   const auto t0 = std::chrono::steady_clock::now();
   const Prepared p = Prepare(tri.mesh);
