@@ -2,7 +2,7 @@
 
 #include "PartAwareLocatorRayCaster.h"
 
-
+#include <vtkAlgorithm.h>
 
 namespace partaware
 {
@@ -23,6 +23,18 @@ std::unique_ptr<RayCaster> MakeRayCaster(
            "(about 20 times slower)";
   }
   return std::unique_ptr<RayCaster>(new LocatorRayCaster(polyData));
+}
+
+std::unique_ptr<RayCaster> MakeRayCaster(
+  vtkAlgorithm* algorithm, int backend, const TriangleMesh& mesh, vtkPolyData* polyData)
+{
+  std::string note;
+  std::unique_ptr<RayCaster> caster = MakeRayCaster(backend, mesh, polyData, note);
+  if (!note.empty())
+  {
+    vtkWarningWithObjectMacro(algorithm, << note);
+  }
+  return caster;
 }
 
 const char* BackendName(int backend)

@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 
+class vtkAlgorithm;
 class vtkPolyData;
 
 namespace partaware
@@ -24,6 +25,10 @@ enum RayCastingBackend
 /// `note` receives a warning when the request could not be honoured (Embree missing).
 std::unique_ptr<RayCaster> MakeRayCaster(
   int backend, const TriangleMesh& mesh, vtkPolyData* polyData, std::string& note);
+
+/// The same for a filter's RequestData: the note becomes a warning of `algorithm`.
+std::unique_ptr<RayCaster> MakeRayCaster(
+  vtkAlgorithm* algorithm, int backend, const TriangleMesh& mesh, vtkPolyData* polyData);
 
 const char* BackendName(int backend);
 

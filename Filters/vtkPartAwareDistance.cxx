@@ -12,7 +12,6 @@
 #include <vtkPolyData.h>
 
 #include <cmath>
-#include <exception>
 
 vtkStandardNewMacro(vtkPartAwareDistance);
 
@@ -92,13 +91,8 @@ int vtkPartAwareDistance::RequestData(
   }
   this->UpdateProgress(0.5);
   std::vector<double> distance;
-  try
+  if (!partaware::vtk::RunCore(this, [&] { distance = cache.Paths().Distances(sources); }))
   {
-    distance = cache.Paths().Distances(sources);
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorMacro(<< e.what());
     return 0;
   }
   for (double d : distance)

@@ -4,8 +4,6 @@
 
 #include <vtkPolyData.h>
 
-#include <exception>
-
 vtkPartAwareMetricFilter::vtkPartAwareMetricFilter()
   : Cache(new partaware::vtk::GraphCache)
 {
@@ -29,17 +27,10 @@ void vtkPartAwareMetricFilter::SetWeights(double alpha, double beta, double gamm
 
 bool vtkPartAwareMetricFilter::SetWeightsToPreset(const char* name)
 {
-  try
-  {
+  return partaware::vtk::RunCore(this, [&] {
     const partaware::MetricWeights w = partaware::MetricWeights::Preset(name ? name : "");
     this->SetWeights(w.geodesic, w.angular, w.vsi, w.sdf);
-    return true;
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorMacro(<< e.what());
-    return false;
-  }
+  });
 }
 
 void vtkPartAwareMetricFilter::SetWeightsToSegmentation() { this->SetWeightsToPreset("segmentation"); }

@@ -16,8 +16,6 @@
 #include <vtkPolyData.h>
 #include <vtkUnsignedCharArray.h>
 
-#include <exception>
-
 vtkStandardNewMacro(vtkPartAwareReferencePoints);
 
 vtkPartAwareReferencePoints::vtkPartAwareReferencePoints()
@@ -61,38 +59,25 @@ int vtkPartAwareReferencePoints::RequestData(
     vtkWarningMacro(<< mesh.qualityWarning);
   }
   partaware::ReferencePoints result;
-  try
+  if (!partaware::vtk::RunCore(this, [&] {
+        const partaware::FaceGeometry geometry = partaware::ComputeFaceGeometry(mesh.mesh);
+        const partaware::DualGraph graph = partaware::BuildDualGraph(mesh.mesh);
+        auto caster = partaware::vtk::MakeRayCaster(
+          this, this->RayCastingBackend, mesh.mesh, mesh.polyData);
+        this->UpdateProgress(0.05);
+        partaware::ReferencePointParameters p;
+        p.coneOpeningAngleDegrees = this->ConeOpeningAngle;
+        p.numberOfRays = this->NumberOfRays;
+        p.smoothingIterations = this->SmoothingIterations;
+        p.smoothingWeight = this->SmoothingWeight;
+        p.euclideanNeighbours = this->EuclideanNeighbours;
+        p.euclideanRadius = this->EuclideanRadius;
+        p.keepVisible = this->KeepVisible;
+        p.numberOfThreads = this->NumberOfThreads;
+        result = partaware::ComputeReferencePoints(mesh.mesh, geometry, graph, *caster, p,
+          partaware::vtk::MakeProgressCallback(this, 0.05, 0.95));
+      }))
   {
-    const partaware::FaceGeometry geometry = partaware::ComputeFaceGeometry(mesh.mesh);
-    const partaware::DualGraph graph = partaware::BuildDualGraph(mesh.mesh);
-    std::string note;
-    auto caster = partaware::vtk::MakeRayCaster(
-      this->RayCastingBackend, mesh.mesh, mesh.polyData, note);
-    if (!note.empty())
-    {
-      vtkWarningMacro(<< note);
-    }
-    this->UpdateProgress(0.05);
-    partaware::ReferencePointParameters p;
-    p.coneOpeningAngleDegrees = this->ConeOpeningAngle;
-    p.numberOfRays = this->NumberOfRays;
-    p.smoothingIterations = this->SmoothingIterations;
-    p.smoothingWeight = this->SmoothingWeight;
-    p.euclideanNeighbours = this->EuclideanNeighbours;
-    p.euclideanRadius = this->EuclideanRadius;
-    p.keepVisible = this->KeepVisible;
-    p.numberOfThreads = this->NumberOfThreads;
-    result = partaware::ComputeReferencePoints(mesh.mesh, geometry, graph, *caster, p,
-      partaware::vtk::MakeProgressCallback(this, 0.05, 0.95));
-  }
-  catch (const partaware::Aborted&)
-  {
-    vtkWarningMacro("Aborted.");
-    return 0;
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorMacro(<< e.what());
     return 0;
   }
   const int nf = mesh.mesh.NumberOfFaces();

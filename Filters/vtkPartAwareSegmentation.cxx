@@ -11,8 +11,6 @@
 #include <vtkPolyData.h>
 #include <vtkUnsignedCharArray.h>
 
-#include <exception>
-
 vtkStandardNewMacro(vtkPartAwareSegmentation);
 
 vtkPartAwareSegmentation::vtkPartAwareSegmentation()
@@ -49,51 +47,43 @@ int vtkPartAwareSegmentation::RequestData(
   std::vector<int> labels;
   Eigen::MatrixXd memberships;
   std::vector<bool> fuzzy;
-  try
+  if (!partaware::vtk::RunCore(this, [&] {
+        auto progress = partaware::vtk::MakeProgressCallback(this, 0.02, 0.96);
+        if (this->Method == SPECTRAL)
+        {
+          partaware::SpectralSegmentationParameters p;
+          p.numberOfParts = this->NumberOfParts;
+          p.maxParts = this->MaxParts;
+          p.numberOfLandmarks = this->NumberOfLandmarks;
+          p.sigmaScale = this->SigmaScale;
+          p.refineBoundaries = this->RefineBoundaries;
+          p.minPartAreaFraction = this->MinPartAreaFraction;
+          p.numberOfThreads = this->NumberOfThreads;
+          partaware::SpectralSegmentationResult r = partaware::SpectralSegmentation(
+            cache.Graph(), cache.Geometry(), cache.BlendedWeights(), p, progress);
+          labels = std::move(r.labels);
+          this->NumberOfPartsFound = r.numberOfParts;
+        }
+        else
+        {
+          partaware::FuzzySegmentationParameters p;
+          p.numberOfParts = this->NumberOfParts;
+          p.maxParts = this->MaxParts;
+          p.numberOfLandmarks = this->NumberOfLandmarks;
+          p.epsilon = this->FuzzyEpsilon;
+          p.minPartAreaFraction = this->MinPartAreaFraction;
+          p.numberOfThreads = this->NumberOfThreads;
+          partaware::FuzzySegmentationResult r = partaware::FuzzySegmentation(
+            cache.Graph(), cache.Geometry(), cache.BlendedWeights(), p, progress);
+          labels = std::move(r.labels);
+          memberships = std::move(r.memberships);
+          fuzzy = std::move(r.fuzzyMask);
+          this->NumberOfPartsFound = r.numberOfParts;
+          this->NumberOfFuzzyFaces = r.fuzzyFaces;
+          this->FuzzyAreaFraction = r.fuzzyAreaFraction;
+        }
+      }))
   {
-    auto progress = partaware::vtk::MakeProgressCallback(this, 0.02, 0.96);
-    if (this->Method == SPECTRAL)
-    {
-      partaware::SpectralSegmentationParameters p;
-      p.numberOfParts = this->NumberOfParts;
-      p.maxParts = this->MaxParts;
-      p.numberOfLandmarks = this->NumberOfLandmarks;
-      p.sigmaScale = this->SigmaScale;
-      p.refineBoundaries = this->RefineBoundaries;
-      p.minPartAreaFraction = this->MinPartAreaFraction;
-      p.numberOfThreads = this->NumberOfThreads;
-      partaware::SpectralSegmentationResult r = partaware::SpectralSegmentation(
-        cache.Graph(), cache.Geometry(), cache.BlendedWeights(), p, progress);
-      labels = std::move(r.labels);
-      this->NumberOfPartsFound = r.numberOfParts;
-    }
-    else
-    {
-      partaware::FuzzySegmentationParameters p;
-      p.numberOfParts = this->NumberOfParts;
-      p.maxParts = this->MaxParts;
-      p.numberOfLandmarks = this->NumberOfLandmarks;
-      p.epsilon = this->FuzzyEpsilon;
-      p.minPartAreaFraction = this->MinPartAreaFraction;
-      p.numberOfThreads = this->NumberOfThreads;
-      partaware::FuzzySegmentationResult r = partaware::FuzzySegmentation(
-        cache.Graph(), cache.Geometry(), cache.BlendedWeights(), p, progress);
-      labels = std::move(r.labels);
-      memberships = std::move(r.memberships);
-      fuzzy = std::move(r.fuzzyMask);
-      this->NumberOfPartsFound = r.numberOfParts;
-      this->NumberOfFuzzyFaces = r.fuzzyFaces;
-      this->FuzzyAreaFraction = r.fuzzyAreaFraction;
-    }
-  }
-  catch (const partaware::Aborted&)
-  {
-    vtkWarningMacro("Aborted.");
-    return 0;
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorMacro(<< e.what());
     return 0;
   }
   if (this->NumberOfParts > 0 && this->NumberOfPartsFound != this->NumberOfParts)

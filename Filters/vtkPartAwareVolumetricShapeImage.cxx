@@ -15,8 +15,6 @@
 #include <vtkPolyData.h>
 #include <vtkUnsignedCharArray.h>
 
-#include <exception>
-
 vtkStandardNewMacro(vtkPartAwareVolumetricShapeImage);
 
 vtkPartAwareVolumetricShapeImage::vtkPartAwareVolumetricShapeImage()
@@ -79,65 +77,52 @@ int vtkPartAwareVolumetricShapeImage::RequestData(
     return 0;
   }
   partaware::VolumetricShapeImages vsi;
-  try
-  {
-    std::string note;
-    auto caster =
-      partaware::vtk::MakeRayCaster(this->RayCastingBackend, mesh.mesh, mesh.polyData, note);
-    if (!note.empty())
-    {
-      vtkWarningMacro(<< note);
-    }
-    this->UpdateProgress(0.05);
-    partaware::VolumetricShapeImageParameters p;
-    p.numberOfDirections = this->NumberOfDirections;
-    p.subsetCellSize = this->SubsetCellSize;
-    p.interpolationNeighbours = this->InterpolationNeighbours;
-    p.numberOfThreads = this->NumberOfThreads;
-    const partaware::Points points = refs;
-    vsi = partaware::ComputeVolumetricShapeImages(
-      mesh.mesh, points, *caster, p, partaware::vtk::MakeProgressCallback(this, 0.05, 0.95));
+  if (!partaware::vtk::RunCore(this, [&] {
+        auto caster = partaware::vtk::MakeRayCaster(
+          this, this->RayCastingBackend, mesh.mesh, mesh.polyData);
+        this->UpdateProgress(0.05);
+        partaware::VolumetricShapeImageParameters p;
+        p.numberOfDirections = this->NumberOfDirections;
+        p.subsetCellSize = this->SubsetCellSize;
+        p.interpolationNeighbours = this->InterpolationNeighbours;
+        p.numberOfThreads = this->NumberOfThreads;
+        const partaware::Points points = refs;
+        vsi = partaware::ComputeVolumetricShapeImages(
+          mesh.mesh, points, *caster, p, partaware::vtk::MakeProgressCallback(this, 0.05, 0.95));
 
-    // rays of the probe face, for pictures
-    vtkNew<vtkPoints> rayPoints;
-    vtkNew<vtkCellArray> rayLines;
-    if (this->ProbeFace >= 0)
-    {
-      const int m = static_cast<int>(vsi.directions.rows());
-      std::vector<partaware::Ray> rays(m);
-      std::vector<partaware::RayHit> hits(m);
-      for (int k = 0; k < m; ++k)
-      {
-        for (int c = 0; c < 3; ++c)
+        // rays of the probe face, for pictures
+        vtkNew<vtkPoints> rayPoints;
+        vtkNew<vtkCellArray> rayLines;
+        if (this->ProbeFace >= 0)
         {
-          rays[k].origin[c] = static_cast<float>(refs(this->ProbeFace, c));
-          rays[k].direction[c] = static_cast<float>(vsi.directions(k, c));
+          const int m = static_cast<int>(vsi.directions.rows());
+          std::vector<partaware::Ray> rays(m);
+          std::vector<partaware::RayHit> hits(m);
+          for (int k = 0; k < m; ++k)
+          {
+            for (int c = 0; c < 3; ++c)
+            {
+              rays[k].origin[c] = static_cast<float>(refs(this->ProbeFace, c));
+              rays[k].direction[c] = static_cast<float>(vsi.directions(k, c));
+            }
+          }
+          caster->Intersect(rays.data(), hits.data(), m);
+          const vtkIdType origin = rayPoints->InsertNextPoint(refs.row(this->ProbeFace).data());
+          for (int k = 0; k < m; ++k)
+          {
+            if (hits[k].face < 0)
+              continue;
+            double end[3];
+            for (int c = 0; c < 3; ++c)
+              end[c] = refs(this->ProbeFace, c) + hits[k].distance * vsi.directions(k, c);
+            const vtkIdType seg[2] = { origin, rayPoints->InsertNextPoint(end) };
+            rayLines->InsertNextCell(2, seg);
+          }
         }
-      }
-      caster->Intersect(rays.data(), hits.data(), m);
-      const vtkIdType origin = rayPoints->InsertNextPoint(refs.row(this->ProbeFace).data());
-      for (int k = 0; k < m; ++k)
-      {
-        if (hits[k].face < 0)
-          continue;
-        double end[3];
-        for (int c = 0; c < 3; ++c)
-          end[c] = refs(this->ProbeFace, c) + hits[k].distance * vsi.directions(k, c);
-        const vtkIdType seg[2] = { origin, rayPoints->InsertNextPoint(end) };
-        rayLines->InsertNextCell(2, seg);
-      }
-    }
-    raysOutput->SetPoints(rayPoints);
-    raysOutput->SetLines(rayLines);
-  }
-  catch (const partaware::Aborted&)
+        raysOutput->SetPoints(rayPoints);
+        raysOutput->SetLines(rayLines);
+      }))
   {
-    vtkWarningMacro("Aborted.");
-    return 0;
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorMacro(<< e.what());
     return 0;
   }
   const int pairs = static_cast<int>(vsi.reaches.cols());
