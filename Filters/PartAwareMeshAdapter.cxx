@@ -153,6 +153,27 @@ bool ToTriangleMesh(vtkPolyData* input, TriangulatedInput& result, std::string& 
   return true;
 }
 
+vtkSmartPointer<vtkPolyData> ToPolyData(const TriangleMesh& mesh)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(mesh.NumberOfVertices());
+  for (int v = 0; v < mesh.NumberOfVertices(); ++v)
+  {
+    points->SetPoint(v, mesh.vertices(v, 0), mesh.vertices(v, 1), mesh.vertices(v, 2));
+  }
+  vtkNew<vtkCellArray> polys;
+  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
+  {
+    const vtkIdType ids[3] = { mesh.faces(f, 0), mesh.faces(f, 1), mesh.faces(f, 2) };
+    polys->InsertNextCell(3, ids);
+  }
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  pd->SetPoints(points);
+  pd->SetPolys(polys);
+  return pd;
+}
+
 std::function<bool(double)> MakeProgressCallback(vtkAlgorithm* algorithm, double base, double span)
 {
   return [algorithm, base, span](double fraction) {

@@ -37,6 +37,10 @@ struct TriangulatedInput
 /// NaN/inf coordinates.
 bool ToTriangleMesh(vtkPolyData* input, TriangulatedInput& result, std::string& error);
 
+/// The inverse of ToTriangleMesh: a vtkPolyData with the mesh's vertices (double precision) as
+/// points and its faces, in order, as triangle polys.
+vtkSmartPointer<vtkPolyData> ToPolyData(const TriangleMesh& mesh);
+
 /// Core progress callback that forwards to algorithm->UpdateProgress(base + span * fraction) and
 /// asks the core to stop when the algorithm's AbortExecute flag is set.
 std::function<bool(double)> MakeProgressCallback(vtkAlgorithm* algorithm, double base = 0.0,

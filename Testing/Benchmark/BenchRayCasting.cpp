@@ -18,10 +18,8 @@
 
 #ifdef PARTAWARE_BENCH_WITH_VTK
 #include "PartAwareLocatorRayCaster.h"
+#include "PartAwareMeshAdapter.h"
 
-#include <vtkCellArray.h>
-#include <vtkNew.h>
-#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #endif
 
@@ -280,28 +278,6 @@ const char* ModeName(partaware::EmbreeQueryMode m)
   return "?";
 }
 
-#ifdef PARTAWARE_BENCH_WITH_VTK
-vtkSmartPointer<vtkPolyData> ToPolyData(const TriangleMesh& mesh)
-{
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(mesh.NumberOfVertices());
-  for (int v = 0; v < mesh.NumberOfVertices(); ++v)
-  {
-    points->SetPoint(v, mesh.vertices(v, 0), mesh.vertices(v, 1), mesh.vertices(v, 2));
-  }
-  vtkNew<vtkCellArray> polys;
-  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
-  {
-    const vtkIdType ids[3] = { mesh.faces(f, 0), mesh.faces(f, 1), mesh.faces(f, 2) };
-    polys->InsertNextCell(3, ids);
-  }
-  auto pd = vtkSmartPointer<vtkPolyData>::New();
-  pd->SetPoints(points);
-  pd->SetPolys(polys);
-  return pd;
-}
-#endif
 
 } // namespace
 
@@ -418,7 +394,7 @@ int main(int argc, char** argv)
       }
     }
 #ifdef PARTAWARE_BENCH_WITH_VTK
-    const vtkSmartPointer<vtkPolyData> polyData = ToPolyData(mesh);
+    const vtkSmartPointer<vtkPolyData> polyData = partaware::vtk::ToPolyData(mesh);
     backends.push_back({ "vtk-locator", "vtkStaticCellLocator",
       [&polyData] { return std::unique_ptr<RayCaster>(new partaware::LocatorRayCaster(polyData)); },
       true });

@@ -3,6 +3,7 @@
 // the Embree backend on a generated sphere and on PSB meshes (same face and distance within
 // 1e-4 relative on >= 99.9% of the rays).
 #include "PartAwareLocatorRayCaster.h"
+#include "PartAwareMeshAdapter.h"
 #include "RayCaster.h"
 
 #include "Core/TestMeshes.h"
@@ -35,6 +36,7 @@ using partaware::Ray;
 using partaware::RayCaster;
 using partaware::RayHit;
 using partaware::TriangleMesh;
+using partaware::vtk::ToPolyData;
 using namespace partaware::test; // TestMeshes.h, TestRayHelpers.h
 using Vec = Eigen::Vector3d;
 
@@ -66,27 +68,6 @@ bool ReadOff(const std::string& path, TriangleMesh& mesh)
     }
   }
   return static_cast<bool>(in);
-}
-
-vtkSmartPointer<vtkPolyData> ToPolyData(const TriangleMesh& mesh)
-{
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(mesh.NumberOfVertices());
-  for (int v = 0; v < mesh.NumberOfVertices(); ++v)
-  {
-    points->SetPoint(v, mesh.vertices(v, 0), mesh.vertices(v, 1), mesh.vertices(v, 2));
-  }
-  vtkNew<vtkCellArray> polys;
-  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
-  {
-    const vtkIdType ids[3] = { mesh.faces(f, 0), mesh.faces(f, 1), mesh.faces(f, 2) };
-    polys->InsertNextCell(3, ids);
-  }
-  auto pd = vtkSmartPointer<vtkPolyData>::New();
-  pd->SetPoints(points);
-  pd->SetPolys(polys);
-  return pd;
 }
 
 std::vector<RayHit> CastAll(const RayCaster& caster, const std::vector<Ray>& rays, int threads)
