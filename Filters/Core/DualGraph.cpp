@@ -114,6 +114,21 @@ Eigen::VectorXd GeodesicWeights(
   return w;
 }
 
+DualEdgeBend BendAtDualEdge(const FaceGeometry& geometry, const DualGraph& graph, int e)
+{
+  const int i = graph.edges[e][0];
+  const int j = graph.edges[e][1];
+  const Eigen::RowVector3d ni = geometry.normals.row(i);
+  const Eigen::RowVector3d nj = geometry.normals.row(j);
+  const Eigen::RowVector3d d = geometry.centroids.row(j) - geometry.centroids.row(i);
+  // Concave: face j bends towards the outside of face i (and symmetrically i towards j's
+  // outside); the symmetric test n_i.d - n_j.d > 0 is independent of the edge's order.
+  DualEdgeBend bend;
+  bend.concave = ni.dot(d) - nj.dot(d) > 1e-12 * d.norm();
+  bend.cosine = std::max(-1.0, std::min(1.0, ni.dot(nj)));
+  return bend;
+}
+
 Eigen::VectorXd AngularWeights(const FaceGeometry& geometry, const DualGraph& graph)
 {
   const int ne = graph.NumberOfEdges();
@@ -121,23 +136,8 @@ Eigen::VectorXd AngularWeights(const FaceGeometry& geometry, const DualGraph& gr
 #pragma omp parallel for schedule(static)
   for (int e = 0; e < ne; ++e)
   {
-    const int i = graph.edges[e][0];
-    const int j = graph.edges[e][1];
-    const Eigen::RowVector3d ni = geometry.normals.row(i);
-    const Eigen::RowVector3d nj = geometry.normals.row(j);
-    const Eigen::RowVector3d d = geometry.centroids.row(j) - geometry.centroids.row(i);
-    // Concave: face j bends towards the outside of face i (and symmetrically i towards j's
-    // outside); the symmetric test n_i.d - n_j.d > 0 makes the weight independent of edge order.
-    const double concavity = ni.dot(d) - nj.dot(d);
-    if (concavity > 1e-12 * d.norm())
-    {
-      const double c = std::max(-1.0, std::min(1.0, ni.dot(nj)));
-      w(e) = std::acos(c) / M_PI;
-    }
-    else
-    {
-      w(e) = 0.0;
-    }
+    const DualEdgeBend bend = BendAtDualEdge(geometry, graph, e);
+    w(e) = bend.concave ? std::acos(bend.cosine) / M_PI : 0.0;
   }
   return w;
 }

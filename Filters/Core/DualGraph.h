@@ -38,6 +38,18 @@ DualGraph BuildDualGraph(const TriangleMesh& mesh);
 Eigen::VectorXd GeodesicWeights(
   const TriangleMesh& mesh, const FaceGeometry& geometry, const DualGraph& graph);
 
+/// The bend at dual edge e between faces i and j: the cosine of the angle between their normals
+/// (clamped to [-1, 1]) and whether it is concave, i.e. the two faces bend towards their outer
+/// side: (n_i - n_j) . (c_j - c_i) > tol, tol = 1e-12 * |c_j - c_i| (the symmetric form of
+/// "c_j lies above the plane of face i", so the result does not depend on the edge's order).
+/// Shared by AngularWeights and the boundary cut (SegmentationPostProcessing.h).
+struct DualEdgeBend
+{
+  double cosine = 1.0;
+  bool concave = false;
+};
+DualEdgeBend BendAtDualEdge(const FaceGeometry& geometry, const DualGraph& graph, int e);
+
 /// Angular weight of each dual edge: acos(n_i . n_j) / pi when faces i and j form a concave
 /// dihedral angle, 0 otherwise (paper §3). Concave means the two faces bend towards their
 /// outer side: (n_i - n_j) . (c_j - c_i) > tol, tol = 1e-12 * |c_j - c_i| (the symmetric form of

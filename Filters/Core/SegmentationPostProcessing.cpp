@@ -45,14 +45,8 @@ Eigen::VectorXd BoundaryCutCapacities(
 #pragma omp parallel for schedule(static)
   for (int e = 0; e < ne; ++e)
   {
-    const int i = graph.edges[e][0];
-    const int j = graph.edges[e][1];
-    const Eigen::RowVector3d ni = geometry.normals.row(i);
-    const Eigen::RowVector3d nj = geometry.normals.row(j);
-    const Eigen::RowVector3d d = geometry.centroids.row(j) - geometry.centroids.row(i);
-    const bool concave = ni.dot(d) - nj.dot(d) > 1e-12 * d.norm();
-    const double c = std::max(-1.0, std::min(1.0, ni.dot(nj)));
-    angDist(e) = (concave ? 1.0 : params.convexEta) * (1.0 - c);
+    const DualEdgeBend bend = BendAtDualEdge(geometry, graph, e);
+    angDist(e) = (bend.concave ? 1.0 : params.convexEta) * (1.0 - bend.cosine);
   }
   double sum = 0.0; // serial sum: the same on any number of threads
   for (int e = 0; e < ne; ++e)
