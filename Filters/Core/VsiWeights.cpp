@@ -72,6 +72,37 @@ double WeightedMean(const double* d, int count, double mu, double sigma, double 
   return weights > 0.0 ? weighted / weights : plain / count;
 }
 
+/// For every dual edge e: sums[e] = the sum of term(d) over the squared differences d of its
+/// usable pairs (SquaredDifferences), counts[e] (when given) their number. Each edge is summed
+/// on its own, in pair order, so the result does not depend on the number of threads.
+template <class Term>
+void EdgeSums(const ReachMatrix& reaches, const DualGraph& graph, int threads, Term term,
+  Eigen::VectorXd& sums, Eigen::VectorXi* counts)
+{
+  const int edges = graph.NumberOfEdges();
+  const int pairs = static_cast<int>(reaches.cols());
+#pragma omp parallel num_threads(threads)
+  {
+    std::vector<double> d(pairs);
+#pragma omp for schedule(static)
+    for (int e = 0; e < edges; ++e)
+    {
+      const int count = SquaredDifferences(reaches.row(graph.edges[e][0]).data(),
+        reaches.row(graph.edges[e][1]).data(), pairs, d.data());
+      double sum = 0.0;
+      for (int k = 0; k < count; ++k)
+      {
+        sum += term(d[k]);
+      }
+      sums[e] = sum;
+      if (counts)
+      {
+        (*counts)[e] = count;
+      }
+    }
+  }
+}
+
 } // namespace
 
 double VsiDifference(const float* reachesI, const float* reachesJ, int pairs,
@@ -152,23 +183,7 @@ Eigen::VectorXd VsiWeights(
     // Pooled mean and deviation; per-edge partial sums, added in edge order (deterministic).
     Eigen::VectorXd sums(edges), squares(edges);
     Eigen::VectorXi counts(edges);
-#pragma omp parallel num_threads(threads)
-    {
-      std::vector<double> d(pairs);
-#pragma omp for schedule(static)
-      for (int e = 0; e < edges; ++e)
-      {
-        const int count = SquaredDifferences(reaches.row(graph.edges[e][0]).data(),
-          reaches.row(graph.edges[e][1]).data(), pairs, d.data());
-        double sum = 0.0;
-        for (int k = 0; k < count; ++k)
-        {
-          sum += d[k];
-        }
-        sums[e] = sum;
-        counts[e] = count;
-      }
-    }
+    EdgeSums(reaches, graph, threads, [](double d) { return d; }, sums, &counts);
     double total = 0.0;
     long long n = 0;
     for (int e = 0; e < edges; ++e)
@@ -179,22 +194,8 @@ Eigen::VectorXd VsiWeights(
     if (n > 0)
     {
       mu = total / n;
-#pragma omp parallel num_threads(threads)
-      {
-        std::vector<double> d(pairs);
-#pragma omp for schedule(static)
-        for (int e = 0; e < edges; ++e)
-        {
-          const int count = SquaredDifferences(reaches.row(graph.edges[e][0]).data(),
-            reaches.row(graph.edges[e][1]).data(), pairs, d.data());
-          double sum = 0.0;
-          for (int k = 0; k < count; ++k)
-          {
-            sum += (d[k] - mu) * (d[k] - mu);
-          }
-          squares[e] = sum;
-        }
-      }
+      EdgeSums(
+        reaches, graph, threads, [mu](double d) { return (d - mu) * (d - mu); }, squares, nullptr);
       double pooled = 0.0;
       for (int e = 0; e < edges; ++e)
       {
