@@ -73,18 +73,6 @@ void CheckParameters(const ReferencePointParameters& p)
   }
 }
 
-/// Orthonormal basis (b1, b2) of the plane orthogonal to unit n (Duff et al. 2017, "Building an
-/// orthonormal basis, revisited"): continuous in n except across n.z = 0 from below, so
-/// neighbouring faces get nearly the same ray pattern (coherent rays for the backend).
-void TangentFrame(const Eigen::Vector3d& n, Eigen::Vector3d& b1, Eigen::Vector3d& b2)
-{
-  const double sign = std::copysign(1.0, n.z());
-  const double a = -1.0 / (sign + n.z());
-  const double b = n.x() * n.y() * a;
-  b1 = Eigen::Vector3d(1.0 + sign * n.x() * n.x() * a, sign * b, -sign * n.x());
-  b2 = Eigen::Vector3d(b, sign + n.y() * n.y() * a, -n.y());
-}
-
 /// Runs body(chunkBegin, chunkEnd) over [0, count) in chunks of chunkSize on `threads` threads,
 /// reporting progress from the calling thread between blocks of chunks. body must only write
 /// data owned by its chunk (then the result does not depend on the scheduling).
@@ -390,6 +378,15 @@ void SmoothingGraph(const DualGraph& graph, const Points& rawPoints,
 }
 
 } // namespace
+
+void TangentFrame(const Eigen::Vector3d& n, Eigen::Vector3d& b1, Eigen::Vector3d& b2)
+{
+  const double sign = std::copysign(1.0, n.z());
+  const double a = -1.0 / (sign + n.z());
+  const double b = n.x() * n.y() * a;
+  b1 = Eigen::Vector3d(1.0 + sign * n.x() * n.x() * a, sign * b, -sign * n.x());
+  b2 = Eigen::Vector3d(b, sign + n.y() * n.y() * a, -n.y());
+}
 
 Points ConeDirections(int numberOfRays, double coneOpeningAngleDegrees)
 {

@@ -132,6 +132,13 @@ ReferencePoints ComputeReferencePoints(const TriangleMesh& mesh, const FaceGeome
 /// numberOfRays by 3 unit vectors, row 0 = (0, 0, 1). Exposed for tests and for visualisation.
 Points ConeDirections(int numberOfRays, double coneOpeningAngleDegrees);
 
+/// The frame ComputeReferencePoints() turns ConeDirections() into, for a unit normal n: an
+/// orthonormal basis (b1, b2) of the plane orthogonal to n (Duff et al. 2017, "Building an
+/// orthonormal basis, revisited"), the cone direction (x, y, z) being x b1 + y b2 - z n.
+/// Continuous in n except across n.z = 0 from below, so neighbouring faces get nearly the same
+/// ray pattern (coherent rays for the backend). Exposed for benchmarks that replay the rays.
+void TangentFrame(const Eigen::Vector3d& n, Eigen::Vector3d& b1, Eigen::Vector3d& b2);
+
 /// Nearest neighbours: for each row q of `queries`, the indices of the k rows of `data` nearest
 /// to q (Euclidean), nearest first, ties broken by the lower index. When skipSameIndex is true,
 /// data row i is never returned for query row i (use it with queries == data). Rows of the

@@ -118,16 +118,6 @@ Scene Load(const std::string& path)
   return s;
 }
 
-/// Same frame as ReferencePoints.cpp (Duff et al. 2017).
-void TangentFrame(const Eigen::Vector3d& n, Eigen::Vector3d& b1, Eigen::Vector3d& b2)
-{
-  const double sign = std::copysign(1.0, n.z());
-  const double a = -1.0 / (sign + n.z());
-  const double b = n.x() * n.y() * a;
-  b1 = Eigen::Vector3d(1.0 + sign * n.x() * n.x() * a, sign * b, -sign * n.x());
-  b2 = Eigen::Vector3d(b, sign + n.y() * n.y() * a, -n.y());
-}
-
 /// The ray batches of ComputeReferencePoints' cone stage (chunks of 64 faces, ray-major).
 std::vector<std::vector<Ray>> ConeBatches(const Scene& s, int raysPerFace)
 {
