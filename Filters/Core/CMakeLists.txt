@@ -40,6 +40,7 @@ set(PARTAWARE_CORE_SOURCES
   FarthestPointSampling.cpp
   SampleTessellation.cpp
   SamplingEvaluation.cpp
+  Parallel.h # private: not installed
 )
 set(PARTAWARE_CORE_HEADERS
   SegmentationEvaluation.h

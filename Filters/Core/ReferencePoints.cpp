@@ -1,6 +1,8 @@
 // PartAware core: shape diameter and reference points (paper §4.2).
 #include "ReferencePoints.h"
 
+#include "Parallel.h"
+
 #include <omp.h>
 
 #include <algorithm>
@@ -25,14 +27,9 @@ constexpr double kPi = 3.14159265358979323846;
 /// Faces per unit of parallel work: 64 faces x 31 rays = ~2000 rays per Intersect() call, large
 /// enough for the backend to batch and small enough to balance two threads.
 constexpr int kFacesPerChunk = 64;
-/// Progress is reported (from the calling thread) between this many blocks of chunks (each
-/// block ends with an OpenMP barrier, so not many more).
-constexpr int kProgressBlocks = 16;
 
-int ThreadCount(int requested)
-{
-  return requested > 0 ? requested : omp_get_max_threads();
-}
+using internal::ParallelChunks;
+using internal::ThreadCount;
 
 void CheckParameters(const ReferencePointParameters& p)
 {
@@ -70,52 +67,6 @@ void CheckParameters(const ReferencePointParameters& p)
   if (p.numberOfThreads < 0)
   {
     fail("numberOfThreads must be >= 0, got " + std::to_string(p.numberOfThreads));
-  }
-}
-
-/// Runs body(chunkBegin, chunkEnd) over [0, count) in chunks of chunkSize on `threads` threads,
-/// reporting progress from the calling thread between blocks of chunks. body must only write
-/// data owned by its chunk (then the result does not depend on the scheduling).
-template <typename Body>
-void ParallelChunks(int count, int chunkSize, int threads, const ProgressCallback& progress,
-  double progressBegin, double progressEnd, Body&& body)
-{
-  const int chunks = (count + chunkSize - 1) / chunkSize;
-  const int blocks = std::max(1, std::min(kProgressBlocks, chunks));
-  for (int block = 0; block < blocks; ++block)
-  {
-    const int first = static_cast<int>(static_cast<long long>(chunks) * block / blocks);
-    const int last = static_cast<int>(static_cast<long long>(chunks) * (block + 1) / blocks);
-    // An exception must not leave an OpenMP region: keep the first one, rethrow it here.
-    std::exception_ptr error;
-    std::atomic<bool> failed(false);
-#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
-    for (int chunk = first; chunk < last; ++chunk)
-    {
-      if (failed.load(std::memory_order_relaxed))
-      {
-        continue;
-      }
-      try
-      {
-        const int begin = chunk * chunkSize;
-        body(begin, std::min(count, begin + chunkSize));
-      }
-      catch (...)
-      {
-#pragma omp critical(partaware_reference_points_error)
-        if (!failed.exchange(true))
-        {
-          error = std::current_exception();
-        }
-      }
-    }
-    if (error)
-    {
-      std::rethrow_exception(error);
-    }
-    ReportProgress(
-      progress, progressBegin + (progressEnd - progressBegin) * (block + 1) / double(blocks));
   }
 }
 

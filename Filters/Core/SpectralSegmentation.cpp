@@ -1,5 +1,6 @@
 #include "SpectralSegmentation.h"
 
+#include "Parallel.h"
 #include "SegmentationPostProcessing.h"
 #include "ShortestPaths.h"
 
@@ -23,10 +24,7 @@ namespace partaware
 namespace
 {
 
-int ThreadCount(int requested)
-{
-  return requested > 0 ? requested : omp_get_max_threads();
-}
+using internal::ThreadCount;
 
 /// Eigen's own GEMM threading picks blocking sizes from its thread count, which would make the
 /// results depend on it; inside this scope every Eigen product runs sequentially and the

@@ -1,6 +1,7 @@
 // PartAware core: volumetric shape images (paper §4.3).
 #include "VolumetricShapeImage.h"
 
+#include "Parallel.h"
 #include "ReferencePoints.h" // NearestNeighbours
 
 #include <omp.h>
@@ -23,13 +24,10 @@ namespace
 constexpr double kPi = 3.14159265358979323846;
 /// Reference points per unit of parallel work: 32 x 100 rays per Intersect() call.
 constexpr int kPointsPerChunk = 32;
-constexpr int kProgressBlocks = 16;
 constexpr int kRelaxationSteps = 100;
 
-int ThreadCount(int requested)
-{
-  return requested > 0 ? requested : omp_get_max_threads();
-}
+using internal::ParallelChunks;
+using internal::ThreadCount;
 
 void CheckParameters(const VolumetricShapeImageParameters& p)
 {
@@ -214,99 +212,63 @@ VolumetricShapeImages ComputeVolumetricShapeImages(const TriangleMesh& mesh,
   const double castShare = interpolate ? 0.9 : 1.0;
 
   ReportProgress(progress, 0.0);
-  const int chunks = (castCount + kPointsPerChunk - 1) / kPointsPerChunk;
-  const int blocks = std::max(1, std::min(kProgressBlocks, chunks));
-  for (int block = 0; block < blocks; ++block)
-  {
-    const int first = static_cast<int>(static_cast<long long>(chunks) * block / blocks);
-    const int last = static_cast<int>(static_cast<long long>(chunks) * (block + 1) / blocks);
-    // An exception must not leave an OpenMP region: keep the first one, rethrow it below.
-    std::exception_ptr error;
-    std::atomic<bool> failed(false);
-#pragma omp parallel num_threads(threads)
+  ParallelChunks(castCount, kPointsPerChunk, threads, progress, 0.0, castShare,
+    [&](int begin, int end)
     {
-      std::vector<Ray> rays;
-      std::vector<RayHit> hits;
-#pragma omp for schedule(dynamic, 1)
-      for (int chunk = first; chunk < last; ++chunk)
+      thread_local std::vector<Ray> rays;
+      thread_local std::vector<RayHit> hits;
+      const int count = end - begin;
+      // Direction-major: direction j of every point of the chunk, then direction j+1, so
+      // consecutive rays are parallel and start from neighbouring points.
+      rays.resize(static_cast<std::size_t>(m) * count);
+      for (int j = 0; j < m; ++j)
       {
-        if (failed.load(std::memory_order_relaxed))
-        {
-          continue;
-        }
-        const int begin = chunk * kPointsPerChunk;
-        const int end = std::min(castCount, begin + kPointsPerChunk);
-        const int count = end - begin;
-        // Direction-major: direction j of every point of the chunk, then direction j+1, so
-        // consecutive rays are parallel and start from neighbouring points.
-        rays.resize(static_cast<std::size_t>(m) * count);
-        for (int j = 0; j < m; ++j)
-        {
-          for (int p = 0; p < count; ++p)
-          {
-            Ray& ray = rays[static_cast<std::size_t>(j) * count + p];
-            const int face = cast[begin + p];
-            for (int c = 0; c < 3; ++c)
-            {
-              ray.origin[c] = static_cast<float>(referencePoints(face, c));
-              ray.direction[c] = directions(j, c);
-            }
-            ray.tNear = 0.0f;
-            ray.tFar = std::numeric_limits<float>::infinity();
-            ray.ignoreFace = -1;
-          }
-        }
-        hits.assign(rays.size(), RayHit());
-        try
-        {
-          caster.Intersect(rays.data(), hits.data(), rays.size());
-        }
-        catch (...)
-        {
-#pragma omp critical(partaware_vsi_error)
-          if (!failed.exchange(true))
-          {
-            error = std::current_exception();
-          }
-          continue;
-        }
         for (int p = 0; p < count; ++p)
         {
+          Ray& ray = rays[static_cast<std::size_t>(j) * count + p];
           const int face = cast[begin + p];
-          int entering = 0, hitCount = 0;
-          for (int j = 0; j < m; ++j)
+          for (int c = 0; c < 3; ++c)
           {
-            const RayHit& hit = hits[static_cast<std::size_t>(j) * count + p];
-            if (hit.face >= 0 && hit.face < faces && std::isfinite(hit.distance))
-            {
-              ++hitCount;
-              if (normals.row(hit.face).dot(directions.row(j)) < 0.0f)
-              {
-                ++entering;
-              }
-            }
+            ray.origin[c] = static_cast<float>(referencePoints(face, c));
+            ray.direction[c] = directions(j, c);
           }
-          for (int k = 0; k < pairs; ++k)
-          {
-            const RayHit& plus = hits[static_cast<std::size_t>(2 * k) * count + p];
-            const RayHit& minus = hits[static_cast<std::size_t>(2 * k + 1) * count + p];
-            if (plus.face >= 0 && minus.face >= 0 && std::isfinite(plus.distance) &&
-              std::isfinite(minus.distance))
-            {
-              result.reaches(face, k) = plus.distance + minus.distance;
-            }
-          }
-          result.rayCast[face] = 1;
-          result.outside[face] = 2 * entering > hitCount ? 1 : 0;
+          ray.tNear = 0.0f;
+          ray.tFar = std::numeric_limits<float>::infinity();
+          ray.ignoreFace = -1;
         }
       }
-    }
-    if (error)
-    {
-      std::rethrow_exception(error);
-    }
-    ReportProgress(progress, castShare * (block + 1) / double(blocks));
-  }
+      hits.assign(rays.size(), RayHit());
+      caster.Intersect(rays.data(), hits.data(), rays.size());
+      for (int p = 0; p < count; ++p)
+      {
+        const int face = cast[begin + p];
+        int entering = 0, hitCount = 0;
+        for (int j = 0; j < m; ++j)
+        {
+          const RayHit& hit = hits[static_cast<std::size_t>(j) * count + p];
+          if (hit.face >= 0 && hit.face < faces && std::isfinite(hit.distance))
+          {
+            ++hitCount;
+            if (normals.row(hit.face).dot(directions.row(j)) < 0.0f)
+            {
+              ++entering;
+            }
+          }
+        }
+        for (int k = 0; k < pairs; ++k)
+        {
+          const RayHit& plus = hits[static_cast<std::size_t>(2 * k) * count + p];
+          const RayHit& minus = hits[static_cast<std::size_t>(2 * k + 1) * count + p];
+          if (plus.face >= 0 && minus.face >= 0 && std::isfinite(plus.distance) &&
+            std::isfinite(minus.distance))
+          {
+            result.reaches(face, k) = plus.distance + minus.distance;
+          }
+        }
+        result.rayCast[face] = 1;
+        result.outside[face] = 2 * entering > hitCount ? 1 : 0;
+      }
+    });
 
   // Subset mode: inverse-distance interpolation from the nearest ray-cast points.
   if (interpolate && castCount > 0)

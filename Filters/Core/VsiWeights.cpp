@@ -1,6 +1,8 @@
 // PartAware core: edge weights of the VSI and SDF graphs (paper §4.3).
 #include "VsiWeights.h"
 
+#include "Parallel.h"
+
 #include <omp.h>
 
 #include <algorithm>
@@ -15,10 +17,7 @@ namespace partaware
 namespace
 {
 
-int ThreadCount(int requested)
-{
-  return requested > 0 ? requested : omp_get_max_threads();
-}
+using internal::ThreadCount;
 
 /// Squared reach differences d_k of the pairs present in both VSIs; returns their number.
 int SquaredDifferences(const float* a, const float* b, int pairs, double* d)

@@ -1,0 +1,76 @@
+// PartAware core, private (not installed): the thread count of a parameter struct and the
+// chunked parallel loop with progress that the ray-casting stages share.
+#pragma once
+
+#include "Progress.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <atomic>
+#include <exception>
+
+namespace partaware
+{
+namespace internal
+{
+
+/// numberOfThreads as the parameter structs document it: <= 0 means all cores.
+inline int ThreadCount(int requested)
+{
+  return requested > 0 ? requested : omp_get_max_threads();
+}
+
+/// Progress is reported (from the calling thread) between this many blocks of chunks (each
+/// block ends with an OpenMP barrier, so not many more).
+constexpr int kProgressBlocks = 16;
+
+/// Runs body(chunkBegin, chunkEnd) over [0, count) in chunks of chunkSize on `threads` threads,
+/// reporting progress from the calling thread between blocks of chunks (from progressBegin to
+/// progressEnd). body must only write data owned by its chunk (then the result does not depend
+/// on the scheduling). The first exception thrown by body stops the remaining chunks and is
+/// rethrown here (an exception must not leave an OpenMP region).
+template <typename Body>
+void ParallelChunks(int count, int chunkSize, int threads, const ProgressCallback& progress,
+  double progressBegin, double progressEnd, Body&& body)
+{
+  const int chunks = (count + chunkSize - 1) / chunkSize;
+  const int blocks = std::max(1, std::min(kProgressBlocks, chunks));
+  for (int block = 0; block < blocks; ++block)
+  {
+    const int first = static_cast<int>(static_cast<long long>(chunks) * block / blocks);
+    const int last = static_cast<int>(static_cast<long long>(chunks) * (block + 1) / blocks);
+    std::exception_ptr error;
+    std::atomic<bool> failed(false);
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+    for (int chunk = first; chunk < last; ++chunk)
+    {
+      if (failed.load(std::memory_order_relaxed))
+      {
+        continue;
+      }
+      try
+      {
+        const int begin = chunk * chunkSize;
+        body(begin, std::min(count, begin + chunkSize));
+      }
+      catch (...)
+      {
+#pragma omp critical(partaware_parallel_chunks_error)
+        if (!failed.exchange(true))
+        {
+          error = std::current_exception();
+        }
+      }
+    }
+    if (error)
+    {
+      std::rethrow_exception(error);
+    }
+    ReportProgress(
+      progress, progressBegin + (progressEnd - progressBegin) * (block + 1) / double(blocks));
+  }
+}
+
+} // namespace internal
+} // namespace partaware
