@@ -112,15 +112,9 @@ TEST(PartAwareRendering, AWrongColourMapFails)
   reversed.hueStart = 0.0; // red for small values: the paper's convention reversed
   reversed.hueEnd = 0.6667;
   auto window = BuildRenderWindow({ DistancePanel() }, Options(), reversed);
-  const std::string baseline = kBaselines + "/TestPartAwareRendering_Distance.png";
-  ASSERT_TRUE(fs::exists(baseline));
-  vtkNew<vtkTesting> testing;
-  testing->AddArgument("-V");
-  testing->AddArgument(baseline.c_str());
-  testing->AddArgument("-T");
-  testing->AddArgument(fs::temp_directory_path().c_str());
-  testing->SetRenderWindow(window);
-  EXPECT_EQ(testing->RegressionTest(10.0), vtkTesting::FAILED);
+  // (the baseline must exist: Compare() would otherwise write this wrong picture as one)
+  ASSERT_TRUE(fs::exists(kBaselines + "/TestPartAwareRendering_Distance.png"));
+  EXPECT_EQ(Compare(window, "TestPartAwareRendering_Distance"), vtkTesting::FAILED);
 }
 
 TEST(PartAwareRendering, SegmentationWithBoundaries)
