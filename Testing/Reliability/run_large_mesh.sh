@@ -18,13 +18,7 @@ mesh=${2:-382}
 levels=${3:-3}
 report=${4:-$here/large_mesh.md}
 python=${PYTHON:-/usr/bin/python3}
-tool=${TOOL:-}
-if [ -z "$tool" ]; then
-  for t in "$root/build-rel/bin/partaware" "$root/build/bin/partaware"; do
-    [ -x "$t" ] && { tool=$t; break; }
-  done
-fi
-[ -x "$tool" ] || { echo "no partaware tool (set TOOL)" >&2; exit 2; }
+. "$here/find_tool.sh" # sets tool
 [ -f "$psb/off/$mesh.off" ] || { echo "no benchmark mesh $psb/off/$mesh.off" >&2; exit 2; }
 work=${WORK:-$(mktemp -d)}
 mkdir -p "$work"

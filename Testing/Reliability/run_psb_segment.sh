@@ -13,13 +13,7 @@ here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
 psb=${1:-$(cd "$root/.." && pwd)/shared/psb}
 table=${2:-$here/psb_segment_table.md}
-tool=${TOOL:-}
-if [ -z "$tool" ]; then
-  for t in "$root/build-rel/bin/partaware" "$root/build/bin/partaware"; do
-    [ -x "$t" ] && { tool=$t; break; }
-  done
-fi
-[ -x "$tool" ] || { echo "no partaware tool (set TOOL)" >&2; exit 2; }
+. "$here/find_tool.sh" # sets tool
 [ -d "$psb/off" ] || { echo "no benchmark folder $psb/off" >&2; exit 2; }
 [ -x /usr/bin/time ] || { echo "needs /usr/bin/time (Debian package time)" >&2; exit 2; }
 work=$(mktemp -d)
