@@ -43,6 +43,7 @@ set(PARTAWARE_CORE_SOURCES
   ShapeDistribution.cpp
   VertexGraph.cpp
   SpectralRegistration.cpp
+  Parallel.h # private: not installed
 )
 set(PARTAWARE_CORE_HEADERS
   SegmentationEvaluation.h

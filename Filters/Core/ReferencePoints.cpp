@@ -2,6 +2,7 @@
 #include "ReferencePoints.h"
 
 #include "KdTree.h"
+#include "Parallel.h"
 
 #include <omp.h>
 
@@ -27,14 +28,9 @@ constexpr double kPi = 3.14159265358979323846;
 /// Faces per unit of parallel work: 64 faces x 31 rays = ~2000 rays per Intersect() call, large
 /// enough for the backend to batch and small enough to balance two threads.
 constexpr int kFacesPerChunk = 64;
-/// Progress is reported (from the calling thread) between this many blocks of chunks (each
-/// block ends with an OpenMP barrier, so not many more).
-constexpr int kProgressBlocks = 16;
 
-int ThreadCount(int requested)
-{
-  return requested > 0 ? requested : omp_get_max_threads();
-}
+using internal::ParallelChunks;
+using internal::ThreadCount;
 
 void CheckParameters(const ReferencePointParameters& p)
 {
@@ -75,63 +71,6 @@ void CheckParameters(const ReferencePointParameters& p)
   }
 }
 
-/// Orthonormal basis (b1, b2) of the plane orthogonal to unit n (Duff et al. 2017, "Building an
-/// orthonormal basis, revisited"): continuous in n except across n.z = 0 from below, so
-/// neighbouring faces get nearly the same ray pattern (coherent rays for the backend).
-void TangentFrame(const Eigen::Vector3d& n, Eigen::Vector3d& b1, Eigen::Vector3d& b2)
-{
-  const double sign = std::copysign(1.0, n.z());
-  const double a = -1.0 / (sign + n.z());
-  const double b = n.x() * n.y() * a;
-  b1 = Eigen::Vector3d(1.0 + sign * n.x() * n.x() * a, sign * b, -sign * n.x());
-  b2 = Eigen::Vector3d(b, sign + n.y() * n.y() * a, -n.y());
-}
-
-/// Runs body(chunkBegin, chunkEnd) over [0, count) in chunks of chunkSize on `threads` threads,
-/// reporting progress from the calling thread between blocks of chunks. body must only write
-/// data owned by its chunk (then the result does not depend on the scheduling).
-template <typename Body>
-void ParallelChunks(int count, int chunkSize, int threads, const ProgressCallback& progress,
-  double progressBegin, double progressEnd, Body&& body)
-{
-  const int chunks = (count + chunkSize - 1) / chunkSize;
-  const int blocks = std::max(1, std::min(kProgressBlocks, chunks));
-  for (int block = 0; block < blocks; ++block)
-  {
-    const int first = static_cast<int>(static_cast<long long>(chunks) * block / blocks);
-    const int last = static_cast<int>(static_cast<long long>(chunks) * (block + 1) / blocks);
-    // An exception must not leave an OpenMP region: keep the first one, rethrow it here.
-    std::exception_ptr error;
-    std::atomic<bool> failed(false);
-#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
-    for (int chunk = first; chunk < last; ++chunk)
-    {
-      if (failed.load(std::memory_order_relaxed))
-      {
-        continue;
-      }
-      try
-      {
-        const int begin = chunk * chunkSize;
-        body(begin, std::min(count, begin + chunkSize));
-      }
-      catch (...)
-      {
-#pragma omp critical(partaware_reference_points_error)
-        if (!failed.exchange(true))
-        {
-          error = std::current_exception();
-        }
-      }
-    }
-    if (error)
-    {
-      std::rethrow_exception(error);
-    }
-    ReportProgress(
-      progress, progressBegin + (progressEnd - progressBegin) * (block + 1) / double(blocks));
-  }
-}
 
 // ---- steps of ComputeReferencePoints -----------------------------------------------------------
 
@@ -256,6 +195,15 @@ void SmoothingGraph(const DualGraph& graph, const Points& rawPoints,
 }
 
 } // namespace
+
+void TangentFrame(const Eigen::Vector3d& n, Eigen::Vector3d& b1, Eigen::Vector3d& b2)
+{
+  const double sign = std::copysign(1.0, n.z());
+  const double a = -1.0 / (sign + n.z());
+  const double b = n.x() * n.y() * a;
+  b1 = Eigen::Vector3d(1.0 + sign * n.x() * n.x() * a, sign * b, -sign * n.x());
+  b2 = Eigen::Vector3d(b, sign + n.y() * n.y() * a, -n.y());
+}
 
 Points ConeDirections(int numberOfRays, double coneOpeningAngleDegrees)
 {
