@@ -166,19 +166,11 @@ int vtkPartAwareRegistration::RequestData(
   p.trimFraction = this->TrimFraction;
   p.numberOfThreads = this->NumberOfThreads;
   partaware::ShapeRegistration r;
-  try
+  if (!partaware::vtk::RunCore(this, [&] {
+        r = partaware::RegisterShapes(meshes[0].mesh, reaches[0], meshes[1].mesh, reaches[1],
+          weights, p, partaware::vtk::MakeProgressCallback(this, 0.02, 0.96));
+      }))
   {
-    r = partaware::RegisterShapes(meshes[0].mesh, reaches[0], meshes[1].mesh, reaches[1], weights,
-      p, partaware::vtk::MakeProgressCallback(this, 0.02, 0.96));
-  }
-  catch (const partaware::Aborted&)
-  {
-    vtkWarningMacro("Aborted.");
-    return 0;
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorMacro(<< e.what());
     return 0;
   }
   this->NumberOfCandidates = r.registration.candidates;

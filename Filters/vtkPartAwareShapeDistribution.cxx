@@ -78,30 +78,22 @@ int vtkPartAwareShapeDistribution::RequestData(
   params.seed = static_cast<std::uint64_t>(this->Seed);
   params.numberOfThreads = this->NumberOfThreads;
   partaware::ShapeDistribution result;
-  try
+  // the geodesic graph for GEODESIC and EUCLIDEAN_D2 (D2 only needs its face geometry)
+  const bool ownWeights = this->Descriptor == PART_AWARE;
+  if (!(ownWeights ? this->UpdateMetricGraph(input)
+                   : this->UpdateMetricGraph(input, 1.0, 0.0, 0.0, 0.0)))
   {
-    auto progress = partaware::vtk::MakeProgressCallback(this, 0.05, 0.95);
-    // the geodesic graph for GEODESIC and EUCLIDEAN_D2 (D2 only needs its face geometry)
-    const bool ownWeights = this->Descriptor == PART_AWARE;
-    if (!(ownWeights ? this->UpdateMetricGraph(input)
-                     : this->UpdateMetricGraph(input, 1.0, 0.0, 0.0, 0.0)))
-    {
-      return 0;
-    }
-    this->UpdateProgress(0.05);
-    partaware::vtk::GraphCache& cache = this->Graph();
-    result = this->Descriptor == EUCLIDEAN_D2
-      ? partaware::ComputeD2ShapeDistribution(cache.Geometry(), params, progress)
-      : partaware::ComputeShapeDistribution(cache.Geometry(), cache.Paths(), params, progress);
-  }
-  catch (const partaware::Aborted&)
-  {
-    vtkWarningMacro("Aborted.");
     return 0;
   }
-  catch (const std::exception& e)
+  this->UpdateProgress(0.05);
+  partaware::vtk::GraphCache& cache = this->Graph();
+  const auto progress = partaware::vtk::MakeProgressCallback(this, 0.05, 0.95);
+  if (!partaware::vtk::RunCore(this, [&] {
+        result = this->Descriptor == EUCLIDEAN_D2
+          ? partaware::ComputeD2ShapeDistribution(cache.Geometry(), params, progress)
+          : partaware::ComputeShapeDistribution(cache.Geometry(), cache.Paths(), params, progress);
+      }))
   {
-    vtkErrorMacro(<< e.what());
     return 0;
   }
   this->MeanDistance = result.meanDistance;

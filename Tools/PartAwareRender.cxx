@@ -30,7 +30,9 @@
 #include <vtkPoints.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
+#include <dlfcn.h>
 #include <stdexcept>
 
 namespace partaware
@@ -333,9 +335,42 @@ void AddPanel(vtkRenderer* renderer, const RenderPanel& panel, const RenderOptio
 
 } // namespace
 
+/// VTK 9.1's X render window aborts the whole process when it cannot connect to an X server;
+/// check first, so a missing display is an error message and exit status 1, not a crash.
+void RequireXDisplay()
+{
+  const char* display = std::getenv("DISPLAY");
+  if (!display || !*display)
+  {
+    throw std::runtime_error("pictures need an X display and DISPLAY is not set: run the command "
+                             "under `xvfb-run -a` (Debian package xvfb) or set DISPLAY");
+  }
+  void* x11 = dlopen("libX11.so.6", RTLD_LAZY | RTLD_LOCAL);
+  if (!x11)
+  {
+    return; // VTK itself will report it
+  }
+  using OpenDisplay = void* (*)(const char*);
+  using CloseDisplay = int (*)(void*);
+  const auto open = reinterpret_cast<OpenDisplay>(dlsym(x11, "XOpenDisplay"));
+  const auto close = reinterpret_cast<CloseDisplay>(dlsym(x11, "XCloseDisplay"));
+  void* connection = open ? open(nullptr) : nullptr;
+  if (connection && close)
+  {
+    close(connection);
+  }
+  dlclose(x11);
+  if (open && !connection)
+  {
+    throw std::runtime_error(std::string("cannot connect to the X display '") + display +
+      "': run the command under `xvfb-run -a` or set DISPLAY to a running X server");
+  }
+}
+
 vtkSmartPointer<vtkRenderWindow> BuildRenderWindow(
   const std::vector<RenderPanel>& panels, const RenderOptions& options, const LookupOverride& lut)
 {
+  RequireXDisplay();
   if (panels.empty())
   {
     throw std::runtime_error("nothing to render");

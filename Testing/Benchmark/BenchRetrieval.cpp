@@ -179,7 +179,7 @@ int main(int argc, char* argv[])
       const VolumetricShapeImages vsi = ComputeVolumetricShapeImages(
         mesh, refs.points, *caster, VolumetricShapeImageParameters());
       VsiWeightParameters vp;
-      vp.fit = VsiGaussianFit::Global; // the filters' default (VsiWeighting 1)
+      // the filters' default weighting (VsiWeightParameters(): clipped)
       terms.vsi = NormalizeWeights(VsiWeights(vsi.reaches, graph, vp));
     }
     metricSeconds += Now() - t0;
