@@ -11,7 +11,8 @@
 # allocations; the C++ side (core units, filters, tool) is what the sanitizers are for.
 # Install.DownstreamProject is left out too: the downstream project it builds is compiled without
 # -fsanitize and cannot link against instrumented libraries. The image tests (*Rendering*) run
-# in a second pass without leak detection: Mesa's GL driver is dlclose'd at exit, so the few
+# in a second pass without leak detection, and so do the other tests that write pictures (the
+# paper's figures, the tool tests with --png): Mesa's GL driver is dlclose'd at exit, so the few
 # bytes it keeps show up as leaks from "<unknown module>" that no suppression can name.
 #
 # Environment: JOBS (default nproc), CTEST_ARGS (extra ctest arguments), SKIP_BUILD=1.
@@ -20,6 +21,7 @@ set -uo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
 report=${1:-$here/sanitizers.md}
+case $report in /*) ;; *) report=$PWD/$report ;; esac
 build=${BUILD_DIR:-build-asan}
 case $build in /*) ;; *) build=$root/$build ;; esac
 log=$build/sanitizers-ctest.log
@@ -48,12 +50,14 @@ cd "$build" || exit 1
 display=()
 [ -n "${DISPLAY:-}" ] || display=(xvfb-run -a -s "-screen 0 1920x1080x24")
 # shellcheck disable=SC2086
-"${display[@]}" ctest -j "${JOBS:-$(nproc)}" -E '^Python\.|Install\.|Rendering' --output-on-failure \
+# tests that draw pictures (Mesa's driver leaks at exit, see above) run in the second pass
+pictures='Rendering|PaperFigures|^Tool\.'
+"${display[@]}" ctest -j "${JOBS:-$(nproc)}" -E "^Python\.|Install\.|$pictures" --output-on-failure \
   --timeout 3000 ${CTEST_ARGS:-} >"$log" 2>&1
 code=$?
 # shellcheck disable=SC2086
 ASAN_OPTIONS="$ASAN_OPTIONS:detect_leaks=0" "${display[@]}" ctest -j "${JOBS:-$(nproc)}" \
-  -R 'Rendering' -E '^Python\.' --output-on-failure --timeout 3000 ${CTEST_ARGS:-} >>"$log" 2>&1
+  -R "$pictures" -E '^Python\.' --output-on-failure --timeout 3000 ${CTEST_ARGS:-} >>"$log" 2>&1
 code2=$?
 [ "$code" -ne 0 ] || code=$code2
 end=$(date +%s)
@@ -71,7 +75,7 @@ ubsan=$(grep -cE 'runtime error:' "$log" || true)
   echo
   echo "Build: \`-DPARTAWARE_SANITIZE=ON -DPARTAWARE_WRAP_PYTHON=OFF -DPARTAWARE_BUILD_BENCHMARKS=OFF\`,"
   echo "RelWithDebInfo, into \`$(basename "$build")\`: $(( (built - start) / 60 )) min $(( (built - start) % 60 )) s"
-  echo "($kind build; 0 when SKIP_BUILD=1). Tests: \`ctest -E '^Python\\.|Install\\.|Rendering'\`, then \`ctest -R Rendering\` with leak detection off, under xvfb-run with"
+  echo "($kind build; 0 when SKIP_BUILD=1). Tests: \`ctest -E '^Python\\.|Install\\.|$pictures'\`, then \`ctest -R '$pictures'\` with leak detection off, under xvfb-run with"
   echo "\`ASAN_OPTIONS=$ASAN_OPTIONS\`,"
   echo "\`UBSAN_OPTIONS=$UBSAN_OPTIONS\`, leak suppressions \`Testing/Reliability/lsan.supp\`:"
   echo "$(( (end - built) / 60 )) min $(( (end - built) % 60 )) s."
