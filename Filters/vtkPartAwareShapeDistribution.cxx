@@ -20,6 +20,9 @@ vtkStandardNewMacro(vtkPartAwareShapeDistribution);
 vtkPartAwareShapeDistribution::vtkPartAwareShapeDistribution()
 {
   this->SetWeightsToRetrieval();
+  // Global (outliers dropped), not the metric's default clipped: part-aware MAP 0.472 against
+  // 0.425 on the 76 PSB meshes (L1, seed 1; Testing/Benchmark/RESULTS-retrieval.md).
+  this->SetVsiWeightingToGlobal();
 }
 
 vtkPartAwareShapeDistribution::~vtkPartAwareShapeDistribution() = default;

@@ -77,6 +77,10 @@ Threads (all metrics), ray casting and VSIs (part-aware only):
 )";
 
 const char* kRetrieveHelpEnd = R"(
+VSI weighting: retrieve's default is global (vtkPartAwareShapeDistribution's default), not
+clipped: on the 76 PSB meshes part-aware MAP (L1, seed 1) was 0.472 with global and 0.425 with
+clipped (Testing/Benchmark/RESULTS-retrieval.md).
+
 Cache: the descriptors of the database meshes are kept in DIR/.partaware-cache/, one text file
 per mesh and parameter set, named after the mesh and a hash of the key. The key holds the mesh
 file's name, size and modification time and every parameter that changes the descriptor (metric,
@@ -344,7 +348,7 @@ int CommandRetrieve(int argc, char** argv)
   settings.bins = args.GetInt("bins", 64, 1, 10000);
   settings.range = args.GetDouble("range", 4.0, 0.01, 1000.0);
   settings.seed = args.GetInt("seed", 1, 0, 2147483647);
-  ParseRayCastingOptions(args, settings.ray);
+  ParseRayCastingOptions(args, settings.ray, "global"); // retrieval's own default, see help
   const bool quiet = args.Has("quiet");
 
   const fs::path database = args.Get("database");

@@ -110,7 +110,7 @@ MetricSettings ParseMetricOptions(const Arguments& args, const std::string& defa
   return s;
 }
 
-void ParseRayCastingOptions(const Arguments& args, MetricSettings& s)
+void ParseRayCastingOptions(const Arguments& args, MetricSettings& s, const char* defaultVsiWeighting)
 {
   s.threads = args.GetInt("threads", 0, 0, 1024);
   s.backend = ParseBackend(args.Get("backend", "embree"));
@@ -120,7 +120,7 @@ void ParseRayCastingOptions(const Arguments& args, MetricSettings& s)
   if (s.directions % 2)
     throw UsageError("--directions must be even (antipodal pairs)");
   s.subset = args.GetDouble("vsi-subset", 0.0, 0.0, 1.0);
-  const std::string vw = args.Get("vsi-weighting", "clipped");
+  const std::string vw = args.Get("vsi-weighting", defaultVsiWeighting);
   if (vw == "per-edge")
     s.vsiWeighting = 0;
   else if (vw == "global")

@@ -47,7 +47,8 @@ MetricSettings ParseMetricOptions(const Arguments& args, const std::string& defa
 /// --directions --vsi-weighting --vsi-subset), for commands that choose the weights themselves.
 std::string RayCastingOptionsHelp();
 void AddRayCastingOptions(std::set<std::string>& valued);
-void ParseRayCastingOptions(const Arguments& args, MetricSettings& settings);
+void ParseRayCastingOptions(const Arguments& args, MetricSettings& settings,
+  const char* defaultVsiWeighting = "clipped");
 RenderOptions ParseRenderOptions(const Arguments& args);
 int ParseBackend(const std::string& name);
 

@@ -426,10 +426,13 @@ ShapeRegistration RegisterShapes(const TriangleMesh& sourceMesh, const ReachMatr
   const auto sub = [&](double begin, double end) { return SubProgress(monotone, begin, end); };
   const DualGraph sourceGraph = BuildVertexGraph(sourceMesh);
   const DualGraph targetGraph = BuildVertexGraph(targetMesh);
+  VsiWeightParameters vsiParameters;
+  vsiParameters.fit = params.vsiFit;
+  vsiParameters.numberOfThreads = params.numberOfThreads;
   const Eigen::VectorXd sourceWeights = VertexMetricWeights(sourceMesh, sourceGraph, sourceReaches,
-    weights, VsiWeightParameters(), params.vsiRootDifference);
+    weights, vsiParameters, params.vsiRootDifference);
   const Eigen::VectorXd targetWeights = VertexMetricWeights(targetMesh, targetGraph, targetReaches,
-    weights, VsiWeightParameters(), params.vsiRootDifference);
+    weights, vsiParameters, params.vsiRootDifference);
   ShapeRegistration out;
   SpectralRegistrationParameters attempt = params;
   for (int halvings = 0;; ++halvings)

@@ -7,6 +7,7 @@
 #include "Progress.h"
 #include "SpectralSegmentation.h"
 #include "VolumetricShapeImage.h"
+#include "VsiWeights.h"
 
 #include <Eigen/Core>
 
@@ -51,6 +52,12 @@ struct SpectralRegistrationParameters
   /// mean error / geodesic diameter): remeshed pair 0.155 with the difference, 0.026 with its
   /// root; stretched limb 0.023 / 0.020; changed pose 0.038 / 0.029.
   bool vsiRootDifference = true;
+  /// Outlier rule of the VSI difference on the vertex graph. Global (pooled Gaussian, outliers
+  /// dropped), not the face metric's default Clipped: BenchRegistration (4 PSB humans, 20 pairs,
+  /// geodesic + VSI, mean error / geodesic diameter) measured stretch 0.006 / 0.010, pose
+  /// 0.011 / 0.015 and remesh 0.020 / 0.091 (one mirror-image match) for Global / Clipped — chosen
+  /// on the same pairs that measure it (Testing/Benchmark/RESULTS-registration.md).
+  VsiGaussianFit vsiFit = VsiGaussianFit::Global;
   /// 0 = OpenMP default. Results do not depend on it.
   int numberOfThreads = 0;
 

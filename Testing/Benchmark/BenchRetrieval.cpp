@@ -7,6 +7,7 @@
 // histogram distance, per-category first tier, and the costs.
 //
 //   BenchRetrieval PSB_DIR [--samples S] [--bins B] [--range R] [--seeds N,M,...] [--threads N]
+//                  [--fit global|clipped|per-edge|none]   (VSI outlier rule; default global)
 //                  [--models 1,2,...]
 //
 // With several seeds the tables are printed for the first; the others give a table of the
@@ -99,7 +100,7 @@ int main(int argc, char* argv[])
   {
     std::fprintf(stderr,
       "usage: %s PSB_DIR [--samples S] [--bins B] [--range R] [--seed N] [--threads N] "
-      "[--models 1,2,...]\n",
+      "[--models 1,2,...] [--fit global|clipped|per-edge|none]\n",
       argv[0]);
     return 2;
   }
@@ -107,6 +108,7 @@ int main(int argc, char* argv[])
   ShapeDistributionParameters params;
   std::vector<int> models;
   std::vector<std::uint64_t> seeds;
+  VsiGaussianFit fit = VsiGaussianFit::Global; // vtkPartAwareShapeDistribution's default
   for (int i = 2; i + 1 < argc; i += 2)
   {
     const std::string a = argv[i], v = argv[i + 1];
@@ -125,6 +127,22 @@ int main(int argc, char* argv[])
     }
     else if (a == "--threads")
       params.numberOfThreads = std::stoi(v);
+    else if (a == "--fit")
+    {
+      if (v == "global")
+        fit = VsiGaussianFit::Global;
+      else if (v == "clipped")
+        fit = VsiGaussianFit::Clipped;
+      else if (v == "per-edge")
+        fit = VsiGaussianFit::PerEdge;
+      else if (v == "none")
+        fit = VsiGaussianFit::None;
+      else
+      {
+        std::fprintf(stderr, "unknown --fit %s\n", v.c_str());
+        return 2;
+      }
+    }
     else if (a == "--models")
     {
       std::stringstream ss(v);
@@ -179,7 +197,7 @@ int main(int argc, char* argv[])
       const VolumetricShapeImages vsi = ComputeVolumetricShapeImages(
         mesh, refs.points, *caster, VolumetricShapeImageParameters());
       VsiWeightParameters vp;
-      // the filters' default weighting (VsiWeightParameters(): clipped)
+      vp.fit = fit;
       terms.vsi = NormalizeWeights(VsiWeights(vsi.reaches, graph, vp));
     }
     metricSeconds += Now() - t0;
