@@ -345,6 +345,11 @@ void RequireXDisplay()
     throw std::runtime_error("pictures need an X display and DISPLAY is not set: run the command "
                              "under `xvfb-run -a` (Debian package xvfb) or set DISPLAY");
   }
+  static bool connected = false; // probe the server once per process
+  if (connected)
+  {
+    return;
+  }
   void* x11 = dlopen("libX11.so.6", RTLD_LAZY | RTLD_LOCAL);
   if (!x11)
   {
@@ -360,6 +365,7 @@ void RequireXDisplay()
     close(connection);
   }
   dlclose(x11);
+  connected = connection != nullptr;
   if (open && !connection)
   {
     throw std::runtime_error(std::string("cannot connect to the X display '") + display +
