@@ -128,8 +128,9 @@ public:
    * dropped; 2 = no weighting (plain mean); 3 = the pooled fit of 1, outliers clipped to
    * mean + 2 sigma instead of dropped, plain mean of the clipped values (default). Default 3,
    * chosen on the segmentation benchmark (76 PSB meshes, spectral, sigma 0.3: Rand Index error
-   * 0.116 clipped, 0.133 global, 0.160 none in one run; 0.156 per edge in an earlier one; see
-   * Testing/Benchmark/RESULTS-segmentation.md). With 2 the iso-contours of the T shape bunch
+   * 0.114 clipped, 0.131 global in one run, 0.160 none, 0.156 per edge in earlier ones; see
+   * Testing/Benchmark/RESULTS-segmentation.md); vtkPartAwareShapeDistribution sets 1 (better
+   * for retrieval). With 2 the iso-contours of the T shape bunch
    * on its flat part boundary as in the paper's Fig. 1(d); with the others they rise through a
    * band around it.
    */

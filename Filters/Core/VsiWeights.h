@@ -74,9 +74,11 @@ double VsiDifference(const float* reachesI, const float* reachesJ, int pairs,
 ///   instead (Global) also removes the boundaries where only some pairs change.
 /// - None: the plain mean of the d_k.
 ///
-/// Measured (Testing/Benchmark/RESULTS-segmentation.md, 76 PSB meshes, spectral, sigma 0.3,
-/// the same run): Rand Index error Clipped 0.116, Global 0.133, None 0.160 (PerEdge 0.156 in an
-/// earlier run). The flat boundary of the T shape (TestVsiWeights, boundary / inside mean
+/// Measured (Testing/Benchmark/RESULTS-segmentation.md, 76 PSB meshes, spectral, sigma 0.3):
+/// Rand Index error Clipped 0.114, Global 0.131 (the same run), None 0.160, PerEdge 0.156
+/// (earlier runs). Clipped is also the best for part-aware sampling (RESULTS-sampling.md), but
+/// not for retrieval or registration, which keep Global (vtkPartAwareShapeDistribution,
+/// SpectralRegistrationParameters::vsiFit; RESULTS-retrieval.md, RESULTS-registration.md). The flat boundary of the T shape (TestVsiWeights, boundary / inside mean
 /// weight): None 15, PerEdge 3.2, Clipped 2.9, Global 1.2 — across the flat junction only the
 /// one or two ray pairs at zero elevation switch between a post chord and a bar chord, a
 /// minority that every outlier rule trims; None keeps it whole but is the weakest on the
