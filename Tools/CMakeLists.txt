@@ -17,7 +17,7 @@ target_link_libraries(partaware_tool_support PUBLIC
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersSources
   VTK::IOCore VTK::IOLegacy VTK::IOXML VTK::IOPLY VTK::IOGeometry VTK::IOImage
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingAnnotation
-  VTK::RenderingFreeType ${CMAKE_DL_LIBS})
+  VTK::RenderingFreeType)
 
 add_executable(partaware partaware.cxx)
 target_link_libraries(partaware PRIVATE partaware_tool_support)

@@ -32,7 +32,6 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <dlfcn.h>
 #include <stdexcept>
 
 namespace partaware
@@ -336,7 +335,9 @@ void AddPanel(vtkRenderer* renderer, const RenderPanel& panel, const RenderOptio
 } // namespace
 
 /// VTK 9.1's X render window aborts the whole process when it cannot connect to an X server;
-/// check first, so a missing display is an error message and exit status 1, not a crash.
+/// without DISPLAY it certainly cannot, so that case is an error message and exit status 1.
+/// (A DISPLAY naming no running server still ends in VTK's abort: probing the server with our
+/// own XOpenDisplay first made VTK's later connections fail under xvfb-run in CI.)
 void RequireXDisplay()
 {
   const char* display = std::getenv("DISPLAY");
@@ -344,32 +345,6 @@ void RequireXDisplay()
   {
     throw std::runtime_error("pictures need an X display and DISPLAY is not set: run the command "
                              "under `xvfb-run -a` (Debian package xvfb) or set DISPLAY");
-  }
-  static bool connected = false; // probe the server once per process
-  if (connected)
-  {
-    return;
-  }
-  void* x11 = dlopen("libX11.so.6", RTLD_LAZY | RTLD_LOCAL);
-  if (!x11)
-  {
-    return; // VTK itself will report it
-  }
-  using OpenDisplay = void* (*)(const char*);
-  using CloseDisplay = int (*)(void*);
-  const auto open = reinterpret_cast<OpenDisplay>(dlsym(x11, "XOpenDisplay"));
-  const auto close = reinterpret_cast<CloseDisplay>(dlsym(x11, "XCloseDisplay"));
-  void* connection = open ? open(nullptr) : nullptr;
-  if (connection && close)
-  {
-    close(connection);
-  }
-  dlclose(x11);
-  connected = connection != nullptr;
-  if (open && !connection)
-  {
-    throw std::runtime_error(std::string("cannot connect to the X display '") + display +
-      "': run the command under `xvfb-run -a` or set DISPLAY to a running X server");
   }
 }
 

@@ -317,9 +317,6 @@ fi
 expect 1 "render without DISPLAY" -- env -u DISPLAY "$tool" render "$in/octa.off" --out "$out/nodisplay.png"
 says "DISPLAY is not set" "no-display message"
 no_output "$out/nodisplay.png"
-expect 1 "render with an unreachable DISPLAY" -- env DISPLAY=:4711 "$tool" render "$in/octa.off" --out "$out/baddisplay.png"
-says "cannot connect to the X display ':4711'" "bad-display message"
-no_output "$out/baddisplay.png"
 
 echo "$pass passed, $fail failed, $known_count known issues"
 [ "$fail" -eq 0 ]
