@@ -15,8 +15,8 @@ namespace vtk
 {
 
 bool GraphCache::Update(vtkPolyData* input, const MetricWeights& weights,
-  const std::string& vsiArrayName, const std::string& sdfArrayName, int vsiWeighting,
-  std::string& error, std::string& warning)
+  const std::string& vsiArrayName, const std::string& sdfArrayName,
+  const VsiWeightParameters& vsiWeighting, std::string& error, std::string& warning)
 {
   error.clear();
   warning.clear();
@@ -60,7 +60,10 @@ bool GraphCache::Update(vtkPolyData* input, const MetricWeights& weights,
     const Eigen::Index nf = this->Mesh.mesh.NumberOfFaces();
 
     if (weights.vsi > 0 &&
-      (!this->HasVsi || this->VsiName != vsiArrayName || this->VsiWeighting != vsiWeighting))
+      (!this->HasVsi || this->VsiName != vsiArrayName || this->VsiWeighting.fit != vsiWeighting.fit ||
+        this->VsiWeighting.outlierDeviations != vsiWeighting.outlierDeviations ||
+        this->VsiWeighting.medianRings != vsiWeighting.medianRings ||
+        this->VsiWeighting.clipSlope != vsiWeighting.clipSlope))
     {
       Eigen::MatrixXd reaches;
       if (!FromDataArray(mesh->GetCellData()->GetArray(vsiArrayName.c_str()), nf, reaches))
@@ -72,11 +75,8 @@ bool GraphCache::Update(vtkPolyData* input, const MetricWeights& weights,
           "to 0";
         return false;
       }
-      VsiWeightParameters vp;
-      static const VsiGaussianFit fits[] = { VsiGaussianFit::PerEdge, VsiGaussianFit::Global,
-        VsiGaussianFit::None, VsiGaussianFit::Clipped };
-      vp.fit = fits[vsiWeighting >= 0 && vsiWeighting < 4 ? vsiWeighting : 3];
-      this->Weights.vsi = NormalizeWeights(VsiWeights(reaches.cast<float>(), this->Dual, vp));
+      this->Weights.vsi =
+        NormalizeWeights(VsiWeights(reaches.cast<float>(), this->Dual, vsiWeighting));
       this->VsiWeighting = vsiWeighting;
       this->HasVsi = true;
       this->VsiName = vsiArrayName;

@@ -10,6 +10,7 @@
 #include "PartAwareMeshAdapter.h"
 #include "PartAwareMetric.h"
 #include "ShortestPaths.h"
+#include "VsiWeights.h"
 
 #include <vtkType.h>
 
@@ -30,7 +31,8 @@ public:
   /// `error` set (invalid mesh, invalid weights, a missing VSI/SDF array); `warning` receives a
   /// note for the caller to emit (triangulation, several components), possibly empty.
   bool Update(vtkPolyData* input, const MetricWeights& weights, const std::string& vsiArrayName,
-    const std::string& sdfArrayName, int vsiWeighting, std::string& error, std::string& warning);
+    const std::string& sdfArrayName, const VsiWeightParameters& vsiWeighting, std::string& error,
+    std::string& warning);
 
   const TriangulatedInput& Input() const { return this->Mesh; }
   const FaceGeometry& Geometry() const { return this->Faces; }
@@ -50,7 +52,7 @@ private:
   int Components = 0;
   std::string VsiName, SdfName;
   bool HasVsi = false, HasSdf = false;
-  int VsiWeighting = -1;
+  VsiWeightParameters VsiWeighting;
   MetricWeights BlendKey;
   bool HasBlend = false;
   Eigen::VectorXd Blended;

@@ -67,9 +67,17 @@ bool vtkPartAwareMetricFilter::UpdateMetricGraph(
   weights.angular = beta;
   weights.vsi = gamma;
   weights.sdf = delta;
+  static const partaware::VsiGaussianFit fits[] = { partaware::VsiGaussianFit::PerEdge,
+    partaware::VsiGaussianFit::Global, partaware::VsiGaussianFit::None,
+    partaware::VsiGaussianFit::Clipped };
+  partaware::VsiWeightParameters vsiWeighting;
+  vsiWeighting.fit = fits[this->VsiWeighting];
+  vsiWeighting.outlierDeviations = this->VsiOutlierDeviations;
+  vsiWeighting.medianRings = this->VsiMedianPasses;
+  vsiWeighting.clipSlope = this->VsiClipSlope;
   std::string error, warning;
   if (!this->Cache->Update(input, weights, this->VolumetricShapeImageArrayName,
-        this->ShapeDiameterArrayName, this->VsiWeighting, error, warning))
+        this->ShapeDiameterArrayName, vsiWeighting, error, warning))
   {
     vtkErrorMacro(<< error);
     return false;
@@ -89,6 +97,9 @@ void vtkPartAwareMetricFilter::PrintSelf(ostream& os, vtkIndent indent)
      << indent << "Gamma: " << this->Gamma << "\n"
      << indent << "Delta: " << this->Delta << "\n"
      << indent << "VsiWeighting: " << this->VsiWeighting << "\n"
+     << indent << "VsiOutlierDeviations: " << this->VsiOutlierDeviations << "\n"
+     << indent << "VsiMedianPasses: " << this->VsiMedianPasses << "\n"
+     << indent << "VsiClipSlope: " << this->VsiClipSlope << "\n"
      << indent << "VolumetricShapeImageArrayName: "
      << (this->VolumetricShapeImageArrayName ? this->VolumetricShapeImageArrayName : "") << "\n"
      << indent << "ShapeDiameterArrayName: "

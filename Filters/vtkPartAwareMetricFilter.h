@@ -128,7 +128,7 @@ public:
    * dropped; 2 = no weighting (plain mean); 3 = the pooled fit of 1, outliers clipped to
    * mean + 2 sigma instead of dropped, plain mean of the clipped values (default). Default 3,
    * chosen on the segmentation benchmark (76 PSB meshes, spectral, sigma 0.3: Rand Index error
-   * 0.114 clipped, 0.131 global in one run, 0.160 none, 0.156 per edge in earlier ones; see
+   * 0.109 clipped, 0.135 global in one run, 0.160 none, 0.156 per edge in earlier ones; see
    * Testing/Benchmark/RESULTS-segmentation.md); vtkPartAwareShapeDistribution sets 1 (better
    * for retrieval). With 2 the iso-contours of the T shape bunch
    * on its flat part boundary as in the paper's Fig. 1(d); with the others they rise through a
@@ -140,6 +140,38 @@ public:
   void SetVsiWeightingToGlobal() { this->SetVsiWeighting(1); }
   void SetVsiWeightingToNone() { this->SetVsiWeighting(2); }
   void SetVsiWeightingToClipped() { this->SetVsiWeighting(3); }
+  ///@}
+
+  ///@{
+  /**
+   * c of the outlier limit mean + c sigma of VsiWeighting 0, 1 and 3, in [0, 100]. Default 2
+   * (the paper's "two deviations above the mean").
+   */
+  vtkSetClampMacro(VsiOutlierDeviations, double, 0.0, 100.0);
+  vtkGetMacro(VsiOutlierDeviations, double);
+  ///@}
+
+  ///@{
+  /**
+   * Passes of the per-pair median filter of the reaches over each face and its edge neighbours
+   * before the VSI differences are taken (partaware::MedianFilterReaches), in [0, 5]: it removes
+   * the reach of a single face that disagrees with all its neighbours (a ray pair slipping
+   * through a gap) and keeps steps (part boundaries) in place. Default 0 (benchmark, spectral:
+   * with VsiWeighting 2 it improves the Rand Index error from 0.160 to 0.122, with 3 it does
+   * not help: 0.115 at c = 3 against 0.112 without).
+   */
+  vtkSetClampMacro(VsiMedianPasses, int, 0, 5);
+  vtkGetMacro(VsiMedianPasses, int);
+  ///@}
+
+  ///@{
+  /**
+   * VsiWeighting 3 only: slope above the clip limit L, in [0, 1]: a squared reach difference
+   * d > L counts as L + slope (d - L); 0 = hard clip, 1 = no clip (= VsiWeighting 2). Default 0
+   * (the benchmark measured every slope tried, 0.1-0.3, worse).
+   */
+  vtkSetClampMacro(VsiClipSlope, double, 0.0, 1.0);
+  vtkGetMacro(VsiClipSlope, double);
   ///@}
 
 protected:
@@ -157,6 +189,10 @@ protected:
   double Gamma = 0.795;
   double Delta = 0.0;
   int VsiWeighting = 3;
+  // The core's defaults (partaware::VsiWeightParameters; TestPartAwareDistance checks they agree).
+  double VsiOutlierDeviations = 2.0;
+  int VsiMedianPasses = 0;
+  double VsiClipSlope = 0.0;
   char* VolumetricShapeImageArrayName = nullptr;
   char* ShapeDiameterArrayName = nullptr;
 

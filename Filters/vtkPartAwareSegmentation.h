@@ -78,7 +78,8 @@ public:
   ///@{
   /**
    * Landmark faces (Nyström samples / fuzzy representative candidates). Range [1, 100000];
-   * default 300. Memory is O(landmarks x faces).
+   * default 200 (see partaware::SpectralSegmentationParameters::numberOfLandmarks for what
+   * 150-300 measured on the benchmark). Memory is O(landmarks x faces).
    */
   vtkSetClampMacro(NumberOfLandmarks, int, 1, 100000);
   vtkGetMacro(NumberOfLandmarks, int);
@@ -154,7 +155,7 @@ protected:
   int Method = SPECTRAL;
   int NumberOfParts = 0;
   int MaxParts = 10;
-  int NumberOfLandmarks = 300;
+  int NumberOfLandmarks = 200;
   double SigmaScale = 0.3;
   bool RefineBoundaries = true;
   double FuzzyEpsilon = 0.05;

@@ -499,7 +499,7 @@ Exit status: 0 success, 1 failure (unreadable mesh, bad source id, missing folde
   distance->SetInputConnection(pipeline.Output());
   distance->SetWeights(metric.weights.geodesic, metric.weights.angular, metric.weights.vsi,
     metric.weights.sdf);
-  distance->SetVsiWeighting(metric.vsiWeighting);
+  ApplyVsiWeighting(distance, metric);
   distance->RemoveAllSourceFaces();
   for (int s : sources)
     distance->AddSourceFace(s);

@@ -115,8 +115,10 @@ components, missing output folder...), 2 usage error. Nothing is written on fail
     throw UsageError("register takes exactly two meshes, SOURCE and TARGET");
   if (!args.Has("out") && !args.Has("png"))
     throw UsageError("give at least one of --out, --png");
-  if (args.Has("vsi-weighting"))
-    throw UsageError("register uses the global VSI weighting; --vsi-weighting is not an option here");
+  for (const char* o : { "vsi-weighting", "vsi-median", "vsi-clip-slope" })
+    if (args.Has(o))
+      throw UsageError(std::string("register uses the global VSI weighting; --") + o +
+        " is not an option here");
   if (args.Has("beta") || args.Has("delta"))
     throw UsageError("register has no angular or SDF term: use --alpha and --gamma only");
   const MetricSettings metric = ParseMetricOptions(args, "registration");

@@ -114,6 +114,7 @@ struct DescriptorSettings
     if (this->metric == "part-aware")
       k << " rays=" << this->ray.rays << " smoothing=" << this->ray.smoothing
         << " directions=" << this->ray.directions << " vsi-weighting=" << this->ray.vsiWeighting
+        << " vsi-median=" << this->ray.vsiMedian << " vsi-clip-slope=" << this->ray.vsiClipSlope
         << " vsi-subset=" << this->ray.subset << " backend=" << this->ray.backend;
     return k.str();
   }
@@ -137,7 +138,7 @@ Descriptor ComputeDescriptor(vtkPolyData* mesh, const DescriptorSettings& s, boo
   sd->SetInputConnection(pipeline.Output());
   sd->SetWeights(metric.weights.geodesic, metric.weights.angular, metric.weights.vsi,
     metric.weights.sdf);
-  sd->SetVsiWeighting(metric.vsiWeighting);
+  ApplyVsiWeighting(sd, metric);
   sd->SetDescriptor(s.metric == "part-aware"
       ? vtkPartAwareShapeDistribution::PART_AWARE
       : (s.metric == "geodesic" ? vtkPartAwareShapeDistribution::GEODESIC
@@ -323,7 +324,7 @@ int CommandRetrieve(int argc, char** argv)
   Arguments args(argc, argv, 2, valued, { "help", "quiet", "no-cache" });
   if (args.Has("help"))
   {
-    std::cout << kRetrieveHelp << RayCastingOptionsHelp() << kRetrieveHelpEnd;
+    std::cout << kRetrieveHelp << RayCastingOptionsHelp("global") << kRetrieveHelpEnd;
     return 0;
   }
   if (args.Positional().size() != 1)

@@ -119,7 +119,7 @@ cannot be read or the sampling fails.
     s->SetNumberOfSamples(count);
     s->SetSamplingRate(rate);
     s->SetFirstSample(first);
-    s->SetVsiWeighting(metric.vsiWeighting);
+    ApplyVsiWeighting(s, metric);
   };
   vtkNew<vtkPartAwareSampling> sampling;
   configure(sampling);

@@ -38,7 +38,7 @@ Options:
   --method M          spectral (default: Liu & Zhang 2004, Nyström, k-means, minimum-cut
                       refinement of the boundaries) or fuzzy (Katz & Tal 2003: fuzzy
                       memberships, minimum cut inside the fuzzy region)
-  --landmarks S       landmark faces for Nyström / fuzzy representatives (default 300)
+  --landmarks S       landmark faces for Nyström / fuzzy representatives (default 200)
   --sigma X           spectral affinity width as a multiple of the mean distance (default 0.3)
   --no-refine         spectral: skip the minimum-cut boundary refinement
   --epsilon E         fuzzy: fuzzy-region width (default 0.05)
@@ -87,12 +87,12 @@ output folder...), 2 usage error.
                                       : vtkPartAwareSegmentation::FUZZY);
   seg->SetNumberOfParts(args.GetInt("parts", 0, 0, 256));
   seg->SetMaxParts(args.GetInt("max-parts", 10, 2, 256));
-  seg->SetNumberOfLandmarks(args.GetInt("landmarks", 300, 1, 100000));
+  seg->SetNumberOfLandmarks(args.GetInt("landmarks", 200, 1, 100000));
   seg->SetSigmaScale(args.GetDouble("sigma", 0.3, 0.001, 100.0));
   seg->SetRefineBoundaries(!args.Has("no-refine"));
   seg->SetFuzzyEpsilon(args.GetDouble("epsilon", 0.05, 0.0, 0.5));
   seg->SetNumberOfThreads(metric.threads);
-  seg->SetVsiWeighting(metric.vsiWeighting);
+  ApplyVsiWeighting(seg, metric);
   monitor.Watch(seg, "segmentation");
   seg->Update();
   monitor.EndLine();

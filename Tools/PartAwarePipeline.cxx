@@ -1,5 +1,7 @@
 #include "PartAwarePipeline.h"
 
+#include "vtkPartAwareMetricFilter.h"
+
 #include "vtkPartAwareReferencePoints.h"
 #include "vtkPartAwareVolumetricShapeImage.h"
 
@@ -38,19 +40,31 @@ std::string MetricOptionsHelp(const std::string& defaultMetric)
 )" + RayCastingOptionsHelp();
 }
 
-std::string RayCastingOptionsHelp()
+std::string RayCastingOptionsHelp(const std::string& defaultVsiWeighting)
 {
+  const auto mark = [&](const char* name) {
+    return defaultVsiWeighting == name ? std::string(" (default)") : std::string();
+  };
   return R"(  --threads N         OpenMP threads (default 0 = all cores; results do not depend on it)
   --backend B         ray casting: embree (default) or vtk (vtkStaticCellLocator)
   --rays N            reference-point rays per face (default 31)
   --smoothing N       reference-point smoothing passes (default 20)
   --directions M      VSI ray directions, even (default 100)
-  --vsi-weighting W   outlier weighting of the VSI difference (§4.3): clipped (default: a
-                      Gaussian fitted to the squared reach differences of all edges, values
-                      above mean + 2 sd clipped to it, then averaged), global (the same fit,
-                      values above dropped), per-edge (one Gaussian per edge, values above
-                      dropped: the paper's most literal reading) or none (plain mean; the
-                      only one whose T-shape contours bunch on the flat boundary, Fig. 1d)
+  --vsi-weighting W   outlier weighting of the VSI difference (§4.3), default )" +
+    defaultVsiWeighting + R"(:
+                      clipped)" + mark("clipped") + R"(: a Gaussian fitted to the squared reach
+                        differences of all edges, values above mean + 2 sd clipped to it,
+                        then averaged;
+                      global)" + mark("global") + R"(: the same fit, values above dropped;
+                      per-edge: one Gaussian per edge, values above dropped (the paper's
+                        most literal reading);
+                      none: plain mean (its T-shape contours bunch on the flat boundary,
+                        Fig. 1d)
+  --vsi-median N      passes of the per-pair median filter of the reaches over each face and
+                      its neighbours before differencing, 0-5 (default 0): removes single-face
+                      spikes (a ray pair through a gap), keeps part boundaries in place
+  --vsi-clip-slope S  clipped only: a squared difference d above the limit L counts as
+                      L + S (d - L), S in [0, 1] (default 0 = hard clip, 1 = no clip)
   --vsi-subset S      ray-cast VSIs for one reference point per grid cell of size S (fraction of
                       the bounding-box diagonal) and interpolate the rest (default 0 = all)
 )";
@@ -66,7 +80,8 @@ void AddMetricOptions(std::set<std::string>& valued)
 void AddRayCastingOptions(std::set<std::string>& valued)
 {
   for (const char* o :
-    { "threads", "backend", "rays", "smoothing", "directions", "vsi-subset", "vsi-weighting" })
+    { "threads", "backend", "rays", "smoothing", "directions", "vsi-subset", "vsi-weighting",
+      "vsi-median", "vsi-clip-slope" })
     valued.insert(o);
 }
 
@@ -131,6 +146,15 @@ void ParseRayCastingOptions(const Arguments& args, MetricSettings& s, const char
     s.vsiWeighting = 3;
   else
     throw UsageError("--vsi-weighting must be clipped, global, per-edge or none");
+  s.vsiMedian = args.GetInt("vsi-median", VsiWeightParameters().medianRings, 0, 5);
+  s.vsiClipSlope = args.GetDouble("vsi-clip-slope", VsiWeightParameters().clipSlope, 0.0, 1.0);
+}
+
+void ApplyVsiWeighting(vtkPartAwareMetricFilter* filter, const MetricSettings& settings)
+{
+  filter->SetVsiWeighting(settings.vsiWeighting);
+  filter->SetVsiMedianPasses(settings.vsiMedian);
+  filter->SetVsiClipSlope(settings.vsiClipSlope);
 }
 
 RenderOptions ParseRenderOptions(const Arguments& args)

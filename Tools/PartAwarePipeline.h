@@ -8,6 +8,7 @@
 
 #include "Mesh.h"
 #include "PartAwareMetric.h"
+#include "VsiWeights.h"
 
 #include <vtkSmartPointer.h>
 
@@ -16,6 +17,7 @@
 #include <vector>
 
 class vtkAlgorithmOutput;
+class vtkPartAwareMetricFilter;
 class vtkPolyData;
 #include "vtkPartAwareReferencePoints.h"
 #include "vtkPartAwareVolumetricShapeImage.h"
@@ -37,7 +39,13 @@ struct MetricSettings
   int directions = 100;
   double subset = 0.0;
   int vsiWeighting = 3; ///< 0 per-edge Gaussian, 1 global Gaussian, 2 none, 3 clipped (default)
+  int vsiMedian = VsiWeightParameters().medianRings;   ///< --vsi-median
+  double vsiClipSlope = VsiWeightParameters().clipSlope; ///< --vsi-clip-slope
 };
+
+/// Hands the VSI weighting of `settings` to a metric filter (VsiWeighting, VsiMedianPasses,
+/// VsiClipSlope).
+void ApplyVsiWeighting(vtkPartAwareMetricFilter* filter, const MetricSettings& settings);
 
 /// Help text of the metric options (shared by distance, segment, ...).
 std::string MetricOptionsHelp(const std::string& defaultMetric = "part-aware");
@@ -45,7 +53,7 @@ void AddMetricOptions(std::set<std::string>& valued);
 MetricSettings ParseMetricOptions(const Arguments& args, const std::string& defaultMetric = "part-aware");
 /// The ray-casting and VSI part of the metric options (--threads --backend --rays --smoothing
 /// --directions --vsi-weighting --vsi-subset), for commands that choose the weights themselves.
-std::string RayCastingOptionsHelp();
+std::string RayCastingOptionsHelp(const std::string& defaultVsiWeighting = "clipped");
 void AddRayCastingOptions(std::set<std::string>& valued);
 void ParseRayCastingOptions(const Arguments& args, MetricSettings& settings,
   const char* defaultVsiWeighting = "clipped");

@@ -25,7 +25,8 @@ struct FuzzySegmentationParameters
   /// computed once). KT03 minimise over all faces; restricting the search to s well spread
   /// candidates costs s Dijkstra runs instead of one per iteration and candidate, and places
   /// each representative to within about one landmark spacing of the true minimiser.
-  int numberOfLandmarks = 300;
+  /// Default 200, as for the spectral method (vtkPartAwareSegmentation has one setting).
+  int numberOfLandmarks = 200;
   /// Representative updates of KT03 §4.2 (rep_j ← argmin Σ_f P_f(j) d(f, rep)), until the
   /// representatives stop moving or this many rounds ran. Default 0: on the 76 PSB models with
   /// the part-aware metric the updates raised the Rand Index error from 0.159 (max-min

@@ -2,7 +2,10 @@
 
 #include <boost/graph/compressed_sparse_row_graph.hpp>
 #include <boost/graph/dijkstra_shortest_paths.hpp>
+#include <boost/graph/dijkstra_shortest_paths_no_color_map.hpp>
+#include <boost/property_map/property_map.hpp>
 
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -10,7 +13,10 @@
 namespace partaware
 {
 
-using CsrGraph = boost::compressed_sparse_row_graph<boost::directedS, boost::no_property, double>;
+// 32-bit vertex and edge indices: half the memory traffic of the default size_t ones, and a
+// dual graph of more than 2^31 arcs would not fit the rest of the pipeline anyway.
+using CsrGraph = boost::compressed_sparse_row_graph<boost::directedS, boost::no_property, double,
+  boost::no_property, std::uint32_t, std::uint32_t>;
 
 struct ShortestPaths::Internals
 {
@@ -71,13 +77,38 @@ std::vector<double> ShortestPaths::Distances(
   }
   const CsrGraph& g = Impl->graph;
   std::vector<double> distance(n, kUnreachable);
-  std::vector<CsrGraph::vertex_descriptor> predecessor(n);
+  std::vector<CsrGraph::vertex_descriptor> predecessor(nearestSource ? n : 0);
   auto index = boost::get(boost::vertex_index, g);
-  boost::dijkstra_shortest_paths(g, sources.begin(), sources.end(),
-    boost::make_iterator_property_map(predecessor.begin(), index),
-    boost::make_iterator_property_map(distance.begin(), index), boost::get(boost::edge_bundle, g),
-    index, std::less<double>(), boost::closed_plus<double>(kUnreachable), kUnreachable, 0.0,
-    boost::dijkstra_visitor<boost::null_visitor>());
+  auto distanceMap = boost::make_iterator_property_map(distance.begin(), index);
+  const auto weightMap = boost::get(boost::edge_bundle, g);
+  const auto run = [&](auto predecessorMap) {
+    if (sources.size() == 1)
+    {
+      // One source (the landmark and per-face queries): Boost's variant without a colour map,
+      // which tells unvisited faces by their infinite distance and needs no colour array.
+      const auto s = static_cast<CsrGraph::vertex_descriptor>(sources.front());
+      boost::put(predecessorMap, s, s);
+      distance[s] = 0.0;
+      boost::dijkstra_shortest_paths_no_color_map_no_init(g, s, predecessorMap, distanceMap,
+        weightMap, index, std::less<double>(), boost::closed_plus<double>(kUnreachable),
+        kUnreachable, 0.0, boost::dijkstra_visitor<boost::null_visitor>());
+    }
+    else
+    {
+      boost::dijkstra_shortest_paths(g, sources.begin(), sources.end(), predecessorMap,
+        distanceMap, weightMap, index, std::less<double>(),
+        boost::closed_plus<double>(kUnreachable), kUnreachable, 0.0,
+        boost::dijkstra_visitor<boost::null_visitor>());
+    }
+  };
+  if (nearestSource)
+  {
+    run(boost::make_iterator_property_map(predecessor.begin(), index));
+  }
+  else
+  {
+    run(boost::dummy_property_map()); // no predecessor writes when no one reads them
+  }
 
   if (nearestSource)
   {

@@ -101,8 +101,11 @@ struct SpectralSegmentationParameters
   int maxParts = 10;
   /// Nyström sample size s. With #F <= s every face is a landmark and the dense affinity is
   /// decomposed exactly (cost O(#F³): keep s small enough, the exact path is meant for small
-  /// meshes). Memory O(s · #F).
-  int numberOfLandmarks = 300;
+  /// meshes). Memory O(s · #F). Default 200: on the 76 PSB meshes (spectral, part-aware) 300,
+  /// 250, 200 and 150 landmarks gave a Rand Index error of 0.114, 0.112, 0.109 and 0.108
+  /// (Testing/Benchmark/RESULTS-segmentation.md), and the Dijkstra runs and the s² · #F Gram
+  /// product shrink with s; 200 keeps a margin for the larger meshes.
+  int numberOfLandmarks = 200;
   AffinityKernel kernel = AffinityKernel::Gaussian;
   NystromMethod nystromMethod = NystromMethod::OneShot;
   /// σ = sigmaScale × the mean of the finite landmark-to-face distances. LZ04 use the mean

@@ -36,7 +36,7 @@ int SquaredDifferences(const float* a, const float* b, int pairs, double* d)
 
 /// The Gaussian-weighted mean of d[0..count) for a fit (mu, sigma); see VsiDifference().
 double WeightedMean(const double* d, int count, double mu, double sigma, double deviations,
-  bool clipOutliers)
+  bool clipOutliers, double clipSlope)
 {
   if (!(sigma > 0.0))
   {
@@ -54,7 +54,7 @@ double WeightedMean(const double* d, int count, double mu, double sigma, double 
   {
     for (int k = 0; k < count; ++k)
     {
-      plain += std::min(d[k], limit);
+      plain += d[k] <= limit ? d[k] : limit + clipSlope * (d[k] - limit);
     }
     return plain / count;
   }
@@ -102,10 +102,74 @@ void EdgeSums(const ReachMatrix& reaches, const DualGraph& graph, int threads, T
   }
 }
 
+/// Median of v[0..n) (n >= 1), the mean of the two middle values for even n; reorders v.
+float Median(float* v, int n)
+{
+  std::sort(v, v + n);
+  return n % 2 ? v[n / 2] : 0.5f * (v[n / 2 - 1] + v[n / 2]);
+}
+
 } // namespace
 
+ReachMatrix MedianFilterReaches(
+  const ReachMatrix& reaches, const DualGraph& graph, int passes, int numberOfThreads)
+{
+  if (reaches.rows() != graph.numberOfFaces)
+  {
+    throw std::invalid_argument("MedianFilterReaches: expected one VSI per face (" +
+      std::to_string(graph.numberOfFaces) + "), got " + std::to_string(reaches.rows()));
+  }
+  if (passes < 0 || numberOfThreads < 0)
+  {
+    throw std::invalid_argument("MedianFilterReaches: passes and numberOfThreads must be >= 0");
+  }
+  if (graph.offsets.size() != static_cast<std::size_t>(graph.numberOfFaces) + 1)
+  {
+    DualGraph withAdjacency = graph; // a hand-made graph without its CSR adjacency
+    BuildAdjacency(withAdjacency);
+    return MedianFilterReaches(reaches, withAdjacency, passes, numberOfThreads);
+  }
+  const int threads = ThreadCount(numberOfThreads);
+  const int faces = graph.numberOfFaces;
+  const int pairs = static_cast<int>(reaches.cols());
+  ReachMatrix current = reaches;
+  ReachMatrix next(faces, pairs);
+  for (int pass = 0; pass < passes; ++pass)
+  {
+#pragma omp parallel num_threads(threads)
+    {
+      std::vector<float> values;
+#pragma omp for schedule(static)
+      for (int f = 0; f < faces; ++f)
+      {
+        for (int k = 0; k < pairs; ++k)
+        {
+          values.clear();
+          const float own = current(f, k);
+          if (!std::isnan(own))
+          {
+            values.push_back(own);
+          }
+          for (int a = graph.offsets[f]; a < graph.offsets[f + 1]; ++a)
+          {
+            const float v = current(graph.Opposite(graph.adjacentEdges[a], f), k);
+            if (!std::isnan(v))
+            {
+              values.push_back(v);
+            }
+          }
+          next(f, k) = values.empty() ? std::numeric_limits<float>::quiet_NaN()
+                                      : Median(values.data(), static_cast<int>(values.size()));
+        }
+      }
+    }
+    current.swap(next);
+  }
+  return current;
+}
+
 double VsiDifference(const float* reachesI, const float* reachesJ, int pairs,
-  double outlierDeviations, double mu, double sigma, bool clipOutliers)
+  double outlierDeviations, double mu, double sigma, bool clipOutliers, double clipSlope)
 {
   if (pairs < 0 || (pairs > 0 && (!reachesI || !reachesJ)))
   {
@@ -146,7 +210,11 @@ double VsiDifference(const float* reachesI, const float* reachesJ, int pairs,
       return mu;
     }
   }
-  return WeightedMean(d.data(), count, mu, sigma, outlierDeviations, clipOutliers);
+  if (!(clipSlope >= 0.0 && clipSlope <= 1.0))
+  {
+    throw std::invalid_argument("VsiDifference: clipSlope must lie in [0, 1]");
+  }
+  return WeightedMean(d.data(), count, mu, sigma, outlierDeviations, clipOutliers, clipSlope);
 }
 
 Eigen::VectorXd VsiWeights(
@@ -165,6 +233,14 @@ Eigen::VectorXd VsiWeights(
   {
     throw std::invalid_argument("VsiWeights: numberOfThreads must be >= 0");
   }
+  if (parameters.medianRings < 0)
+  {
+    throw std::invalid_argument("VsiWeights: medianRings must be >= 0");
+  }
+  if (!(parameters.clipSlope >= 0.0 && parameters.clipSlope <= 1.0))
+  {
+    throw std::invalid_argument("VsiWeights: clipSlope must lie in [0, 1]");
+  }
   const int threads = ThreadCount(parameters.numberOfThreads);
   const int edges = graph.NumberOfEdges();
   const int pairs = static_cast<int>(reaches.cols());
@@ -174,6 +250,13 @@ Eigen::VectorXd VsiWeights(
     {
       throw std::invalid_argument("VsiWeights: dual edge with a face index out of range");
     }
+  }
+  if (parameters.medianRings > 0)
+  {
+    VsiWeightParameters plain = parameters;
+    plain.medianRings = 0;
+    return VsiWeights(MedianFilterReaches(reaches, graph, parameters.medianRings, threads),
+      graph, plain);
   }
 
   double mu = -1.0, sigma = -1.0;
@@ -215,7 +298,7 @@ Eigen::VectorXd VsiWeights(
   {
     weights[e] = VsiDifference(reaches.row(graph.edges[e][0]).data(),
       reaches.row(graph.edges[e][1]).data(), pairs, parameters.outlierDeviations, mu, sigma,
-      parameters.fit == VsiGaussianFit::Clipped);
+      parameters.fit == VsiGaussianFit::Clipped, parameters.clipSlope);
   }
   // Edges without a usable pair: the mean of the others (summed in edge order).
   double sum = 0.0;

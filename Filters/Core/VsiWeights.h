@@ -29,6 +29,15 @@ struct VsiWeightParameters
   VsiGaussianFit fit = VsiGaussianFit::Clipped;
   /// c: values with d_k > mu + c sigma are outliers (paper: 2), dropped or clipped; >= 0.
   double outlierDeviations = 2.0;
+  /// Despeckle the reaches before differencing: replace every face's reach of pair k by the
+  /// median of that reach over the face and its edge-adjacent faces (present values only),
+  /// this many passes (>= 0; 0 = off, the default). See MedianFilterReaches() and the
+  /// measurements below.
+  int medianRings = 0;
+  /// Clipped only: a d_k above the limit L counts as L + clipSlope (d_k - L); 0 = hard clip,
+  /// 1 = no clip. In [0, 1].
+  double clipSlope = 0.0;
+
   /// OpenMP threads, >= 0; 0 = the OpenMP default. Results do not depend on it.
   int numberOfThreads = 0;
 };
@@ -58,7 +67,7 @@ struct VsiWeightParameters
 /// the plain mean of min(d_k, mu + c sigma).
 double VsiDifference(const float* reachesI, const float* reachesJ, int pairs,
   double outlierDeviations = 2.0, double mu = -1.0, double sigma = -1.0,
-  bool clipOutliers = false);
+  bool clipOutliers = false, double clipSlope = 0.0);
 
 /// Edge weights of the VSI graph G_V: VsiDifference() of the two faces of every dual edge
 /// (paper §4.3), in the order of graph.edges, with the fit chosen by `parameters.fit`:
@@ -74,21 +83,36 @@ double VsiDifference(const float* reachesI, const float* reachesJ, int pairs,
 ///   instead (Global) also removes the boundaries where only some pairs change.
 /// - None: the plain mean of the d_k.
 ///
-/// Measured (Testing/Benchmark/RESULTS-segmentation.md, 76 PSB meshes, spectral, sigma 0.3):
-/// Rand Index error Clipped 0.114, Global 0.131 (the same run), None 0.160, PerEdge 0.156
-/// (earlier runs). Clipped is also the best for part-aware sampling (RESULTS-sampling.md), but
+/// Measured (Testing/Benchmark/RESULTS-segmentation.md, 76 PSB meshes, spectral, sigma 0.3,
+/// 200 landmarks): Rand Index error Clipped 0.109, Clipped with c = 3 0.112, Global 0.135 (the
+/// same run); None 0.160 and PerEdge 0.156 in earlier runs (300 landmarks, Clipped 0.114 there).
+/// The median filter of the reaches (medianRings, MedianFilterReaches()) makes None usable —
+/// 0.122 instead of 0.160: most of what the outlier rules remove is single-face spikes — but
+/// does not help Clipped (0.115 with c = 3); a clip slope costs (0.117 / 0.114 / 0.121 for
+/// 0.1 / 0.2 / 0.3 with the median filter, 0.116 for 0.2 without). Both stay off by default. Clipped is also the best for part-aware sampling (RESULTS-sampling.md), but
 /// not for retrieval or registration, which keep Global (vtkPartAwareShapeDistribution,
 /// SpectralRegistrationParameters::vsiFit; RESULTS-retrieval.md, RESULTS-registration.md). The flat boundary of the T shape (TestVsiWeights, boundary / inside mean
 /// weight): None 15, PerEdge 3.2, Clipped 2.9, Global 1.2 — across the flat junction only the
 /// one or two ray pairs at zero elevation switch between a post chord and a bar chord, a
 /// minority that every outlier rule trims; None keeps it whole but is the weakest on the
-/// benchmark (noise of single pairs passes through unchecked).
+/// benchmark (noise of single pairs passes through unchecked). With the median filter, None
+/// keeps the T's contrast (17.9) and segments the benchmark at 0.122 (Clipped: 0.109).
 ///
 /// Edges without any pair with both reaches present get the mean weight of the other edges
 /// (0 when there are none): a neutral value, neither a wall nor a shortcut.
 /// @pre reaches is #F by m/2 with #F = graph.numberOfFaces (std::invalid_argument otherwise).
 Eigen::VectorXd VsiWeights(const ReachMatrix& reaches, const DualGraph& graph,
   const VsiWeightParameters& parameters = VsiWeightParameters());
+
+/// Per-pair median filter of the reaches over the dual graph: result(f, k) = the median of
+/// reaches(g, k) over g in {f} and the faces sharing an edge with f, NaN (missing) values left
+/// out (NaN when all are missing); `passes` times. A median keeps a step — a part boundary,
+/// where the reaches of a pair are consistent on either side — exactly where it is, and
+/// removes a spike of one face (a ray pair that slips through a gap or grazes an edge), which
+/// a mean (Laplacian smoothing) would spread instead. Deterministic, thread-count independent.
+/// @pre reaches.rows() == graph.numberOfFaces, passes >= 0 (std::invalid_argument otherwise).
+ReachMatrix MedianFilterReaches(
+  const ReachMatrix& reaches, const DualGraph& graph, int passes = 1, int numberOfThreads = 0);
 
 /// Edge weights of the SDF graph of the paper's Figure 7: |sdf(f_i) - sdf(f_j)| per dual edge,
 /// with sdf the shape diameters (ReferencePoints::diameters), in the order of graph.edges.

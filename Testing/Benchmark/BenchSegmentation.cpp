@@ -6,11 +6,14 @@
 // and the reverse).
 //
 //   BenchSegmentation PSB_DIR [--configs C1;C2;...] [--models 1,2,...] [--csv FILE] [--split]
+//                     [--smoothing N]   (reference-point smoothing passes, default the library's)
 //
 // A configuration is NAME=METHOD/ALPHA/BETA/GAMMA/SIGMA/LANDMARKS/REFINE[/FIT], METHOD
 // spectral|fuzzy, REFINE 0|1, FIT the VSI outlier weighting clipped|global|per-edge|none
 // (default: the library's, VsiWeightParameters), optionally with @C for the outlier limit
-// mu + C sigma (default 2), e.g. clipped@3. Without --configs: the part-aware metric (paper
+// mu + C sigma (default 2), e.g. clipped@3, and optionally +medianN for N passes of the
+// reach median filter (VsiWeightParameters::medianRings), e.g. none+median1; a clipped fit
+// takes ~S for the slope above the limit (VsiWeightParameters::clipSlope), e.g. clipped@2~0.2+median1. Without --configs: the part-aware metric (paper
 // weights, the library's defaults) and the tuned geodesic-angular baseline (0.2, 0.8, sigma
 // 0.15), spectral and fuzzy. The metric's ray casting runs once per mesh and
 // is shared by all configurations.
@@ -53,6 +56,15 @@ struct Config
   bool refine = true;
   VsiGaussianFit fit = VsiWeightParameters().fit;
   double deviations = 2.0;
+  int medianRings = VsiWeightParameters().medianRings;
+  double clipSlope = VsiWeightParameters().clipSlope;
+
+  /// The VSI weights of this configuration are shared with the others of the same key.
+  int VsiKey() const
+  {
+    return static_cast<int>(fit) * 10000000 + medianRings * 1000000 +
+      static_cast<int>(clipSlope * 1000) * 1000 + static_cast<int>(deviations * 100);
+  }
 };
 
 Config ParseConfig(const std::string& text)
@@ -69,6 +81,16 @@ Config ParseConfig(const std::string& text)
     f.push_back(item);
   if (f.size() != 7 && f.size() != 8)
     throw std::invalid_argument("config needs 7 or 8 fields: " + text);
+  if (f.size() == 8 && f[7].find("+median") != std::string::npos)
+  {
+    c.medianRings = std::stoi(f[7].substr(f[7].find("+median") + 7));
+    f[7] = f[7].substr(0, f[7].find("+median"));
+  }
+  if (f.size() == 8 && f[7].find('~') != std::string::npos)
+  {
+    c.clipSlope = std::stod(f[7].substr(f[7].find('~') + 1));
+    f[7] = f[7].substr(0, f[7].find('~'));
+  }
   if (f.size() == 8 && f[7].find('@') != std::string::npos)
     c.deviations = std::stod(f[7].substr(f[7].find('@') + 1));
   if (f.size() == 8)
@@ -110,6 +132,7 @@ struct Row
   SegmentationScores scores;
   double seconds; // segmentation only
   int parts;
+  double fuzzyArea = NAN; // fuzzy method: area fraction of the fuzzy region (paper Fig. 8)
 };
 
 double Now()
@@ -151,9 +174,15 @@ int main(int argc, char* argv[])
   std::vector<int> models;
   std::string csvPath;
   bool split = false;
+  ReferencePointParameters referenceParameters;
   for (int i = 2; i < argc; ++i)
   {
     const std::string a = argv[i];
+    if (a == "--smoothing" && i + 1 < argc)
+    {
+      referenceParameters.smoothingIterations = std::stoi(argv[++i]);
+      continue;
+    }
     if (a == "--configs" && i + 1 < argc)
     {
       std::stringstream ss(argv[++i]);
@@ -181,10 +210,10 @@ int main(int argc, char* argv[])
   }
   if (configs.empty())
   {
-    configs.push_back(ParseConfig("part-aware=spectral/0.01/0.195/0.795/0.3/300/1"));
-    configs.push_back(ParseConfig("geodesic-angular=spectral/0.2/0.8/0/0.15/300/1"));
-    configs.push_back(ParseConfig("part-aware-fuzzy=fuzzy/0.01/0.195/0.795/0.3/300/1"));
-    configs.push_back(ParseConfig("geodesic-angular-fuzzy=fuzzy/0.2/0.8/0/0.15/300/1"));
+    configs.push_back(ParseConfig("part-aware=spectral/0.01/0.195/0.795/0.3/200/1"));
+    configs.push_back(ParseConfig("geodesic-angular=spectral/0.2/0.8/0/0.15/200/1"));
+    configs.push_back(ParseConfig("part-aware-fuzzy=fuzzy/0.01/0.195/0.795/0.3/200/1"));
+    configs.push_back(ParseConfig("geodesic-angular-fuzzy=fuzzy/0.2/0.8/0/0.15/200/1"));
   }
   std::vector<int> nseg;
   {
@@ -226,22 +255,24 @@ int main(int argc, char* argv[])
     bool needVsi = false;
     for (const Config& c : configs)
       needVsi = needVsi || c.weights.vsi > 0;
-    std::map<int, Eigen::VectorXd> vsiByFit; // by fit * 1000 + deviations * 100
+    std::map<int, Eigen::VectorXd> vsiByFit; // by Config::VsiKey()
     if (needVsi)
     {
       const auto caster = CreateRayCaster("embree", mesh);
       const ReferencePoints refs =
-        ComputeReferencePoints(mesh, geometry, graph, *caster, ReferencePointParameters());
+        ComputeReferencePoints(mesh, geometry, graph, *caster, referenceParameters);
       const VolumetricShapeImages vsi = ComputeVolumetricShapeImages(
         mesh, refs.points, *caster, VolumetricShapeImageParameters());
       for (const Config& c : configs)
       {
-        const int key = static_cast<int>(c.fit) * 1000 + static_cast<int>(c.deviations * 100);
+        const int key = c.VsiKey();
         if (c.weights.vsi > 0 && !vsiByFit.count(key))
         {
           VsiWeightParameters vp;
           vp.fit = c.fit;
           vp.outlierDeviations = c.deviations;
+          vp.medianRings = c.medianRings;
+          vp.clipSlope = c.clipSlope;
           vsiByFit[key] = NormalizeWeights(VsiWeights(vsi.reaches, graph, vp));
         }
       }
@@ -251,11 +282,12 @@ int main(int argc, char* argv[])
     for (const Config& c : configs)
     {
       if (c.weights.vsi > 0)
-        terms.vsi = vsiByFit.at(static_cast<int>(c.fit) * 1000 + static_cast<int>(c.deviations * 100));
+        terms.vsi = vsiByFit.at(c.VsiKey());
       const Eigen::VectorXd w = BlendEdgeWeights(terms, c.weights);
       const double s0 = Now();
       std::vector<int> labels;
       int parts = 0;
+      double fuzzyArea = NAN;
       if (c.method == "spectral")
       {
         SpectralSegmentationParameters p;
@@ -275,9 +307,14 @@ int main(int argc, char* argv[])
         const FuzzySegmentationResult r = FuzzySegmentation(graph, geometry, w, p);
         labels = r.labels;
         parts = r.numberOfParts;
+        double inside = 0.0;
+        for (int f = 0; f < mesh.NumberOfFaces(); ++f)
+          inside += r.fuzzyMask[f] ? geometry.areas[f] : 0.0;
+        fuzzyArea = inside / geometry.areas.sum();
       }
       const double seconds = Now() - s0 + (c.weights.vsi > 0 ? metricTime : 0.0);
-      Row row{ model, category, EvaluateAgainstReferences(mesh, labels, references), seconds, parts };
+      Row row{ model, category, EvaluateAgainstReferences(mesh, labels, references), seconds, parts,
+        fuzzyArea };
       rows[c.name].push_back(row);
       std::fprintf(stderr, "%-20s model %3d (%s, %d faces, k %d): parts %d, RI %.4f, %.2f s\n",
         c.name.c_str(), model, category.c_str(), mesh.NumberOfFaces(), k, parts,
@@ -325,6 +362,15 @@ int main(int argc, char* argv[])
     for (const Row& r : rows[c.name])
       onePiece += r.parts <= 1 ? 1 : 0;
     std::printf("\nmeshes left in one piece: %d\n", onePiece);
+    if (c.method == "fuzzy")
+    {
+      double area = 0.0;
+      for (const Row& r : rows[c.name])
+        area += r.fuzzyArea;
+      std::printf("fuzzy region (epsilon %.2f, before the minimum cut): %.1f %% of the surface "
+                  "area on average\n",
+        FuzzySegmentationParameters().epsilon, 100.0 * area / rows[c.name].size());
+    }
   }
   if (configs.size() >= 2)
   {

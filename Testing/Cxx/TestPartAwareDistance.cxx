@@ -4,6 +4,7 @@
 #include "vtkPartAwareVolumetricShapeImage.h"
 
 #include "PartAwareTestUtilities.h"
+#include "VsiWeights.h"
 
 #include <vtkAppendPolyData.h>
 #include <vtkCellData.h>
@@ -164,17 +165,28 @@ TEST(PartAwareDistance, QuadsAreTriangulatedWithAWarning)
   EXPECT_EQ(d.size(), 200u);
 }
 
-TEST(PartAwareDistance, FullPartAwarePipelineOnSphere)
+/// Sphere -> reference points -> VSIs, the input of the part-aware distance.
+struct SphereVsiPipeline
 {
   vtkNew<vtkSphereSource> sphere;
-  sphere->SetThetaResolution(40);
-  sphere->SetPhiResolution(30);
   vtkNew<vtkPartAwareReferencePoints> refs;
-  refs->SetInputConnection(sphere->GetOutputPort());
   vtkNew<vtkPartAwareVolumetricShapeImage> vsi;
-  vsi->SetInputConnection(refs->GetOutputPort());
+  SphereVsiPipeline()
+  {
+    sphere->SetThetaResolution(40);
+    sphere->SetPhiResolution(30);
+    refs->SetInputConnection(sphere->GetOutputPort());
+    vsi->SetInputConnection(refs->GetOutputPort());
+  }
+};
+
+TEST(PartAwareDistance, FullPartAwarePipelineOnSphere)
+{
+  SphereVsiPipeline p;
+  vtkPartAwareReferencePoints* refs = p.refs;
+  vtkSphereSource* sphere = p.sphere;
   vtkNew<vtkPartAwareDistance> f;
-  f->SetInputConnection(vsi->GetOutputPort());
+  f->SetInputConnection(p.vsi->GetOutputPort());
   f->SetWeightsToSegmentation();
   EventCatcher events(f);
   const std::vector<double> d = Distances(f);
@@ -188,4 +200,57 @@ TEST(PartAwareDistance, FullPartAwarePipelineOnSphere)
   f->SetSourceFace(7);
   Distances(f);
   EXPECT_EQ(refs->GetOutput()->GetMTime(), refsTime);
+}
+
+TEST(PartAwareDistance, VsiWeightingParameters)
+{
+  // The filter's defaults are the core's.
+  vtkNew<vtkPartAwareDistance> f;
+  const partaware::VsiWeightParameters core;
+  EXPECT_EQ(f->GetVsiWeighting(), 3);
+  EXPECT_EQ(core.fit, partaware::VsiGaussianFit::Clipped);
+  EXPECT_EQ(f->GetVsiOutlierDeviations(), core.outlierDeviations);
+  EXPECT_EQ(f->GetVsiMedianPasses(), core.medianRings);
+  EXPECT_EQ(f->GetVsiClipSlope(), core.clipSlope);
+  // ranges are clamped
+  f->SetVsiMedianPasses(9);
+  EXPECT_EQ(f->GetVsiMedianPasses(), 5);
+  f->SetVsiClipSlope(-1.0);
+  EXPECT_EQ(f->GetVsiClipSlope(), 0.0);
+  f->SetVsiMedianPasses(core.medianRings);
+
+  SphereVsiPipeline p;
+  vtkPartAwareReferencePoints* refs = p.refs;
+  f->SetInputConnection(p.vsi->GetOutputPort());
+  f->SetWeights(0.0, 0.0, 1.0, 0.0);
+  f->SetSourceFace(3);
+  EventCatcher events(f);
+  const std::vector<double> base = Distances(f);
+  ASSERT_FALSE(events.HasError()) << events.errors;
+  const vtkMTimeType refsTime = refs->GetOutput()->GetMTime();
+
+  // each parameter reaches the VSI weights (the cached graph is rebuilt), and going back
+  // restores the result exactly
+  f->SetVsiMedianPasses(1);
+  const std::vector<double> median = Distances(f);
+  EXPECT_NE(median, base);
+  f->SetVsiMedianPasses(core.medianRings);
+  EXPECT_EQ(Distances(f), base);
+  f->SetVsiOutlierDeviations(1.0);
+  EXPECT_NE(Distances(f), base);
+  f->SetVsiOutlierDeviations(core.outlierDeviations);
+  EXPECT_EQ(Distances(f), base);
+  // slope 1 leaves every value unclipped: the plain mean, i.e. VsiWeighting 2 (none)
+  f->SetVsiClipSlope(1.0);
+  const std::vector<double> unclipped = Distances(f);
+  f->SetVsiClipSlope(core.clipSlope);
+  f->SetVsiWeightingToNone();
+  const std::vector<double> none = Distances(f);
+  ASSERT_EQ(none.size(), unclipped.size());
+  EXPECT_NE(none, base);
+  for (size_t i = 0; i < none.size(); ++i)
+    EXPECT_NEAR(unclipped[i], none[i], 1e-9 * (1.0 + none[i])) << i;
+  // none of this re-ran the ray casting upstream
+  EXPECT_EQ(refs->GetOutput()->GetMTime(), refsTime);
+  EXPECT_FALSE(events.HasError()) << events.errors;
 }

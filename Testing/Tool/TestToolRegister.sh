@@ -72,6 +72,7 @@ expect 2 "segmentation preset" -- "$tool" register "$t" "$t" --metric segmentati
 expect 2 "weights not summing to 1" -- "$tool" register "$t" "$t" --alpha 0.5 --gamma 0.6 --out "$tmp/u2.vtp"
 expect_text "sum to 1" "sum message"
 expect 2 "vsi weighting" -- "$tool" register "$t" "$t" --vsi-weighting none --out "$tmp/u2.vtp"
+expect 2 "vsi median" -- "$tool" register "$t" "$t" --vsi-median 1 --out "$tmp/u2.vtp"
 expect 2 "dimension out of range" -- "$tool" register "$t" "$t" --dimension 11 --out "$tmp/u2.vtp"
 expect 2 "trim out of range" -- "$tool" register "$t" "$t" --trim 0 --out "$tmp/u2.vtp"
 expect_absent "$tmp/u2.vtp" "usage errors"

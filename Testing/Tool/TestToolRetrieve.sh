@@ -97,6 +97,9 @@ printf '# touched\n' >>"$db/snake.off"
 t 0 "from cache: 2" "changed file is recomputed" -- "$tool" retrieve "$q" --database "$db" --metric d2 --quiet
 # other parameters are other entries
 t 0 "from cache: 0" "another seed is another entry" -- "$tool" retrieve "$q" --database "$db" --metric d2 --seed 2 --quiet
+t 0 "from cache: 0" "another VSI median filter is another entry" -- "$tool" retrieve "$q" --database "$db" --metric part-aware --vsi-median 1 --quiet
+t 0 "from cache: 0" "another VSI clip slope is another entry" -- "$tool" retrieve "$q" --database "$db" --metric part-aware --vsi-median 1 --vsi-clip-slope 0.5 --quiet
+t 0 "from cache: 3" "the same VSI options read the cache" -- "$tool" retrieve "$q" --database "$db" --metric part-aware --vsi-median 1 --vsi-clip-slope 0.5 --quiet
 
 # a malformed mesh is skipped with a warning
 printf 'OFF\n3 1 0\n0 0 0\n1 0 0\n' >"$db/bad.off"

@@ -177,6 +177,82 @@ TEST(VsiWeights, UnweightedIsThePlainMean)
   EXPECT_DOUBLE_EQ(VsiWeights(m, TwoFaceGraph(), perEdgeFit)[0], 1.0); // the outlier cut
 }
 
+TEST(VsiWeights, ClipSlopeBetweenHardClipAndNoClip)
+{
+  // The GlobalFitUsesPooledStatistics graph: pooled limit L = 2 + 2 sqrt(10), edge 1 has d =
+  // (0, 0, 9) with 9 > L: it counts as L + s (9 - L).
+  DualGraph g;
+  g.numberOfFaces = 3;
+  g.edges = { { 0, 1 }, { 1, 2 } };
+  g.sharedEdges = { { 0, 1 }, { 1, 2 } };
+  BuildAdjacency(g);
+  const ReachMatrix m = Rows({ { 0, 0, 0 }, { 1, 1, 1 }, { 1, 1, 4 } });
+  const double limit = 2.0 + 2.0 * std::sqrt(10.0);
+  for (const double slope : { 0.0, 0.25, 1.0 })
+  {
+    VsiWeightParameters p;
+    p.clipSlope = slope;
+    const Eigen::VectorXd w = VsiWeights(m, g, p);
+    EXPECT_DOUBLE_EQ(w[0], 1.0);
+    EXPECT_NEAR(w[1], (limit + slope * (9.0 - limit)) / 3.0, 1e-12) << slope;
+  }
+  VsiWeightParameters bad;
+  bad.clipSlope = 1.5;
+  EXPECT_THROW(VsiWeights(m, g, bad), std::invalid_argument);
+  bad.clipSlope = -0.1;
+  EXPECT_THROW(VsiWeights(m, g, bad), std::invalid_argument);
+  bad.clipSlope = 0.0;
+  bad.medianRings = -1;
+  EXPECT_THROW(VsiWeights(m, g, bad), std::invalid_argument);
+}
+
+TEST(MedianFilterReaches, RemovesSpikesKeepsSteps)
+{
+  // A path of 6 faces 0-1-2-3-4-5. Pair 0: a step between faces 2 and 3 (1 | 3); pair 1: a
+  // spike at face 1; pair 2: missing at faces 0 and 4.
+  DualGraph g;
+  g.numberOfFaces = 6;
+  g.edges = { { 0, 1 }, { 1, 2 }, { 2, 3 }, { 3, 4 }, { 4, 5 } };
+  g.sharedEdges = g.edges;
+  BuildAdjacency(g);
+  const ReachMatrix m = Rows({ { 1, 2, kNaN }, { 1, 9, 4 }, { 1, 2, 6 }, { 3, 2, 8 },
+    { 3, 2, kNaN }, { 3, 2, 5 } });
+  const ReachMatrix f = MedianFilterReaches(m, g, 1, 1);
+  // pair 0, the step: face 2 sees {1, 1, 3} -> 1, face 3 sees {1, 3, 3} -> 3: it stays put.
+  // The end faces see two values: {1, 1} and {3, 3}.
+  const std::vector<float> step = { 1, 1, 1, 3, 3, 3 };
+  // pair 1, the spike at face 1: {2, 9, 2} -> 2; faces 0 and 2 see {2, 9} and {9, 2, 2}.
+  const std::vector<float> spike = { 5.5f, 2, 2, 2, 2, 2 };
+  // pair 2, with the missing values left out: face 0 {4} -> 4, face 1 {4, 6} -> 5, face 2
+  // {4, 6, 8} -> 6, face 3 {6, 8} -> 7, face 4 {8, 5} -> 6.5, face 5 {5} -> 5.
+  const std::vector<float> missing = { 4, 5, 6, 7, 6.5f, 5 };
+  for (int face = 0; face < 6; ++face)
+  {
+    EXPECT_FLOAT_EQ(f(face, 0), step[face]) << face;
+    EXPECT_FLOAT_EQ(f(face, 1), spike[face]) << face;
+    EXPECT_FLOAT_EQ(f(face, 2), missing[face]) << face;
+  }
+  // all missing stays missing; 0 passes is the identity; two passes: face 0 of pair 1 sees
+  // {5.5, 2} -> 3.75
+  const ReachMatrix allMissing = Rows({ { kNaN }, { kNaN }, { kNaN }, { kNaN }, { kNaN }, { kNaN } });
+  EXPECT_TRUE(std::isnan(MedianFilterReaches(allMissing, g, 1)(2, 0)));
+  const ReachMatrix same = MedianFilterReaches(m, g, 0);
+  EXPECT_FLOAT_EQ(same(1, 1), 9.0f);
+  EXPECT_FLOAT_EQ(MedianFilterReaches(m, g, 2)(0, 1), 3.75f);
+  // a graph without its CSR adjacency is handled; bad arguments are rejected
+  DualGraph bare = g;
+  bare.offsets.clear();
+  bare.adjacentEdges.clear();
+  EXPECT_EQ(MedianFilterReaches(m, bare, 1), f);
+  EXPECT_THROW(MedianFilterReaches(m, g, -1), std::invalid_argument);
+  EXPECT_THROW(MedianFilterReaches(Rows({ { 1 } }), g, 1), std::invalid_argument);
+  // VsiWeights with medianRings = the weights of the filtered reaches
+  VsiWeightParameters p;
+  p.medianRings = 1;
+  VsiWeightParameters plain;
+  EXPECT_EQ(VsiWeights(m, g, p), VsiWeights(f, g, plain));
+}
+
 TEST(VsiWeights, ThreadIndependentAndDeterministic)
 {
   const TriangleMesh mesh = test::MakeIcosphere(4, 1.0);
@@ -204,6 +280,9 @@ TEST(VsiWeights, ThreadIndependentAndDeterministic)
     EXPECT_EQ(b, VsiWeights(reaches, graph, two)) << int(fit);
     EXPECT_TRUE(a.allFinite());
     EXPECT_GE(a.minCoeff(), 0.0);
+    one.medianRings = two.medianRings = 2;
+    one.clipSlope = two.clipSlope = 0.3;
+    EXPECT_EQ(VsiWeights(reaches, graph, one), VsiWeights(reaches, graph, two)) << int(fit);
   }
 }
 
@@ -302,6 +381,15 @@ TEST(VsiWeights, TShapeFlatPartBoundary)
               "%.1f; clipped (default): ratio %.1f; angular on boundary %.3g\n",
     mesh.NumberOfFaces(), int(boundary.size()), int(inside.size()), mean(perEdge, boundary),
     mean(perEdge, inside), ratio, globalRatio, plainRatio, clippedRatio, mean(angular, boundary));
+  // The median filter of the reaches (one pass) removes single-face spikes but keeps the
+  // junction's step: with no outlier rule the contrast rises (measured 15.0 -> 17.9).
+  VsiWeightParameters medianPlain;
+  medianPlain.fit = VsiGaussianFit::None;
+  medianPlain.medianRings = 1;
+  const Eigen::VectorXd median = VsiWeights(vsi.reaches, graph, medianPlain);
+  const double medianRatio = mean(median, boundary) / mean(median, inside);
+  std::printf("median filter + no outlier rule: ratio %.1f\n", medianRatio);
+  EXPECT_GT(medianRatio, plainRatio);
   // Demanded ratio: 2.5 (measured 3.2 with the default parameters; 4.1 with 10 passes and 8
   // Euclidean neighbours, 2.6 with 3 passes and 8).
   // Why not 10: inside a box part the reach along a fixed direction does not change when the
