@@ -16,13 +16,16 @@
 #include "DualGraph.h"
 #include "Mesh.h"
 #include "OffIO.h"
+#include "PartAwareMetric.h"
 #include "RayCaster.h"
 #include "ReferencePoints.h"
 #include "SegIO.h"
+#include "ShortestPaths.h"
 #include "VolumetricShapeImage.h"
 #include "VsiWeights.h"
 
 #include <omp.h>
+#include <sys/resource.h>
 
 #include <algorithm>
 #include <chrono>
@@ -218,13 +221,22 @@ void Timing(const std::vector<std::string>& meshes, int threads, int repeat, dou
     threads, repeat);
   std::printf("Times in seconds, wall (process CPU); rays/s from the wall time. \"bare\": the "
               "same ray batches through RayCaster::Intersect alone. Efficiency: bare CPU / our "
-              "CPU per stage.\n\n");
+              "CPU per stage (reference points: with the smoothing and the visibility ray; cone "
+              "loop: the same stage without them, i.e. the ray-casting loop over the faces and "
+              "the diameters). Graph: the four edge-weight terms (geodesic, angular, VSI, SDF "
+              "not used), normalised and blended with the segmentation preset, and the Boost CSR "
+              "graph; Dijkstra: one single-source run from face 0 on it. Peak MB: the process's "
+              "maximum resident set so far (meshes are listed smallest first, so it is the "
+              "largest mesh's).%s\n\n",
+    subset > 0 ? " Subset VSIs: one ray-cast point per grid cell of SubsetCellSize x the "
+                 "bounding-box diagonal, the others interpolated; error: mean |l_subset - l| / "
+                 "mean l over the interpolated points' reaches" : "");
   std::printf("| mesh | faces | BVH | reference points | bare cone rays | VSIs | bare VSI rays | "
-              "ref rays/s | VSI rays/s | efficiency ref / VSI | total | missed cone rays | "
-              "missing reaches |%s\n",
-    subset > 0 ? " subset VSIs | cast |" : "");
-  std::printf(
-    "|---|---|---|---|---|---|---|---|---|---|---|---|---|%s\n", subset > 0 ? "---|---|" : "");
+              "ref rays/s | VSI rays/s | efficiency ref / cone loop / VSI | total | missed cone "
+              "rays | missing reaches | graph | one Dijkstra | peak MB |%s\n",
+    subset > 0 ? " subset VSIs | cast | subset error |" : "");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|%s\n",
+    subset > 0 ? "---|---|---|" : "");
   for (const std::string& name : meshes)
   {
     Scene s;
@@ -240,6 +252,12 @@ void Timing(const std::vector<std::string>& meshes, int threads, int repeat, dou
     const double refTime =
       Seconds([&] { refs = ComputeReferencePoints(s.mesh, s.geometry, s.graph, *s.caster, rp); },
         repeat, &refCpu);
+    ReferencePointParameters loopOnly = rp;
+    loopOnly.smoothingIterations = 0;
+    loopOnly.keepVisible = false;
+    double loopCpu = 0.0;
+    Seconds([&] { ComputeReferencePoints(s.mesh, s.geometry, s.graph, *s.caster, loopOnly); },
+      repeat, &loopCpu);
     VolumetricShapeImageParameters vp;
     vp.numberOfThreads = threads;
     VolumetricShapeImages vsi;
@@ -255,12 +273,28 @@ void Timing(const std::vector<std::string>& meshes, int threads, int repeat, dou
     const double refRays = double(coneRays + faces);
     std::printf(
       "| %s | %d | %.3f | %.3f (%.3f) | %.3f (%.3f) | %.3f (%.3f) | %.3f (%.3f) | %.2fM | "
-      "%.2fM | %.0f %% / %.0f %% | %.3f (%.3f) | %.2f %% | %.2f %% |",
+      "%.2fM | %.0f %% / %.0f %% / %.0f %% | %.3f (%.3f) | %.2f %% | %.2f %% |",
       BaseName(name).c_str(), faces, bvh, refTime, refCpu, bareCone, bareConeCpu, vsiTime, vsiCpu,
       bareVsi, bareVsiCpu, refRays / refTime * 1e-6, vsiRays / vsiTime * 1e-6,
-      100.0 * bareConeCpu / refCpu, 100.0 * bareVsiCpu / vsiCpu, refTime + vsiTime, refCpu + vsiCpu,
+      100.0 * bareConeCpu / refCpu, 100.0 * bareConeCpu / loopCpu, 100.0 * bareVsiCpu / vsiCpu,
+      refTime + vsiTime, refCpu + vsiCpu,
       100.0 * refs.missedRays.sum() / double(coneRays),
       100.0 * vsi.numberOfMissingReaches / double(vsi.reaches.size()));
+    Eigen::VectorXd blended;
+    const double graphTime = Seconds(
+      [&]
+      {
+        EdgeWeightSet terms = SurfaceEdgeWeights(s.mesh, s.geometry, s.graph);
+        terms.vsi = NormalizeWeights(VsiWeights(vsi.reaches, s.graph, VsiWeightParameters()));
+        blended = BlendEdgeWeights(terms, MetricWeights::Preset("segmentation"));
+        const ShortestPaths built(s.graph, blended);
+      },
+      repeat);
+    const ShortestPaths paths(s.graph, blended);
+    const double dijkstra = Seconds([&] { paths.Distances({ 0 }); }, repeat);
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    std::printf(" %.3f | %.4f | %ld |", graphTime, dijkstra, usage.ru_maxrss / 1024);
     if (subset > 0)
     {
       VolumetricShapeImageParameters sp = vp;
@@ -271,7 +305,22 @@ void Timing(const std::vector<std::string>& meshes, int threads, int repeat, dou
         Seconds([&] { sparse = ComputeVolumetricShapeImages(s.mesh, refs.points, *s.caster, sp); },
           repeat, &cpu);
       const long long cast = std::count(sparse.rayCast.begin(), sparse.rayCast.end(), 1);
-      std::printf(" %.3f (%.3f) | %lld |", t, cpu, cast);
+      double error = 0.0, total = 0.0;
+      for (int f = 0; f < faces; ++f)
+      {
+        if (sparse.rayCast[f])
+          continue;
+        for (int k = 0; k < vsi.reaches.cols(); ++k)
+        {
+          const float a = vsi.reaches(f, k), b = sparse.reaches(f, k);
+          if (!std::isnan(a) && !std::isnan(b))
+          {
+            error += std::abs(double(b) - a);
+            total += a;
+          }
+        }
+      }
+      std::printf(" %.3f (%.3f) | %lld | %.1f %% |", t, cpu, cast, total > 0 ? 100.0 * error / total : 0.0);
     }
     std::printf("\n");
     std::fflush(stdout);
