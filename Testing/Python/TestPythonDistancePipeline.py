@@ -51,6 +51,20 @@ check(refs.GetOutput(1).GetNumberOfPoints() == nf, "one reference point per face
 check(vsi.GetOutput().GetCellData().GetArray("VolumetricShapeImage").GetNumberOfComponents() == 50,
       "50 reach pairs per face")
 
+# the VSI weighting options are wrapped and reach the result; going back restores it
+distance.SetVsiWeightingToNone()
+distance.SetVsiMedianPasses(1)
+distance.Update()
+median = distance.GetOutput().GetCellData().GetArray("PartAwareDistance")
+check(any(median.GetValue(i) != values[i] for i in range(nf)),
+      "VsiWeightingToNone + VsiMedianPasses(1) change the distances")
+distance.SetVsiWeightingToClipped()
+distance.SetVsiMedianPasses(0)
+distance.Update()
+again = distance.GetOutput().GetCellData().GetArray("PartAwareDistance")
+check(all(again.GetValue(i) == values[i] for i in range(nf)), "the defaults again give the same field")
+out = distance.GetOutput()
+
 # round trip through a .vtp file keeps the arrays
 with tempfile.TemporaryDirectory() as tmp:
     path = os.path.join(tmp, "d.vtp")
@@ -74,5 +88,5 @@ bad.AddObserver(vtkCommand.ErrorEvent, lambda obj, ev: errors.append(ev))
 bad.Update()
 check(len(errors) == 1, "a missing VSI array is a VTK error (%d errors)" % len(errors))
 
-print("%d passed, %d failed" % (10 - len(failures), len(failures)))
+print("%d passed, %d failed" % (12 - len(failures), len(failures)))
 sys.exit(1 if failures else 0)
