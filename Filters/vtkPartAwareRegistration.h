@@ -4,7 +4,8 @@
  *          part-aware metric (paper §5.2)
  *
  * The part-aware metric on mesh vertices, w(e) = Alpha * G(e) + Gamma * V(e) per mesh edge, with
- * G the edge length and V the VSI difference of its two vertices (each term divided by its
+ * G the edge length and V the square root of the VSI difference of its two vertices (global
+ * outlier rule; see partaware::SpectralRegistrationParameters; each term divided by its
  * maximum, as vtkPartAwareMetricFilter does; the vertex VSI is the area-weighted mean of the
  * VSIs of the one-ring faces, see partaware::VertexReaches). Per shape: distances from
  * NumberOfLandmarks farthest-point landmark vertices, Gaussian affinity (sigma = SigmaScale x
