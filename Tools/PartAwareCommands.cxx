@@ -488,7 +488,10 @@ Exit status: 0 success, 1 failure (unreadable mesh, bad source id, missing folde
   RenderOptions render = ParseRenderOptions(args);
   CheckOutputPath(args.Get("out"), meshPath);
   if (args.Has("png"))
+  {
     CheckOutputPath(args.Get("png"), meshPath);
+    RequireXDisplay();
+  }
 
   vtkSmartPointer<vtkPolyData> input = ReadMesh(meshPath);
   if (args.Has("source-near"))
@@ -580,7 +583,10 @@ Options:
   if (args.Has("points"))
     CheckOutputPath(args.Get("points"), meshPath);
   if (args.Has("png"))
+  {
     CheckOutputPath(args.Get("png"), meshPath);
+    RequireXDisplay();
+  }
   RenderOptions render = ParseRenderOptions(args);
   vtkSmartPointer<vtkPolyData> input = ReadMesh(meshPath);
   PipelineMonitor monitor(args.Has("quiet"));

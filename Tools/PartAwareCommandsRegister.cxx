@@ -139,6 +139,8 @@ components, missing output folder...), 2 usage error. Nothing is written on fail
       CheckOutputPath(args.Get(o), sourcePath);
       CheckOutputPath(args.Get(o), targetPath);
     }
+  if (args.Has("png"))
+    RequireXDisplay();
 
   vtkSmartPointer<vtkPolyData> source = ReadMesh(sourcePath);
   vtkSmartPointer<vtkPolyData> target = ReadMesh(targetPath);

@@ -39,6 +39,8 @@ Options:
                       bounding sphere, 30 degree view angle
   --up A              view-up axis: x, y (default) or z
 Rendering is off-screen but needs an X display: run under `xvfb-run -a` where there is none.
+Without DISPLAY, or when no X server accepts connections there, the command fails (exit 1)
+before any work and writes nothing; the same holds for --png of the other commands.
 )";
   Arguments args(argc, argv, 2, { "out", "array", "labels", "seg", "titles", "size", "view", "up", "contours" },
     { "help" });
@@ -55,6 +57,7 @@ Rendering is off-screen but needs an X display: run under `xvfb-run -a` where th
     throw UsageError("--out must name a .png file");
   CheckOutputPath(args.Get("out"));
   const RenderOptions options = ParseRenderOptions(args);
+  RequireXDisplay();
   const int contours = args.GetInt("contours", 10, 0, 100);
   std::vector<std::string> segs, titles;
   auto split = [](const std::string& s) {

@@ -110,6 +110,8 @@ cannot be read or the sampling fails.
   for (const char* o : { "out", "samples", "tessellation", "png" })
     if (args.Has(o))
       CheckOutputPath(args.Get(o), meshPath);
+  if (args.Has("png"))
+    RequireXDisplay();
 
   vtkSmartPointer<vtkPolyData> input = ReadMesh(meshPath);
   PipelineMonitor monitor(args.Has("quiet"));

@@ -75,6 +75,8 @@ output folder...), 2 usage error.
   for (const char* o : { "seg", "out", "png" })
     if (args.Has(o))
       CheckOutputPath(args.Get(o), meshPath);
+  if (args.Has("png"))
+    RequireXDisplay();
 
   vtkSmartPointer<vtkPolyData> input = ReadMesh(meshPath);
   PipelineMonitor monitor(args.Has("quiet"));

@@ -69,6 +69,11 @@ struct LookupOverride
 
 /// The off-screen render window with the panels side by side, rendered once (for image tests:
 /// hand it to vtkTesting). Needs an X display.
+/// Throws std::runtime_error unless an X server accepts connections at DISPLAY (VTK 9.1's X
+/// render window aborts the process otherwise). Commands call it while checking their
+/// arguments, before any work, so that nothing is written when a picture cannot be made.
+void RequireXDisplay();
+
 vtkSmartPointer<vtkRenderWindow> BuildRenderWindow(const std::vector<RenderPanel>& panels,
   const RenderOptions& options, const LookupOverride& lut = LookupOverride());
 

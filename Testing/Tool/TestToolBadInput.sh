@@ -317,6 +317,20 @@ fi
 expect 1 "render without DISPLAY" -- env -u DISPLAY "$tool" render "$in/octa.off" --out "$out/nodisplay.png"
 says "DISPLAY is not set" "no-display message"
 no_output "$out/nodisplay.png"
+# a DISPLAY that no server answers (stale, or a typo): the same, not VTK 9.1's abort
+for stale in :4321 unix:4321 localhost:4321; do
+  expect 1 "render with DISPLAY=$stale" -- env DISPLAY=$stale "$tool" render "$in/octa.off" --out "$out/stale.png"
+  says "no X server answers at DISPLAY=$stale" "stale-display message ($stale)"
+  no_output "$out/stale.png"
+done
+# checked with the arguments, before any work: nothing is written, not even the other outputs
+expect 1 "segment --seg --png with a stale DISPLAY" -- env DISPLAY=:4321 "$tool" segment "$in/octa.off" --parts 2 --metric geodesic --seg "$out/stale_seg.seg" --png "$out/stale_seg.png"
+says "no X server answers" "stale-display message (segment)"
+no_output "$out/stale_seg.png"
+no_output "$out/stale_seg.seg"
+expect 1 "distance --out --png without DISPLAY" -- env -u DISPLAY "$tool" distance "$in/octa.off" --source 0 --metric geodesic --out "$out/nodisplay.vtp" --png "$out/nodisplay_d.png"
+says "DISPLAY is not set" "no-display message (distance)"
+no_output "$out/nodisplay.vtp"
 
 echo "$pass passed, $fail failed, $known_count known issues"
 [ "$fail" -eq 0 ]
