@@ -18,6 +18,8 @@ target_link_libraries(partaware_tool_support PUBLIC
   VTK::IOCore VTK::IOLegacy VTK::IOXML VTK::IOPLY VTK::IOGeometry VTK::IOImage
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingAnnotation
   VTK::RenderingFreeType)
+# dlopen of libX11 for the X server check before rendering (PartAwareRender.cxx)
+target_link_libraries(partaware_tool_support PRIVATE ${CMAKE_DL_LIBS})
 
 add_executable(partaware partaware.cxx)
 target_link_libraries(partaware PRIVATE partaware_tool_support)

@@ -1,13 +1,6 @@
 #include "PartAwareRender.h"
 
-#include <netdb.h>
-#include <sys/socket.h>
-#include <sys/un.h>
-#include <unistd.h>
-
-#include <algorithm>
-#include <cstddef>
-#include <cstring>
+#include <dlfcn.h>
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
@@ -349,85 +342,35 @@ void AddPanel(vtkRenderer* renderer, const RenderPanel& panel, const RenderOptio
 /// own XOpenDisplay first made VTK's later connections fail under xvfb-run in CI.)
 namespace
 {
-/// The probe's socket, kept open for the life of the process once a server answered: an X
-/// server resets when its last client disconnects (Xvfb under xvfb-run has no other client),
-/// and VTK's XOpenDisplay right after our disconnect then failed in about 1 run of 5.
-int gProbeSocket = -1;
+/// The probe's X connection, kept open for the life of the process once a server accepted it.
+/// An X server resets when its last client disconnects, and a connection attempted during the
+/// reset fails: VTK 9.1 then aborts ("bad X server connection"). Measured under xvfb-run: an
+/// XOpenDisplay + XCloseDisplay probe, or a bare socket probe, made VTK's next connection fail
+/// in 1 run of 5 to 1 of 30; with this connection held, no server reset can happen while the
+/// process runs, not even between two render windows.
+void* gProbeDisplay = nullptr;
 
-/// True when something accepts connections where DISPLAY points: the local socket
-/// /tmp/.X11-unix/X<n> (filesystem or Linux abstract name) for ":n" and "unix:n", TCP port
-/// 6000 + n otherwise. Only a socket connect, no X protocol and no Xlib state, so a server that
-/// refuses us for other reasons (authorisation) still reaches VTK's error.
-bool XServerListening(const std::string& display)
+/// True when the X server at `display` accepts a connection (Xlib's XOpenDisplay, looked up in
+/// the libX11 that VTK's render window loads; when it cannot be found, true: VTK decides).
+bool XServerAccepts(const char* display)
 {
-  if (gProbeSocket >= 0)
+  if (gProbeDisplay)
   {
     return true;
   }
-  const std::size_t colon = display.rfind(':');
-  if (colon == std::string::npos)
+  void* x11 = dlopen("libX11.so.6", RTLD_LAZY | RTLD_GLOBAL);
+  if (!x11)
   {
-    return false;
+    return true;
   }
-  const std::string host = display.substr(0, colon);
-  const int number = std::atoi(display.c_str() + colon + 1);
-  if (host.empty() || host == "unix" || host.rfind("/", 0) == 0)
+  using OpenDisplay = void* (*)(const char*);
+  const auto open = reinterpret_cast<OpenDisplay>(dlsym(x11, "XOpenDisplay"));
+  if (!open)
   {
-    // launchd-style "/path/to/socket:0" displays are left to VTK
-    if (!host.empty() && host != "unix")
-    {
-      return true;
-    }
-    const std::string path = "/tmp/.X11-unix/X" + std::to_string(number);
-    for (const bool abstractName : { false, true })
-    {
-      const int fd = socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0);
-      if (fd < 0)
-      {
-        return true; // cannot tell: let VTK try
-      }
-      sockaddr_un address{};
-      address.sun_family = AF_UNIX;
-      const std::size_t offset = abstractName ? 1 : 0; // abstract: leading NUL byte
-      std::memcpy(address.sun_path + offset, path.c_str(),
-        std::min(path.size(), sizeof(address.sun_path) - 1 - offset));
-      const socklen_t length =
-        static_cast<socklen_t>(offsetof(sockaddr_un, sun_path) + offset + path.size());
-      if (connect(fd, reinterpret_cast<sockaddr*>(&address), length) == 0)
-      {
-        gProbeSocket = fd;
-        return true;
-      }
-      close(fd);
-    }
-    return false;
+    return true;
   }
-  addrinfo hints{};
-  hints.ai_socktype = SOCK_STREAM;
-  addrinfo* found = nullptr;
-  if (getaddrinfo(host.c_str(), std::to_string(6000 + number).c_str(), &hints, &found) != 0)
-  {
-    return false;
-  }
-  bool ok = false;
-  for (addrinfo* a = found; a && !ok; a = a->ai_next)
-  {
-    const int fd = socket(a->ai_family, a->ai_socktype | SOCK_CLOEXEC, a->ai_protocol);
-    if (fd >= 0)
-    {
-      ok = connect(fd, a->ai_addr, a->ai_addrlen) == 0;
-      if (ok)
-      {
-        gProbeSocket = fd;
-      }
-      else
-      {
-        close(fd);
-      }
-    }
-  }
-  freeaddrinfo(found);
-  return ok;
+  gProbeDisplay = open(display); // never closed, see above
+  return gProbeDisplay != nullptr;
 }
 } // namespace
 
@@ -439,11 +382,13 @@ void RequireXDisplay()
     throw std::runtime_error("pictures need an X display and DISPLAY is not set: run the command "
                              "under `xvfb-run -a` (Debian package xvfb) or set DISPLAY");
   }
-  if (!XServerListening(display))
+  if (!XServerAccepts(display))
   {
     throw std::runtime_error(std::string("pictures need an X display, and no X server answers at "
                                          "DISPLAY=") +
-      display + ": run the command under `xvfb-run -a` (Debian package xvfb) or start the server");
+      display +
+      " (or it refused the connection): run the command under `xvfb-run -a` (Debian package "
+      "xvfb) or start the server");
   }
 }
 

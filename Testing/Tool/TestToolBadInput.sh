@@ -323,6 +323,12 @@ for stale in :4321 unix:4321 localhost:4321; do
   says "no X server answers at DISPLAY=$stale" "stale-display message ($stale)"
   no_output "$out/stale.png"
 done
+# a server that refuses us (no authorisation cookie), when the suite runs under an X server
+if [ -n "${DISPLAY:-}" ] && [ -n "${XAUTHORITY:-}" ]; then
+  expect 1 "render with a refused X connection" -- env XAUTHORITY=/nonexistent "$tool" render "$in/octa.off" --out "$out/refused.png"
+  says "refused the connection" "refused-connection message"
+  no_output "$out/refused.png"
+fi
 # checked with the arguments, before any work: nothing is written, not even the other outputs
 expect 1 "segment --seg --png with a stale DISPLAY" -- env DISPLAY=:4321 "$tool" segment "$in/octa.off" --parts 2 --metric geodesic --seg "$out/stale_seg.seg" --png "$out/stale_seg.png"
 says "no X server answers" "stale-display message (segment)"
