@@ -5,6 +5,7 @@ project(PartAware VERSION 0.1.0 LANGUAGES C CXX)
 # PartAware: VTK filters for the part-aware surface metric (Liu, Zhang, Shamir, Cohen-Or 2009).
 #   Filters/Core : partaware_core (PartAware::Core), VTK-free algorithms (Eigen, Boost, OpenMP,
 #                  Embree)
+#   Filters/Evaluation : partaware_evaluation (PartAware::Evaluation), benchmark scores
 #   Filters      : the VTK module PartAware::Filters (thin vtkPolyDataAlgorithm subclasses)
 #   Wrapping     : Python package `partaware`
 #   Tools        : the `partaware` command-line tool
@@ -57,10 +58,13 @@ find_package(VTK 9.1 REQUIRED
   OPTIONAL_COMPONENTS Python WrappingPythonCore)
 
 add_subdirectory(Filters/Core)
-install(TARGETS partaware_core EXPORT PartAware
+add_subdirectory(Filters/Evaluation)
+install(TARGETS partaware_core partaware_evaluation EXPORT PartAware
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(FILES ${PARTAWARE_CORE_PUBLIC_HEADERS}
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/PartAware/Core)
+install(FILES Filters/Evaluation/SegmentationEvaluation.h Filters/Evaluation/SamplingEvaluation.h
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/PartAware/Evaluation)
 
 set(PARTAWARE_CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/PartAware")
 vtk_module_scan(

@@ -22,13 +22,16 @@ if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
 endif()
 
 set(PARTAWARE_CORE_SOURCES
-  SegmentationEvaluation.cpp
+  AtomicFile.cpp
   SegIO.cpp
   Mesh.cpp
   DualGraph.cpp
   ShortestPaths.cpp
   RayCaster.cpp
   SegmentationPostProcessing.cpp
+  KMeans.cpp
+  Landmarks.cpp
+  SpectralEmbedding.cpp
   SpectralSegmentation.cpp
   FuzzySegmentation.cpp
   OffIO.cpp
@@ -39,14 +42,20 @@ set(PARTAWARE_CORE_SOURCES
   VsiWeights.cpp
   FarthestPointSampling.cpp
   SampleTessellation.cpp
-  SamplingEvaluation.cpp
   ShapeDistribution.cpp
   VertexGraph.cpp
   SpectralRegistration.cpp
-  Parallel.h # private: not installed
+)
+# Private (not installed): the thread helpers, and the constants and alternatives that only the
+# benchmarks and tests vary.
+set(PARTAWARE_CORE_PRIVATE_HEADERS
+  Parallel.h
+  SegmentationInternal.h
+  ShapeDistributionInternal.h
+  VsiWeightsInternal.h
 )
 set(PARTAWARE_CORE_HEADERS
-  SegmentationEvaluation.h
+  AtomicFile.h
   SegIO.h
   Mesh.h
   Progress.h
@@ -54,6 +63,9 @@ set(PARTAWARE_CORE_HEADERS
   ShortestPaths.h
   RayCaster.h
   SegmentationPostProcessing.h
+  KMeans.h
+  Landmarks.h
+  SpectralEmbedding.h
   SpectralSegmentation.h
   FuzzySegmentation.h
   OffIO.h
@@ -64,7 +76,6 @@ set(PARTAWARE_CORE_HEADERS
   VsiWeights.h
   FarthestPointSampling.h
   SampleTessellation.h
-  SamplingEvaluation.h
   ShapeDistribution.h
   KdTree.h
   VertexGraph.h
@@ -72,14 +83,25 @@ set(PARTAWARE_CORE_HEADERS
 )
 
 include(GNUInstallDirs)
-add_library(partaware_core STATIC ${PARTAWARE_CORE_SOURCES} ${PARTAWARE_CORE_HEADERS})
-add_library(PartAware::Core ALIAS partaware_core)
-set_target_properties(partaware_core PROPERTIES
-  POSITION_INDEPENDENT_CODE ON
-  EXPORT_NAME Core)
-target_include_directories(partaware_core PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/PartAware/Core>)
+
+# partaware_library(<Name> <sources and headers>...): the static, position-independent,
+# VTK-free library partaware_<name> (alias PartAware::<Name>) with the headers of this folder,
+# installed under include/PartAware/<Name>. Used for Core and Evaluation.
+function(partaware_library name)
+  string(TOLOWER "partaware_${name}" target)
+  add_library(${target} STATIC ${ARGN})
+  add_library(PartAware::${name} ALIAS ${target})
+  set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME ${name})
+  target_include_directories(${target} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/PartAware/${name}>)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(${target} PRIVATE -Wall -Wextra)
+  endif()
+endfunction()
+
+partaware_library(Core ${PARTAWARE_CORE_SOURCES} ${PARTAWARE_CORE_HEADERS}
+  ${PARTAWARE_CORE_PRIVATE_HEADERS})
 target_compile_features(partaware_core PUBLIC cxx_std_17)
 target_link_libraries(partaware_core PUBLIC Eigen3::Eigen Boost::boost OpenMP::OpenMP_CXX)
 if(embree_FOUND)
@@ -88,9 +110,6 @@ if(embree_FOUND)
   message(STATUS "PartAware: ray casting with Embree ${embree_VERSION}")
 else()
   message(STATUS "PartAware: Embree not found, only the VTK ray-casting backend is available")
-endif()
-if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  target_compile_options(partaware_core PRIVATE -Wall -Wextra)
 endif()
 
 if(NOT _partaware_core_standalone)
@@ -102,6 +121,8 @@ endif()
 if(_partaware_core_standalone)
   enable_testing()
   find_package(GTest REQUIRED)
+  add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../Evaluation
+    ${CMAKE_CURRENT_BINARY_DIR}/Evaluation)
   add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../../Testing/Cxx/Core
     ${CMAKE_CURRENT_BINARY_DIR}/Testing/Core)
   add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../../Testing/Benchmark

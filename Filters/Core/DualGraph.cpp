@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 #include <tuple>
 
 namespace partaware
@@ -171,6 +172,24 @@ Eigen::VectorXd NormalizeWeights(const Eigen::VectorXd& weights)
     return Eigen::VectorXd::Zero(weights.size());
   }
   return weights / mx;
+}
+
+void CheckEdgeWeights(const DualGraph& graph, const Eigen::VectorXd& weights, const char* who)
+{
+  if (weights.size() != graph.NumberOfEdges())
+  {
+    throw std::invalid_argument(std::string(who) + ": " + std::to_string(weights.size()) +
+      " weights for " + std::to_string(graph.NumberOfEdges()) + " dual edges");
+  }
+  for (Eigen::Index e = 0; e < weights.size(); ++e)
+  {
+    if (!(weights(e) >= 0.0) || !std::isfinite(weights(e)))
+    {
+      throw std::invalid_argument(std::string(who) + ": weight of dual edge " +
+        std::to_string(e) + " is " + std::to_string(weights(e)) +
+        "; weights must be finite and >= 0");
+    }
+  }
 }
 
 int ConnectedComponents(const DualGraph& graph, std::vector<int>* componentOfFace)

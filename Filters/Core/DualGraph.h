@@ -67,6 +67,10 @@ Eigen::VectorXd AngularWeights(const FaceGeometry& geometry, const DualGraph& gr
 /// Non-finite weights are an error (std::invalid_argument).
 Eigen::VectorXd NormalizeWeights(const Eigen::VectorXd& weights);
 
+/// Checks edge weights for a graph algorithm: one per edge, finite and >= 0. Throws
+/// std::invalid_argument "who: reason" otherwise.
+void CheckEdgeWeights(const DualGraph& graph, const Eigen::VectorXd& weights, const char* who);
+
 /// Number of connected components of the dual graph and the component id of each face
 /// (ids 0.. in order of the lowest face of each component).
 int ConnectedComponents(const DualGraph& graph, std::vector<int>* componentOfFace);

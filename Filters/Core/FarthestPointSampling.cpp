@@ -29,50 +29,19 @@ struct FarthestFirst
   }
 };
 
-/// Min-heap order for Dijkstra: smaller distance first, then the lower face id.
-struct NearestFirst
+/// Lowers `distance` by a pruned search from `source` (ShortestPaths::Improve): the faces it
+/// settles are exactly those nearer to `source` than to every earlier source. Their region is
+/// set to `label`, and they are appended to `changed` (when given).
+void Grow(const ShortestPaths& paths, int source, int label, std::vector<double>& distance,
+  std::vector<int>& region, std::vector<int>* changed)
 {
-  bool operator()(const Entry& a, const Entry& b) const
-  {
-    return a.distance > b.distance || (a.distance == b.distance && a.face > b.face);
-  }
-};
-
-/// Dijkstra from `source` that only relaxes faces whose distance strictly improves: the faces it
-/// settles are exactly those nearer to `source` than to every earlier source. Their distance is
-/// lowered, their region set to `label`, and they are appended to `changed` (when given).
-void Grow(const DualGraph& graph, const Eigen::VectorXd& weights, int source, int label,
-  std::vector<double>& distance, std::vector<int>& region, std::vector<int>* changed)
-{
-  std::priority_queue<Entry, std::vector<Entry>, NearestFirst> queue;
-  distance[source] = 0.0;
-  region[source] = label;
-  queue.push({ 0.0, source });
-  while (!queue.empty())
-  {
-    const Entry top = queue.top();
-    queue.pop();
-    if (top.distance != distance[top.face])
-    {
-      continue; // stale: improved again after this entry was pushed
-    }
+  paths.Improve(source, distance, [&](int face) {
+    region[face] = label;
     if (changed)
     {
-      changed->push_back(top.face);
+      changed->push_back(face);
     }
-    for (int k = graph.offsets[top.face]; k < graph.offsets[top.face + 1]; ++k)
-    {
-      const int e = graph.adjacentEdges[k];
-      const int v = graph.Opposite(e, top.face);
-      const double d = top.distance + weights(e);
-      if (d < distance[v])
-      {
-        distance[v] = d;
-        region[v] = label;
-        queue.push({ d, v });
-      }
-    }
-  }
+  });
 }
 
 /// Lowest face id of each component (component ids follow the lowest face, so they ascend).
@@ -120,20 +89,7 @@ FarthestPointSamplingResult FarthestPointSampling(const DualGraph& graph,
   {
     throw std::invalid_argument("FarthestPointSampling: the mesh has no faces");
   }
-  if (weights.size() != graph.NumberOfEdges())
-  {
-    throw std::invalid_argument("FarthestPointSampling: " + std::to_string(weights.size()) +
-      " weights for " + std::to_string(graph.NumberOfEdges()) + " dual edges");
-  }
-  for (Eigen::Index e = 0; e < weights.size(); ++e)
-  {
-    if (!(weights(e) >= 0.0) || !std::isfinite(weights(e)))
-    {
-      throw std::invalid_argument("FarthestPointSampling: weight of dual edge " +
-        std::to_string(e) + " is " + std::to_string(weights(e)) +
-        "; weights must be finite and >= 0");
-    }
-  }
+  CheckEdgeWeights(graph, weights, "FarthestPointSampling");
   const int count = RequestedSampleCount(params, n);
   if (params.firstSample < -1 || params.firstSample >= n)
   {
@@ -152,8 +108,9 @@ FarthestPointSamplingResult FarthestPointSampling(const DualGraph& graph,
       " connected components; every component needs at least one sample");
   }
 
-  // Seeds: the face farthest from the lowest face of each component (one full Dijkstra per
+  // Seeds: the face farthest from the lowest face of each component (one full search per
   // component, all into one scratch array since the components are disjoint).
+  const ShortestPaths paths(graph, weights);
   const std::vector<int> lowest = LowestFaces(component, nc);
   std::vector<int> seeds(nc, -1);
   {
@@ -161,7 +118,7 @@ FarthestPointSamplingResult FarthestPointSampling(const DualGraph& graph,
     std::vector<int> scratchRegion(n, -1);
     for (int c = 0; c < nc; ++c)
     {
-      Grow(graph, weights, lowest[c], c, scratch, scratchRegion, nullptr);
+      Grow(paths, lowest[c], c, scratch, scratchRegion, nullptr);
     }
     std::vector<double> best(nc, -1.0);
     for (int f = 0; f < n; ++f)
@@ -199,7 +156,7 @@ FarthestPointSamplingResult FarthestPointSampling(const DualGraph& graph,
     const int label = static_cast<int>(result.samples.size());
     result.samples.push_back(face);
     isSample[face] = 1;
-    Grow(graph, weights, face, label, result.distance, result.region, changed);
+    Grow(paths, face, label, result.distance, result.region, changed);
     if (result.samples.size() % reportEvery == 0)
     {
       ReportProgress(progress, static_cast<double>(result.samples.size()) / count);

@@ -1,8 +1,8 @@
 #include "FuzzySegmentation.h"
 
+#include "Landmarks.h"
+#include "SegmentationInternal.h"
 #include "SegmentationPostProcessing.h"
-#include "ShortestPaths.h"
-#include "SpectralSegmentation.h"
 
 #include <omp.h>
 
@@ -20,44 +20,18 @@ namespace
 using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
 void CheckInput(const DualGraph& graph, const FaceGeometry& geometry,
-  const Eigen::VectorXd& weights, const FuzzySegmentationParameters& p)
+  const Eigen::VectorXd& weights, const FuzzySegmentationParameters& p,
+  const FuzzySegmentationTuning& t)
 {
-  const int nf = graph.numberOfFaces;
+  CheckSegmentationInput("FuzzySegmentation", graph, geometry, weights, p);
   const auto fail = [](const std::string& what) {
     throw std::invalid_argument("FuzzySegmentation: " + what);
   };
-  if (nf < 1 || geometry.areas.size() != nf)
-  {
-    fail("the dual graph has " + std::to_string(nf) + " faces and the face geometry " +
-      std::to_string(geometry.areas.size()) + "; both must be the same, >= 1");
-  }
-  if (weights.size() != graph.NumberOfEdges())
-  {
-    fail(std::to_string(weights.size()) + " weights for " +
-      std::to_string(graph.NumberOfEdges()) + " dual edges");
-  }
-  if (!weights.allFinite() || (weights.size() > 0 && weights.minCoeff() < 0.0))
-  {
-    fail("edge weights must be finite and >= 0");
-  }
-  if (p.numberOfParts < 0 || p.numberOfParts > nf)
-  {
-    fail("numberOfParts must lie in [0, number of faces = " + std::to_string(nf) + "], got " +
-      std::to_string(p.numberOfParts));
-  }
-  if (p.maxParts < 2)
-  {
-    fail("maxParts must be >= 2, got " + std::to_string(p.maxParts));
-  }
-  if (p.numberOfLandmarks < 1 || p.maxIterations < 0)
-  {
-    fail("numberOfLandmarks must be >= 1 and maxIterations >= 0");
-  }
   if (!(p.epsilon >= 0.0 && p.epsilon <= 0.5))
   {
     fail("epsilon must lie in [0, 0.5], got " + std::to_string(p.epsilon));
   }
-  if (!(p.minPartAreaFraction >= 0.0 && p.minPartAreaFraction < 1.0))
+  if (!(t.minPartAreaFraction >= 0.0 && t.minPartAreaFraction < 1.0))
   {
     fail("minPartAreaFraction must lie in [0, 1)");
   }
@@ -199,43 +173,6 @@ int AutomaticNumberOfParts(const std::vector<double>& gain, int maxParts)
   return k;
 }
 
-/// One KT03 update (§4.2): rep_j ← the candidate minimising Σ_f P_f(j) d(f, rep). A candidate
-/// already taken by an earlier representative leaves the later one where it was.
-std::vector<int> UpdateRepresentatives(const CappedDistances& d, const RowMatrix& p,
-  const std::vector<int>& reps, int s, int threads)
-{
-  const int nf = static_cast<int>(p.rows());
-  const int k = static_cast<int>(reps.size());
-  RowMatrix cost(s, k);
-#pragma omp parallel for schedule(static) num_threads(threads)
-  for (int l = 0; l < s; ++l)
-  {
-    Eigen::RowVectorXd sum = Eigen::RowVectorXd::Zero(k);
-    for (int f = 0; f < nf; ++f)
-    {
-      sum += d(l, f) * p.row(f);
-    }
-    cost.row(l) = sum;
-  }
-  std::vector<int> next = reps;
-  for (int j = 0; j < k; ++j)
-  {
-    int arg = 0;
-    for (int l = 1; l < s; ++l)
-    {
-      if (cost(l, j) < cost(arg, j))
-      {
-        arg = l;
-      }
-    }
-    if (std::find(next.begin(), next.begin() + j, arg) == next.begin() + j)
-    {
-      next[j] = arg;
-    }
-  }
-  return next;
-}
-
 /// Provisional labels (most probable cluster, -1 when no representative is reachable) and the
 /// fuzzy region: p1 / (p1 + p2) <= 0.5 + epsilon. Fills the fuzzy fields of `result`.
 std::vector<int> CrispAndFuzzy(const RowMatrix& p, const Eigen::VectorXd& areas, double epsilon,
@@ -284,9 +221,9 @@ std::vector<int> CrispAndFuzzy(const RowMatrix& p, const Eigen::VectorXd& areas,
 
 FuzzySegmentationResult FuzzySegmentation(const DualGraph& graph, const FaceGeometry& geometry,
   const Eigen::VectorXd& weights, const FuzzySegmentationParameters& params,
-  const ProgressCallback& progress)
+  const FuzzySegmentationTuning& tuning, const ProgressCallback& progress)
 {
-  CheckInput(graph, geometry, weights, params);
+  CheckInput(graph, geometry, weights, params, tuning);
   const int threads = params.numberOfThreads > 0 ? params.numberOfThreads : omp_get_max_threads();
   ProgressCallback landmarkProgress;
   if (progress)
@@ -307,20 +244,9 @@ FuzzySegmentationResult FuzzySegmentation(const DualGraph& graph, const FaceGeom
   k = std::min(k, static_cast<int>(reps.size()));
   reps.resize(k);
 
-  // 2. Memberships, optionally with KT03's representative updates.
+  // 2. Memberships.
   FuzzySegmentationResult result;
-  RowMatrix p = Memberships(ld.distances, reps, threads);
-  for (int it = 0; it < params.maxIterations && k > 1; ++it)
-  {
-    const std::vector<int> next = UpdateRepresentatives(d, p, reps, s, threads);
-    result.iterations = it + 1;
-    if (next == reps)
-    {
-      break;
-    }
-    reps = next;
-    p = Memberships(ld.distances, reps, threads);
-  }
+  const RowMatrix p = Memberships(ld.distances, reps, threads);
   ReportProgress(progress, 0.9);
 
   // 3. Fuzzy region; 4. minimum cuts inside it; 5. connected parts.
@@ -328,11 +254,11 @@ FuzzySegmentationResult FuzzySegmentation(const DualGraph& graph, const FaceGeom
   if (result.fuzzyFaces > 0)
   {
     CutCapacityParameters cp;
-    cp.convexEta = params.convexEta;
+    cp.convexEta = tuning.convexEta;
     result.refinedFaces = RefineBoundariesByMinCut(
       graph, BoundaryCutCapacities(geometry, graph, cp), labels, result.fuzzyMask);
   }
-  PartLabels parts = MergeSmallIslands(graph, geometry.areas, labels, params.minPartAreaFraction);
+  PartLabels parts = MergeSmallIslands(graph, geometry.areas, labels, tuning.minPartAreaFraction);
   result.labels = std::move(parts.labels);
   result.numberOfParts = parts.numberOfParts;
   result.partCluster = std::move(parts.sourceLabel);
@@ -345,6 +271,13 @@ FuzzySegmentationResult FuzzySegmentation(const DualGraph& graph, const FaceGeom
   result.memberships = p;
   ReportProgress(progress, 1.0);
   return result;
+}
+
+FuzzySegmentationResult FuzzySegmentation(const DualGraph& graph, const FaceGeometry& geometry,
+  const Eigen::VectorXd& weights, const FuzzySegmentationParameters& params,
+  const ProgressCallback& progress)
+{
+  return FuzzySegmentation(graph, geometry, weights, params, FuzzySegmentationTuning(), progress);
 }
 
 } // namespace partaware

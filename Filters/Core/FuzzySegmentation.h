@@ -5,6 +5,7 @@
 #include "DualGraph.h"
 #include "Mesh.h"
 #include "Progress.h"
+#include "SegmentationPostProcessing.h"
 
 #include <Eigen/Core>
 
@@ -13,40 +14,23 @@
 namespace partaware
 {
 
-/// Parameters of FuzzySegmentation(); defaults from Katz & Tal 2003 (KT03) where they give one.
-struct FuzzySegmentationParameters
+/// Parameters of FuzzySegmentation(), one for one those of vtkPartAwareSegmentation's fuzzy
+/// method; defaults from Katz & Tal 2003 (KT03) where they give one.
+///
+/// numberOfParts 0 = automatic (KT03 §4.1): with G(i) the distance of the i-th max-min
+/// representative to the previous ones (i >= 2), the k in [2, maxParts] maximising
+/// G(k) − G(k+1). numberOfLandmarks: the candidate representatives, farthest-point landmarks
+/// in the metric (their distance rows are computed once). KT03 minimise over all faces;
+/// restricting the search to s well spread candidates costs s Dijkstra runs instead of one per
+/// iteration and candidate, and places each representative to within about one landmark
+/// spacing of the true minimiser.
+struct FuzzySegmentationParameters : SegmentationParameters
 {
-  /// number of parts k; 0 = automatic (KT03 §4.1): with G(i) the distance of the i-th
-  /// max-min representative to the previous ones (i >= 2), the k in [2, maxParts] maximising
-  /// G(k) − G(k+1)
-  int numberOfParts = 0;
-  int maxParts = 10;
-  /// Candidate representatives: farthest-point landmarks in the metric (their distance rows are
-  /// computed once). KT03 minimise over all faces; restricting the search to s well spread
-  /// candidates costs s Dijkstra runs instead of one per iteration and candidate, and places
-  /// each representative to within about one landmark spacing of the true minimiser.
-  /// Default 200, as for the spectral method (vtkPartAwareSegmentation has one setting).
-  int numberOfLandmarks = 200;
-  /// Representative updates of KT03 §4.2 (rep_j ← argmin Σ_f P_f(j) d(f, rep)), until the
-  /// representatives stop moving or this many rounds ran. Default 0: on the 76 PSB models with
-  /// the part-aware metric the updates raised the Rand Index error from 0.159 (max-min
-  /// representatives kept) to 0.290 (and to 0.184 with hard memberships). With 1/d memberships
-  /// every face, also those of other parts, pulls a representative, so it drifts from the
-  /// part's extremity towards the part boundaries (on a dumbbell both representatives end on
-  /// the neck creases), and the memberships then vary around the boundary instead of across it.
-  int maxIterations = 0;
   /// A face is crisp when p1 / (p1 + p2) > 0.5 + epsilon with p1 >= p2 its two largest
   /// memberships, else fuzzy between its two most probable parts. For k = 2 this is KT03's
   /// rule P > 0.5 + ε; normalising by the two largest keeps it meaningful for k > 2, where
-  /// the largest membership alone is often below 0.5. With 0.05 the fuzzy region is on average
-  /// 22 % of the area on the 76 PSB models with the part-aware metric (19 % geodesic-angular).
+  /// the largest membership alone is often below 0.5.
   double epsilon = 0.05;
-  /// η of the cut capacities on convex edges (KT03: 0.1–0.2)
-  double convexEta = 0.2;
-  /// parts smaller than this fraction of the total area are merged into a neighbour
-  double minPartAreaFraction = 0.005;
-  /// 0 = OpenMP default
-  int numberOfThreads = 0;
 };
 
 /// Result of FuzzySegmentation().
@@ -72,8 +56,6 @@ struct FuzzySegmentationResult
   double fuzzyAreaFraction = 0.0;
   /// faces whose label the minimum cut changed from their most probable cluster
   int refinedFaces = 0;
-  /// representative updates run
-  int iterations = 0;
 };
 
 /// Fuzzy clustering and minimum-cut boundaries (Katz & Tal 2003, flat k-way version):
@@ -82,16 +64,17 @@ struct FuzzySegmentationResult
 ///    (the first representative is the candidate farthest from it), so that k = 2 gives two
 ///    mutually far faces as in KT03's binary case and a shape with a central neck (dumbbell) is
 ///    not given a representative in the neck;
-/// 2. memberships P_f(j) ∝ 1 / d(f, rep_j) (KT03 §4.2); with maxIterations > 0, KT03's
-///    update rep_j ← the candidate minimising Σ_f P_f(j) d(f, rep) is iterated until the
-///    representatives stop changing (off by default, see maxIterations);
+/// 2. memberships P_f(j) ∝ 1 / d(f, rep_j) (KT03 §4.2). KT03's representative update
+///    (rep_j ← the candidate minimising Σ_f P_f(j) d(f, rep)) is not done: with 1/d memberships
+///    every face pulls a representative, which then drifts from its part's extremity towards
+///    the part boundaries (measured worse on the benchmark, docs/results-segmentation.md);
 /// 3. faces with p1 / (p1 + p2) > 0.5 + ε are crisp, the others form the fuzzy region;
 /// 4. the fuzzy region is split by minimum cuts with BoundaryCutCapacities()
 ///    (RefineBoundariesByMinCut, KT03 §4.3);
 /// 5. MergeSmallIslands.
 /// @pre weights.size() == graph.NumberOfEdges(), weights finite and >= 0; geometry of
 ///      graph.numberOfFaces >= 1 faces; numberOfParts in [0, #F], maxParts >= 2,
-///      numberOfLandmarks >= 1, maxIterations >= 0, 0 <= epsilon <= 0.5 (std::invalid_argument).
+///      numberOfLandmarks >= 1, 0 <= epsilon <= 0.5 (std::invalid_argument).
 /// Progress: landmarks 0–0.7, clustering –0.9, cut and merge –1.
 FuzzySegmentationResult FuzzySegmentation(const DualGraph& graph, const FaceGeometry& geometry,
   const Eigen::VectorXd& weights,

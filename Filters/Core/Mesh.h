@@ -15,6 +15,8 @@ namespace partaware
 using Points = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
 /// #F by 3 vertex indices of triangles, counter-clockwise seen from outside.
 using Triangles = Eigen::Matrix<int, Eigen::Dynamic, 3, Eigen::RowMajor>;
+/// n by d row-major point set (k-means input, spectral embeddings): one point per row.
+using PointMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
 /// A triangle mesh: the only input shape the core accepts.
 struct TriangleMesh

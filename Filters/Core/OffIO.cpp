@@ -1,7 +1,8 @@
 #include "OffIO.h"
 
+#include "AtomicFile.h"
+
 #include <algorithm>
-#include <atomic>
 #include <cctype>
 #include <cerrno>
 #include <charconv>
@@ -9,14 +10,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <filesystem>
 #include <istream>
 #include <limits>
 #include <stdexcept>
 
-#include <fcntl.h>
 #include <sys/stat.h>
-#include <unistd.h>
+
 
 namespace partaware
 {
@@ -518,27 +517,6 @@ void AppendInt(std::string& out, long long x)
   out.append(buffer, end);
 }
 
-/// Writes all of `data` to the descriptor; false (errno set) on failure.
-bool WriteAll(int fd, const std::string& data)
-{
-  const char* p = data.data();
-  std::size_t left = data.size();
-  while (left > 0)
-  {
-    const ssize_t n = ::write(fd, p, left);
-    if (n < 0)
-    {
-      if (errno == EINTR)
-      {
-        continue;
-      }
-      return false;
-    }
-    p += n;
-    left -= static_cast<std::size_t>(n);
-  }
-  return true;
-}
 
 } // namespace
 
@@ -584,45 +562,7 @@ void WriteOffFile(const std::string& path, const TriangleMesh& mesh)
     text += '\n';
   }
 
-  // temporary file next to the target (same file system, so rename() is atomic)
-  static std::atomic<unsigned> counter{ 0 };
-  const std::filesystem::path target(path);
-  std::filesystem::path folder = target.parent_path();
-  const std::string base = target.filename().string();
-  std::string temporary;
-  int fd = -1;
-  for (int attempt = 0; attempt < 100 && fd < 0; ++attempt)
-  {
-    temporary = (folder / ("." + base + ".tmp-" + std::to_string(::getpid()) + "-" +
-                            std::to_string(counter++)))
-                  .string();
-    fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-    if (fd < 0 && errno != EEXIST)
-    {
-      break;
-    }
-  }
-  if (fd < 0)
-  {
-    throw std::runtime_error(path + ": cannot create a temporary file in its folder (" +
-      std::strerror(errno) + ")");
-  }
-  const bool written = WriteAll(fd, text) && ::fsync(fd) == 0;
-  const int writeError = errno;
-  const bool closed = ::close(fd) == 0;
-  if (!written || !closed)
-  {
-    ::unlink(temporary.c_str());
-    throw std::runtime_error(
-      path + ": cannot write (" + std::strerror(written ? errno : writeError) + ")");
-  }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0)
-  {
-    const int renameError = errno;
-    ::unlink(temporary.c_str());
-    throw std::runtime_error(path + ": cannot replace the file (" +
-      std::strerror(renameError) + ")");
-  }
+  WriteFileAtomically(path, text);
 }
 
 Triangulation TriangulatePolygons(const OffMesh& off)

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 namespace partaware
 {
@@ -10,53 +11,100 @@ namespace partaware
 std::string MetricWeights::Validate() const
 {
   const double w[4] = { geodesic, angular, vsi, sdf };
-  const char* names[4] = { "alpha (geodesic)", "beta (angular)", "gamma (VSI)", "delta (SDF)" };
-  for (int k = 0; k < 4; ++k)
+  bool valid = true;
+  for (const double x : w)
   {
-    if (!std::isfinite(w[k]) || w[k] < 0.0 || w[k] > 1.0)
+    valid = valid && std::isfinite(x) && x >= 0.0 && x <= 1.0;
+  }
+  if (valid && std::abs(geodesic + angular + vsi + sdf - 1.0) <= 1e-6)
+  {
+    return std::string();
+  }
+  std::ostringstream msg;
+  msg << "Weights (" << geodesic << ", " << angular << ", " << vsi << ", " << sdf
+      << ") must each lie in [0, 1] and sum to 1";
+  return msg.str();
+}
+
+namespace
+{
+struct NamedMetric
+{
+  Metric metric;
+  const char* name;
+  MetricWeights weights;
+};
+
+MetricWeights Blend(double alpha, double beta, double gamma, double delta)
+{
+  MetricWeights w;
+  w.geodesic = alpha;
+  w.angular = beta;
+  w.vsi = gamma;
+  w.sdf = delta;
+  return w;
+}
+
+const std::vector<NamedMetric>& NamedMetrics()
+{
+  static const std::vector<NamedMetric> table = {
+    { Metric::Segmentation, "segmentation", Blend(0.01, 0.195, 0.795, 0) },
+    { Metric::Sampling, "sampling", Blend(0.01, 0, 0.99, 0) },
+    { Metric::Retrieval, "retrieval", Blend(0.02, 0, 0.98, 0) },
+    { Metric::Registration, "registration", Blend(0.1, 0, 0.9, 0) },
+    { Metric::Geodesic, "geodesic", Blend(1, 0, 0, 0) },
+    { Metric::GeodesicAngular, "geodesic-angular", Blend(0.2, 0.8, 0, 0) },
+    { Metric::ShapeDiameter, "sdf", Blend(0, 0, 0, 1) },
+  };
+  return table;
+}
+} // namespace
+
+MetricWeights MetricWeights::Preset(Metric metric)
+{
+  for (const NamedMetric& m : NamedMetrics())
+  {
+    if (m.metric == metric)
     {
-      std::ostringstream msg;
-      msg << names[k] << " = " << w[k] << " is outside [0, 1]";
-      return msg.str();
+      return m.weights;
     }
   }
-  const double sum = geodesic + angular + vsi + sdf;
-  if (std::abs(sum - 1.0) > 1e-6)
-  {
-    std::ostringstream msg;
-    msg << "the metric weights must sum to 1 (alpha + beta + gamma + delta = " << sum << ")";
-    return msg.str();
-  }
-  return std::string();
+  throw std::invalid_argument("unknown metric");
 }
 
 MetricWeights MetricWeights::Preset(const std::string& name)
 {
-  auto make = [](double a, double b, double c, double d) {
-    MetricWeights w;
-    w.geodesic = a;
-    w.angular = b;
-    w.vsi = c;
-    w.sdf = d;
-    return w;
-  };
-  if (name == "segmentation" || name == "part-aware")
-    return make(0.01, 0.195, 0.795, 0);
-  if (name == "registration")
-    return make(0.1, 0, 0.9, 0);
-  if (name == "sampling")
-    return make(0.01, 0, 0.99, 0);
-  if (name == "retrieval")
-    return make(0.02, 0, 0.98, 0);
-  if (name == "geodesic")
-    return make(1, 0, 0, 0);
-  if (name == "geodesic-angular")
-    return make(0.2, 0.8, 0, 0);
-  if (name == "sdf")
-    return make(0, 0, 0, 1);
-  throw std::invalid_argument("unknown metric preset '" + name +
-    "' (known: segmentation, part-aware, registration, sampling, retrieval, geodesic, "
-    "geodesic-angular, sdf)");
+  return Preset(MetricFromName(name));
+}
+
+std::string MetricName(Metric metric)
+{
+  for (const NamedMetric& m : NamedMetrics())
+  {
+    if (m.metric == metric)
+    {
+      return m.name;
+    }
+  }
+  throw std::invalid_argument("unknown metric");
+}
+
+Metric MetricFromName(const std::string& name)
+{
+  if (name == "part-aware")
+  {
+    return Metric::Segmentation;
+  }
+  std::string known = "part-aware";
+  for (const NamedMetric& m : NamedMetrics())
+  {
+    if (name == m.name)
+    {
+      return m.metric;
+    }
+    known += std::string(", ") + m.name;
+  }
+  throw std::invalid_argument("unknown metric '" + name + "' (known: " + known + ")");
 }
 
 EdgeWeightSet SurfaceEdgeWeights(

@@ -8,6 +8,19 @@
 namespace partaware
 {
 
+/// The named blends: the paper's settings for each application and the surface-only metrics it
+/// compares with.
+enum class Metric
+{
+  Segmentation,    ///< §5.1: (0.01, 0.195, 0.795, 0)
+  Sampling,        ///< §5.3: (0.01, 0, 0.99, 0)
+  Retrieval,       ///< §5.4: (0.02, 0, 0.98, 0)
+  Registration,    ///< §5.2: (0.1, 0, 0.9, 0); the vertex metric of SpectralRegistration only
+  Geodesic,        ///< (1, 0, 0, 0)
+  GeodesicAngular, ///< (0.2, 0.8, 0, 0): Katz & Tal's mix, the paper's comparison
+  ShapeDiameter    ///< (0, 0, 0, 1): the SDF distance of Fig. 7
+};
+
 /// Weights of the blend G_c = alpha*G_geodesic (+) beta*G_angular (+) gamma*G_VSI (paper eq. 3),
 /// plus delta*G_SDF, the SDF distance of paper Fig. 7 (edge weight |sdf_i - sdf_j|), which the
 /// paper uses only for comparison (delta = 1 alone gives "the SDF distance").
@@ -20,17 +33,22 @@ struct MetricWeights
   double vsi = 0.795;     ///< gamma
   double sdf = 0.0;       ///< delta
 
-  /// Empty when valid, else the reason.
+  /// Empty when valid, else "Weights (a, b, c, d) must each lie in [0, 1] and sum to 1".
   std::string Validate() const;
 
-  /// The paper's settings: §5.1 segmentation (0.01, 0.195, 0.795), §5.2 registration
-  /// (0.1, 0, 0.9), §5.3 sampling (0.01, 0, 0.99), §5.4 retrieval (0.02, 0, 0.98); plus the
-  /// surface-only baselines geodesic (1, 0, 0) and geodesic-angular (Katz & Tal's mix used by
-  /// the paper's comparison; here 0.2, 0.8, 0, the setting tuned on the benchmark), and sdf.
-  /// Names: "segmentation", "registration", "sampling", "retrieval", "geodesic",
-  /// "geodesic-angular", "sdf". Throws std::invalid_argument for another name.
+  /// The weights of a named blend (the only place its numbers are written).
+  static MetricWeights Preset(Metric metric);
+  /// The same by name: MetricName() of each, or "part-aware" for segmentation. Throws
+  /// std::invalid_argument for another name.
   static MetricWeights Preset(const std::string& name);
 };
+
+/// "segmentation", "sampling", "retrieval", "registration", "geodesic", "geodesic-angular",
+/// "sdf".
+std::string MetricName(Metric metric);
+/// The inverse of MetricName(), also accepting "part-aware" for segmentation; throws
+/// std::invalid_argument (listing the names) for another name.
+Metric MetricFromName(const std::string& name);
 
 /// The linearly normalised (NormalizeWeights: w / max w) edge weights of each graph.
 /// vsi and sdf may be empty when not computed; a blend that needs them is then an error.

@@ -46,8 +46,8 @@ struct SampleTessellation
 ///   diagonal closes a gap (an edge that already bounds one triangle) rather than opening one
 ///   (an unused edge), and never one that already bounds two (it would become non-manifold);
 ///   ties go to the shorter diagonal, then to the first ear from the lowest region index. This
-///   halves the defects of a plain fan on PSB meshes (e.g. PSB 1, 941 part-aware samples:
-///   boundary / non-manifold edges 25 / 15 with fans, 9 / 8 with this).
+///   has about half the defects of a plain fan on the benchmark meshes
+///   (docs/results-sampling.md).
 /// - A region that appears twice around v (two regions interleave, e.g. a region wrapping
 ///   around a thin feature), a boundary vertex, a non-manifold or inconsistently oriented fan:
 ///   no triangle (counted in skippedVertices).

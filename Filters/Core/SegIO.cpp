@@ -1,15 +1,13 @@
 #include "SegIO.h"
 
-#include <atomic>
+#include "AtomicFile.h"
+
 #include <cerrno>
 #include <charconv>
 #include <cstring>
-#include <filesystem>
 #include <fstream>
-#include <random>
 #include <sstream>
 #include <stdexcept>
-#include <system_error>
 
 namespace partaware
 {
@@ -121,14 +119,6 @@ std::vector<int> ReadSegFile(const std::string& path, int expectedFaces)
 
 void WriteSegFile(const std::string& path, const std::vector<int>& labels)
 {
-  namespace fs = std::filesystem;
-  // A unique name next to the target, so that the final rename stays on one file system.
-  static std::atomic<unsigned> counter{ 0 };
-  std::random_device entropy;
-  std::ostringstream suffix;
-  suffix << ".tmp." << std::hex << entropy() << "." << counter.fetch_add(1);
-  const std::string temporary = path + suffix.str();
-
   std::string buffer;
   buffer.reserve(labels.size() * 4);
   char digits[16];
@@ -139,31 +129,7 @@ void WriteSegFile(const std::string& path, const std::vector<int>& labels)
     buffer.append(digits, ptr);
     buffer.push_back('\n');
   }
-
-  errno = 0;
-  std::ofstream out(temporary, std::ios::out | std::ios::binary | std::ios::trunc);
-  if (!out)
-  {
-    throw std::runtime_error(
-      path + ": cannot create temporary file " + temporary + " (" + SystemReason() + ")");
-  }
-  out.write(buffer.data(), static_cast<std::streamsize>(buffer.size()));
-  out.close();
-  std::error_code ignored;
-  if (!out)
-  {
-    const std::string reason = SystemReason();
-    fs::remove(temporary, ignored);
-    throw std::runtime_error(path + ": cannot write segmentation (" + reason + ")");
-  }
-  std::error_code error;
-  fs::rename(temporary, path, error);
-  if (error)
-  {
-    fs::remove(temporary, ignored);
-    throw std::runtime_error(
-      path + ": cannot move the written file into place (" + error.message() + ")");
-  }
+  WriteFileAtomically(path, buffer);
 }
 
 } // namespace partaware

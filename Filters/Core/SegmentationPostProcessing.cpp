@@ -25,6 +25,37 @@
 namespace partaware
 {
 
+void CheckSegmentationInput(const char* who, const DualGraph& graph, const FaceGeometry& geometry,
+  const Eigen::VectorXd& weights, const SegmentationParameters& parameters)
+{
+  const int numberOfParts = parameters.numberOfParts;
+  const int maxParts = parameters.maxParts;
+  const int numberOfLandmarks = parameters.numberOfLandmarks;
+  const int nf = graph.numberOfFaces;
+  const auto fail = [who](const std::string& what) {
+    throw std::invalid_argument(std::string(who) + ": " + what);
+  };
+  if (nf < 1 || geometry.areas.size() != nf)
+  {
+    fail("the dual graph has " + std::to_string(nf) + " faces and the face geometry " +
+      std::to_string(geometry.areas.size()) + "; both must be the same, >= 1");
+  }
+  CheckEdgeWeights(graph, weights, who);
+  if (numberOfParts < 0 || numberOfParts > nf)
+  {
+    fail("numberOfParts must lie in [0, number of faces = " + std::to_string(nf) + "], got " +
+      std::to_string(numberOfParts));
+  }
+  if (maxParts < 2)
+  {
+    fail("maxParts must be >= 2, got " + std::to_string(maxParts));
+  }
+  if (numberOfLandmarks < 1)
+  {
+    fail("numberOfLandmarks must be >= 1, got " + std::to_string(numberOfLandmarks));
+  }
+}
+
 Eigen::VectorXd BoundaryCutCapacities(
   const FaceGeometry& geometry, const DualGraph& graph, const CutCapacityParameters& params)
 {

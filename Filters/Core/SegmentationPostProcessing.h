@@ -22,6 +22,28 @@ struct CutCapacityParameters
   double convexEta = 0.2;
 };
 
+/// The parameters both segmentation methods share, one for one those of
+/// vtkPartAwareSegmentation (SpectralSegmentation.h and FuzzySegmentation.h say what each
+/// method does with them).
+struct SegmentationParameters
+{
+  /// number of parts k; 0 = automatic, within [2, maxParts]
+  int numberOfParts = 0;
+  /// upper bound of the automatic k
+  int maxParts = 10;
+  /// farthest-point landmark faces: the Nyström sample, or the candidate representatives.
+  /// Memory O(numberOfLandmarks · #F).
+  int numberOfLandmarks = 200;
+  /// 0 = OpenMP default; results do not depend on it
+  int numberOfThreads = 0;
+};
+
+/// The checks both segmentation methods make of their input: a dual graph and face geometry of
+/// the same >= 1 faces, edge weights for it (CheckEdgeWeights), numberOfParts in [0, #F],
+/// maxParts >= 2, numberOfLandmarks >= 1. Throws std::invalid_argument "who: reason".
+void CheckSegmentationInput(const char* who, const DualGraph& graph, const FaceGeometry& geometry,
+  const Eigen::VectorXd& weights, const SegmentationParameters& parameters);
+
 /// Capacity of every dual edge for the boundary minimum cut (Katz & Tal 2003, §4.3):
 ///   Cap(e) = 1 / (1 + AngDist(e) / mean(AngDist)),   AngDist(e) = η (1 − cos α_e)
 /// with α_e the angle between the two face normals, η = 1 on concave edges and
@@ -73,7 +95,7 @@ struct PartLabels
   std::vector<int> sourceLabel;
 };
 
-/// Makes every part one edge-connected patch (issue 8, item 4).
+/// Makes every part one edge-connected patch.
 ///
 /// The faces are split into edge-connected components of equal label. Components whose area is
 /// below minAreaFraction × (total area), and every component of unassigned faces (label < 0),

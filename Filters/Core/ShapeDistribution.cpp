@@ -1,4 +1,4 @@
-#include "ShapeDistribution.h"
+#include "ShapeDistributionInternal.h"
 
 #include <omp.h>
 
@@ -222,6 +222,11 @@ double CompareHistograms(const std::vector<double>& p, const std::vector<double>
     }
   }
   return result;
+}
+
+double HistogramDistance(const std::vector<double>& p, const std::vector<double>& q)
+{
+  return CompareHistograms(p, q, HistogramMetric::L1);
 }
 
 HistogramMetric HistogramMetricFromName(const std::string& name)

@@ -24,18 +24,15 @@ struct ShapeDistributionParameters
 {
   /// S, the number of faces sampled (area-weighted, with replacement), in [2, 10000]. The
   /// histogram counts the S(S-1)/2 pairs of samples (they are kept in memory: 4 S^2 bytes, 400 MB
-  /// at the maximum); graph metrics run one Dijkstra per sample.
-  /// With 512 samples and 64 bins two seeds differ by L1 0.02-0.07 (geodesic and D2 on the T
-  /// and the snake; the snake is 0.44-0.48 from the T), while the graph metrics
-  /// cost 512 Dijkstra runs per mesh (2.1 s per PSB mesh of 20K faces on average, 2 threads
-  /// under load; RESULTS-retrieval.md).
+  /// at the maximum); graph metrics run one Dijkstra per sample. More samples lower the noise
+  /// between seeds, at one Dijkstra each (see docs/results-retrieval.md).
   int numberOfSamples = 512;
   /// B, the number of bins, in [1, 10000].
   int numberOfBins = 64;
   /// R: the histogram covers [0, R] in units of the mean pair distance (the scale
-  /// normalisation); pairs beyond R go to the last bin. In (0, 1000]. Default 4: a bin is 1/16
-  /// of the mean; on the PSB subset at most 0.01% of the pairs lie beyond 4 means (part-aware
-  /// 0.001%, geodesic 0.005%, D2 0%).
+  /// normalisation); pairs beyond R go to the last bin. In (0, 1000]. Default 4 (a bin is 1/16
+  /// of the mean with 64 bins; on the benchmark meshes almost no pair lies beyond 4 means, see
+  /// docs/results-retrieval.md). vtkPartAwareShapeDistribution uses the default.
   double range = 4.0;
   /// Seed of the std::mt19937_64 that draws the samples. The samples depend on the seed and the
   /// geometry only (not on the face order, nor on the thread count).
@@ -88,34 +85,11 @@ ShapeDistribution ComputeShapeDistribution(const FaceGeometry& geometry, const S
 ShapeDistribution ComputeD2ShapeDistribution(const FaceGeometry& geometry,
   const ShapeDistributionParameters& params, const ProgressCallback& progress = {});
 
-/// Distances between two histograms of the same size (p, q normalised to sum 1):
-/// - EMD: the 1-D earth mover's distance, sum_k |P_k - Q_k| * binWidth with P, Q the cumulative
-///   sums (the L1 distance of the CDFs), in units of the mean pair distance when binWidth = R/B;
-///   in [0, R];
-/// - L1: sum_k |p_k - q_k|, in [0, 2];
-/// - ChiSquare: 1/2 sum_k (p_k - q_k)^2 / (p_k + q_k) over bins where p_k + q_k > 0, in [0, 1].
-/// Which to use: a small change of scale or sampling moves mass into a neighbouring bin, which
-/// costs L1 and chi-square as much as moving it across the histogram, while EMD charges the
-/// distance moved, so EMD is the most stable under remeshing (the invariance tests use it). For
-/// ranking, though, L1 did better on the PSB subset (leave-one-out MAP, L1 against EMD, seed 1:
-/// part-aware 0.472 / 0.457, geodesic 0.431 / 0.351, D2 0.512 / 0.415; seed 2: 0.488 / 0.462,
-/// 0.386 / 0.338, 0.449 / 0.366; Testing/Benchmark/RESULTS-retrieval.md): EMD compares
-/// mean-normalised CDFs, which differ little between shapes, whereas L1 sees the peaks of the
-/// histograms. `partaware retrieve` therefore defaults to L1 (chosen on the data it is scored
-/// on: there is no held-out set).
-enum class HistogramMetric
-{
-  EMD,
-  L1,
-  ChiSquare
-};
-
+/// The L1 distance sum_k |p_k - q_k| (in [0, 2]) of two histograms of the same size (p, q
+/// normalised to sum 1): the distance `partaware retrieve` ranks by. Chosen on the retrieval
+/// benchmark over the earth mover's and the chi-square distances (docs/results-retrieval.md):
+/// L1 sees the peaks of the histograms, which tell shapes apart.
 /// Throws std::invalid_argument when the sizes differ or are 0, or a value is not finite.
-double CompareHistograms(const std::vector<double>& p, const std::vector<double>& q,
-  HistogramMetric metric, double binWidth = 1.0);
-
-/// "emd", "l1", "chi2" (std::invalid_argument otherwise) and back.
-HistogramMetric HistogramMetricFromName(const std::string& name);
-std::string HistogramMetricName(HistogramMetric metric);
+double HistogramDistance(const std::vector<double>& p, const std::vector<double>& q);
 
 } // namespace partaware

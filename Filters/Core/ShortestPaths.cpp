@@ -1,6 +1,8 @@
 #include "ShortestPaths.h"
 
+#include <boost/graph/breadth_first_search.hpp>
 #include <boost/graph/compressed_sparse_row_graph.hpp>
+#include <boost/graph/detail/d_ary_heap.hpp>
 #include <boost/graph/dijkstra_shortest_paths.hpp>
 #include <boost/graph/dijkstra_shortest_paths_no_color_map.hpp>
 #include <boost/property_map/property_map.hpp>
@@ -23,14 +25,62 @@ struct ShortestPaths::Internals
   CsrGraph graph;
 };
 
+namespace
+{
+using Vertex = CsrGraph::vertex_descriptor;
+
+/// The colour map of the pruned search: every node reads as black (finished), so Boost's
+/// breadth-first driver queues nothing by itself; only PrunedRelaxation::black_target does,
+/// when it lowers a distance.
+struct AllBlack
+{
+  using key_type = Vertex;
+  using value_type = boost::default_color_type;
+  using reference = value_type;
+  using category = boost::read_write_property_map_tag;
+};
+inline boost::default_color_type get(const AllBlack&, Vertex)
+{
+  return boost::black_color;
+}
+inline void put(const AllBlack&, Vertex, boost::default_color_type) {}
+
+using IndexInHeap = boost::iterator_property_map<std::size_t*, boost::identity_property_map>;
+using DistanceMap = boost::iterator_property_map<double*, boost::identity_property_map>;
+/// Boost's Dijkstra heap (4-ary, decrease-key); breadth_first_visit over it is Dijkstra.
+using Heap = boost::d_ary_heap_indirect<Vertex, 4, IndexInHeap, DistanceMap, std::less<double>>;
+
+/// Dijkstra's relaxation, restricted to strict improvements of the existing distances.
+struct PrunedRelaxation : boost::default_bfs_visitor
+{
+  double* distance;
+  Heap* heap;
+  const std::function<void(int)>* settled;
+
+  void examine_vertex(Vertex u, const CsrGraph&) const
+  {
+    if (*settled)
+    {
+      (*settled)(static_cast<int>(u));
+    }
+  }
+  void black_target(CsrGraph::edge_descriptor e, const CsrGraph& g) const
+  {
+    const Vertex v = boost::target(e, g);
+    const double d = distance[boost::source(e, g)] + g[e];
+    if (d < distance[v])
+    {
+      distance[v] = d;
+      heap->push_or_update(v);
+    }
+  }
+};
+} // namespace
+
 ShortestPaths::ShortestPaths(const DualGraph& graph, const Eigen::VectorXd& weights)
   : Impl(new Internals)
 {
-  if (weights.size() != graph.NumberOfEdges())
-  {
-    throw std::invalid_argument("ShortestPaths: " + std::to_string(weights.size()) +
-      " weights for " + std::to_string(graph.NumberOfEdges()) + " dual edges");
-  }
+  CheckEdgeWeights(graph, weights, "ShortestPaths");
   std::vector<std::pair<int, int>> arcs;
   std::vector<double> arcWeights;
   arcs.reserve(2 * graph.edges.size());
@@ -38,11 +88,6 @@ ShortestPaths::ShortestPaths(const DualGraph& graph, const Eigen::VectorXd& weig
   for (int e = 0; e < graph.NumberOfEdges(); ++e)
   {
     const double w = weights(e);
-    if (!(w >= 0.0) || !std::isfinite(w))
-    {
-      throw std::invalid_argument("ShortestPaths: weight of dual edge " + std::to_string(e) +
-        " is " + std::to_string(w) + "; weights must be finite and >= 0");
-    }
     arcs.emplace_back(graph.edges[e][0], graph.edges[e][1]);
     arcWeights.push_back(w);
     arcs.emplace_back(graph.edges[e][1], graph.edges[e][0]);
@@ -148,6 +193,45 @@ std::vector<double> ShortestPaths::Distances(
     }
   }
   return distance;
+}
+
+void ShortestPaths::Improve(int source, std::vector<double>& distance,
+  const std::function<void(int node)>& settled) const
+{
+  const int n = NumberOfNodes();
+  if (source < 0 || source >= n)
+  {
+    throw std::out_of_range("ShortestPaths: source " + std::to_string(source) +
+      " is outside [0, " + std::to_string(n) + ")");
+  }
+  if (distance.size() != static_cast<std::size_t>(n))
+  {
+    throw std::invalid_argument("ShortestPaths::Improve: " + std::to_string(distance.size()) +
+      " distances for " + std::to_string(n) + " nodes");
+  }
+  // Heap positions; (size_t)-1 = not queued. Every search empties the heap, which leaves all
+  // entries at -1 again, so one array per thread serves every search on this graph size.
+  thread_local std::vector<std::size_t> position;
+  if (position.size() != static_cast<std::size_t>(n))
+  {
+    position.assign(n, static_cast<std::size_t>(-1));
+  }
+  Heap heap(DistanceMap(distance.data()), IndexInHeap(position.data()));
+  PrunedRelaxation relaxation;
+  relaxation.distance = distance.data();
+  relaxation.heap = &heap;
+  relaxation.settled = &settled;
+  distance[source] = 0.0;
+  try
+  {
+    boost::breadth_first_visit(
+      Impl->graph, static_cast<Vertex>(source), heap, relaxation, AllBlack());
+  }
+  catch (...)
+  {
+    position.assign(n, static_cast<std::size_t>(-1));
+    throw;
+  }
 }
 
 } // namespace partaware

@@ -3,6 +3,7 @@
 
 #include "DualGraph.h"
 
+#include <functional>
 #include <limits>
 #include <memory>
 #include <vector>
@@ -13,10 +14,11 @@ namespace partaware
 /// Distances of faces that cannot be reached from any source.
 constexpr double kUnreachable = std::numeric_limits<double>::infinity();
 
-/// Shortest paths over a DualGraph with one non-negative weight per dual edge.
+/// Shortest paths over a DualGraph (or a vertex graph in its layout, VertexGraph.h) with one
+/// non-negative weight per edge: the one Dijkstra of the library (Boost.Graph).
 ///
-/// The Boost.Graph CSR graph is built once in the constructor; Distances() is const and
-/// thread-safe, so many queries can run in parallel (e.g. one per landmark in an OpenMP loop).
+/// The Boost.Graph CSR graph is built once in the constructor; the queries are const and
+/// thread-safe, so many can run in parallel (e.g. one per landmark in an OpenMP loop).
 class ShortestPaths
 {
 public:
@@ -36,6 +38,19 @@ public:
   /// @pre sources non-empty, each in [0, NumberOfNodes()) (std::out_of_range otherwise).
   std::vector<double> Distances(
     const std::vector<int>& sources, std::vector<int>* nearestSource = nullptr) const;
+
+  /// Pruned search, for distance fields kept up to date one source at a time (max-min
+  /// sampling, farthest-point landmarks): `distance` (one entry per node; kUnreachable where no
+  /// source reaches yet) becomes min(distance, distance from `source`). The search relaxes only
+  /// nodes whose distance strictly improves, so it stops at the boundary of the region that is
+  /// nearer to `source` than to every earlier source; with distance all kUnreachable it is a
+  /// plain Dijkstra. `settled` (optional) is called for every node of that region, `source`
+  /// first, in order of increasing distance; the region is exactly the nodes whose distance
+  /// changed (plus `source`).
+  /// @pre source in [0, NumberOfNodes()), distance.size() == NumberOfNodes()
+  ///      (std::out_of_range / std::invalid_argument otherwise).
+  void Improve(int source, std::vector<double>& distance,
+    const std::function<void(int node)>& settled = nullptr) const;
 
 private:
   struct Internals;

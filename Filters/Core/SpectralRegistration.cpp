@@ -227,12 +227,8 @@ ShapeEmbedding ComputeShapeEmbedding(const DualGraph& vertexGraph, const Eigen::
   const auto sub = [&](double begin, double end) { return SubProgress(progress, begin, end); };
   const LandmarkDistances distances = ComputeLandmarkDistances(
     vertexGraph, weights, params.numberOfLandmarks, params.numberOfThreads, sub(0.0, 0.8));
-  SpectralSegmentationParameters sp;
-  sp.kernel = AffinityKernel::Gaussian;
-  sp.nystromMethod = params.nystromMethod;
-  sp.sigmaScale = params.sigmaScale;
-  sp.numberOfThreads = params.numberOfThreads;
-  const SpectralEmbedding spectral = ComputeSpectralEmbedding(distances, sp, k + 1);
+  const SpectralEmbedding spectral =
+    ComputeSpectralEmbedding(distances, params.sigmaScale, k + 1, params.numberOfThreads);
   ReportProgress(progress, 0.95);
   const int m = static_cast<int>(spectral.vectors.cols());
   Check(m >= k + 1,
@@ -427,7 +423,7 @@ ShapeRegistration RegisterShapes(const TriangleMesh& sourceMesh, const ReachMatr
   const DualGraph sourceGraph = BuildVertexGraph(sourceMesh);
   const DualGraph targetGraph = BuildVertexGraph(targetMesh);
   VsiWeightParameters vsiParameters;
-  vsiParameters.fit = params.vsiFit;
+  vsiParameters.weighting = params.vsiWeighting;
   vsiParameters.numberOfThreads = params.numberOfThreads;
   const Eigen::VectorXd sourceWeights = VertexMetricWeights(sourceMesh, sourceGraph, sourceReaches,
     weights, vsiParameters, params.vsiRootDifference);

@@ -5,7 +5,7 @@
 #include "DualGraph.h"
 #include "PartAwareMetric.h"
 #include "Progress.h"
-#include "SpectralSegmentation.h"
+#include "SpectralEmbedding.h"
 #include "VolumetricShapeImage.h"
 #include "VsiWeights.h"
 
@@ -20,6 +20,15 @@ namespace partaware
 /// Parameters of the spectral registration. The metric weights are given separately.
 struct SpectralRegistrationParameters
 {
+  /// VSI term of the vertex metric: sqrt of the paper's VSI difference (true, default) or the
+  /// difference itself (false); see VertexMetricWeights. The paper's difference is a squared
+  /// length: on smooth parts it shrinks with the square of the edge length while the largest
+  /// (part-boundary) differences, which set the normalisation, do not, so the weight of the VSI
+  /// term depends on the mesh resolution (see docs/results-registration.md).
+  bool vsiRootDifference = true;
+  /// Outlier rule of the VSI difference on the vertex graph: Global, not the face metric's
+  /// default Clipped (chosen on the benchmark; see docs/results-registration.md).
+  VsiWeighting vsiWeighting = VsiWeighting::Global;
   /// Nyström sample size s: farthest-point landmark vertices (FarthestPointLandmarks, the first
   /// one the vertex farthest from vertex 0, so deterministic). With #V <= s every vertex is a
   /// landmark and the affinity is decomposed exactly (O(#V³): meant for small meshes).
@@ -30,12 +39,9 @@ struct SpectralRegistrationParameters
   int embeddingDimension = 6;
   /// Gaussian affinity exp(−d² / (2σ²)), σ = sigmaScale × the mean landmark distance (1: the
   /// mean distance, the usual choice of Liu & Zhang). A wide kernel keeps the leading
-  /// eigenvectors smooth, low-frequency functions. Measured (BenchRegistration, 4 PSB humans,
-  /// 20 known-truth pairs per metric): 0.5 matched 3 + 1 of the stretched pairs and 0 + 2 of the
-  /// posed ones (geodesic + part-aware) to the mirror image; 1.0 none, with lower errors on every
-  /// pair type (Testing/Benchmark/RESULTS-registration.md).
+  /// eigenvectors smooth, low-frequency functions; narrower ones matched more shapes to their
+  /// mirror image (chosen on the benchmark; see docs/results-registration.md).
   double sigmaScale = 1.0;
-  NystromMethod nystromMethod = NystromMethod::OneShot;
   /// ICP iterations of the final alignment (it stops earlier when no correspondence changes).
   int icpIterations = 30;
   /// Robust kernel of the ICP: each iteration fits the rotation to the trimFraction of the
@@ -44,20 +50,6 @@ struct SpectralRegistrationParameters
   /// Two neighbouring eigenvectors j, j+1 may come in either order when their eigenvalues
   /// differ by less than this fraction of λ_j on either shape; both orders are then tried.
   double swapTolerance = 0.05;
-  /// VSI term of the vertex metric: sqrt of the paper's VSI difference (true, default) or the
-  /// difference itself (false); see VertexMetricWeights. The paper's difference is a squared
-  /// length: on smooth parts it shrinks with the square of the edge length while the largest
-  /// (part-boundary) differences, which set the normalisation, do not, so the weight of the VSI
-  /// term depends on the mesh resolution. Measured (BenchRegistration, PSB 1, geodesic + VSI,
-  /// mean error / geodesic diameter): remeshed pair 0.155 with the difference, 0.026 with its
-  /// root; stretched limb 0.023 / 0.020; changed pose 0.038 / 0.029.
-  bool vsiRootDifference = true;
-  /// Outlier rule of the VSI difference on the vertex graph. Global (pooled Gaussian, outliers
-  /// dropped), not the face metric's default Clipped: BenchRegistration (4 PSB humans, 20 pairs,
-  /// geodesic + VSI, mean error / geodesic diameter) measured stretch 0.006 / 0.010, pose
-  /// 0.011 / 0.015 and remesh 0.020 / 0.091 (one mirror-image match) for Global / Clipped — chosen
-  /// on the same pairs that measure it (Testing/Benchmark/RESULTS-registration.md).
-  VsiGaussianFit vsiFit = VsiGaussianFit::Global;
   /// 0 = OpenMP default. Results do not depend on it.
   int numberOfThreads = 0;
 
@@ -92,7 +84,7 @@ struct ShapeEmbedding
 
 /// The embedding of the shape whose metric is the vertex graph with edge weights `weights`
 /// (VertexMetricWeights). Landmark distances: ComputeLandmarkDistances; eigenpairs:
-/// ComputeSpectralEmbedding (Gaussian kernel, params.nystromMethod).
+/// ComputeSpectralEmbedding.
 /// @pre the graph is connected and has at least embeddingDimension + 2 nodes, params valid,
 ///      (std::invalid_argument otherwise); RankDeficientAffinity when the affinity has fewer
 ///      than embeddingDimension + 1 eigenvalues above 1e-6 of the largest (a kernel too wide

@@ -1,5 +1,5 @@
 // PartAware core: edge weights of the VSI and SDF graphs (paper §4.3).
-#include "VsiWeights.h"
+#include "VsiWeightsInternal.h"
 
 #include "Parallel.h"
 
@@ -217,8 +217,34 @@ double VsiDifference(const float* reachesI, const float* reachesJ, int pairs,
   return WeightedMean(d.data(), count, mu, sigma, outlierDeviations, clipOutliers, clipSlope);
 }
 
+VsiWeightTuning ToTuning(const VsiWeightParameters& parameters)
+{
+  VsiWeightTuning tuning;
+  tuning.numberOfThreads = parameters.numberOfThreads;
+  switch (parameters.weighting)
+  {
+    case VsiWeighting::Clipped:
+      tuning.fit = VsiGaussianFit::Clipped;
+      break;
+    case VsiWeighting::Global:
+      tuning.fit = VsiGaussianFit::Global;
+      break;
+    case VsiWeighting::Median:
+      tuning.fit = VsiGaussianFit::None;
+      tuning.medianRings = 1;
+      break;
+  }
+  return tuning;
+}
+
 Eigen::VectorXd VsiWeights(
   const ReachMatrix& reaches, const DualGraph& graph, const VsiWeightParameters& parameters)
+{
+  return VsiWeights(reaches, graph, ToTuning(parameters));
+}
+
+Eigen::VectorXd VsiWeights(
+  const ReachMatrix& reaches, const DualGraph& graph, const VsiWeightTuning& parameters)
 {
   if (reaches.rows() != graph.numberOfFaces)
   {
@@ -253,7 +279,7 @@ Eigen::VectorXd VsiWeights(
   }
   if (parameters.medianRings > 0)
   {
-    VsiWeightParameters plain = parameters;
+    VsiWeightTuning plain = parameters;
     plain.medianRings = 0;
     return VsiWeights(MedianFilterReaches(reaches, graph, parameters.medianRings, threads),
       graph, plain);

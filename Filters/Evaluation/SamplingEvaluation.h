@@ -1,4 +1,4 @@
-// PartAware core: how strongly a sampling concentrates near part boundaries (the measured claim
+// PartAware::Evaluation: how strongly a sampling concentrates near part boundaries (the claim
 // of paper §5.3). VTK-free.
 #pragma once
 

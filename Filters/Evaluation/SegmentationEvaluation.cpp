@@ -2,6 +2,9 @@
 // header for the definitions, the reference code followed and the deviations from it.
 #include "SegmentationEvaluation.h"
 
+#include "ShortestPaths.h"
+#include "VertexGraph.h"
+
 #include <omp.h>
 
 #include <algorithm>
@@ -10,7 +13,6 @@
 #include <cstdint>
 #include <exception>
 #include <functional>
-#include <queue>
 #include <sstream>
 #include <stdexcept>
 #include <unordered_map>
@@ -53,84 +55,6 @@ struct Cell
   std::int64_t n; ///< faces in both
   double area;    ///< their area, summed in face order
 };
-
-/// Faces adjacent across mesh edges. Every pair (f < g) of faces sharing a mesh edge (a, b) is
-/// one entry of `pairs` (a fin of k faces gives all k(k-1)/2 pairs, like BuildDualGraph; two
-/// faces sharing two edges give two entries). CSR neighbour lists for the splitting.
-struct FaceAdjacency
-{
-  std::vector<std::array<int, 4>> pairs; ///< (f, g, a, b), sorted by (f, g, a, b)
-  std::vector<int> offsets;              ///< neighbours of f: neighbours[offsets[f]..offsets[f+1])
-  std::vector<int> neighbours;
-};
-
-/// Built from vertex-to-face incidence, O(F * valence), no global sort: for every edge (a, b)
-/// of face f, the faces g > f around vertex a that also contain b.
-FaceAdjacency BuildFaceAdjacency(const TriangleMesh& mesh)
-{
-  const int nf = mesh.NumberOfFaces();
-  const int nv = mesh.NumberOfVertices();
-  // vertex -> faces (ascending), each face once per distinct vertex
-  std::vector<int> start(nv + 1, 0);
-  auto distinct = [&](int f, int k) {
-    const int v = mesh.faces(f, k);
-    return (k < 1 || v != mesh.faces(f, 0)) && (k < 2 || v != mesh.faces(f, 1));
-  };
-  for (int f = 0; f < nf; ++f)
-    for (int k = 0; k < 3; ++k)
-      if (distinct(f, k))
-        ++start[mesh.faces(f, k) + 1];
-  for (int v = 0; v < nv; ++v)
-    start[v + 1] += start[v];
-  std::vector<int> incident(start[nv]);
-  {
-    std::vector<int> fill(start.begin(), start.end() - 1);
-    for (int f = 0; f < nf; ++f)
-      for (int k = 0; k < 3; ++k)
-        if (distinct(f, k))
-          incident[fill[mesh.faces(f, k)]++] = f;
-  }
-  FaceAdjacency adj;
-  adj.pairs.reserve(static_cast<std::size_t>(nf) * 3 / 2 + 1);
-  for (int f = 0; f < nf; ++f)
-  {
-    const std::size_t first = adj.pairs.size();
-    for (int k = 0; k < 3; ++k)
-    {
-      int a = mesh.faces(f, k);
-      int b = mesh.faces(f, (k + 1) % 3);
-      if (a == b)
-        continue;
-      if (a > b)
-        std::swap(a, b);
-      for (int t = start[a]; t < start[a + 1]; ++t)
-      {
-        const int g = incident[t];
-        if (g > f && (mesh.faces(g, 0) == b || mesh.faces(g, 1) == b || mesh.faces(g, 2) == b))
-          adj.pairs.push_back({ f, g, a, b });
-      }
-    }
-    std::sort(adj.pairs.begin() + first, adj.pairs.end());
-    // a degenerate face can list the same edge twice: keep one entry per (f, g, edge)
-    adj.pairs.erase(std::unique(adj.pairs.begin() + first, adj.pairs.end()), adj.pairs.end());
-  }
-  std::vector<int> degree(nf + 1, 0);
-  for (const auto& p : adj.pairs)
-  {
-    ++degree[p[0] + 1];
-    ++degree[p[1] + 1];
-  }
-  for (int f = 0; f < nf; ++f)
-    degree[f + 1] += degree[f];
-  adj.offsets = degree;
-  adj.neighbours.resize(degree[nf]);
-  for (const auto& p : adj.pairs)
-  {
-    adj.neighbours[degree[p[0]]++] = p[1];
-    adj.neighbours[degree[p[1]]++] = p[0];
-  }
-  return adj;
-}
 
 /// SplitIntoConnectedSegments on any face adjacency: forEachNeighbour(f, visit) calls visit(g)
 /// for every face g sharing a mesh edge with f.
@@ -251,11 +175,7 @@ std::vector<int> SplitIntoConnectedSegments(const TriangleMesh& mesh, const std:
   {
     throw std::invalid_argument("SplitIntoConnectedSegments: " + problem);
   }
-  const FaceAdjacency adj = BuildFaceAdjacency(mesh);
-  return SplitLabels(mesh.NumberOfFaces(), labels, [&adj](int f, const auto& visit) {
-    for (int k = adj.offsets[f]; k < adj.offsets[f + 1]; ++k)
-      visit(adj.neighbours[k]);
-  });
+  return SplitIntoConnectedSegments(BuildDualGraph(mesh), labels);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -265,53 +185,18 @@ struct SegmentationEvaluator::Internals
 {
   int numberOfFaces = 0;
   int numberOfVertices = 0;
-  FaceAdjacency faces;
+  DualGraph faces;
   std::vector<double> faceAreas;
   double totalArea = 0.0;
   double averageRadius = 0.0;
-  // CSR vertex adjacency over the unique mesh edges, with Euclidean edge lengths
-  std::vector<int> vertexOffsets;
-  std::vector<int> vertexNeighbours;
-  std::vector<double> edgeLengths;
+  /// shortest paths along mesh edges (edge length = Euclidean length)
+  std::unique_ptr<ShortestPaths> edgePaths;
 
-  /// Multi-source Dijkstra along mesh edges (binary heap, lazy deletion). Deterministic.
+  /// Multi-source distances along mesh edges; all infinite without a source.
   std::vector<double> DistancesFrom(const std::vector<int>& sources) const
   {
-    std::vector<double> dist(numberOfVertices, kInfinity);
-    if (sources.empty())
-    {
-      return dist;
-    }
-    using Item = std::pair<double, int>;
-    std::vector<Item> storage;
-    storage.reserve(static_cast<std::size_t>(numberOfVertices) + sources.size());
-    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap(
-      std::greater<Item>(), std::move(storage));
-    for (const int s : sources)
-    {
-      dist[s] = 0.0;
-      heap.push({ 0.0, s });
-    }
-    while (!heap.empty())
-    {
-      const auto [d, v] = heap.top();
-      heap.pop();
-      if (d > dist[v])
-      {
-        continue;
-      }
-      for (int k = vertexOffsets[v]; k < vertexOffsets[v + 1]; ++k)
-      {
-        const int u = vertexNeighbours[k];
-        const double nd = d + edgeLengths[k];
-        if (nd < dist[u])
-        {
-          dist[u] = nd;
-          heap.push({ nd, u });
-        }
-      }
-    }
-    return dist;
+    return sources.empty() ? std::vector<double>(numberOfVertices, kInfinity)
+                           : edgePaths->Distances(sources);
   }
 };
 
@@ -353,64 +238,9 @@ SegmentationEvaluator::SegmentationEvaluator(const TriangleMesh& mesh)
   }
   m.averageRadius = weighted / m.totalArea;
 
-  m.faces = BuildFaceAdjacency(mesh);
-
-  // Vertex adjacency: both directions of the three edges of every face, then sort + unique per
-  // vertex (an interior edge appears in two faces). Self loops of degenerate faces are skipped.
-  std::vector<int> count(nv + 1, 0);
-  for (int f = 0; f < nf; ++f)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      const int a = mesh.faces(f, k);
-      const int b = mesh.faces(f, (k + 1) % 3);
-      if (a != b)
-      {
-        ++count[a + 1];
-        ++count[b + 1];
-      }
-    }
-  }
-  for (int v = 0; v < nv; ++v)
-  {
-    count[v + 1] += count[v];
-  }
-  std::vector<int> raw(count[nv]);
-  {
-    std::vector<int> fill(count.begin(), count.end() - 1);
-    for (int f = 0; f < nf; ++f)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        const int a = mesh.faces(f, k);
-        const int b = mesh.faces(f, (k + 1) % 3);
-        if (a != b)
-        {
-          raw[fill[a]++] = b;
-          raw[fill[b]++] = a;
-        }
-      }
-    }
-  }
-  m.vertexOffsets.assign(nv + 1, 0);
-  m.vertexNeighbours.reserve(raw.size() / 2 + 1);
-  for (int v = 0; v < nv; ++v)
-  {
-    auto first = raw.begin() + count[v];
-    auto last = raw.begin() + count[v + 1];
-    std::sort(first, last);
-    last = std::unique(first, last);
-    m.vertexNeighbours.insert(m.vertexNeighbours.end(), first, last);
-    m.vertexOffsets[v + 1] = static_cast<int>(m.vertexNeighbours.size());
-  }
-  m.edgeLengths.resize(m.vertexNeighbours.size());
-  for (int v = 0; v < nv; ++v)
-  {
-    for (int k = m.vertexOffsets[v]; k < m.vertexOffsets[v + 1]; ++k)
-    {
-      m.edgeLengths[k] = (mesh.vertices.row(v) - mesh.vertices.row(m.vertexNeighbours[k])).norm();
-    }
-  }
+  m.faces = BuildDualGraph(mesh);
+  const DualGraph edges = BuildVertexGraph(mesh);
+  m.edgePaths = std::make_unique<ShortestPaths>(edges, EdgeLengthWeights(mesh, edges));
 }
 
 SegmentationEvaluator::~SegmentationEvaluator() = default;
@@ -444,10 +274,7 @@ PreparedSegmentation SegmentationEvaluator::Prepare(const std::vector<int>& labe
   PreparedSegmentation p;
   if (split)
   {
-    p.labels = SplitLabels(m.numberOfFaces, labels, [&m](int f, const auto& visit) {
-      for (int k = m.faces.offsets[f]; k < m.faces.offsets[f + 1]; ++k)
-        visit(m.faces.neighbours[k]);
-    });
+    p.labels = SplitIntoConnectedSegments(m.faces, labels);
     p.numberOfSegments = 0;
     for (const int l : p.labels)
     {
@@ -462,12 +289,12 @@ PreparedSegmentation SegmentationEvaluator::Prepare(const std::vector<int>& labe
   // Cut vertices: both ends of every mesh edge whose faces lie in different segments
   // (EvaluateCutDiscrepancy's cut_edges / cut_vertices).
   std::vector<char> onCut(m.numberOfVertices, 0);
-  for (const auto& pair : m.faces.pairs)
+  for (int e = 0; e < m.faces.NumberOfEdges(); ++e)
   {
-    if (p.labels[pair[0]] != p.labels[pair[1]])
+    if (p.labels[m.faces.edges[e][0]] != p.labels[m.faces.edges[e][1]])
     {
-      onCut[pair[2]] = 1;
-      onCut[pair[3]] = 1;
+      onCut[m.faces.sharedEdges[e][0]] = 1;
+      onCut[m.faces.sharedEdges[e][1]] = 1;
     }
   }
   for (int v = 0; v < m.numberOfVertices; ++v)

@@ -1,4 +1,6 @@
-// PartAware core: the evaluation metrics of the Princeton Segmentation Benchmark. VTK-free.
+// PartAware::Evaluation: the evaluation metrics of the Princeton Segmentation Benchmark.
+// VTK-free; a library of its own (scoring is for the tool, the tests and the benchmarks, not for
+// the algorithms).
 //
 // X. Chen, A. Golovinskiy, T. Funkhouser, "A Benchmark for 3D Mesh Segmentation", ACM SIGGRAPH
 // 2009 (§4, "Evaluation metrics"). The numbers follow the benchmark's reference tools
@@ -57,7 +59,8 @@
 //    here they are the cut vertices themselves.
 //  - Non-manifold edges (k > 2 faces): GAPS splits them into several edges in file order; here
 //    such an edge is a cut when any two of its faces differ, and joins all of its faces for
-//    component splitting (as BuildDualGraph does).
+//    component splitting (the dual graph, BuildDualGraph). Two duplicate faces (sharing all
+//    three edges) are one dual edge: only the first of their shared edges can be a cut.
 //  - Labels can be any int (the reference tool crashes on negative labels and merges labels
 //    >= 2^20).
 //
@@ -120,11 +123,10 @@ struct PreparedSegmentation
   std::vector<double> distanceToCut;
 };
 
-/// Per-mesh data shared by all comparisons on one mesh: face adjacency across mesh edges
-/// (component splitting, cut edges), the vertex-edge graph with edge lengths (cut distances),
-/// face areas, total area and avgRadius. Built once in O(F * vertex valence) from vertex-face
-/// incidence, without a global sort (14 ms CPU in all for the 51K-face PSB 284, where
-/// BuildDualGraph alone takes 20 ms). Prepare() and Compare() are const and thread-safe.
+/// Per-mesh data shared by all comparisons on one mesh: the dual graph (component splitting,
+/// cut edges), shortest paths along mesh edges (cut distances; ShortestPaths on the vertex
+/// graph), face areas, total area and avgRadius. Built once; Prepare() and Compare() are const
+/// and thread-safe.
 class SegmentationEvaluator
 {
 public:
@@ -146,7 +148,8 @@ public:
   double AverageRadius() const;
 
   /// Compacts (split = false) or splits into edge-connected segments (split = true) the labels,
-  /// finds the cut vertices and runs one multi-source vertex Dijkstra from them. O(F + V log V).
+  /// finds the cut vertices and runs one multi-source Dijkstra along mesh edges from them.
+  /// O(F + V log V).
   /// @pre labels.size() == NumberOfFaces() (std::invalid_argument otherwise); any int values.
   PreparedSegmentation Prepare(const std::vector<int>& labels, bool split) const;
 

@@ -22,7 +22,7 @@
 #include "SegIO.h"
 #include "ShortestPaths.h"
 #include "VolumetricShapeImage.h"
-#include "VsiWeights.h"
+#include "VsiWeightsInternal.h"
 
 #include <omp.h>
 #include <sys/resource.h>
@@ -541,7 +541,7 @@ void Contrast(const std::vector<std::string>& meshes, int threads)
       vp.subsetCellSize = settings[i].subset;
       const VolumetricShapeImages vsi =
         ComputeVolumetricShapeImages(s.mesh, refs.points, *s.caster, vp);
-      VsiWeightParameters wp;
+      VsiWeightTuning wp;
       wp.numberOfThreads = threads;
       wp.fit = settings[i].fit;
       if (settings[i].plain)

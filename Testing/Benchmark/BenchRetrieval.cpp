@@ -21,10 +21,10 @@
 #include "PartAwareMetric.h"
 #include "RayCaster.h"
 #include "ReferencePoints.h"
-#include "ShapeDistribution.h"
+#include "ShapeDistributionInternal.h"
 #include "ShortestPaths.h"
 #include "VolumetricShapeImage.h"
-#include "VsiWeights.h"
+#include "VsiWeightsInternal.h"
 
 #include <algorithm>
 #include <array>
@@ -196,7 +196,7 @@ int main(int argc, char* argv[])
         ComputeReferencePoints(mesh, geometry, graph, *caster, ReferencePointParameters());
       const VolumetricShapeImages vsi = ComputeVolumetricShapeImages(
         mesh, refs.points, *caster, VolumetricShapeImageParameters());
-      VsiWeightParameters vp;
+      VsiWeightTuning vp;
       vp.fit = fit;
       terms.vsi = NormalizeWeights(VsiWeights(vsi.reaches, graph, vp));
     }

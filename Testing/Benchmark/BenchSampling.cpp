@@ -1,5 +1,5 @@
 // Part-aware against geodesic max-min sampling (paper §5.3): do the samples concentrate near part
-// boundaries, even flat ones? Prints a Markdown table (Testing/Benchmark/RESULTS-sampling.md).
+// boundaries, even flat ones? Prints a Markdown table (docs/results-sampling.md).
 //
 // For each mesh: the reference segmentation (the T shape: post below z = 2, bar above; a PSB
 // mesh: its first human segmentation seg/N/N_0.seg), its cuts (dual edges between faces of
@@ -21,7 +21,7 @@
 #include "SegIO.h"
 #include "ShortestPaths.h"
 #include "VolumetricShapeImage.h"
-#include "VsiWeights.h"
+#include "VsiWeightsInternal.h"
 
 #include <chrono>
 #include <cmath>
@@ -79,7 +79,7 @@ int main(int argc, char* argv[])
   const std::string tShape = argv[1], psb = argv[2];
   std::vector<int> models = { 1, 61, 81, 101, 141, 181 };
   double rate = 0.1;
-  VsiWeightParameters vsiParameters; // --vsi-fit clipped (default) | global | per-edge | none
+  VsiWeightTuning vsiParameters; // --vsi-fit clipped (default) | global | per-edge | none
   for (int i = 3; i < argc; ++i)
   {
     const std::string a = argv[i];

@@ -10,10 +10,11 @@
 //
 // A configuration is NAME=METHOD/ALPHA/BETA/GAMMA/SIGMA/LANDMARKS/REFINE[/FIT], METHOD
 // spectral|fuzzy, REFINE 0|1, FIT the VSI outlier weighting clipped|global|per-edge|none
-// (default: the library's, VsiWeightParameters), optionally with @C for the outlier limit
+// (default: the library's, VsiWeightTuning), optionally with @C for the outlier limit
 // mu + C sigma (default 2), e.g. clipped@3, and optionally +medianN for N passes of the
-// reach median filter (VsiWeightParameters::medianRings), e.g. none+median1; a clipped fit
-// takes ~S for the slope above the limit (VsiWeightParameters::clipSlope), e.g. clipped@2~0.2+median1. Without --configs: the part-aware metric (paper
+// reach median filter (VsiWeightTuning::medianRings), e.g. none+median1; a clipped fit takes
+// ~S for the slope above the limit (VsiWeightTuning::clipSlope), e.g.
+// clipped@2~0.2+median1. Without --configs: the part-aware metric (paper
 // weights, the library's defaults) and the tuned geodesic-angular baseline (0.2, 0.8, sigma
 // 0.15), spectral and fuzzy. The metric's ray casting runs once per mesh and
 // is shared by all configurations.
@@ -25,9 +26,10 @@
 #include "ReferencePoints.h"
 #include "SegIO.h"
 #include "SegmentationEvaluation.h"
+#include "SegmentationInternal.h"
 #include "SpectralSegmentation.h"
 #include "VolumetricShapeImage.h"
-#include "VsiWeights.h"
+#include "VsiWeightsInternal.h"
 
 #include <algorithm>
 #include <chrono>
@@ -51,13 +53,13 @@ struct Config
   std::string name;
   std::string method = "spectral";
   MetricWeights weights;
-  double sigma = SpectralSegmentationParameters().sigmaScale;
+  double sigma = SpectralSegmentationTuning().sigmaScale;
   int landmarks = SpectralSegmentationParameters().numberOfLandmarks;
   bool refine = true;
-  VsiGaussianFit fit = VsiWeightParameters().fit;
-  double deviations = 2.0;
-  int medianRings = VsiWeightParameters().medianRings;
-  double clipSlope = VsiWeightParameters().clipSlope;
+  VsiGaussianFit fit = VsiWeightTuning().fit;
+  double deviations = VsiWeightTuning().outlierDeviations;
+  int medianRings = VsiWeightTuning().medianRings;
+  double clipSlope = VsiWeightTuning().clipSlope;
 
   /// The VSI weights of this configuration are shared with the others of the same key.
   int VsiKey() const
@@ -268,7 +270,7 @@ int main(int argc, char* argv[])
         const int key = c.VsiKey();
         if (c.weights.vsi > 0 && !vsiByFit.count(key))
         {
-          VsiWeightParameters vp;
+          VsiWeightTuning vp;
           vp.fit = c.fit;
           vp.outlierDeviations = c.deviations;
           vp.medianRings = c.medianRings;
@@ -293,9 +295,10 @@ int main(int argc, char* argv[])
         SpectralSegmentationParameters p;
         p.numberOfParts = k;
         p.numberOfLandmarks = c.landmarks;
-        p.sigmaScale = c.sigma;
-        p.refineBoundaries = c.refine;
-        const SpectralSegmentationResult r = SpectralSegmentation(graph, geometry, w, p);
+        SpectralSegmentationTuning t;
+        t.sigmaScale = c.sigma;
+        t.refineBoundaries = c.refine;
+        const SpectralSegmentationResult r = SpectralSegmentation(graph, geometry, w, p, t);
         labels = r.labels;
         parts = r.numberOfParts;
       }

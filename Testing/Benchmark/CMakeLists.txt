@@ -7,13 +7,13 @@ if(TARGET PartAware::Filters)
   target_compile_definitions(BenchRayCasting PRIVATE PARTAWARE_BENCH_WITH_VTK=1)
 endif()
 
-# Reference points + VSIs (helper "vsi"): timing, ray-count sensitivity, part-boundary contrast.
+# Reference points + VSIs: timing, ray-count sensitivity, part-boundary contrast.
 add_executable(BenchMetric BenchMetric.cpp)
 target_link_libraries(BenchMetric PRIVATE partaware_core)
 
-# Segmentation scored on the Princeton Segmentation Benchmark subset (lead).
+# Segmentation scored on the Princeton Segmentation Benchmark subset.
 add_executable(BenchSegmentation BenchSegmentation.cpp)
-target_link_libraries(BenchSegmentation PRIVATE partaware_core)
+target_link_libraries(BenchSegmentation PRIVATE partaware_core partaware_evaluation)
 
 # PartAware's SDF against CGAL's sdf_values, when CGAL is installed (libcgal-dev).
 find_package(CGAL QUIET)
@@ -22,12 +22,12 @@ if(CGAL_FOUND)
   target_link_libraries(BenchShapeDiameter PRIVATE partaware_core CGAL::CGAL)
 endif()
 
-# Part-aware against geodesic max-min sampling near part boundaries (helper "sampling").
+# Part-aware against geodesic max-min sampling near part boundaries.
 add_executable(BenchSampling BenchSampling.cpp)
-target_link_libraries(BenchSampling PRIVATE partaware_core)
-# Shape retrieval by shape distributions on the PSB subset (helper "retrieval"; paper §5.4).
+target_link_libraries(BenchSampling PRIVATE partaware_core partaware_evaluation)
+# Shape retrieval by shape distributions on the PSB subset (paper §5.4).
 add_executable(BenchRetrieval BenchRetrieval.cpp)
 target_link_libraries(BenchRetrieval PRIVATE partaware_core)
-# Spectral registration on PSB humans with known correspondences (registration helper).
+# Spectral registration on PSB humans with known correspondences.
 add_executable(BenchRegistration BenchRegistration.cpp)
 target_link_libraries(BenchRegistration PRIVATE partaware_core)

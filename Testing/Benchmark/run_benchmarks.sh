@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Runs the benchmark programs and writes Testing/Benchmark/RESULTS-<what>.md with the machine
+# Runs the benchmark programs and writes docs/results-<what>.md with the machine
 # noted. Usage:
 #   Testing/Benchmark/run_benchmarks.sh [BUILD_DIR] [metric|segmentation|sampling|retrieval|all]
 # (a build with ./dev.sh build first). Benchmarks are not tests: they print tables, nothing fails.
@@ -15,7 +15,7 @@ machine() {
   echo "load average before the run: $(cut -d' ' -f1-3 /proc/loadavg)."
 }
 if [ "$what" = metric ] || [ "$what" = all ]; then
-  out=Testing/Benchmark/RESULTS-metric.md
+  out=docs/results-metric.md
   {
     echo "# Ray casting, reference points and VSIs"
     echo
@@ -38,7 +38,7 @@ if [ "$what" = metric ] || [ "$what" = all ]; then
   echo "wrote $out"
 fi
 if [ "$what" = segmentation ] || [ "$what" = all ]; then
-  out=Testing/Benchmark/RESULTS-segmentation.md
+  out=docs/results-segmentation.md
   {
     echo "# Segmentation on the Princeton Segmentation Benchmark subset (76 meshes)"
     echo
@@ -52,7 +52,7 @@ if [ "$what" = segmentation ] || [ "$what" = all ]; then
   echo "wrote $out"
 fi
 if [ "$what" = sampling ] || [ "$what" = all ]; then
-  out=Testing/Benchmark/RESULTS-sampling.md
+  out=docs/results-sampling.md
   {
     echo "# Part-aware against geodesic max-min sampling near part boundaries (paper §5.3)"
     echo
@@ -81,7 +81,7 @@ if [ "$what" = sampling ] || [ "$what" = all ]; then
   echo "wrote $out"
 fi
 if [ "$what" = retrieval ] || [ "$what" = all ]; then
-  out=Testing/Benchmark/RESULTS-retrieval.md
+  out=docs/results-retrieval.md
   start=$(date +%s)
   {
     echo "# Shape retrieval by shape distributions on the PSB subset (76 meshes, paper §5.4)"

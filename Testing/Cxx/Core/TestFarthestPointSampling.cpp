@@ -263,7 +263,7 @@ TEST(FarthestPointSampling, BadInputThrows)
 // The measured claim of §5.3 on the T shape: with the sampling preset (alpha 0.01, gamma 0.99)
 // more samples fall near the flat boundary between post and bar than with geodesic max-min
 // sampling of the same count. Band: faces within 3 % of the bounding-box diagonal of the cut.
-// Measured (Testing/Benchmark/RESULTS-sampling.md): see kTShapeMargin.
+// Measured (docs/results-sampling.md): see kTShapeMargin.
 TEST(FarthestPointSampling, PartAwareConcentratesAtTheFlatBoundary)
 {
   if (!HasEmbree())

@@ -117,30 +117,21 @@ TEST(FuzzySegmentation, TheCutFollowsACrease)
   EXPECT_GT(r.refinedFaces, 0);
 }
 
-TEST(FuzzySegmentation, RepresentativeUpdatesDriftTowardsTheNeck)
+TEST(FuzzySegmentation, RepresentativesAtTheFarPoles)
 {
-  // KT03's update rep <- argmin sum_f P_f(j) d(f, rep) (off by default): on a sphere the sum
-  // over the own bell is nearly the same everywhere, so the other bell's pull moves each
-  // representative from its far pole to the neck; the split stays at the neck.
+  // max-min representatives: one at the far pole of each bell, the split at the neck
   const Prepared p = Prepare(MakeDumbbell(32, 0.1));
   FuzzySegmentationParameters params;
   params.numberOfParts = 2;
   const FuzzySegmentationResult kept = FuzzySegmentation(p.graph, p.geometry, p.weights, params);
-  EXPECT_EQ(kept.iterations, 0);
   for (int rep : kept.representatives)
     EXPECT_GT(std::abs(p.geometry.centroids(rep, 2)), 2.0); // near a far pole (|z| <= 2.45)
-  params.maxIterations = 20;
-  const FuzzySegmentationResult moved = FuzzySegmentation(p.graph, p.geometry, p.weights, params);
-  EXPECT_GE(moved.iterations, 1);
-  EXPECT_LE(moved.iterations, 20);
-  for (int rep : moved.representatives)
-    EXPECT_LT(std::abs(p.geometry.centroids(rep, 2)), 1.0);
-  EXPECT_LT(p.geometry.centroids(moved.representatives[0], 2) *
-      p.geometry.centroids(moved.representatives[1], 2),
-    0.0); // still one per bell
-  ExpectSplitAtNeck(p, moved.labels, 0.0);
+  EXPECT_LT(p.geometry.centroids(kept.representatives[0], 2) *
+      p.geometry.centroids(kept.representatives[1], 2),
+    0.0); // one per bell
+  ExpectSplitAtNeck(p, kept.labels, 0.0);
   for (int f = 0; f < p.mesh.NumberOfFaces(); ++f)
-    ASSERT_NEAR(moved.memberships.row(f).sum(), 1.0, 1e-12);
+    ASSERT_NEAR(kept.memberships.row(f).sum(), 1.0, 1e-12);
 }
 
 TEST(FuzzySegmentation, AutomaticNumberOfPartsIsTwoOnTheDumbbell)
@@ -153,46 +144,24 @@ TEST(FuzzySegmentation, AutomaticNumberOfPartsIsTwoOnTheDumbbell)
 
 TEST(FuzzySegmentation, DisjointSpheresAreTheTwoParts)
 {
-  const Prepared p = Prepare(TwoSpheres());
-  const int first = test::MakeIcosphere(2).NumberOfFaces();
-  for (int k : { 0, 2 })
-  {
-    FuzzySegmentationParameters params;
-    params.numberOfParts = k;
-    params.numberOfLandmarks = 100;
-    const FuzzySegmentationResult r = FuzzySegmentation(p.graph, p.geometry, p.weights, params);
-    EXPECT_EQ(r.clusterCount, 2);
-    ASSERT_EQ(r.numberOfParts, 2);
-    EXPECT_EQ(r.fuzzyFaces, 0); // other component: membership exactly 0
-    for (int f = 0; f < p.mesh.NumberOfFaces(); ++f)
-      ASSERT_EQ(r.labels[f], r.labels[0] == 0 ? (f < first ? 0 : 1) : (f < first ? 1 : 0));
-  }
+  test::ExpectSpheresAreTheParts<FuzzySegmentationParameters>(
+    [](const Prepared& p, const FuzzySegmentationParameters& params) {
+      return FuzzySegmentation(p.graph, p.geometry, p.weights, params);
+    },
+    [](const FuzzySegmentationResult& r) {
+      EXPECT_EQ(r.fuzzyFaces, 0); // other component: membership exactly 0
+    });
 }
 
 TEST(FuzzySegmentation, DeterministicAndIndependentOfThreadCount)
 {
-  const Prepared p = Prepare(MakeDumbbell(24, 0.12));
-  FuzzySegmentationParameters params;
-  params.numberOfParts = 3;
-  params.numberOfLandmarks = 120;
-  params.numberOfThreads = 1;
-  const FuzzySegmentationResult one = FuzzySegmentation(p.graph, p.geometry, p.weights, params);
-  params.numberOfThreads = 2;
-  const FuzzySegmentationResult two = FuzzySegmentation(p.graph, p.geometry, p.weights, params);
-  const FuzzySegmentationResult again = FuzzySegmentation(p.graph, p.geometry, p.weights, params);
-  EXPECT_EQ(one.labels, two.labels);
-  EXPECT_EQ(two.labels, again.labels);
+  const auto [one, two] = test::ThreeRuns<FuzzySegmentationParameters>(
+    [](const Prepared& p, const FuzzySegmentationParameters& params) {
+      return FuzzySegmentation(p.graph, p.geometry, p.weights, params);
+    });
   EXPECT_EQ(one.representatives, two.representatives);
   EXPECT_EQ(one.fuzzyMask, two.fuzzyMask);
   EXPECT_TRUE(one.memberships == two.memberships); // bitwise
-  // also with the representative updates
-  params.maxIterations = 5;
-  const FuzzySegmentationResult updated = FuzzySegmentation(p.graph, p.geometry, p.weights, params);
-  params.numberOfThreads = 1;
-  const FuzzySegmentationResult updatedOne = FuzzySegmentation(p.graph, p.geometry, p.weights, params);
-  EXPECT_EQ(updated.labels, updatedOne.labels);
-  EXPECT_EQ(updated.representatives, updatedOne.representatives);
-  EXPECT_TRUE(updated.memberships == updatedOne.memberships);
 }
 
 TEST(FuzzySegmentation, RejectsBadInputAndHonoursAbort)
@@ -220,30 +189,25 @@ TEST(FuzzySegmentation, RejectsBadInputAndHonoursAbort)
 // weights, k from nseg-by-model.txt; prints timing, the fuzzy region and the Rand Index error.
 TEST(FuzzySegmentation, PsbModelOne)
 {
-  const std::string dir = test::PsbDirWithModelOne();
-  if (dir.empty())
-  {
+  if (test::PsbDirWithModelOne().empty())
     GTEST_SKIP() << "PARTAWARE_PSB_DIR not set or without off/1.off";
-  }
   test::PsbModelOne model;
-  ASSERT_NO_FATAL_FAILURE(test::LoadPsbModelOne(dir, model));
+  ASSERT_NO_FATAL_FAILURE(test::LoadPsbModelOne(model));
   const Triangulation& tri = model.tri;
-  const int k = model.k;
-  const std::vector<std::vector<int>>& humans = model.humans;
   const Prepared p = Prepare(tri.mesh);
   FuzzySegmentationParameters params;
-  params.numberOfParts = k;
+  params.numberOfParts = model.k;
   const auto t0 = std::chrono::steady_clock::now();
   const FuzzySegmentationResult r = FuzzySegmentation(p.graph, p.geometry, p.weights, params);
   const auto t1 = std::chrono::steady_clock::now();
-  const SegmentationScores scores = EvaluateAgainstReferences(tri.mesh, r.labels, humans);
-  std::printf("PSB 1: %d faces, k = %d, parts = %d, iterations = %d\n", tri.mesh.NumberOfFaces(),
-    k, r.numberOfParts, r.iterations);
+  const SegmentationScores scores = EvaluateAgainstReferences(tri.mesh, r.labels, model.humans);
+  std::printf("PSB 1: %d faces, k = %d, parts = %d\n", tri.mesh.NumberOfFaces(), model.k,
+    r.numberOfParts);
   std::printf("  fuzzy region %d faces (%.1f%% of the area), %d faces moved by the cut\n",
     r.fuzzyFaces, 100.0 * r.fuzzyAreaFraction, r.refinedFaces);
   std::printf("  fuzzy segmentation %.0f ms, Rand Index error %.4f (vs %zu humans)\n",
     std::chrono::duration<double, std::milli>(t1 - t0).count(), scores.randIndexError,
-    humans.size());
+    model.humans.size());
   EXPECT_GE(r.numberOfParts, 2);
   EXPECT_LT(scores.randIndexError, 0.5);
 }

@@ -94,10 +94,52 @@ struct PsbModelOne
   std::vector<std::vector<int>> humans;
 };
 
-/// Reads PSB model 1 from `dir` (use with ASSERT_NO_FATAL_FAILURE).
-inline void LoadPsbModelOne(const std::string& dir, PsbModelOne& model)
+/// Both segmentation methods on the two disjoint spheres, automatic and k = 2: each sphere is
+/// one part. `segment(prepared, parameters)` runs the method; `check(result)` adds its own
+/// expectations.
+template <typename Parameters, typename Segment, typename Check>
+void ExpectSpheresAreTheParts(Segment segment, Check check)
 {
-  const std::filesystem::path psb(dir);
+  const Prepared p = Prepare(TwoSpheres());
+  const int first = MakeIcosphere(2).NumberOfFaces();
+  for (int k : { 0, 2 })
+  {
+    Parameters params;
+    params.numberOfParts = k;
+    params.numberOfLandmarks = 100;
+    const auto r = segment(p, params);
+    EXPECT_EQ(r.clusterCount, 2);
+    ASSERT_EQ(r.numberOfParts, 2);
+    check(r);
+    for (int f = 0; f < p.mesh.NumberOfFaces(); ++f)
+      ASSERT_EQ(r.labels[f], r.labels[0] == 0 ? (f < first ? 0 : 1) : (f < first ? 1 : 0));
+  }
+}
+
+/// A method three times on a dumbbell, k = 3, 120 landmarks: on 1 thread, on 2, and on 2 again.
+/// The labels must be the same; the method's own bitwise checks compare the returned results.
+template <typename Parameters, typename Segment>
+auto ThreeRuns(Segment segment)
+{
+  const Prepared p = Prepare(MakeDumbbell(24, 0.12));
+  Parameters params;
+  params.numberOfParts = 3;
+  params.numberOfLandmarks = 120;
+  params.numberOfThreads = 1;
+  const auto one = segment(p, params);
+  params.numberOfThreads = 2;
+  const auto two = segment(p, params);
+  const auto again = segment(p, params);
+  EXPECT_EQ(one.labels, two.labels);
+  EXPECT_EQ(two.labels, again.labels);
+  return std::make_pair(one, two);
+}
+
+/// Reads PSB model 1 from PsbDirWithModelOne() (use with ASSERT_NO_FATAL_FAILURE, after
+/// skipping the test when that is empty).
+inline void LoadPsbModelOne(PsbModelOne& model)
+{
+  const std::filesystem::path psb(PsbDirWithModelOne());
   model.tri = TriangulatePolygons(ReadOffFile((psb / "off" / "1.off").string()));
   std::ifstream nseg(psb / "nseg-by-model.txt");
   model.k = 0;

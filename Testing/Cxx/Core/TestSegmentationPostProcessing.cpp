@@ -79,22 +79,7 @@ DualGraph RandomGraph(int n, int extra, std::mt19937& rng)
   for (const auto& e : seen)
     g.edges.push_back({ e.first, e.second });
   g.sharedEdges.assign(g.edges.size(), { 0, 0 });
-  std::vector<int> degree(n, 0);
-  for (const auto& e : g.edges)
-  {
-    ++degree[e[0]];
-    ++degree[e[1]];
-  }
-  g.offsets.assign(n + 1, 0);
-  for (int f = 0; f < n; ++f)
-    g.offsets[f + 1] = g.offsets[f] + degree[f];
-  g.adjacentEdges.resize(g.offsets[n]);
-  std::vector<int> fill(g.offsets.begin(), g.offsets.end() - 1);
-  for (int e = 0; e < g.NumberOfEdges(); ++e)
-  {
-    g.adjacentEdges[fill[g.edges[e][0]]++] = e;
-    g.adjacentEdges[fill[g.edges[e][1]]++] = e;
-  }
+  BuildAdjacency(g);
   return g;
 }
 

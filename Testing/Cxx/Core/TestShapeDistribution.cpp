@@ -1,7 +1,7 @@
 // Shape distributions (paper §5.4, Osada et al. 2002): histogram distances with known values, the
 // D2 histogram of a sphere against its analytic distribution, invariance to face order, rigid
 // motion, scale and remeshing, discrimination, thread-count independence, bad parameters.
-#include "ShapeDistribution.h"
+#include "ShapeDistributionInternal.h"
 
 #include "DualGraph.h"
 #include "PartAwareMetric.h"
@@ -143,6 +143,7 @@ TEST(ShapeDistribution, HistogramDistancesKnownValues)
   EXPECT_THROW(CompareHistograms(p, { NAN, 0, 0, 1 }, HistogramMetric::EMD), std::invalid_argument);
   EXPECT_THROW(CompareHistograms(p, q, HistogramMetric::EMD, 0.0), std::invalid_argument);
   EXPECT_THROW(HistogramMetricFromName("l2"), std::invalid_argument);
+  EXPECT_EQ(HistogramDistance(p, q), CompareHistograms(p, q, HistogramMetric::L1));
 }
 
 TEST(ShapeDistribution, SamplingIsAreaWeighted)

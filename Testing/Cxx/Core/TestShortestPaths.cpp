@@ -138,3 +138,55 @@ TEST(ShortestPaths, ParallelQueriesMatchSerial)
   for (int s = 0; s < q; ++s)
     EXPECT_EQ(serial[s], parallel[s]);
 }
+
+TEST(ShortestPaths, PrunedSearchKeepsTheNearestSourceField)
+{
+  // Improve() from one source after another gives the multi-source distances, and each search
+  // settles exactly the faces whose distance it lowered (the new source's Voronoi region).
+  const partaware::TriangleMesh mesh = partaware::test::MakeIcosphere(3);
+  const partaware::DualGraph graph = partaware::BuildDualGraph(mesh);
+  const partaware::FaceGeometry geometry = partaware::ComputeFaceGeometry(mesh);
+  const partaware::ShortestPaths paths(graph, partaware::GeodesicWeights(mesh, geometry, graph));
+  const int n = mesh.NumberOfFaces();
+  std::vector<double> field(n, partaware::kUnreachable);
+  std::vector<int> sources;
+  for (const int source : { 0, n / 3, n / 2, n - 1, 7 })
+  {
+    const std::vector<double> before = field;
+    std::vector<int> settled;
+    paths.Improve(source, field, [&](int face) { settled.push_back(face); });
+    sources.push_back(source);
+    ASSERT_FALSE(settled.empty());
+    EXPECT_EQ(settled.front(), source);
+    std::vector<char> seen(n, 0);
+    for (int f : settled)
+    {
+      EXPECT_EQ(seen[f], 0) << "settled twice";
+      seen[f] = 1;
+    }
+    for (int f = 0; f < n; ++f)
+    {
+      // settled = lowered (or the source itself); everything else is untouched
+      EXPECT_EQ(seen[f] != 0, field[f] < before[f] || f == source) << f;
+    }
+    const std::vector<double> all = paths.Distances(sources);
+    for (int f = 0; f < n; ++f)
+    {
+      EXPECT_DOUBLE_EQ(field[f], all[f]) << f;
+    }
+    if (sources.size() > 1)
+    {
+      EXPECT_LT(settled.size(), static_cast<std::size_t>(n)) << "the search is pruned";
+    }
+  }
+  EXPECT_THROW(paths.Improve(-1, field), std::out_of_range);
+  std::vector<double> wrongSize(3, 0.0);
+  EXPECT_THROW(paths.Improve(0, wrongSize), std::invalid_argument);
+  // an exception from the callback leaves the solver usable
+  std::vector<double> fresh(n, partaware::kUnreachable);
+  EXPECT_THROW(paths.Improve(0, fresh, [](int) { throw std::runtime_error("stop"); }),
+    std::runtime_error);
+  std::vector<double> again(n, partaware::kUnreachable);
+  paths.Improve(0, again);
+  EXPECT_EQ(again, paths.Distances({ 0 }));
+}

@@ -4,9 +4,13 @@
 #include "Mesh.h"
 #include "OffIO.h"
 #include "PartAwareMetric.h"
+#include "KMeans.h"
+#include "Landmarks.h"
 #include "SegIO.h"
 #include "SegmentationEvaluation.h"
+#include "SegmentationInternal.h"
 #include "ShortestPaths.h"
+#include "SpectralEmbedding.h"
 #include "SpectralSegmentation.h"
 #include "TestMeshes.h"
 #include "TestSegmentationHelpers.h"
@@ -127,10 +131,9 @@ TEST(SpectralSegmentation, ExactEmbeddingMatchesDenseEigenDecomposition)
 {
   const Prepared p = Prepare(MakeDumbbell(10, 0.3));
   const int nf = p.mesh.NumberOfFaces();
-  SpectralSegmentationParameters params;
-  params.numberOfLandmarks = nf;
+  const SpectralSegmentationTuning tuning;
   const LandmarkDistances ld = ComputeLandmarkDistances(p.graph, p.weights, nf);
-  const SpectralEmbedding e = ComputeSpectralEmbedding(ld, params, 5);
+  const SpectralEmbedding e = ComputeSpectralEmbedding(ld, tuning.sigmaScale, 5);
   ASSERT_TRUE(e.exact);
 
   const ShortestPaths sp(p.graph, p.weights);
@@ -141,7 +144,7 @@ TEST(SpectralSegmentation, ExactEmbeddingMatchesDenseEigenDecomposition)
     for (int j = 0; j < nf; ++j)
       d(i, j) = row[j];
   }
-  const double sigma = params.sigmaScale * d.mean();
+  const double sigma = tuning.sigmaScale * d.mean();
   EXPECT_NEAR(e.sigma, sigma, 1e-9 * sigma);
   const Eigen::MatrixXd w = (-d.array().square() / (2 * sigma * sigma)).exp().matrix();
   const Eigen::VectorXd isd = w.rowwise().sum().array().rsqrt();
@@ -170,11 +173,11 @@ TEST(SpectralSegmentation, NystromVectorsAreOrthonormalAndCloseToExact)
 {
   const Prepared p = Prepare(MakeDumbbell(12, 0.25));
   const int nf = p.mesh.NumberOfFaces();
-  SpectralSegmentationParameters params;
+  const double sigmaScale = SpectralSegmentationTuning().sigmaScale;
   const LandmarkDistances all = ComputeLandmarkDistances(p.graph, p.weights, nf);
   const LandmarkDistances some = ComputeLandmarkDistances(p.graph, p.weights, 60);
-  const SpectralEmbedding exact = ComputeSpectralEmbedding(all, params, 4);
-  const SpectralEmbedding nys = ComputeSpectralEmbedding(some, params, 4);
+  const SpectralEmbedding exact = ComputeSpectralEmbedding(all, sigmaScale, 4);
+  const SpectralEmbedding nys = ComputeSpectralEmbedding(some, sigmaScale, 4);
   ASSERT_TRUE(exact.exact);
   ASSERT_FALSE(nys.exact);
   const Eigen::MatrixXd gram = nys.vectors.transpose() * nys.vectors;
@@ -221,8 +224,10 @@ TEST(SpectralSegmentation, DumbbellSplitsAtTheNeck)
   EXPECT_FALSE(r.exact);
   ExpectSplitAtNeck(p, r.labels, 0.0);
   // Without the cut refinement the split is still in the neck region.
-  params.refineBoundaries = false;
-  const SpectralSegmentationResult plain = SpectralSegmentation(p.graph, p.geometry, p.weights, params);
+  SpectralSegmentationTuning tuning;
+  tuning.refineBoundaries = false;
+  const SpectralSegmentationResult plain =
+    SpectralSegmentation(p.graph, p.geometry, p.weights, params, tuning);
   EXPECT_EQ(plain.refinedFaces, 0);
   ExpectSplitAtNeck(p, plain.labels, 0.0);
 }
@@ -230,21 +235,17 @@ TEST(SpectralSegmentation, DumbbellSplitsAtTheNeck)
 TEST(SpectralSegmentation, AutomaticNumberOfPartsIsTwoOnTheDumbbell)
 {
   const Prepared p = Prepare(MakeDumbbell(32, 0.1));
-  // LZ04: the plain eigengap with LZ04's wide kernel (σ = mean distance); the ratio criterion
-  // with the default, narrow kernel and with the wide one.
-  SpectralSegmentationParameters lz04;
+  // LZ04: the plain eigengap with LZ04's wide kernel (σ = mean distance)
+  SpectralSegmentationTuning lz04;
   lz04.sigmaScale = 1.0;
-  SpectralSegmentationParameters ratio;
-  ratio.eigengapCriterion = EigengapCriterion::Ratio;
-  SpectralSegmentationParameters ratioWide = ratio;
-  ratioWide.sigmaScale = 1.0;
-  for (const SpectralSegmentationParameters& params : { lz04, ratio, ratioWide })
+  for (const SpectralSegmentationTuning& tuning : { lz04 })
   {
-    const SpectralSegmentationResult r = SpectralSegmentation(p.graph, p.geometry, p.weights, params);
-    EXPECT_EQ(r.clusterCount, 2) << "sigmaScale " << params.sigmaScale;
+    const SpectralSegmentationResult r = SpectralSegmentation(
+      p.graph, p.geometry, p.weights, SpectralSegmentationParameters(), tuning);
+    EXPECT_EQ(r.clusterCount, 2) << "sigmaScale " << tuning.sigmaScale;
     EXPECT_EQ(r.numberOfParts, 2);
     ASSERT_EQ(r.eigenvalues.size(), 11);
-    EXPECT_EQ(EigengapNumberOfParts(r.eigenvalues, 10, params.eigengapCriterion), 2);
+    EXPECT_EQ(EigengapNumberOfParts(r.eigenvalues, 10), 2);
     ExpectSplitAtNeck(p, r.labels, 0.0);
     for (int i = 1; i < r.eigenvalues.size(); ++i)
       EXPECT_LE(r.eigenvalues(i), r.eigenvalues(i - 1));
@@ -253,35 +254,21 @@ TEST(SpectralSegmentation, AutomaticNumberOfPartsIsTwoOnTheDumbbell)
 
 TEST(SpectralSegmentation, DisjointSpheresAreTheTwoParts)
 {
-  const Prepared p = Prepare(TwoSpheres());
-  const int first = test::MakeIcosphere(2).NumberOfFaces();
-  for (int k : { 0, 2 })
-  {
-    SpectralSegmentationParameters params;
-    params.numberOfParts = k;
-    params.numberOfLandmarks = 100;
-    const SpectralSegmentationResult r = SpectralSegmentation(p.graph, p.geometry, p.weights, params);
-    EXPECT_EQ(r.clusterCount, 2);
-    ASSERT_EQ(r.numberOfParts, 2);
-    EXPECT_NEAR(r.eigenvalues(1), 1.0, 1e-4); // two components: eigenvalue 1 twice
-    for (int f = 0; f < p.mesh.NumberOfFaces(); ++f)
-      ASSERT_EQ(r.labels[f], r.labels[0] == 0 ? (f < first ? 0 : 1) : (f < first ? 1 : 0));
-  }
+  test::ExpectSpheresAreTheParts<SpectralSegmentationParameters>(
+    [](const Prepared& p, const SpectralSegmentationParameters& params) {
+      return SpectralSegmentation(p.graph, p.geometry, p.weights, params);
+    },
+    [](const SpectralSegmentationResult& r) {
+      EXPECT_NEAR(r.eigenvalues(1), 1.0, 1e-4); // two components: eigenvalue 1 twice
+    });
 }
 
 TEST(SpectralSegmentation, DeterministicAndIndependentOfThreadCount)
 {
-  const Prepared p = Prepare(MakeDumbbell(24, 0.12));
-  SpectralSegmentationParameters params;
-  params.numberOfParts = 3;
-  params.numberOfLandmarks = 120;
-  params.numberOfThreads = 1;
-  const SpectralSegmentationResult one = SpectralSegmentation(p.graph, p.geometry, p.weights, params);
-  params.numberOfThreads = 2;
-  const SpectralSegmentationResult two = SpectralSegmentation(p.graph, p.geometry, p.weights, params);
-  const SpectralSegmentationResult again = SpectralSegmentation(p.graph, p.geometry, p.weights, params);
-  EXPECT_EQ(one.labels, two.labels);
-  EXPECT_EQ(two.labels, again.labels);
+  const auto [one, two] = test::ThreeRuns<SpectralSegmentationParameters>(
+    [](const Prepared& p, const SpectralSegmentationParameters& params) {
+      return SpectralSegmentation(p.graph, p.geometry, p.weights, params);
+    });
   EXPECT_EQ(one.landmarks, two.landmarks);
   ASSERT_EQ(one.eigenvalues.size(), two.eigenvalues.size());
   for (int i = 0; i < one.eigenvalues.size(); ++i)
@@ -338,47 +325,47 @@ TEST(SpectralSegmentation, DegenerateClustersAreSetAside)
   for (int i = 0; i < 3; ++i)
     v.row(2 * per + i) << -1.0, 0.001 * i;
   const Eigen::VectorXd areas = Eigen::VectorXd::Ones(v.rows());
-  SpectralSegmentationParameters p;
+  SpectralSegmentationTuning p;
   p.minPartAreaFraction = 0.0; // the plain k-means result first
-  const EmbeddingClusters plain = ClusterSpectralEmbedding(v, 2, areas, p);
+  const EmbeddingClusters plain = ClusterSpectralEmbedding(v, 2, areas, p, 2);
   EXPECT_EQ(plain.outlierFaces, 0);
   EXPECT_EQ(plain.labels[0], plain.labels[per]) << "premise: k-means alone isolates the outliers";
   EXPECT_NE(plain.labels[0], plain.labels[2 * per]);
 
   p.minPartAreaFraction = 0.005;
-  const EmbeddingClusters c = ClusterSpectralEmbedding(v, 2, areas, p);
+  const EmbeddingClusters c = ClusterSpectralEmbedding(v, 2, areas, p, 2);
   EXPECT_EQ(c.outlierFaces, 3);
   for (int i = 0; i < 2 * per; ++i)
     ASSERT_EQ(c.labels[i], c.labels[i < per ? 0 : per]) << i;
   EXPECT_NE(c.labels[0], c.labels[per]);
   for (int i = 0; i < 3; ++i) // nearest centre: the 10-degree group is nearer to 180 degrees
     EXPECT_EQ(c.labels[2 * per + i], c.labels[per]);
-  p.numberOfThreads = 1;
-  EXPECT_EQ(ClusterSpectralEmbedding(v, 2, areas, p).labels, c.labels);
-  EXPECT_THROW(ClusterSpectralEmbedding(v, 3, areas, p), std::invalid_argument);
-  EXPECT_THROW(ClusterSpectralEmbedding(v, 2, Eigen::VectorXd::Ones(3), p), std::invalid_argument);
+  EXPECT_EQ(ClusterSpectralEmbedding(v, 2, areas, p, 1).labels, c.labels);
+  EXPECT_THROW(ClusterSpectralEmbedding(v, 3, areas, p, 2), std::invalid_argument);
+  EXPECT_THROW(
+    ClusterSpectralEmbedding(v, 2, Eigen::VectorXd::Ones(3), p, 2), std::invalid_argument);
 }
 
-TEST(SpectralSegmentation, EigengapCriteria)
+TEST(SpectralSegmentation, Eigengap)
 {
   Eigen::VectorXd ev(8);
   ev << 1.0, 0.99, 0.97, 0.5, 0.45, 0.4, 0.1, 0.05;
   EXPECT_EQ(EigengapNumberOfParts(ev, 7), 3);
   EXPECT_EQ(EigengapNumberOfParts(ev, 2), 2);
-  EXPECT_EQ(EigengapNumberOfParts(ev, 7, EigengapCriterion::Ratio), 3);
   Eigen::VectorXd late(6);
   late << 1.0, 0.9, 0.8, 0.7, 0.1, 0.05;
   EXPECT_EQ(EigengapNumberOfParts(late, 5), 4);
-  // A slowly decaying spectrum: the difference picks the late step, the ratio of
-  // mu = max(1 - lambda, 0.01) the early one.
+  // a slowly decaying spectrum: the largest step is the late one
   Eigen::VectorXd slow(7);
   slow << 1.0, 0.995, 0.9, 0.8, 0.7, 0.55, 0.3;
   EXPECT_EQ(EigengapNumberOfParts(slow, 6), 6);
-  EXPECT_EQ(EigengapNumberOfParts(slow, 6, EigengapCriterion::Ratio), 2);
   Eigen::VectorXd table(7);
-  table << 1.011, 1.0003, 0.9987, 0.9981, 0.9976, 0.8397, 0.7463; // PSB 143, sigma 0.25
+  table << 1.011, 1.0003, 0.9987, 0.9981, 0.9976, 0.8397, 0.7463; // PSB 143
   EXPECT_EQ(EigengapNumberOfParts(table, 6), 5);
-  EXPECT_EQ(EigengapNumberOfParts(table, 6, EigengapCriterion::Ratio), 5);
+  // fewer eigenvalues than asked for: the range is cut
+  Eigen::VectorXd two(2);
+  two << 1.0, 0.5;
+  EXPECT_EQ(EigengapNumberOfParts(two, 10), 2);
 }
 
 TEST(SpectralSegmentation, RejectsBadInputAndHonoursAbort)
@@ -387,9 +374,12 @@ TEST(SpectralSegmentation, RejectsBadInputAndHonoursAbort)
   SpectralSegmentationParameters params;
   params.maxParts = 1;
   EXPECT_THROW(SpectralSegmentation(p.graph, p.geometry, p.weights, params), std::invalid_argument);
+  SpectralSegmentationTuning tuning;
+  tuning.sigmaScale = 0.0;
+  EXPECT_THROW(SpectralSegmentation(
+                 p.graph, p.geometry, p.weights, SpectralSegmentationParameters(), tuning),
+    std::invalid_argument);
   params = SpectralSegmentationParameters();
-  params.sigmaScale = 0.0;
-  EXPECT_THROW(SpectralSegmentation(p.graph, p.geometry, p.weights, params), std::invalid_argument);
   params = SpectralSegmentationParameters();
   params.numberOfParts = p.mesh.NumberOfFaces() + 1;
   EXPECT_THROW(SpectralSegmentation(p.graph, p.geometry, p.weights, params), std::invalid_argument);
@@ -417,33 +407,28 @@ TEST(SpectralSegmentation, RejectsBadInputAndHonoursAbort)
 // weights, k from nseg-by-model.txt; prints timing and the Rand Index error vs the humans.
 TEST(SpectralSegmentation, PsbModelOne)
 {
-  const std::string dir = test::PsbDirWithModelOne();
-  if (dir.empty())
-  {
+  if (test::PsbDirWithModelOne().empty())
     GTEST_SKIP() << "PARTAWARE_PSB_DIR not set or without off/1.off";
-  }
   test::PsbModelOne model;
-  ASSERT_NO_FATAL_FAILURE(test::LoadPsbModelOne(dir, model));
+  ASSERT_NO_FATAL_FAILURE(test::LoadPsbModelOne(model));
   const Triangulation& tri = model.tri;
-  const int k = model.k;
-  const std::vector<std::vector<int>>& humans = model.humans;
 
   const auto t0 = std::chrono::steady_clock::now();
   const Prepared p = Prepare(tri.mesh);
   const auto t1 = std::chrono::steady_clock::now();
   SpectralSegmentationParameters params;
-  params.numberOfParts = k;
+  params.numberOfParts = model.k;
   const SpectralSegmentationResult r = SpectralSegmentation(p.graph, p.geometry, p.weights, params);
   const auto t2 = std::chrono::steady_clock::now();
-  const SegmentationScores scores = EvaluateAgainstReferences(tri.mesh, r.labels, humans);
+  const SegmentationScores scores = EvaluateAgainstReferences(tri.mesh, r.labels, model.humans);
   const auto ms = [](auto a, auto b) {
     return std::chrono::duration<double, std::milli>(b - a).count();
   };
   std::printf("PSB 1: %d faces, k = %d, parts = %d, fuzzy = %d, refined = %d\n",
-    tri.mesh.NumberOfFaces(), k, r.numberOfParts, r.fuzzyFaces, r.refinedFaces);
+    tri.mesh.NumberOfFaces(), model.k, r.numberOfParts, r.fuzzyFaces, r.refinedFaces);
   std::printf("  weights %.0f ms, spectral segmentation %.0f ms, Rand Index error %.4f "
               "(vs %zu humans)\n",
-    ms(t0, t1), ms(t1, t2), scores.randIndexError, humans.size());
+    ms(t0, t1), ms(t1, t2), scores.randIndexError, model.humans.size());
   EXPECT_GE(r.numberOfParts, 2);
   EXPECT_LT(scores.randIndexError, 0.5);
 }

@@ -2,6 +2,7 @@
 #include "KdTree.h"
 #include "ShortestPaths.h"
 #include "VertexGraph.h"
+#include "VsiWeightsInternal.h"
 
 #include "TestMeshes.h"
 
@@ -104,7 +105,7 @@ TEST(VertexGraph, BlendIsNormalisedGeodesicPlusVsi)
   for (int f = 0; f < m.NumberOfFaces(); ++f)
     faces(f, 0) = static_cast<float>(geometry.centroids(f, 2) + 2.0);
   VsiWeightParameters vp;
-  vp.fit = VsiGaussianFit::None;
+  vp.weighting = VsiWeighting::Median;
   MetricWeights w;
   w.geodesic = 0.1;
   w.angular = 0.0;
@@ -115,11 +116,13 @@ TEST(VertexGraph, BlendIsNormalisedGeodesicPlusVsi)
   const Eigen::VectorXd expected = 0.1 * len / len.maxCoeff() + 0.9 * vsi / vsi.maxCoeff();
   ASSERT_EQ(blended.size(), expected.size());
   EXPECT_LT((blended - expected).cwiseAbs().maxCoeff(), 1e-12);
-  // with one pair and no weighting the VSI weight is the squared reach difference
+  // with one pair and no outlier rule the VSI weight is the squared reach difference
+  VsiWeightTuning plain;
+  plain.fit = VsiGaussianFit::None;
   const int e = 0;
   const ReachMatrix vr = VertexReaches(m, geometry.areas, faces);
   const double d = vr(g.edges[e][0], 0) - vr(g.edges[e][1], 0);
-  EXPECT_NEAR(vsi(e), d * d, 1e-5);
+  EXPECT_NEAR(VsiWeights(vr, g, plain)(e), d * d, 1e-5);
 
   // geodesic only: no reaches needed
   MetricWeights geodesic;

@@ -5,7 +5,7 @@
 #include "RayCaster.h"
 #include "ReferencePoints.h"
 #include "VolumetricShapeImage.h"
-#include "VsiWeights.h"
+#include "VsiWeightsInternal.h"
 
 #include "TestMeshes.h"
 
@@ -139,7 +139,7 @@ TEST(VsiWeights, GlobalFitUsesPooledStatistics)
   g.adjacentEdges = { 0, 0, 1, 1 };
   // edge 0: differences (1, 1, 1) -> d = (1, 1, 1); edge 1: (0, 0, 3) -> d = (0, 0, 9)
   const ReachMatrix m = Rows({ { 0, 0, 0 }, { 1, 1, 1 }, { 1, 1, 4 } });
-  VsiWeightParameters global;
+  VsiWeightTuning global;
   global.fit = VsiGaussianFit::Global;
   const Eigen::VectorXd w = VsiWeights(m, g, global);
   // pooled d = (1, 1, 1, 0, 0, 9): mu = 2, sigma^2 = (3*1 + 2*4 + 49)/6 = 10, limit 8.32:
@@ -147,7 +147,7 @@ TEST(VsiWeights, GlobalFitUsesPooledStatistics)
   EXPECT_DOUBLE_EQ(w[0], 1.0);
   EXPECT_DOUBLE_EQ(w[1], 0.0);
   // per edge: edge 0 is constant -> 1; edge 1: mu = 3, sigma^2 = 18, limit 11.5 keeps 9:
-  VsiWeightParameters edgeFit;
+  VsiWeightTuning edgeFit;
   edgeFit.fit = VsiGaussianFit::PerEdge;
   const Eigen::VectorXd p = VsiWeights(m, g, edgeFit);
   EXPECT_DOUBLE_EQ(p[0], 1.0);
@@ -155,7 +155,7 @@ TEST(VsiWeights, GlobalFitUsesPooledStatistics)
   EXPECT_NEAR(p[1], 9.0 * w9 / (2 * w0 + w9), 1e-12);
   // clipped (the default): the same pooled fit, but 9 is clipped to the limit 2 + 2 sqrt(10)
   // instead of dropped, and the values are averaged: edge 0 -> 1, edge 1 -> limit / 3.
-  VsiWeightParameters clipped;
+  VsiWeightTuning clipped;
   clipped.fit = VsiGaussianFit::Clipped;
   const Eigen::VectorXd c = VsiWeights(m, g, clipped);
   EXPECT_DOUBLE_EQ(c[0], 1.0);
@@ -163,16 +163,40 @@ TEST(VsiWeights, GlobalFitUsesPooledStatistics)
   // a looser limit (3 deviations: 11.5 > 9) keeps the value: the plain mean 3
   clipped.outlierDeviations = 3.0;
   EXPECT_NEAR(VsiWeights(m, g, clipped)[1], 3.0, 1e-12);
-  EXPECT_EQ(VsiWeightParameters().fit, VsiGaussianFit::Clipped);
+  EXPECT_EQ(VsiWeightTuning().fit, VsiGaussianFit::Clipped);
+}
+
+TEST(VsiWeights, PublicRulesAreTheirTunings)
+{
+  // CLIPPED and GLOBAL are the pooled fits with c = 2; MEDIAN is no fit after one median pass
+  DualGraph g;
+  g.numberOfFaces = 3;
+  g.edges = { { 0, 1 }, { 1, 2 } };
+  g.sharedEdges = g.edges;
+  BuildAdjacency(g);
+  const ReachMatrix m = Rows({ { 0, 0, 0 }, { 1, 1, 1 }, { 1, 1, 4 } });
+  EXPECT_EQ(VsiWeightParameters().weighting, VsiWeighting::Clipped);
+  VsiWeightParameters p;
+  VsiWeightTuning t;
+  t.fit = VsiGaussianFit::Clipped;
+  EXPECT_EQ(VsiWeights(m, g, p), VsiWeights(m, g, t));
+  EXPECT_NEAR(VsiWeights(m, g, p)[1], (2.0 + 2.0 * std::sqrt(10.0)) / 3.0, 1e-12);
+  p.weighting = VsiWeighting::Global;
+  t.fit = VsiGaussianFit::Global;
+  EXPECT_EQ(VsiWeights(m, g, p), VsiWeights(m, g, t));
+  EXPECT_DOUBLE_EQ(VsiWeights(m, g, p)[1], 0.0); // the 9 is dropped as an outlier
+  p.weighting = VsiWeighting::Median;
+  t.fit = VsiGaussianFit::None;
+  EXPECT_EQ(VsiWeights(m, g, p), VsiWeights(MedianFilterReaches(m, g, 1), g, t));
 }
 
 TEST(VsiWeights, UnweightedIsThePlainMean)
 {
   const ReachMatrix m = Rows({ { 2, 2, 2, 2, 2, 2, 2, 2 }, { 3, 3, 3, 3, 3, 9, 3, 3 } });
-  VsiWeightParameters none;
+  VsiWeightTuning none;
   none.fit = VsiGaussianFit::None;
   EXPECT_DOUBLE_EQ(VsiWeights(m, TwoFaceGraph(), none)[0], 7.0); // (7 * 1 + 49) / 8
-  VsiWeightParameters perEdgeFit;
+  VsiWeightTuning perEdgeFit;
   perEdgeFit.fit = VsiGaussianFit::PerEdge;
   EXPECT_DOUBLE_EQ(VsiWeights(m, TwoFaceGraph(), perEdgeFit)[0], 1.0); // the outlier cut
 }
@@ -190,13 +214,13 @@ TEST(VsiWeights, ClipSlopeBetweenHardClipAndNoClip)
   const double limit = 2.0 + 2.0 * std::sqrt(10.0);
   for (const double slope : { 0.0, 0.25, 1.0 })
   {
-    VsiWeightParameters p;
+    VsiWeightTuning p;
     p.clipSlope = slope;
     const Eigen::VectorXd w = VsiWeights(m, g, p);
     EXPECT_DOUBLE_EQ(w[0], 1.0);
     EXPECT_NEAR(w[1], (limit + slope * (9.0 - limit)) / 3.0, 1e-12) << slope;
   }
-  VsiWeightParameters bad;
+  VsiWeightTuning bad;
   bad.clipSlope = 1.5;
   EXPECT_THROW(VsiWeights(m, g, bad), std::invalid_argument);
   bad.clipSlope = -0.1;
@@ -247,9 +271,9 @@ TEST(MedianFilterReaches, RemovesSpikesKeepsSteps)
   EXPECT_THROW(MedianFilterReaches(m, g, -1), std::invalid_argument);
   EXPECT_THROW(MedianFilterReaches(Rows({ { 1 } }), g, 1), std::invalid_argument);
   // VsiWeights with medianRings = the weights of the filtered reaches
-  VsiWeightParameters p;
+  VsiWeightTuning p;
   p.medianRings = 1;
-  VsiWeightParameters plain;
+  VsiWeightTuning plain;
   EXPECT_EQ(VsiWeights(m, g, p), VsiWeights(f, g, plain));
 }
 
@@ -270,7 +294,7 @@ TEST(VsiWeights, ThreadIndependentAndDeterministic)
   for (const VsiGaussianFit fit : { VsiGaussianFit::PerEdge, VsiGaussianFit::Global,
          VsiGaussianFit::None, VsiGaussianFit::Clipped })
   {
-    VsiWeightParameters one, two;
+    VsiWeightTuning one, two;
     one.fit = two.fit = fit;
     one.numberOfThreads = 1;
     two.numberOfThreads = 2;
@@ -321,10 +345,10 @@ TEST(VsiWeights, TShapeFlatPartBoundary)
   const ReferencePoints references = ComputeReferencePoints(mesh, geometry, graph, *caster, {});
   const VolumetricShapeImages vsi =
     ComputeVolumetricShapeImages(mesh, references.points, *caster, {});
-  VsiWeightParameters perEdgeFit;
+  VsiWeightTuning perEdgeFit;
   perEdgeFit.fit = VsiGaussianFit::PerEdge;
   const Eigen::VectorXd perEdge = VsiWeights(vsi.reaches, graph, perEdgeFit);
-  VsiWeightParameters globalFit;
+  VsiWeightTuning globalFit;
   globalFit.fit = VsiGaussianFit::Global;
   const Eigen::VectorXd global = VsiWeights(vsi.reaches, graph, globalFit);
   const Eigen::VectorXd angular = AngularWeights(geometry, graph);
@@ -368,13 +392,13 @@ TEST(VsiWeights, TShapeFlatPartBoundary)
   {
     EXPECT_EQ(angular[e], 0.0) << "the boundary is flat";
   }
-  VsiWeightParameters unweighted;
+  VsiWeightTuning unweighted;
   unweighted.fit = VsiGaussianFit::None;
   const Eigen::VectorXd plain = VsiWeights(vsi.reaches, graph, unweighted);
   const double ratio = mean(perEdge, boundary) / mean(perEdge, inside);
   const double globalRatio = mean(global, boundary) / mean(global, inside);
   const double plainRatio = mean(plain, boundary) / mean(plain, inside);
-  const Eigen::VectorXd clipped = VsiWeights(vsi.reaches, graph, VsiWeightParameters());
+  const Eigen::VectorXd clipped = VsiWeights(vsi.reaches, graph, VsiWeightTuning());
   const double clippedRatio = mean(clipped, boundary) / mean(clipped, inside);
   std::printf("T shape: %d faces, %d boundary / %d inside edges; per-edge fit: boundary mean "
               "%.4g, inside mean %.4g, ratio %.1f; global fit: ratio %.1f; unweighted: ratio "
@@ -383,7 +407,7 @@ TEST(VsiWeights, TShapeFlatPartBoundary)
     mean(perEdge, inside), ratio, globalRatio, plainRatio, clippedRatio, mean(angular, boundary));
   // The median filter of the reaches (one pass) removes single-face spikes but keeps the
   // junction's step: with no outlier rule the contrast rises (measured 15.0 -> 17.9).
-  VsiWeightParameters medianPlain;
+  VsiWeightTuning medianPlain;
   medianPlain.fit = VsiGaussianFit::None;
   medianPlain.medianRings = 1;
   const Eigen::VectorXd median = VsiWeights(vsi.reaches, graph, medianPlain);

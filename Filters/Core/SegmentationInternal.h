@@ -1,0 +1,82 @@
+// PartAware core, private (not installed): the internal constants of the segmentation methods,
+// for the benchmark (Testing/Benchmark/BenchSegmentation.cpp) and the tests that vary them.
+// The defaults are what the public entry points use; they were chosen on the benchmark, see
+// docs/results-segmentation.md.
+#pragma once
+
+#include "FuzzySegmentation.h"
+#include "SpectralSegmentation.h"
+
+#include <vector>
+
+namespace partaware
+{
+
+/// Constants of SpectralSegmentation() that are not user parameters.
+struct SpectralSegmentationTuning
+{
+  /// Refine the cluster boundaries by a minimum cut (RefineBoundariesByMinCut) inside the faces
+  /// whose embedding is ambiguous: with d1 <= d2 the distances of a face's embedding to its two
+  /// nearest k-means centres, the face is ambiguous when d2 / (d1 + d2) < 0.5 + refineEpsilon
+  /// (the two-part membership rule of Katz & Tal 2003 applied to the embedding).
+  bool refineBoundaries = true;
+  /// σ of the Gaussian affinity = sigmaScale × the mean finite landmark distance. Liu & Zhang
+  /// use the mean distance (1), which hardly sees the part walls of the metric.
+  double sigmaScale = 0.3;
+  /// k-means runs from different k-means++ seeds; the one with the lowest inertia wins
+  int kmeansRestarts = 8;
+  int kmeansMaxIterations = 100;
+  /// seed of the k-means++ initialisations (restart r uses seed + r)
+  unsigned seed = 12345;
+  double refineEpsilon = 0.2;
+  /// faces within this many dual-edge rings of a cluster boundary are also made movable
+  int refineRings = 0;
+  /// η of the cut capacities on convex edges (KT03)
+  double convexEta = 0.2;
+  /// parts smaller than this fraction of the total area are merged into a neighbour
+  double minPartAreaFraction = 0.005;
+};
+
+/// Constants of FuzzySegmentation() that are not user parameters.
+struct FuzzySegmentationTuning
+{
+  /// η of the cut capacities on convex edges (KT03: 0.1–0.2)
+  double convexEta = 0.2;
+  /// parts smaller than this fraction of the total area are merged into a neighbour
+  double minPartAreaFraction = 0.005;
+};
+
+SpectralSegmentationResult SpectralSegmentation(const DualGraph& graph,
+  const FaceGeometry& geometry, const Eigen::VectorXd& weights,
+  const SpectralSegmentationParameters& params, const SpectralSegmentationTuning& tuning,
+  const ProgressCallback& progress = nullptr);
+
+FuzzySegmentationResult FuzzySegmentation(const DualGraph& graph, const FaceGeometry& geometry,
+  const Eigen::VectorXd& weights, const FuzzySegmentationParameters& params,
+  const FuzzySegmentationTuning& tuning, const ProgressCallback& progress = nullptr);
+
+/// Result of ClusterSpectralEmbedding().
+struct EmbeddingClusters
+{
+  /// cluster of every row in [0, k), -1 for rows whose embedding is zero
+  std::vector<int> labels;
+  /// rows whose two nearest centres are nearly equidistant (refineEpsilon)
+  std::vector<bool> ambiguous;
+  /// rows set aside as degenerate clusters and given the nearest centre afterwards
+  int outlierFaces = 0;
+};
+
+/// k-means on the row-normalised first k columns of `vectors` (the leading eigenvectors; Ng,
+/// Jordan, Weiss 2001) of the faces that have an embedding (others get label -1), and the faces
+/// whose embedding is ambiguous (refineEpsilon).
+///
+/// Degenerate clusters: a cluster whose faces cover less than minPartAreaFraction of the area
+/// would be merged into a neighbour by MergeSmallIslands() and leave fewer parts than k. Such
+/// clusters are embedding outliers (a handful of faces whose rays all missed, a sliver where
+/// the Nyström approximation is poor). Their faces are set aside and k-means re-runs on the
+/// others (at most three times); the set-aside faces then take the nearest centre.
+/// `areas` has one entry per row.
+EmbeddingClusters ClusterSpectralEmbedding(const Eigen::MatrixXd& vectors, int k,
+  const Eigen::VectorXd& areas, const SpectralSegmentationTuning& tuning, int numberOfThreads);
+
+} // namespace partaware
