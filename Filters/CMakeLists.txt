@@ -1,5 +1,6 @@
 # The VTK module PartAware::Filters: thin vtkPolyDataAlgorithm subclasses over partaware_core.
 set(classes
+  vtkPartAwareAlgorithm
   vtkPartAwareOFFReader
   vtkPartAwareMetricFilter
   vtkPartAwareReferencePoints
@@ -17,8 +18,12 @@ set(private_sources
   PartAwareRayCasterFactory.cxx
   PartAwareLocatorRayCaster.cxx
 )
-set(private_headers
+# Installed for C++ users and the tool, not wrapped (Eigen types): the one vtkPolyData <->
+# TriangleMesh conversion.
+set(nowrap_headers
   PartAwareMeshAdapter.h
+)
+set(private_headers
   PartAwareGraphCache.h
   PartAwareRayCasterFactory.h
   PartAwareLocatorRayCaster.h
@@ -26,5 +31,7 @@ set(private_headers
 vtk_module_add_module(PartAware::Filters
   CLASSES ${classes}
   SOURCES ${private_sources}
+  NOWRAP_HEADERS ${nowrap_headers}
   PRIVATE_HEADERS ${private_headers})
-vtk_module_link(PartAware::Filters PRIVATE partaware_core)
+# PUBLIC: the installed PartAwareMeshAdapter.h speaks the core's types.
+vtk_module_link(PartAware::Filters PUBLIC partaware_core)

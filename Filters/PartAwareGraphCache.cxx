@@ -1,7 +1,5 @@
 #include "PartAwareGraphCache.h"
 
-#include "VsiWeights.h"
-
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkPolyData.h>
@@ -60,10 +58,8 @@ bool GraphCache::Update(vtkPolyData* input, const MetricWeights& weights,
     const Eigen::Index nf = this->Mesh.mesh.NumberOfFaces();
 
     if (weights.vsi > 0 &&
-      (!this->HasVsi || this->VsiName != vsiArrayName || this->VsiWeighting.fit != vsiWeighting.fit ||
-        this->VsiWeighting.outlierDeviations != vsiWeighting.outlierDeviations ||
-        this->VsiWeighting.medianRings != vsiWeighting.medianRings ||
-        this->VsiWeighting.clipSlope != vsiWeighting.clipSlope))
+      (!this->HasVsi || this->VsiName != vsiArrayName ||
+        this->VsiWeighting.weighting != vsiWeighting.weighting))
     {
       Eigen::MatrixXd reaches;
       if (!FromDataArray(mesh->GetCellData()->GetArray(vsiArrayName.c_str()), nf, reaches))

@@ -3,7 +3,7 @@
 // Every filter that measures distances (vtkPartAwareDistance, vtkPartAwareSegmentation,
 // vtkPartAwareSampling) holds one. Rebuilds are keyed on what they depend on:
 // - the triangle mesh, face geometry, dual graph, geodesic/angular weights: the input's MTime;
-// - the VSI / SDF edge weights: the input's MTime and the array names;
+// - the VSI / SDF edge weights: the input's MTime, the array names and the VSI outlier rule;
 // - the blended graph (Boost CSR + Dijkstra): additionally the four metric weights.
 #pragma once
 

@@ -1,9 +1,7 @@
 #include "PartAwareMeshAdapter.h"
 
 #include "MeshCheck.h"
-#include "Progress.h"
 
-#include <vtkAlgorithm.h>
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
 #include <vtkIdTypeArray.h>
@@ -13,8 +11,8 @@
 #include <vtkPolyData.h>
 #include <vtkTriangleFilter.h>
 
+#include <algorithm>
 #include <cmath>
-#include <exception>
 #include <sstream>
 
 namespace partaware
@@ -43,7 +41,7 @@ bool AllTriangles(vtkPolyData* pd)
 }
 } // namespace
 
-bool ToTriangleMesh(vtkPolyData* input, TriangulatedInput& result, std::string& error)
+bool ConvertToTriangleMesh(vtkPolyData* input, TriangulatedInput& result, std::string& error)
 {
   if (!input)
   {
@@ -108,13 +106,6 @@ bool ToTriangleMesh(vtkPolyData* input, TriangulatedInput& result, std::string& 
   {
     double p[3];
     pd->GetPoint(v, p);
-    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
-    {
-      std::ostringstream msg;
-      msg << "point " << v << " has a non-finite coordinate (NaN or infinity)";
-      error = msg.str();
-      return false;
-    }
     result.mesh.vertices.row(v) << p[0], p[1], p[2];
   }
   result.mesh.faces.resize(nf, 3);
@@ -128,6 +119,25 @@ bool ToTriangleMesh(vtkPolyData* input, TriangulatedInput& result, std::string& 
       static_cast<int>(pts[2]);
   }
   result.polyData = pd;
+  return true;
+}
+
+bool ToTriangleMesh(vtkPolyData* input, TriangulatedInput& result, std::string& error)
+{
+  if (!ConvertToTriangleMesh(input, result, error))
+  {
+    return false;
+  }
+  for (Eigen::Index v = 0; v < result.mesh.vertices.rows(); ++v)
+  {
+    if (!result.mesh.vertices.row(v).allFinite())
+    {
+      std::ostringstream msg;
+      msg << "point " << v << " has a non-finite coordinate (NaN or infinity)";
+      error = msg.str();
+      return false;
+    }
+  }
   error = ValidateMesh(result.mesh);
   if (!error.empty())
   {
@@ -174,30 +184,23 @@ vtkSmartPointer<vtkPolyData> ToPolyData(const TriangleMesh& mesh)
   return pd;
 }
 
-std::function<bool(double)> MakeProgressCallback(vtkAlgorithm* algorithm, double base, double span)
+void ToVertices(const Eigen::MatrixXd& positions, vtkPolyData* out)
 {
-  return [algorithm, base, span](double fraction) {
-    algorithm->UpdateProgress(base + span * fraction);
-    return algorithm->GetAbortExecute() == 0;
-  };
-}
-
-bool RunCore(vtkAlgorithm* algorithm, const std::function<void()>& work)
-{
-  try
+  const vtkIdType n = positions.rows();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(n);
+  vtkNew<vtkCellArray> vertices;
+  for (vtkIdType i = 0; i < n; ++i)
   {
-    work();
-    return true;
+    double p[3] = { 0, 0, 0 };
+    for (Eigen::Index c = 0; c < std::min<Eigen::Index>(3, positions.cols()); ++c)
+      p[c] = positions(i, c);
+    points->SetPoint(i, p);
+    vertices->InsertNextCell(1, &i);
   }
-  catch (const Aborted&)
-  {
-    vtkWarningWithObjectMacro(algorithm, "Aborted.");
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorWithObjectMacro(algorithm, << e.what());
-  }
-  return false;
+  out->SetPoints(points);
+  out->SetVerts(vertices);
 }
 
 vtkSmartPointer<vtkDataArray> ToDataArray(const Eigen::MatrixXd& values, const char* name)
@@ -213,22 +216,27 @@ vtkSmartPointer<vtkDataArray> ToDataArray(const Eigen::MatrixXd& values, const c
   return a;
 }
 
-vtkSmartPointer<vtkDataArray> ToDataArray(const std::vector<double>& values, const char* name)
+namespace
 {
-  auto a = vtkSmartPointer<vtkDoubleArray>::New();
+template <typename Array, typename Value>
+vtkSmartPointer<vtkDataArray> VectorToArray(const std::vector<Value>& values, const char* name)
+{
+  auto a = vtkSmartPointer<Array>::New();
   a->SetName(name);
   a->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
   std::copy(values.begin(), values.end(), a->GetPointer(0));
   return a;
 }
+} // namespace
+
+vtkSmartPointer<vtkDataArray> ToDataArray(const std::vector<double>& values, const char* name)
+{
+  return VectorToArray<vtkDoubleArray>(values, name);
+}
 
 vtkSmartPointer<vtkDataArray> ToDataArray(const std::vector<int>& values, const char* name)
 {
-  auto a = vtkSmartPointer<vtkIntArray>::New();
-  a->SetName(name);
-  a->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
-  std::copy(values.begin(), values.end(), a->GetPointer(0));
-  return a;
+  return VectorToArray<vtkIntArray>(values, name);
 }
 
 bool FromDataArray(vtkDataArray* array, Eigen::Index rows, Eigen::MatrixXd& values)

@@ -1,15 +1,17 @@
-// Private glue (not wrapped): vtkPolyData <-> partaware core types.
+// The one conversion between vtkPolyData and the core's TriangleMesh, and between VTK data
+// arrays and the core's matrices. Installed for C++ users of the module and the tool (not
+// wrapped: it speaks the core's Eigen types).
 #pragma once
+
+#include "PartAwareFiltersModule.h" // For export macro
 
 #include "Mesh.h"
 
 #include <vtkSmartPointer.h>
 
-#include <functional>
 #include <string>
 #include <vector>
 
-class vtkAlgorithm;
 class vtkDataArray;
 class vtkPolyData;
 
@@ -22,7 +24,7 @@ namespace vtk
 /// the input itself; otherwise (quads, polygons, strips, or verts/lines beside the polys) it is a
 /// vtkTriangleFilter copy with verts and lines dropped, and `warning` says so. Output cell i is
 /// then face i of `mesh`.
-struct TriangulatedInput
+struct PARTAWAREFILTERS_EXPORT TriangulatedInput
 {
   vtkSmartPointer<vtkPolyData> polyData;
   TriangleMesh mesh;
@@ -30,39 +32,46 @@ struct TriangulatedInput
   std::string qualityWarning; ///< open, non-manifold, degenerate, duplicate or mis-oriented faces
 };
 
-/// Converts the input and checks it (partaware::CheckMesh): `qualityWarning` lists what the
-/// algorithms tolerate but the user should know (boundary edges: rays through the holes are
-/// ignored; non-manifold edges; zero-area, collapsed or duplicate faces; inconsistent
-/// orientation; several components are reported by the metric filters). Returns false and sets `error` when the input has no triangles or has
-/// NaN/inf coordinates.
-bool ToTriangleMesh(vtkPolyData* input, TriangulatedInput& result, std::string& error);
+/// The conversion alone, without checking the mesh (for reports of broken meshes, `partaware
+/// info`): the triangles of `input`, or of its vtkTriangleFilter triangulation. Returns false
+/// and sets `error` only when the input has no triangles or a cell refers to a point that does
+/// not exist.
+PARTAWAREFILTERS_EXPORT bool ConvertToTriangleMesh(
+  vtkPolyData* input, TriangulatedInput& result, std::string& error);
+
+/// Converts the input (ConvertToTriangleMesh) and checks it: false with `error` set for NaN or
+/// infinite coordinates and what partaware::ValidateMesh rejects; `qualityWarning` lists what
+/// the algorithms tolerate but the user should know (partaware::CheckMesh: boundary edges, rays
+/// through the holes are ignored; non-manifold edges; zero-area, collapsed or duplicate faces;
+/// inconsistent orientation; several components are reported by the metric filters).
+PARTAWAREFILTERS_EXPORT bool ToTriangleMesh(
+  vtkPolyData* input, TriangulatedInput& result, std::string& error);
 
 /// The inverse of ToTriangleMesh: a vtkPolyData with the mesh's vertices (double precision) as
 /// points and its faces, in order, as triangle polys.
-vtkSmartPointer<vtkPolyData> ToPolyData(const TriangleMesh& mesh);
+PARTAWAREFILTERS_EXPORT vtkSmartPointer<vtkPolyData> ToPolyData(const TriangleMesh& mesh);
 
-/// Core progress callback that forwards to algorithm->UpdateProgress(base + span * fraction) and
-/// asks the core to stop when the algorithm's AbortExecute flag is set.
-std::function<bool(double)> MakeProgressCallback(vtkAlgorithm* algorithm, double base = 0.0,
-  double span = 1.0);
-
-/// Runs `work` (a call into the core) and reports what it throws on `algorithm`, as a filter's
-/// RequestData must: partaware::Aborted as the warning "Aborted.", any other exception as an
-/// error with its text. Returns false when it threw (the filter then returns 0).
-bool RunCore(vtkAlgorithm* algorithm, const std::function<void()>& work);
+/// Makes `out` a point set with one vertex cell per row of `positions` (#P by 1..k; the first
+/// three columns are the coordinates, missing ones 0), in double precision: the secondary
+/// outputs of the filters (reference points, samples, embeddings).
+PARTAWAREFILTERS_EXPORT void ToVertices(const Eigen::MatrixXd& positions, vtkPolyData* out);
 
 /// Copies a #F x k matrix into a new vtkDoubleArray named `name` (k components).
-vtkSmartPointer<vtkDataArray> ToDataArray(const Eigen::MatrixXd& values, const char* name);
-vtkSmartPointer<vtkDataArray> ToDataArray(const std::vector<double>& values, const char* name);
-vtkSmartPointer<vtkDataArray> ToDataArray(const std::vector<int>& values, const char* name);
+PARTAWAREFILTERS_EXPORT vtkSmartPointer<vtkDataArray> ToDataArray(
+  const Eigen::MatrixXd& values, const char* name);
+PARTAWAREFILTERS_EXPORT vtkSmartPointer<vtkDataArray> ToDataArray(
+  const std::vector<double>& values, const char* name);
+PARTAWAREFILTERS_EXPORT vtkSmartPointer<vtkDataArray> ToDataArray(
+  const std::vector<int>& values, const char* name);
 
 /// Reads a cell array as a #rows x #components matrix; false when absent or the wrong size.
-bool FromDataArray(vtkDataArray* array, Eigen::Index rows, Eigen::MatrixXd& values);
+PARTAWAREFILTERS_EXPORT bool FromDataArray(
+  vtkDataArray* array, Eigen::Index rows, Eigen::MatrixXd& values);
 
 /// Point values interpolated from cell values: the area-weighted mean of the finite values of
 /// the faces around each vertex (NaN where no incident face has a finite value).
-std::vector<double> CellToPointValues(const TriangleMesh& mesh, const Eigen::VectorXd& areas,
-  const std::vector<double>& cellValues);
+PARTAWAREFILTERS_EXPORT std::vector<double> CellToPointValues(const TriangleMesh& mesh,
+  const Eigen::VectorXd& areas, const std::vector<double>& cellValues);
 
 } // namespace vtk
 } // namespace partaware

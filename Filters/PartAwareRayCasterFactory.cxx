@@ -1,6 +1,7 @@
 #include "PartAwareRayCasterFactory.h"
 
 #include "PartAwareLocatorRayCaster.h"
+#include "vtkPartAwareAlgorithm.h"
 
 #include <vtkAlgorithm.h>
 
@@ -13,7 +14,7 @@ std::unique_ptr<RayCaster> MakeRayCaster(
   int backend, const TriangleMesh& mesh, vtkPolyData* polyData, std::string& note)
 {
   note.clear();
-  if (backend == BACKEND_EMBREE)
+  if (backend == vtkPartAwareAlgorithm::EMBREE)
   {
     if (HasEmbree())
     {
@@ -39,7 +40,7 @@ std::unique_ptr<RayCaster> MakeRayCaster(
 
 const char* BackendName(int backend)
 {
-  return backend == BACKEND_EMBREE ? "Embree" : "VTKLocator";
+  return backend == vtkPartAwareAlgorithm::EMBREE ? "Embree" : "VTKLocator";
 }
 
 } // namespace vtk

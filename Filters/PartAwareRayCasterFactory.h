@@ -14,14 +14,8 @@ namespace partaware
 namespace vtk
 {
 
-/// Backend ids shared by every ray-casting filter (the SetRayCastingBackend... helpers).
-enum RayCastingBackend
-{
-  BACKEND_EMBREE = 0,      ///< Embree 3 (default; falls back to VTK, with a warning, when absent)
-  BACKEND_VTK_LOCATOR = 1  ///< vtkStaticCellLocator (always available, ~20x slower)
-};
-
-/// Builds the caster for `mesh` (the triangle mesh; `polyData` is the same mesh as VTK data).
+/// Builds the caster for `mesh` (the triangle mesh; `polyData` is the same mesh as VTK data);
+/// `backend` is a vtkPartAwareAlgorithm::RayCastingBackends value.
 /// `note` receives a warning when the request could not be honoured (Embree missing).
 std::unique_ptr<RayCaster> MakeRayCaster(
   int backend, const TriangleMesh& mesh, vtkPolyData* polyData, std::string& note);

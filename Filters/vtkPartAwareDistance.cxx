@@ -67,12 +67,12 @@ int vtkPartAwareDistance::RequestData(
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   this->NumberOfUnreachableFaces = 0;
-  if (!this->UpdateMetricGraph(input))
+  const partaware::vtk::GraphCache* cache = this->UpdateMetricGraph(input);
+  if (!cache)
   {
     return 0;
   }
-  partaware::vtk::GraphCache& cache = this->Graph();
-  const int nf = cache.Input().mesh.NumberOfFaces();
+  const int nf = cache->Input().mesh.NumberOfFaces();
   std::vector<int> sources;
   for (vtkIdType i = 0; i < this->SourceFaces->GetNumberOfIds(); ++i)
   {
@@ -91,7 +91,7 @@ int vtkPartAwareDistance::RequestData(
   }
   this->UpdateProgress(0.5);
   std::vector<double> distance;
-  if (!partaware::vtk::RunCore(this, [&] { distance = cache.Paths().Distances(sources); }))
+  if (!this->RunCore([&] { distance = cache->Paths().Distances(sources); }))
   {
     return 0;
   }
@@ -105,12 +105,12 @@ int vtkPartAwareDistance::RequestData(
                     << " faces are in no source's connected component: their distance is "
                        "infinite (the point array is NaN there).");
   }
-  output->ShallowCopy(cache.Input().polyData);
+  output->ShallowCopy(cache->Input().polyData);
   auto cellArray = partaware::vtk::ToDataArray(distance, this->DistanceArrayName);
   output->GetCellData()->AddArray(cellArray);
   output->GetCellData()->SetActiveScalars(this->DistanceArrayName);
   auto pointArray = partaware::vtk::ToDataArray(
-    partaware::vtk::CellToPointValues(cache.Input().mesh, cache.Geometry().areas, distance),
+    partaware::vtk::CellToPointValues(cache->Input().mesh, cache->Geometry().areas, distance),
     this->DistanceArrayName);
   output->GetPointData()->AddArray(pointArray);
   output->GetPointData()->SetActiveScalars(this->DistanceArrayName);

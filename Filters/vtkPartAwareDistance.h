@@ -4,24 +4,11 @@
  *
  * Computes, for every face of a closed triangle mesh, the shortest-path distance on the dual
  * graph (faces as nodes, edges across shared mesh edges) from the nearest of the source faces,
- * under the blended metric of Liu, Zhang, Shamir, Cohen-Or, "A Part-Aware Surface Metric for
- * Shape Analysis" (EG 2009), eq. 3:
- *
- *   w(e) = Alpha * geodesic(e) + Beta * angular(e) + Gamma * vsi(e) + Delta * sdf(e)
- *
- * where each term is first linearly normalised to [0, 1] by dividing by its maximum over the
- * mesh (see partaware::NormalizeWeights):
- * - geodesic(e) = |c_i - m_e| + |c_j - m_e| (face centroids, shared-edge midpoint; §3);
- * - angular(e)  = acos(n_i . n_j) / pi on concave edges, 0 on convex ones (§3);
- * - vsi(e)      = the VSI difference of the two faces (§4.3), computed from the input's cell
- *                 array VolumetricShapeImageArrayName (made by vtkPartAwareVolumetricShapeImage);
- * - sdf(e)      = |sdf_i - sdf_j| (the SDF distance of Fig. 7), from the cell array
- *                 ShapeDiameterArrayName (made by vtkPartAwareReferencePoints).
- * The weights must lie in [0, 1] and sum to 1; the default is the paper's segmentation setting
- * (0.01, 0.195, 0.795, 0). A non-zero Gamma (Delta) without the VSI (SDF) array is an error.
- *
- * The weights (Alpha, Beta, Gamma, Delta, the presets) and input array names are those of
- * vtkPartAwareMetricFilter.
+ * under the metric of vtkPartAwareMetricFilter: by default the part-aware metric of Liu, Zhang,
+ * Shamir, Cohen-Or, "A Part-Aware Surface Metric for Shape Analysis" (EG 2009), eq. 3, with the
+ * paper's segmentation weights (SEGMENTATION), which needs the VSI cell array of
+ * vtkPartAwareVolumetricShapeImage upstream; SetMetricToGeodesic() and the other surface-only
+ * metrics need nothing upstream.
  *
  * Input: a vtkPolyData triangle mesh with outward normals (consistently oriented), ideally
  * closed and manifold. Non-triangle cells are triangulated with a warning (cell ids then refer
@@ -82,15 +69,11 @@ protected:
   vtkPartAwareDistance();
   ~vtkPartAwareDistance() override;
 
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
-
-  vtkIdList* SourceFaces;
+  vtkIdType NumberOfUnreachableFaces = 0; // of the last update
   char* DistanceArrayName = nullptr;
-  vtkIdType NumberOfUnreachableFaces = 0;
+  vtkIdList* SourceFaces;
 
-private:
-  vtkPartAwareDistance(const vtkPartAwareDistance&) = delete;
-  void operator=(const vtkPartAwareDistance&) = delete;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 };
 
 #endif

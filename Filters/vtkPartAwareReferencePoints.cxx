@@ -16,20 +16,19 @@
 #include <vtkPolyData.h>
 #include <vtkUnsignedCharArray.h>
 
+#include <numeric>
+
 vtkStandardNewMacro(vtkPartAwareReferencePoints);
 
 vtkPartAwareReferencePoints::vtkPartAwareReferencePoints()
 {
   this->SetNumberOfOutputPorts(2);
-  this->SetShapeDiameterArrayName("ShapeDiameter");
-  this->SetReferencePointArrayName("ReferencePoint");
+  const partaware::ReferencePointParameters defaults;
+  this->NumberOfRays = defaults.numberOfRays;
+  this->SmoothingIterations = defaults.smoothingIterations;
 }
 
-vtkPartAwareReferencePoints::~vtkPartAwareReferencePoints()
-{
-  this->SetShapeDiameterArrayName(nullptr);
-  this->SetReferencePointArrayName(nullptr);
-}
+vtkPartAwareReferencePoints::~vtkPartAwareReferencePoints() = default;
 
 int vtkPartAwareReferencePoints::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
@@ -38,44 +37,24 @@ int vtkPartAwareReferencePoints::RequestData(
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   vtkPolyData* pointsOutput = vtkPolyData::GetData(outputVector, 1);
   this->NumberOfFacesWithoutHit = 0;
-  if (!input || input->GetNumberOfCells() == 0)
-  {
-    vtkErrorMacro("The input mesh is empty.");
-    return 0;
-  }
   partaware::vtk::TriangulatedInput mesh;
-  std::string error;
-  if (!partaware::vtk::ToTriangleMesh(input, mesh, error))
+  if (!this->InputMesh(input, mesh))
   {
-    vtkErrorMacro(<< error);
     return 0;
-  }
-  if (!mesh.warning.empty())
-  {
-    vtkWarningMacro(<< mesh.warning);
-  }
-  if (!mesh.qualityWarning.empty())
-  {
-    vtkWarningMacro(<< mesh.qualityWarning);
   }
   partaware::ReferencePoints result;
-  if (!partaware::vtk::RunCore(this, [&] {
+  if (!this->RunCore([&] {
         const partaware::FaceGeometry geometry = partaware::ComputeFaceGeometry(mesh.mesh);
         const partaware::DualGraph graph = partaware::BuildDualGraph(mesh.mesh);
         auto caster = partaware::vtk::MakeRayCaster(
           this, this->RayCastingBackend, mesh.mesh, mesh.polyData);
         this->UpdateProgress(0.05);
         partaware::ReferencePointParameters p;
-        p.coneOpeningAngleDegrees = this->ConeOpeningAngle;
         p.numberOfRays = this->NumberOfRays;
         p.smoothingIterations = this->SmoothingIterations;
-        p.smoothingWeight = this->SmoothingWeight;
-        p.euclideanNeighbours = this->EuclideanNeighbours;
-        p.euclideanRadius = this->EuclideanRadius;
-        p.keepVisible = this->KeepVisible;
         p.numberOfThreads = this->NumberOfThreads;
-        result = partaware::ComputeReferencePoints(mesh.mesh, geometry, graph, *caster, p,
-          partaware::vtk::MakeProgressCallback(this, 0.05, 0.95));
+        result = partaware::ComputeReferencePoints(
+          mesh.mesh, geometry, graph, *caster, p, this->CoreProgress(0.05, 1.0));
       }))
   {
     return 0;
@@ -94,11 +73,9 @@ int vtkPartAwareReferencePoints::RequestData(
 
   output->ShallowCopy(mesh.polyData);
   vtkCellData* cd = output->GetCellData();
-  auto sdf = partaware::vtk::ToDataArray(
-    Eigen::MatrixXd(result.diameters), this->ShapeDiameterArrayName);
+  auto sdf = partaware::vtk::ToDataArray(Eigen::MatrixXd(result.diameters), "ShapeDiameter");
   cd->AddArray(sdf);
-  cd->AddArray(partaware::vtk::ToDataArray(
-    Eigen::MatrixXd(result.points), this->ReferencePointArrayName));
+  cd->AddArray(partaware::vtk::ToDataArray(Eigen::MatrixXd(result.points), "ReferencePoint"));
   cd->AddArray(partaware::vtk::ToDataArray(Eigen::MatrixXd(result.rawPoints), "RawReferencePoint"));
   vtkNew<vtkUnsignedCharArray> missed;
   missed->SetName("AllRaysMissed");
@@ -113,25 +90,12 @@ int vtkPartAwareReferencePoints::RequestData(
   }
   cd->AddArray(missed);
   cd->AddArray(missedRays);
-  cd->SetActiveScalars(this->ShapeDiameterArrayName);
+  cd->SetActiveScalars("ShapeDiameter");
 
-  vtkNew<vtkPoints> pts;
-  pts->SetDataTypeToDouble();
-  pts->SetNumberOfPoints(nf);
-  vtkNew<vtkCellArray> verts;
-  vtkNew<vtkIntArray> faceId;
-  faceId->SetName("FaceId");
-  faceId->SetNumberOfTuples(nf);
-  for (int f = 0; f < nf; ++f)
-  {
-    pts->SetPoint(f, result.points(f, 0), result.points(f, 1), result.points(f, 2));
-    const vtkIdType id = f;
-    verts->InsertNextCell(1, &id);
-    faceId->SetValue(f, f);
-  }
-  pointsOutput->SetPoints(pts);
-  pointsOutput->SetVerts(verts);
-  pointsOutput->GetPointData()->AddArray(faceId);
+  partaware::vtk::ToVertices(Eigen::MatrixXd(result.points), pointsOutput);
+  std::vector<int> faceIds(nf);
+  std::iota(faceIds.begin(), faceIds.end(), 0);
+  pointsOutput->GetPointData()->AddArray(partaware::vtk::ToDataArray(faceIds, "FaceId"));
   pointsOutput->GetPointData()->AddArray(sdf);
   this->UpdateProgress(1.0);
   return 1;
@@ -140,16 +104,8 @@ int vtkPartAwareReferencePoints::RequestData(
 void vtkPartAwareReferencePoints::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "ConeOpeningAngle: " << this->ConeOpeningAngle << "\n"
-     << indent << "NumberOfRays: " << this->NumberOfRays << "\n"
-     << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n"
-     << indent << "SmoothingWeight: " << this->SmoothingWeight << "\n"
-     << indent << "EuclideanNeighbours: " << this->EuclideanNeighbours << "\n"
-     << indent << "EuclideanRadius: " << this->EuclideanRadius << "\n"
-     << indent << "KeepVisible: " << this->KeepVisible << "\n"
-     << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n"
-     << indent << "RayCastingBackend: " << partaware::vtk::BackendName(this->RayCastingBackend)
+  os << indent << "RayCastingBackend: " << partaware::vtk::BackendName(this->RayCastingBackend)
      << "\n"
-     << indent << "ShapeDiameterArrayName: " << this->ShapeDiameterArrayName << "\n"
-     << indent << "ReferencePointArrayName: " << this->ReferencePointArrayName << "\n";
+     << indent << "NumberOfRays: " << this->NumberOfRays << "\n"
+     << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";
 }

@@ -1,11 +1,13 @@
 #include "vtkPartAwareRegistration.h"
 
 #include "PartAwareMeshAdapter.h"
+#include "PartAwareMetric.h"
 #include "SpectralRegistration.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
+#include <vtkDataObject.h>
 #include <vtkDoubleArray.h>
 #include <vtkIdTypeArray.h>
 #include <vtkInformation.h>
@@ -17,6 +19,7 @@
 #include <vtkPolyData.h>
 
 #include <cmath>
+#include <numeric>
 #include <exception>
 
 vtkStandardNewMacro(vtkPartAwareRegistration);
@@ -28,36 +31,12 @@ namespace
 /// embedding and the vertex id as point arrays.
 void EmbeddingPoints(const partaware::PointMatrix& coordinates, vtkPolyData* out)
 {
-  const vtkIdType n = coordinates.rows();
-  const int k = static_cast<int>(coordinates.cols());
-  vtkNew<vtkPoints> pts;
-  pts->SetDataTypeToDouble();
-  pts->SetNumberOfPoints(n);
-  vtkNew<vtkCellArray> verts;
-  vtkNew<vtkDoubleArray> embedding;
-  embedding->SetName("Embedding");
-  embedding->SetNumberOfComponents(k);
-  embedding->SetNumberOfTuples(n);
-  vtkNew<vtkIdTypeArray> ids;
-  ids->SetName("VertexId");
-  ids->SetNumberOfTuples(n);
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    double p[3] = { 0, 0, 0 };
-    for (int c = 0; c < k; ++c)
-    {
-      if (c < 3)
-        p[c] = coordinates(i, c);
-      embedding->SetComponent(i, c, coordinates(i, c));
-    }
-    pts->SetPoint(i, p);
-    verts->InsertNextCell(1, &i);
-    ids->SetValue(i, i);
-  }
-  out->SetPoints(pts);
-  out->SetVerts(verts);
-  out->GetPointData()->AddArray(embedding);
-  out->GetPointData()->AddArray(ids);
+  const Eigen::MatrixXd embedding = coordinates;
+  partaware::vtk::ToVertices(embedding, out);
+  std::vector<int> ids(embedding.rows());
+  std::iota(ids.begin(), ids.end(), 0);
+  out->GetPointData()->AddArray(partaware::vtk::ToDataArray(embedding, "Embedding"));
+  out->GetPointData()->AddArray(partaware::vtk::ToDataArray(ids, "VertexId"));
 }
 
 } // namespace
@@ -66,12 +45,37 @@ vtkPartAwareRegistration::vtkPartAwareRegistration()
 {
   this->SetNumberOfInputPorts(2);
   this->SetNumberOfOutputPorts(3);
-  this->SetVolumetricShapeImageArrayName("VolumetricShapeImage");
+  const partaware::MetricWeights metric =
+    partaware::MetricWeights::Preset(partaware::Metric::Registration);
+  this->Weights[0] = metric.geodesic;
+  this->Weights[1] = metric.vsi;
+  this->NumberOfLandmarks = partaware::SpectralRegistrationParameters().numberOfLandmarks;
+  this->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_CELLS, "VolumetricShapeImage");
 }
 
-vtkPartAwareRegistration::~vtkPartAwareRegistration()
+vtkPartAwareRegistration::~vtkPartAwareRegistration() = default;
+
+void vtkPartAwareRegistration::SetWeights(double alpha, double gamma)
 {
-  this->SetVolumetricShapeImageArrayName(nullptr);
+  if (this->Weights[0] == alpha && this->Weights[1] == gamma)
+  {
+    return;
+  }
+  this->Weights[0] = alpha;
+  this->Weights[1] = gamma;
+  this->Modified();
+}
+
+void vtkPartAwareRegistration::GetWeights(double weights[2])
+{
+  weights[0] = this->Weights[0];
+  weights[1] = this->Weights[1];
+}
+
+double* vtkPartAwareRegistration::GetWeights()
+{
+  return this->Weights;
 }
 
 int vtkPartAwareRegistration::FillInputPortInformation(int port, vtkInformation* info)
@@ -92,14 +96,15 @@ int vtkPartAwareRegistration::RequestData(
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   const char* names[2] = { "source", "target" };
   partaware::MetricWeights weights;
-  weights.geodesic = this->Alpha;
+  weights.geodesic = this->Weights[0];
   weights.angular = 0.0;
-  weights.vsi = this->Gamma;
+  weights.vsi = this->Weights[1];
   weights.sdf = 0.0;
-  if (std::abs(this->Alpha + this->Gamma - 1.0) > 1e-6)
+  const std::string invalid = weights.Validate();
+  if (!invalid.empty())
   {
-    vtkErrorMacro("Alpha + Gamma must be 1 (Alpha = " << this->Alpha << ", Gamma = "
-                                                      << this->Gamma << ").");
+    vtkErrorMacro("Weights (" << this->Weights[0] << ", " << this->Weights[1]
+                              << ") must each lie in [0, 1] and sum to 1.");
     return 0;
   }
   partaware::vtk::TriangulatedInput meshes[2];
@@ -125,31 +130,35 @@ int vtkPartAwareRegistration::RequestData(
                               "vertices and faces as given; triangulate it first).");
       return 0;
     }
-    const std::string problem =
-      partaware::CheckRegistrationMesh(meshes[side].mesh, this->EmbeddingDimension + 2);
+    const std::string problem = partaware::CheckRegistrationMesh(meshes[side].mesh,
+      partaware::SpectralRegistrationParameters().embeddingDimension + 2);
     if (!problem.empty())
     {
       vtkErrorMacro("The " << names[side] << " mesh: " << problem << ".");
       return 0;
     }
-    if (this->Gamma > 0.0)
+    if (weights.vsi > 0.0)
     {
-      const char* name =
-        this->VolumetricShapeImageArrayName ? this->VolumetricShapeImageArrayName : "";
+      int association = vtkDataObject::FIELD_ASSOCIATION_CELLS;
+      vtkDataArray* array = this->GetInputArrayToProcess(0, input, association);
       Eigen::MatrixXd values;
-      if (!partaware::vtk::FromDataArray(input->GetCellData()->GetArray(name),
-            meshes[side].mesh.NumberOfFaces(), values))
+      if (association != vtkDataObject::FIELD_ASSOCIATION_CELLS ||
+        !partaware::vtk::FromDataArray(array, meshes[side].mesh.NumberOfFaces(), values))
       {
-        vtkErrorMacro("Gamma > 0, but the " << names[side] << " mesh has no cell array '" << name
+        vtkInformation* info = this->GetInputArrayInformation(0);
+        const char* name = info && info->Has(vtkDataObject::FIELD_NAME())
+          ? info->Get(vtkDataObject::FIELD_NAME())
+          : "";
+        vtkErrorMacro("gamma > 0, but the " << names[side] << " mesh has no cell array '" << name
                                             << "' with one tuple per face: run "
                                                "vtkPartAwareVolumetricShapeImage on it first, "
-                                               "or set Gamma to 0.");
+                                               "or set gamma to 0.");
         return 0;
       }
       reaches[side] = values.cast<float>();
     }
   }
-  if (this->Gamma > 0.0 && reaches[0].cols() != reaches[1].cols())
+  if (weights.vsi > 0.0 && reaches[0].cols() != reaches[1].cols())
   {
     vtkErrorMacro("The VSIs of the two meshes do not match: "
       << 2 * reaches[0].cols() << " directions on the source, " << 2 * reaches[1].cols()
@@ -160,15 +169,11 @@ int vtkPartAwareRegistration::RequestData(
 
   partaware::SpectralRegistrationParameters p;
   p.numberOfLandmarks = this->NumberOfLandmarks;
-  p.embeddingDimension = this->EmbeddingDimension;
-  p.sigmaScale = this->SigmaScale;
-  p.icpIterations = this->MaximumIterations;
-  p.trimFraction = this->TrimFraction;
   p.numberOfThreads = this->NumberOfThreads;
   partaware::ShapeRegistration r;
-  if (!partaware::vtk::RunCore(this, [&] {
+  if (!this->RunCore([&] {
         r = partaware::RegisterShapes(meshes[0].mesh, reaches[0], meshes[1].mesh, reaches[1],
-          weights, p, partaware::vtk::MakeProgressCallback(this, 0.02, 0.96));
+          weights, p, this->CoreProgress(0.02, 0.98));
       }))
   {
     return 0;
@@ -205,16 +210,8 @@ int vtkPartAwareRegistration::RequestData(
 void vtkPartAwareRegistration::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Alpha: " << this->Alpha << "\n"
-     << indent << "Gamma: " << this->Gamma << "\n"
+  os << indent << "Weights: " << this->Weights[0] << " " << this->Weights[1] << "\n"
      << indent << "NumberOfLandmarks: " << this->NumberOfLandmarks << "\n"
-     << indent << "EmbeddingDimension: " << this->EmbeddingDimension << "\n"
-     << indent << "SigmaScale: " << this->SigmaScale << "\n"
-     << indent << "MaximumIterations: " << this->MaximumIterations << "\n"
-     << indent << "TrimFraction: " << this->TrimFraction << "\n"
-     << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n"
-     << indent << "VolumetricShapeImageArrayName: "
-     << (this->VolumetricShapeImageArrayName ? this->VolumetricShapeImageArrayName : "") << "\n"
      << indent << "NumberOfCandidates: " << this->NumberOfCandidates << "\n"
      << indent << "NumberOfIterations: " << this->NumberOfIterations << "\n"
      << indent << "TrimmedResidual: " << this->TrimmedResidual << "\n";

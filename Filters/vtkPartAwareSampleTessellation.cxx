@@ -26,13 +26,8 @@ int vtkPartAwareSampleTessellation::RequestData(
   this->NumberOfTripleVertices = this->NumberOfPolygonVertices = 0;
   this->NumberOfSkippedVertices = this->NumberOfDuplicateTriangles = 0;
   partaware::vtk::TriangulatedInput mesh;
-  std::string error = "The input mesh is empty.";
-  if (!input || input->GetNumberOfCells() == 0 ||
-    !partaware::vtk::ToTriangleMesh(input, mesh, error) || !mesh.warning.empty())
+  if (!this->InputMesh(input, mesh, "connect the output port 0 of vtkPartAwareSampling"))
   {
-    vtkErrorMacro(<< (mesh.warning.empty() ? error
-                                           : "The input is not a triangle mesh (connect the output "
-                                             "port 0 of vtkPartAwareSampling)."));
     return 0;
   }
   const int nf = mesh.mesh.NumberOfFaces();
@@ -73,7 +68,7 @@ int vtkPartAwareSampleTessellation::RequestData(
     }
   }
   partaware::SampleTessellation t;
-  if (!partaware::vtk::RunCore(this, [&] {
+  if (!this->RunCore([&] {
         t = partaware::TessellateSamples(
           mesh.mesh, partaware::ComputeFaceGeometry(mesh.mesh), samples, region);
       }))

@@ -29,13 +29,13 @@
 #define vtkPartAwareSampleTessellation_h
 
 #include "PartAwareFiltersModule.h" // For export macro
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkPartAwareAlgorithm.h"
 
-class PARTAWAREFILTERS_EXPORT vtkPartAwareSampleTessellation : public vtkPolyDataAlgorithm
+class PARTAWAREFILTERS_EXPORT vtkPartAwareSampleTessellation : public vtkPartAwareAlgorithm
 {
 public:
   static vtkPartAwareSampleTessellation* New();
-  vtkTypeMacro(vtkPartAwareSampleTessellation, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkPartAwareSampleTessellation, vtkPartAwareAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -53,16 +53,13 @@ protected:
   vtkPartAwareSampleTessellation() = default;
   ~vtkPartAwareSampleTessellation() override = default;
 
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
-
+  // counts of the last update
   int NumberOfTripleVertices = 0;
   int NumberOfPolygonVertices = 0;
   int NumberOfSkippedVertices = 0;
   int NumberOfDuplicateTriangles = 0;
 
-private:
-  vtkPartAwareSampleTessellation(const vtkPartAwareSampleTessellation&) = delete;
-  void operator=(const vtkPartAwareSampleTessellation&) = delete;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 };
 
 #endif

@@ -22,7 +22,11 @@ vtkStandardNewMacro(vtkPartAwareSampling);
 vtkPartAwareSampling::vtkPartAwareSampling()
 {
   this->SetNumberOfOutputPorts(2);
-  this->SetWeightsToSampling();
+  this->SetMetricToSampling();
+  const partaware::FarthestPointSamplingParameters defaults;
+  this->NumberOfSamples = defaults.numberOfSamples;
+  this->SamplingRate = defaults.samplingRate;
+  this->FirstSample = defaults.firstSample;
 }
 
 int vtkPartAwareSampling::RequestData(
@@ -33,12 +37,12 @@ int vtkPartAwareSampling::RequestData(
   vtkPolyData* samplesOutput = vtkPolyData::GetData(outputVector, 1);
   this->NumberOfSamplesTaken = 0;
   this->NumberOfComponents = 0;
-  if (!this->UpdateMetricGraph(input))
+  const partaware::vtk::GraphCache* cache = this->UpdateMetricGraph(input);
+  if (!cache)
   {
     return 0;
   }
-  partaware::vtk::GraphCache& cache = this->Graph();
-  const int nf = cache.Input().mesh.NumberOfFaces();
+  const int nf = cache->Input().mesh.NumberOfFaces();
   if (this->FirstSample >= nf)
   {
     vtkErrorMacro("FirstSample " << this->FirstSample << " is outside [0, " << nf << ").");
@@ -50,9 +54,9 @@ int vtkPartAwareSampling::RequestData(
   p.numberOfSamples = this->NumberOfSamples;
   p.samplingRate = this->SamplingRate;
   p.firstSample = static_cast<int>(this->FirstSample);
-  if (!partaware::vtk::RunCore(this, [&] {
-        result = partaware::FarthestPointSampling(cache.Graph(), cache.BlendedWeights(), p,
-          partaware::vtk::MakeProgressCallback(this, 0.02, 0.96));
+  if (!this->RunCore([&] {
+        result = partaware::FarthestPointSampling(cache->Graph(), cache->BlendedWeights(), p,
+          this->CoreProgress(0.02, 0.98));
       }))
   {
     return 0;
@@ -60,7 +64,7 @@ int vtkPartAwareSampling::RequestData(
   this->NumberOfSamplesTaken = static_cast<int>(result.samples.size());
   this->NumberOfComponents = result.numberOfComponents;
 
-  output->ShallowCopy(cache.Input().polyData);
+  output->ShallowCopy(cache->Input().polyData);
   vtkNew<vtkUnsignedCharArray> isSample;
   isSample->SetName("PartAwareSample");
   isSample->SetNumberOfTuples(nf);
@@ -75,29 +79,18 @@ int vtkPartAwareSampling::RequestData(
   cd->AddArray(partaware::vtk::ToDataArray(result.distance, "PartAwareSampleDistance"));
   cd->SetActiveScalars("PartAwareSampleRegion");
 
-  const partaware::Points& centroids = cache.Geometry().centroids;
-  const vtkIdType ns = this->NumberOfSamplesTaken;
-  vtkNew<vtkPoints> pts;
-  pts->SetDataTypeToDouble();
-  pts->SetNumberOfPoints(ns);
-  vtkNew<vtkCellArray> verts;
-  vtkNew<vtkIntArray> faceId, order;
-  faceId->SetName("FaceId");
-  faceId->SetNumberOfTuples(ns);
-  order->SetName("SampleOrder");
-  order->SetNumberOfTuples(ns);
-  for (vtkIdType i = 0; i < ns; ++i)
+  const partaware::Points& centroids = cache->Geometry().centroids;
+  const int ns = this->NumberOfSamplesTaken;
+  Eigen::MatrixXd positions(ns, 3);
+  std::vector<int> order(ns);
+  for (int i = 0; i < ns; ++i)
   {
-    const int f = result.samples[i];
-    pts->SetPoint(i, centroids(f, 0), centroids(f, 1), centroids(f, 2));
-    verts->InsertNextCell(1, &i);
-    faceId->SetValue(i, f);
-    order->SetValue(i, static_cast<int>(i));
+    positions.row(i) = centroids.row(result.samples[i]);
+    order[i] = i;
   }
-  samplesOutput->SetPoints(pts);
-  samplesOutput->SetVerts(verts);
-  samplesOutput->GetPointData()->AddArray(faceId);
-  samplesOutput->GetPointData()->AddArray(order);
+  partaware::vtk::ToVertices(positions, samplesOutput);
+  samplesOutput->GetPointData()->AddArray(partaware::vtk::ToDataArray(result.samples, "FaceId"));
+  samplesOutput->GetPointData()->AddArray(partaware::vtk::ToDataArray(order, "SampleOrder"));
   samplesOutput->GetPointData()->AddArray(
     partaware::vtk::ToDataArray(result.selectionDistance, "SelectionDistance"));
   this->UpdateProgress(1.0);

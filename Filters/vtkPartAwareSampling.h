@@ -9,9 +9,9 @@
  * flat ones, so the samples gather there (Liu, Zhang, Shamir, Cohen-Or, EG 2009, §5.3 and
  * Fig. 11); under the geodesic metric they spread evenly by area.
  *
- * The constructor sets the paper's sampling weights (Alpha 0.01, Beta 0, Gamma 0.99): the input
- * then needs the VSI cell array (vtkPartAwareVolumetricShapeImage upstream). Any other blend works
- * (SetWeightsToGeodesic() needs no VSI, for comparison).
+ * The constructor sets the paper's sampling metric (SAMPLING: alpha 0.01, gamma 0.99): the input
+ * then needs the VSI cell array (vtkPartAwareVolumetricShapeImage upstream). Any other metric
+ * works (SetMetricToGeodesic() needs no VSI, for comparison).
  *
  * Algorithm (partaware::FarthestPointSampling): the distance of each face to its nearest sample
  * is kept and, after each new sample, lowered by a Dijkstra from it that only relaxes faces
@@ -49,8 +49,8 @@ public:
 
   ///@{
   /**
-   * Number of samples. Range [0, VTK_INT_MAX]; default 0 = use SamplingRate. More samples than
-   * faces is an error at update time.
+   * Number of samples, for a fixed budget. Range [0, VTK_INT_MAX]; default 0 = use
+   * SamplingRate. More samples than faces is an error at update time.
    */
   vtkSetClampMacro(NumberOfSamples, int, 0, VTK_INT_MAX);
   vtkGetMacro(NumberOfSamples, int);
@@ -58,9 +58,9 @@ public:
 
   ///@{
   /**
-   * Fraction of the faces to sample when NumberOfSamples is 0: round(rate * #faces), at least
-   * 1. Range [0, 1] (0 is an error at update time when NumberOfSamples is 0); default 0.1, the
-   * paper's 10 %.
+   * Fraction of the faces to sample when NumberOfSamples is 0, for a density that follows the
+   * mesh: round(rate * #faces), at least 1. Range [0, 1] (0 is an error at update time when
+   * NumberOfSamples is 0); default 0.1, the paper's 10 %.
    */
   vtkSetClampMacro(SamplingRate, double, 0.0, 1.0);
   vtkGetMacro(SamplingRate, double);
@@ -68,8 +68,8 @@ public:
 
   ///@{
   /**
-   * The first sample (a cell id). Default -1 = automatic: the face farthest from face 0.
-   * A value outside [0, #faces) other than -1 is an error at update time.
+   * The first sample (a cell id), to start from a chosen face. Default -1 = automatic: the face
+   * farthest from face 0. A value outside [0, #faces) other than -1 is an error at update time.
    */
   vtkSetClampMacro(FirstSample, vtkIdType, -1, VTK_ID_MAX);
   vtkGetMacro(FirstSample, vtkIdType);
@@ -85,17 +85,14 @@ protected:
   vtkPartAwareSampling();
   ~vtkPartAwareSampling() override = default;
 
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
-
-  int NumberOfSamples = 0;
-  double SamplingRate = 0.1;
-  vtkIdType FirstSample = -1;
-  int NumberOfSamplesTaken = 0;
+  int NumberOfSamplesTaken = 0; // of the last update
   int NumberOfComponents = 0;
+  // the core's defaults (FarthestPointSamplingParameters)
+  int NumberOfSamples;
+  double SamplingRate;
+  vtkIdType FirstSample;
 
-private:
-  vtkPartAwareSampling(const vtkPartAwareSampling&) = delete;
-  void operator=(const vtkPartAwareSampling&) = delete;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 };
 
 #endif

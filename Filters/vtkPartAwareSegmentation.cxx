@@ -15,6 +15,11 @@ vtkStandardNewMacro(vtkPartAwareSegmentation);
 
 vtkPartAwareSegmentation::vtkPartAwareSegmentation()
 {
+  const partaware::SpectralSegmentationParameters spectral;
+  this->NumberOfParts = spectral.numberOfParts;
+  this->MaxParts = spectral.maxParts;
+  this->NumberOfLandmarks = spectral.numberOfLandmarks;
+  this->FuzzyEpsilon = partaware::FuzzySegmentationParameters().epsilon;
   this->SetSegmentArrayName("PartId");
 }
 
@@ -31,12 +36,12 @@ int vtkPartAwareSegmentation::RequestData(
   this->NumberOfPartsFound = 0;
   this->NumberOfFuzzyFaces = 0;
   this->FuzzyAreaFraction = 0.0;
-  if (!this->UpdateMetricGraph(input))
+  const partaware::vtk::GraphCache* cache = this->UpdateMetricGraph(input);
+  if (!cache)
   {
     return 0;
   }
-  partaware::vtk::GraphCache& cache = this->Graph();
-  const int nf = cache.Input().mesh.NumberOfFaces();
+  const int nf = cache->Input().mesh.NumberOfFaces();
   if (this->NumberOfParts > nf)
   {
     vtkErrorMacro("NumberOfParts " << this->NumberOfParts << " is larger than the number of faces ("
@@ -47,34 +52,30 @@ int vtkPartAwareSegmentation::RequestData(
   std::vector<int> labels;
   Eigen::MatrixXd memberships;
   std::vector<bool> fuzzy;
-  if (!partaware::vtk::RunCore(this, [&] {
-        auto progress = partaware::vtk::MakeProgressCallback(this, 0.02, 0.96);
+  const auto common = [this](auto& p) {
+    p.numberOfParts = this->NumberOfParts;
+    p.maxParts = this->MaxParts;
+    p.numberOfLandmarks = this->NumberOfLandmarks;
+    p.numberOfThreads = this->NumberOfThreads;
+  };
+  if (!this->RunCore([&] {
+        const auto progress = this->CoreProgress(0.02, 0.98);
         if (this->Method == SPECTRAL)
         {
           partaware::SpectralSegmentationParameters p;
-          p.numberOfParts = this->NumberOfParts;
-          p.maxParts = this->MaxParts;
-          p.numberOfLandmarks = this->NumberOfLandmarks;
-          p.sigmaScale = this->SigmaScale;
-          p.refineBoundaries = this->RefineBoundaries;
-          p.minPartAreaFraction = this->MinPartAreaFraction;
-          p.numberOfThreads = this->NumberOfThreads;
+          common(p);
           partaware::SpectralSegmentationResult r = partaware::SpectralSegmentation(
-            cache.Graph(), cache.Geometry(), cache.BlendedWeights(), p, progress);
+            cache->Graph(), cache->Geometry(), cache->BlendedWeights(), p, progress);
           labels = std::move(r.labels);
           this->NumberOfPartsFound = r.numberOfParts;
         }
         else
         {
           partaware::FuzzySegmentationParameters p;
-          p.numberOfParts = this->NumberOfParts;
-          p.maxParts = this->MaxParts;
-          p.numberOfLandmarks = this->NumberOfLandmarks;
+          common(p);
           p.epsilon = this->FuzzyEpsilon;
-          p.minPartAreaFraction = this->MinPartAreaFraction;
-          p.numberOfThreads = this->NumberOfThreads;
           partaware::FuzzySegmentationResult r = partaware::FuzzySegmentation(
-            cache.Graph(), cache.Geometry(), cache.BlendedWeights(), p, progress);
+            cache->Graph(), cache->Geometry(), cache->BlendedWeights(), p, progress);
           labels = std::move(r.labels);
           memberships = std::move(r.memberships);
           fuzzy = std::move(r.fuzzyMask);
@@ -91,9 +92,9 @@ int vtkPartAwareSegmentation::RequestData(
     vtkWarningMacro("Found " << this->NumberOfPartsFound << " parts instead of the "
                              << this->NumberOfParts
                              << " asked for: clusters split into several large connected pieces "
-                                "are kept as parts, and parts below MinPartAreaFraction are merged.");
+                                "are kept as parts, and tiny parts are merged into a neighbour.");
   }
-  output->ShallowCopy(cache.Input().polyData);
+  output->ShallowCopy(cache->Input().polyData);
   output->GetCellData()->AddArray(partaware::vtk::ToDataArray(labels, this->SegmentArrayName));
   output->GetCellData()->SetActiveScalars(this->SegmentArrayName);
   if (this->Method == FUZZY)
@@ -125,11 +126,7 @@ void vtkPartAwareSegmentation::PrintSelf(ostream& os, vtkIndent indent)
      << indent << "NumberOfParts: " << this->NumberOfParts << "\n"
      << indent << "MaxParts: " << this->MaxParts << "\n"
      << indent << "NumberOfLandmarks: " << this->NumberOfLandmarks << "\n"
-     << indent << "SigmaScale: " << this->SigmaScale << "\n"
-     << indent << "RefineBoundaries: " << this->RefineBoundaries << "\n"
      << indent << "FuzzyEpsilon: " << this->FuzzyEpsilon << "\n"
-     << indent << "MinPartAreaFraction: " << this->MinPartAreaFraction << "\n"
-     << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n"
      << indent << "SegmentArrayName: " << (this->SegmentArrayName ? this->SegmentArrayName : "")
      << "\n";
 }

@@ -3,23 +3,22 @@
  * @brief   cut a mesh into parts with the part-aware metric (paper §5.1)
  *
  * Two algorithms over the distances of the metric of vtkPartAwareMetricFilter (default: the
- * paper's segmentation weights 0.01, 0.195, 0.795):
+ * paper's segmentation metric, SEGMENTATION):
  * - Spectral (default; Liu & Zhang 2004 as used in §5.1): landmark distances (farthest-point
  *   landmarks in the metric, NumberOfLandmarks Dijkstra runs in parallel) -> Gaussian affinity
- *   with sigma = SigmaScale x mean distance -> symmetric normalisation -> leading eigenvectors by
- *   the Nyström method (Fowlkes et al. 2004; exact when the mesh has no more faces than
- *   landmarks) -> row-normalised embedding -> k-means (k-means++ seeding, fixed seed, restarts)
- *   -> optional minimum-cut refinement of the boundaries (RefineBoundaries).
- *   See partaware::SpectralSegmentationParameters.
+ *   -> symmetric normalisation -> leading eigenvectors by the Nyström method (Fowlkes et al.
+ *   2004; exact when the mesh has no more faces than landmarks) -> row-normalised embedding ->
+ *   k-means (k-means++ seeding, fixed seed, restarts) -> minimum-cut refinement of the
+ *   boundaries. See partaware::SpectralSegmentation.
  * - Fuzzy (Katz & Tal 2003): k representatives by max-min in the metric, fuzzy memberships,
  *   a fuzzy region between parts (FuzzyEpsilon), exact boundaries inside it by a minimum cut
  *   (Boost.Graph) with capacities from the angular term. See
  *   partaware::FuzzySegmentationParameters.
  * NumberOfParts = 0 picks the number automatically (eigengap, or Katz & Tal's representative
  * distance drop), within [2, MaxParts]. Every part is edge-connected: stray islands and parts
- * smaller than MinPartAreaFraction of the area are merged into a neighbour.
+ * smaller than 0.5 % of the area are merged into a neighbour.
  *
- * Input: a triangle mesh carrying the arrays the metric needs (for Gamma > 0 the output of
+ * Input: a triangle mesh carrying the arrays the metric needs (for gamma > 0 the output of
  * vtkPartAwareVolumetricShapeImage). Changing only the segmentation parameters does not re-run
  * the ray casting upstream.
  *
@@ -60,8 +59,9 @@ public:
 
   ///@{
   /**
-   * Number of parts k; 0 (default) = automatic within [2, MaxParts]. Range [0, 256]. A k larger
-   * than the number of faces is an error.
+   * Number of parts k; 0 (default) = automatic within [2, MaxParts] (the eigengap, or the drop
+   * of the fuzzy representatives' distances). Range [0, 256]. A k larger than the number of
+   * faces is an error.
    */
   vtkSetClampMacro(NumberOfParts, int, 0, 256);
   vtkGetMacro(NumberOfParts, int);
@@ -69,7 +69,8 @@ public:
 
   ///@{
   /**
-   * Upper bound of the automatic number of parts. Range [2, 256]; default 10.
+   * Upper bound of the automatic number of parts: raise it for shapes with many parts. Range
+   * [2, 256]; default 10.
    */
   vtkSetClampMacro(MaxParts, int, 2, 256);
   vtkGetMacro(MaxParts, int);
@@ -77,9 +78,9 @@ public:
 
   ///@{
   /**
-   * Landmark faces (Nyström samples / fuzzy representative candidates). Range [1, 100000];
-   * default 200 (see partaware::SpectralSegmentationParameters::numberOfLandmarks for what
-   * 150-300 measured on the benchmark). Memory is O(landmarks x faces).
+   * Landmark faces (Nyström samples / fuzzy representative candidates): more follow small
+   * parts better, fewer are faster. Memory is O(landmarks x faces); a mesh with fewer faces
+   * than landmarks is decomposed exactly. Range [1, 100000]; default 200.
    */
   vtkSetClampMacro(NumberOfLandmarks, int, 1, 100000);
   vtkGetMacro(NumberOfLandmarks, int);
@@ -87,49 +88,12 @@ public:
 
   ///@{
   /**
-   * Spectral: the affinity's sigma as a multiple of the mean landmark distance. Range
-   * [0.001, 100]; default 0.3 (Liu & Zhang use the mean distance, 1; on the benchmark 0.3 gave
-   * Rand Index error 0.156 against 0.197 for 1, per-edge VSI weighting; see
-   * Testing/Benchmark/RESULTS-segmentation.md).
-   */
-  vtkSetClampMacro(SigmaScale, double, 0.001, 100.0);
-  vtkGetMacro(SigmaScale, double);
-  ///@}
-
-  ///@{
-  /**
-   * Spectral: refine the boundaries by a minimum cut inside the ambiguous band. Default on.
-   */
-  vtkSetMacro(RefineBoundaries, bool);
-  vtkGetMacro(RefineBoundaries, bool);
-  vtkBooleanMacro(RefineBoundaries, bool);
-  ///@}
-
-  ///@{
-  /**
-   * Fuzzy: a face is crisp when p1 / (p1 + p2) > 0.5 + FuzzyEpsilon. Range [0, 0.5]; default
-   * 0.05.
+   * Fuzzy: width of the fuzzy region between parts; a face is crisp when p1 / (p1 + p2) >
+   * 0.5 + FuzzyEpsilon. Wider lets the minimum cut move boundaries further. Range [0, 0.5];
+   * default 0.05.
    */
   vtkSetClampMacro(FuzzyEpsilon, double, 0.0, 0.5);
   vtkGetMacro(FuzzyEpsilon, double);
-  ///@}
-
-  ///@{
-  /**
-   * Parts smaller than this fraction of the surface area are merged into a neighbour. Range
-   * [0, 0.5]; default 0.005.
-   */
-  vtkSetClampMacro(MinPartAreaFraction, double, 0.0, 0.5);
-  vtkGetMacro(MinPartAreaFraction, double);
-  ///@}
-
-  ///@{
-  /**
-   * OpenMP threads; 0 = the OpenMP default. Range [0, 1024]; default 0. Results do not depend
-   * on it.
-   */
-  vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
-  vtkGetMacro(NumberOfThreads, int);
   ///@}
 
   ///@{
@@ -150,25 +114,18 @@ protected:
   vtkPartAwareSegmentation();
   ~vtkPartAwareSegmentation() override;
 
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
-
-  int Method = SPECTRAL;
-  int NumberOfParts = 0;
-  int MaxParts = 10;
-  int NumberOfLandmarks = 200;
-  double SigmaScale = 0.3;
-  bool RefineBoundaries = true;
-  double FuzzyEpsilon = 0.05;
-  double MinPartAreaFraction = 0.005;
-  int NumberOfThreads = 0;
-  char* SegmentArrayName = nullptr;
-  int NumberOfPartsFound = 0;
+  int NumberOfPartsFound = 0; // of the last update
   vtkIdType NumberOfFuzzyFaces = 0;
   double FuzzyAreaFraction = 0.0;
+  int Method = SPECTRAL;
+  char* SegmentArrayName = nullptr;
+  // the core's defaults (SpectralSegmentationParameters, FuzzySegmentationParameters)
+  int NumberOfParts;
+  int MaxParts;
+  int NumberOfLandmarks;
+  double FuzzyEpsilon;
 
-private:
-  vtkPartAwareSegmentation(const vtkPartAwareSegmentation&) = delete;
-  void operator=(const vtkPartAwareSegmentation&) = delete;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 };
 
 #endif

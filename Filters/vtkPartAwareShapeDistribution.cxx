@@ -19,10 +19,13 @@ vtkStandardNewMacro(vtkPartAwareShapeDistribution);
 
 vtkPartAwareShapeDistribution::vtkPartAwareShapeDistribution()
 {
-  this->SetWeightsToRetrieval();
-  // Global (outliers dropped), not the metric's default clipped: part-aware MAP 0.472 against
-  // 0.425 on the 76 PSB meshes (L1, seed 1; Testing/Benchmark/RESULTS-retrieval.md).
+  this->SetMetricToRetrieval();
+  // chosen on the retrieval benchmark; see docs/results-retrieval.md
   this->SetVsiWeightingToGlobal();
+  const partaware::ShapeDistributionParameters defaults;
+  this->NumberOfSamples = defaults.numberOfSamples;
+  this->NumberOfBins = defaults.numberOfBins;
+  this->Seed = static_cast<int>(defaults.seed);
 }
 
 vtkPartAwareShapeDistribution::~vtkPartAwareShapeDistribution() = default;
@@ -77,24 +80,23 @@ int vtkPartAwareShapeDistribution::RequestData(
   partaware::ShapeDistributionParameters params;
   params.numberOfSamples = this->NumberOfSamples;
   params.numberOfBins = this->NumberOfBins;
-  params.range = this->Range;
   params.seed = static_cast<std::uint64_t>(this->Seed);
   params.numberOfThreads = this->NumberOfThreads;
   partaware::ShapeDistribution result;
-  // the geodesic graph for GEODESIC and EUCLIDEAN_D2 (D2 only needs its face geometry)
-  const bool ownWeights = this->Descriptor == PART_AWARE;
-  if (!(ownWeights ? this->UpdateMetricGraph(input)
-                   : this->UpdateMetricGraph(input, 1.0, 0.0, 0.0, 0.0)))
+  // EUCLIDEAN_D2 only needs the face geometry: the geodesic graph gives it without ray casting
+  const partaware::vtk::GraphCache* cache = this->Descriptor == METRIC
+    ? this->UpdateMetricGraph(input)
+    : this->UpdateMetricGraph(input, GEODESIC);
+  if (!cache)
   {
     return 0;
   }
   this->UpdateProgress(0.05);
-  partaware::vtk::GraphCache& cache = this->Graph();
-  const auto progress = partaware::vtk::MakeProgressCallback(this, 0.05, 0.95);
-  if (!partaware::vtk::RunCore(this, [&] {
+  const auto progress = this->CoreProgress(0.05, 1.0);
+  if (!this->RunCore([&] {
         result = this->Descriptor == EUCLIDEAN_D2
-          ? partaware::ComputeD2ShapeDistribution(cache.Geometry(), params, progress)
-          : partaware::ComputeShapeDistribution(cache.Geometry(), cache.Paths(), params, progress);
+          ? partaware::ComputeD2ShapeDistribution(cache->Geometry(), params, progress)
+          : partaware::ComputeShapeDistribution(cache->Geometry(), cache->Paths(), params, progress);
       }))
   {
     return 0;
@@ -124,11 +126,9 @@ int vtkPartAwareShapeDistribution::RequestData(
 void vtkPartAwareShapeDistribution::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  static const char* names[] = { "PART_AWARE", "GEODESIC", "EUCLIDEAN_D2" };
-  os << indent << "Descriptor: " << names[this->Descriptor] << "\n"
+  os << indent << "Descriptor: " << (this->Descriptor == METRIC ? "METRIC" : "EUCLIDEAN_D2")
+     << "\n"
      << indent << "NumberOfSamples: " << this->NumberOfSamples << "\n"
      << indent << "NumberOfBins: " << this->NumberOfBins << "\n"
-     << indent << "Range: " << this->Range << "\n"
-     << indent << "Seed: " << this->Seed << "\n"
-     << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
+     << indent << "Seed: " << this->Seed << "\n";
 }

@@ -7,12 +7,12 @@
  * area (std::mt19937_64 seeded with Seed; faces are put in a canonical order by centroid first, so
  * the samples do not depend on the face order), the distances of all pairs of samples are
  * divided by their mean (scale normalisation) and binned into NumberOfBins bins on
- * [0, Range] means; pairs beyond Range go to the last bin. Descriptor chooses the distance:
- * - PART_AWARE (default): the dual-graph metric of vtkPartAwareMetricFilter with this filter's
- *   Alpha/Beta/Gamma/Delta, which the constructor sets to the paper's retrieval preset
- *   (0.02, 0, 0.98, 0); Gamma > 0 needs the VSI cell array (run
- *   vtkPartAwareVolumetricShapeImage upstream);
- * - GEODESIC: the dual-graph geodesic metric (weights 1, 0, 0, 0 whatever Alpha..Delta say);
+ * [0, 4] means; pairs beyond 4 means go to the last bin. Descriptor chooses the distance:
+ * - METRIC (default): the dual-graph metric of vtkPartAwareMetricFilter, which the constructor
+ *   sets to the paper's retrieval metric (RETRIEVAL: 0.02, 0, 0.98, 0) with the GLOBAL VSI
+ *   outlier rule (better for retrieval, docs/results-retrieval.md); a metric with gamma > 0
+ *   needs the VSI cell array (run vtkPartAwareVolumetricShapeImage upstream), and
+ *   SetMetricToGeodesic() gives the geodesic descriptor;
  * - EUCLIDEAN_D2: Osada's D2, Euclidean distances between the samples' face centroids.
  * For the graph metrics one Dijkstra runs per sample (OpenMP, NumberOfThreads); pairs in
  * different connected components are skipped and counted (NumberOfSkippedPairs, with a
@@ -23,14 +23,14 @@
  *
  * Output: a vtkTable (GetOutputTable(), or GetOutputDataObject(0)) with NumberOfBins rows and
  * the columns
- * - "BinCenter" (double): the bin centre in units of the mean pair distance, (k + 1/2) R / B;
+ * - "BinCenter" (double): the bin centre in units of the mean pair distance, (k + 1/2) 4 / B;
  * - "Frequency" (double): the fraction of the counted pairs in the bin (the column sums to 1).
  * The table's field data holds "MeanDistance" (the mean pair distance in the metric's units),
  * "NumberOfPairs", "NumberOfSkippedPairs" and "NumberOfPairsBeyondRange"; the same values are
  * available from the Get methods after an update.
  *
- * Compare two outputs with partaware::CompareHistograms (EMD, L1, chi-square) or the
- * `partaware retrieve` command.
+ * Compare two outputs with partaware::HistogramDistance (L1) or the `partaware retrieve`
+ * command.
  *
  * @sa vtkPartAwareMetricFilter vtkPartAwareDistance vtkPartAwareVolumetricShapeImage
  */
@@ -49,29 +49,28 @@ public:
   vtkTypeMacro(vtkPartAwareShapeDistribution, vtkPartAwareMetricFilter);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  enum DescriptorType
+  enum Descriptors
   {
-    PART_AWARE = 0,
-    GEODESIC = 1,
-    EUCLIDEAN_D2 = 2
+    METRIC = 0,
+    EUCLIDEAN_D2
   };
 
   ///@{
   /**
-   * The distance whose distribution is computed: PART_AWARE (0, default), GEODESIC (1) or
-   * EUCLIDEAN_D2 (2).
+   * The distance whose distribution is computed: METRIC (default: the filter's metric) or
+   * EUCLIDEAN_D2 (rigid, needs no ray casting).
    */
-  vtkSetClampMacro(Descriptor, int, PART_AWARE, EUCLIDEAN_D2);
+  vtkSetClampMacro(Descriptor, int, METRIC, EUCLIDEAN_D2);
   vtkGetMacro(Descriptor, int);
-  void SetDescriptorToPartAware() { this->SetDescriptor(PART_AWARE); }
-  void SetDescriptorToGeodesic() { this->SetDescriptor(GEODESIC); }
+  void SetDescriptorToMetric() { this->SetDescriptor(METRIC); }
   void SetDescriptorToEuclideanD2() { this->SetDescriptor(EUCLIDEAN_D2); }
   ///@}
 
   ///@{
   /**
-   * S, the number of sampled faces (S(S-1)/2 pairs; one Dijkstra each for the graph metrics).
-   * Range [2, 10000] (the pairs are kept in memory: 4 S^2 bytes); default 512.
+   * S, the number of sampled faces: more lower the noise of the histogram, at one Dijkstra each
+   * for the graph metrics (S(S-1)/2 pairs, kept in memory: 4 S^2 bytes). Range [2, 10000];
+   * default 512.
    */
   vtkSetClampMacro(NumberOfSamples, int, 2, 10000);
   vtkGetMacro(NumberOfSamples, int);
@@ -79,7 +78,8 @@ public:
 
   ///@{
   /**
-   * B, the number of histogram bins. Range [1, 10000]; default 64.
+   * B, the number of histogram bins: more resolve finer differences but need more samples.
+   * Range [1, 10000]; default 64.
    */
   vtkSetClampMacro(NumberOfBins, int, 1, 10000);
   vtkGetMacro(NumberOfBins, int);
@@ -87,28 +87,11 @@ public:
 
   ///@{
   /**
-   * R, the end of the histogram in units of the mean pair distance. Range [0.01, 1000];
-   * default 4.
-   */
-  vtkSetClampMacro(Range, double, 0.01, 1000.0);
-  vtkGetMacro(Range, double);
-  ///@}
-
-  ///@{
-  /**
-   * Seed of the sampling (std::mt19937_64). Range [0, VTK_INT_MAX]; default 1.
+   * Seed of the sampling (std::mt19937_64), for repeated draws. Range [0, VTK_INT_MAX];
+   * default 1.
    */
   vtkSetClampMacro(Seed, int, 0, VTK_INT_MAX);
   vtkGetMacro(Seed, int);
-  ///@}
-
-  ///@{
-  /**
-   * OpenMP threads (0 = OpenMP default). Range [0, 1024]; default 0. The result does not depend
-   * on it.
-   */
-  vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
-  vtkGetMacro(NumberOfThreads, int);
   ///@}
 
   /** The output table. */
@@ -117,7 +100,7 @@ public:
   ///@{
   /**
    * After an update: the mean pair distance (metric units), the pairs counted, skipped (in
-   * different components) and beyond Range (counted in the last bin).
+   * different components) and beyond the histogram's end (counted in the last bin).
    */
   vtkGetMacro(MeanDistance, double);
   vtkGetMacro(NumberOfPairs, vtkIdType);
@@ -130,22 +113,16 @@ protected:
   ~vtkPartAwareShapeDistribution() override;
 
   int FillOutputPortInformation(int port, vtkInformation* info) override;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
-
-  int Descriptor = PART_AWARE;
-  int NumberOfSamples = 512;
-  int NumberOfBins = 64;
-  double Range = 4.0;
-  int Seed = 1;
-  int NumberOfThreads = 0;
-  double MeanDistance = 0.0;
+  double MeanDistance = 0.0; // of the last update
   vtkIdType NumberOfPairs = 0;
   vtkIdType NumberOfSkippedPairs = 0;
   vtkIdType NumberOfPairsBeyondRange = 0;
+  int Descriptor = METRIC;
+  int NumberOfSamples; // the core's defaults (ShapeDistributionParameters)
+  int NumberOfBins;
+  int Seed;
 
-private:
-  vtkPartAwareShapeDistribution(const vtkPartAwareShapeDistribution&) = delete;
-  void operator=(const vtkPartAwareShapeDistribution&) = delete;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 };
 
 #endif

@@ -8,6 +8,7 @@
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkFloatArray.h>
+#include <vtkDataObject.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkObjectFactory.h>
@@ -20,15 +21,13 @@ vtkStandardNewMacro(vtkPartAwareVolumetricShapeImage);
 vtkPartAwareVolumetricShapeImage::vtkPartAwareVolumetricShapeImage()
 {
   this->SetNumberOfOutputPorts(2);
-  this->SetReferencePointArrayName("ReferencePoint");
-  this->SetVolumetricShapeImageArrayName("VolumetricShapeImage");
+  const partaware::VolumetricShapeImageParameters defaults;
+  this->NumberOfDirections = defaults.numberOfDirections;
+  this->SubsetCellSize = defaults.subsetCellSize;
+  this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_CELLS, "ReferencePoint");
 }
 
-vtkPartAwareVolumetricShapeImage::~vtkPartAwareVolumetricShapeImage()
-{
-  this->SetReferencePointArrayName(nullptr);
-  this->SetVolumetricShapeImageArrayName(nullptr);
-}
+vtkPartAwareVolumetricShapeImage::~vtkPartAwareVolumetricShapeImage() = default;
 
 int vtkPartAwareVolumetricShapeImage::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
@@ -37,11 +36,6 @@ int vtkPartAwareVolumetricShapeImage::RequestData(
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   vtkPolyData* raysOutput = vtkPolyData::GetData(outputVector, 1);
   this->NumberOfOutsidePoints = this->NumberOfMissingReaches = 0;
-  if (!input || input->GetNumberOfCells() == 0)
-  {
-    vtkErrorMacro("The input mesh is empty.");
-    return 0;
-  }
   if (this->NumberOfDirections % 2 != 0)
   {
     vtkErrorMacro("NumberOfDirections must be even (directions come in antipodal pairs), not "
@@ -49,26 +43,25 @@ int vtkPartAwareVolumetricShapeImage::RequestData(
     return 0;
   }
   partaware::vtk::TriangulatedInput mesh;
-  std::string error;
-  if (!partaware::vtk::ToTriangleMesh(input, mesh, error))
+  if (!this->InputMesh(input, mesh,
+        "connect the output of vtkPartAwareReferencePoints, whose cells match its reference "
+        "points"))
   {
-    vtkErrorMacro(<< error);
-    return 0;
-  }
-  if (!mesh.warning.empty())
-  {
-    vtkErrorMacro("The input is not a triangle mesh; connect the output of "
-                  "vtkPartAwareReferencePoints, whose cells match its reference points.");
     return 0;
   }
   const int nf = mesh.mesh.NumberOfFaces();
   Eigen::MatrixXd refs;
-  vtkDataArray* refArray = mesh.polyData->GetCellData()->GetArray(this->ReferencePointArrayName);
-  if (!partaware::vtk::FromDataArray(refArray, nf, refs) || refs.cols() != 3)
+  int association = vtkDataObject::FIELD_ASSOCIATION_CELLS;
+  vtkDataArray* refArray = this->GetInputArrayToProcess(0, mesh.polyData, association);
+  if (association != vtkDataObject::FIELD_ASSOCIATION_CELLS ||
+    !partaware::vtk::FromDataArray(refArray, nf, refs) || refs.cols() != 3)
   {
+    vtkInformation* info = this->GetInputArrayInformation(0);
+    const char* name = info && info->Has(vtkDataObject::FIELD_NAME())
+      ? info->Get(vtkDataObject::FIELD_NAME())
+      : "ReferencePoint";
     vtkErrorMacro("The input has no 3-component cell array '"
-      << this->ReferencePointArrayName
-      << "' of reference points; run vtkPartAwareReferencePoints first.");
+      << name << "' of reference points; run vtkPartAwareReferencePoints first.");
     return 0;
   }
   if (this->ProbeFace >= nf)
@@ -77,18 +70,17 @@ int vtkPartAwareVolumetricShapeImage::RequestData(
     return 0;
   }
   partaware::VolumetricShapeImages vsi;
-  if (!partaware::vtk::RunCore(this, [&] {
+  if (!this->RunCore([&] {
         auto caster = partaware::vtk::MakeRayCaster(
           this, this->RayCastingBackend, mesh.mesh, mesh.polyData);
         this->UpdateProgress(0.05);
         partaware::VolumetricShapeImageParameters p;
         p.numberOfDirections = this->NumberOfDirections;
         p.subsetCellSize = this->SubsetCellSize;
-        p.interpolationNeighbours = this->InterpolationNeighbours;
         p.numberOfThreads = this->NumberOfThreads;
         const partaware::Points points = refs;
         vsi = partaware::ComputeVolumetricShapeImages(
-          mesh.mesh, points, *caster, p, partaware::vtk::MakeProgressCallback(this, 0.05, 0.95));
+          mesh.mesh, points, *caster, p, this->CoreProgress(0.05, 1.0));
 
         // rays of the probe face, for pictures
         vtkNew<vtkPoints> rayPoints;
@@ -127,7 +119,7 @@ int vtkPartAwareVolumetricShapeImage::RequestData(
   }
   const int pairs = static_cast<int>(vsi.reaches.cols());
   vtkNew<vtkFloatArray> reaches;
-  reaches->SetName(this->VolumetricShapeImageArrayName);
+  reaches->SetName("VolumetricShapeImage");
   reaches->SetNumberOfComponents(pairs);
   reaches->SetNumberOfTuples(nf);
   std::copy(vsi.reaches.data(), vsi.reaches.data() + vsi.reaches.size(), reaches->GetPointer(0));
@@ -162,11 +154,7 @@ void vtkPartAwareVolumetricShapeImage::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "NumberOfDirections: " << this->NumberOfDirections << "\n"
      << indent << "SubsetCellSize: " << this->SubsetCellSize << "\n"
-     << indent << "InterpolationNeighbours: " << this->InterpolationNeighbours << "\n"
-     << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n"
      << indent << "RayCastingBackend: " << partaware::vtk::BackendName(this->RayCastingBackend)
      << "\n"
-     << indent << "ProbeFace: " << this->ProbeFace << "\n"
-     << indent << "ReferencePointArrayName: " << this->ReferencePointArrayName << "\n"
-     << indent << "VolumetricShapeImageArrayName: " << this->VolumetricShapeImageArrayName << "\n";
+     << indent << "ProbeFace: " << this->ProbeFace << "\n";
 }

@@ -2,8 +2,9 @@
  * @class   vtkPartAwareVolumetricShapeImage
  * @brief   volumetric shape images (VSIs) seen from each face's reference point (paper §4.3)
  *
- * From every face's reference point r_i (the input cell array ReferencePointArrayName, made by
- * vtkPartAwareReferencePoints) NumberOfDirections rays are cast in fixed global directions that
+ * From every face's reference point r_i (input array 0, by default the cell array
+ * "ReferencePoint" made by vtkPartAwareReferencePoints; choose another with
+ * SetInputArrayToProcess) NumberOfDirections rays are cast in fixed global directions that
  * come in antipodal pairs (a deterministic, near-uniform spiral set, partaware::SphereDirections).
  * The VSI of face i is stored in the form the VSI distance uses: per pair k the reach
  * l_i^(k) = t(+d_k) + t(-d_k), the length of the chord through r_i along d_k. A reach is NaN when
@@ -11,10 +12,10 @@
  *
  * Dense meshes: with SubsetCellSize > 0, only one reference point per grid cell of that size
  * (fraction of the bounding-box diagonal) is ray-cast and the others are interpolated from the
- * InterpolationNeighbours nearest ray-cast ones (the paper's speed-up).
+ * nearest ray-cast ones (the paper's speed-up).
  *
  * Output port 0: the input (shallow copy) plus cell arrays
- * - VolumetricShapeImageArrayName (default "VolumetricShapeImage", float, m/2 components);
+ * - "VolumetricShapeImage" (float, m/2 components);
  * - "VolumetricShapeImageRayCast" (unsigned char: 1 ray-cast, 0 interpolated);
  * - "ReferencePointOutside" (unsigned char: 1 when the reference point was found outside).
  * Output port 1: the rays of face ProbeFace (if >= 0) as line segments from its reference point
@@ -26,18 +27,19 @@
 #define vtkPartAwareVolumetricShapeImage_h
 
 #include "PartAwareFiltersModule.h" // For export macro
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkPartAwareAlgorithm.h"
 
-class PARTAWAREFILTERS_EXPORT vtkPartAwareVolumetricShapeImage : public vtkPolyDataAlgorithm
+class PARTAWAREFILTERS_EXPORT vtkPartAwareVolumetricShapeImage : public vtkPartAwareAlgorithm
 {
 public:
   static vtkPartAwareVolumetricShapeImage* New();
-  vtkTypeMacro(vtkPartAwareVolumetricShapeImage, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkPartAwareVolumetricShapeImage, vtkPartAwareAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
   /**
-   * m, the number of ray directions (even). Range [2, 2000]; default 100 (paper §4.3).
+   * m, the number of ray directions (even): fewer is faster, more resolves thinner parts.
+   * Range [2, 2000]; default 100 (paper §4.3).
    */
   vtkSetClampMacro(NumberOfDirections, int, 2, 2000);
   vtkGetMacro(NumberOfDirections, int);
@@ -45,8 +47,9 @@ public:
 
   ///@{
   /**
-   * Subset mode grid cell size, fraction of the bounding-box diagonal; 0 = ray-cast every face
-   * (default). Range [0, 1].
+   * Subset mode for large meshes: one reference point per grid cell of this size (fraction of
+   * the bounding-box diagonal) is ray-cast, the others interpolated; 0 = ray-cast every face.
+   * Range [0, 1]; default 0.
    */
   vtkSetClampMacro(SubsetCellSize, double, 0.0, 1.0);
   vtkGetMacro(SubsetCellSize, double);
@@ -54,47 +57,20 @@ public:
 
   ///@{
   /**
-   * Ray-cast points interpolated from in subset mode. Range [1, 64]; default 4.
+   * The ray caster: EMBREE (default) or VTK_LOCATOR (see vtkPartAwareAlgorithm).
    */
-  vtkSetClampMacro(InterpolationNeighbours, int, 1, 64);
-  vtkGetMacro(InterpolationNeighbours, int);
-  ///@}
-
-  ///@{
-  /**
-   * OpenMP threads; 0 = the OpenMP default. Range [0, 1024]; default 0.
-   */
-  vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
-  vtkGetMacro(NumberOfThreads, int);
-  ///@}
-
-  ///@{
-  /**
-   * Ray-casting backend: 0 = Embree (default), 1 = vtkStaticCellLocator.
-   */
-  vtkSetClampMacro(RayCastingBackend, int, 0, 1);
+  vtkSetClampMacro(RayCastingBackend, int, EMBREE, VTK_LOCATOR);
   vtkGetMacro(RayCastingBackend, int);
-  void SetRayCastingBackendToEmbree() { this->SetRayCastingBackend(0); }
-  void SetRayCastingBackendToVTKLocator() { this->SetRayCastingBackend(1); }
+  void SetRayCastingBackendToEmbree() { this->SetRayCastingBackend(EMBREE); }
+  void SetRayCastingBackendToVTKLocator() { this->SetRayCastingBackend(VTK_LOCATOR); }
   ///@}
 
   ///@{
   /**
-   * Face whose VSI rays go to output port 1; -1 (default) for none.
+   * Face whose VSI rays go to output port 1, for pictures; -1 (default) for none.
    */
   vtkSetMacro(ProbeFace, vtkIdType);
   vtkGetMacro(ProbeFace, vtkIdType);
-  ///@}
-
-  ///@{
-  /**
-   * Input reference point array (default "ReferencePoint") and output VSI array (default
-   * "VolumetricShapeImage").
-   */
-  vtkSetStringMacro(ReferencePointArrayName);
-  vtkGetStringMacro(ReferencePointArrayName);
-  vtkSetStringMacro(VolumetricShapeImageArrayName);
-  vtkGetStringMacro(VolumetricShapeImageArrayName);
   ///@}
 
   /** Reference points found outside the shape, after the last update. */
@@ -106,22 +82,14 @@ protected:
   vtkPartAwareVolumetricShapeImage();
   ~vtkPartAwareVolumetricShapeImage() override;
 
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
-
-  int NumberOfDirections = 100;
-  double SubsetCellSize = 0.0;
-  int InterpolationNeighbours = 4;
-  int NumberOfThreads = 0;
-  int RayCastingBackend = 0;
-  vtkIdType ProbeFace = -1;
-  char* ReferencePointArrayName = nullptr;
-  char* VolumetricShapeImageArrayName = nullptr;
-  vtkIdType NumberOfOutsidePoints = 0;
+  vtkIdType NumberOfOutsidePoints = 0; // of the last update
   vtkIdType NumberOfMissingReaches = 0;
+  int RayCastingBackend = EMBREE;
+  vtkIdType ProbeFace = -1;
+  int NumberOfDirections; // the core's defaults (VolumetricShapeImageParameters)
+  double SubsetCellSize;
 
-private:
-  vtkPartAwareVolumetricShapeImage(const vtkPartAwareVolumetricShapeImage&) = delete;
-  void operator=(const vtkPartAwareVolumetricShapeImage&) = delete;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 };
 
 #endif

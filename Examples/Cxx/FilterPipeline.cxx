@@ -30,7 +30,7 @@ int main(int argc, char* argv[])
   vsi->SetInputConnection(refs->GetOutputPort(0));
   vtkNew<vtkPartAwareDistance> distance;
   distance->SetInputConnection(vsi->GetOutputPort(0));
-  distance->SetWeightsToSegmentation();
+  distance->SetMetricToSegmentation();
   distance->SetSourceFace(0);
   vtkNew<vtkPartAwareSegmentation> segmentation;
   segmentation->SetInputConnection(distance->GetOutputPort()); // keeps the distance array

@@ -15,11 +15,15 @@
 // The Princeton Segmentation Benchmark meshes (Figs. 6, 7, 9) are read from --psb (default:
 // $PARTAWARE_PSB_DIR, else ../shared/psb); when they are absent those figures are skipped with a
 // message. Every filter runs with its defaults except the blend weights of each panel (and the
-// spectral sigma of the geodesic+angular baseline), so the figures follow the library's tuning:
-// re-run `./dev.sh figures` after a change of defaults. Needs an X display (xvfb-run -a).
+// spectral sigma of the geodesic+angular baseline, tuned for it on the benchmark and set through
+// the core's internal tuning), so the figures follow the library's tuning: re-run
+// `./dev.sh figures` after a change of defaults. Needs an X display (xvfb-run -a).
+#include "DualGraph.h"
+#include "PartAwareMeshAdapter.h"
 #include "PartAwareMetric.h"
 #include "PartAwarePipeline.h"
 #include "PartAwareRender.h"
+#include "SegmentationInternal.h"
 
 #include "vtkPartAwareDistance.h"
 #include "vtkPartAwareOFFReader.h"
@@ -71,7 +75,7 @@ const Weights kGeodesicAngular = Weights::Preset("geodesic-angular"); // Katz & 
 const Weights kPartAware = Weights::Preset("part-aware");             // §5.1, segmentation
 
 /// Spectral sigma of the geodesic+angular baseline: the value tuned for it on the benchmark
-/// (Testing/Benchmark/RESULTS-segmentation.md); the part-aware metric keeps the filter default.
+/// (docs/results-segmentation.md); the part-aware metric keeps the library's.
 const double kGeodesicAngularSigma = 0.15;
 
 /// A mesh, how to look at it, and its metric pipeline (reference points and VSIs are computed
@@ -139,17 +143,38 @@ public:
     return this->Result(this->Distance, "PartAwareDistance", "distance");
   }
 
-  /// A copy of the mesh with the cell array "PartId" of a spectral segmentation into k parts.
-  vtkSmartPointer<vtkPolyData> Segments(const Weights& w, int k, double sigma)
+  /// A copy of the mesh with the cell array "PartId" of a spectral segmentation into k parts
+  /// (vtkPartAwareSegmentation).
+  vtkSmartPointer<vtkPolyData> Segments(const Weights& w, int k)
   {
     this->Segmentation->SetWeights(w.geodesic, w.angular, w.vsi, w.sdf);
     this->Segmentation->SetNumberOfParts(k);
-    this->Segmentation->SetSigmaScale(sigma);
     return this->Result(this->Segmentation, "PartId", "segmentation");
   }
 
-  /// The default spectral sigma of vtkPartAwareSegmentation.
-  double DefaultSigma() const { return this->DefaultSigmaScale; }
+  /// The same with another spectral sigma, by the core directly (the filter has the library's
+  /// sigma); for surface-only metrics (no VSI or SDF term).
+  vtkSmartPointer<vtkPolyData> Segments(const Weights& w, int k, double sigma)
+  {
+    partaware::vtk::TriangulatedInput mesh;
+    std::string error;
+    if (w.vsi > 0 || w.sdf > 0 || !partaware::vtk::ToTriangleMesh(this->Mesh(), mesh, error))
+      throw std::runtime_error(this->Name + ": the baseline segmentation failed " + error);
+    const partaware::FaceGeometry geometry = partaware::ComputeFaceGeometry(mesh.mesh);
+    const partaware::DualGraph graph = partaware::BuildDualGraph(mesh.mesh);
+    const Eigen::VectorXd weights = partaware::BlendEdgeWeights(
+      partaware::SurfaceEdgeWeights(mesh.mesh, geometry, graph), w);
+    partaware::SpectralSegmentationParameters p;
+    p.numberOfParts = k;
+    partaware::SpectralSegmentationTuning tuning;
+    tuning.sigmaScale = sigma;
+    const partaware::SpectralSegmentationResult r =
+      partaware::SpectralSegmentation(graph, geometry, weights, p, tuning);
+    auto copy = vtkSmartPointer<vtkPolyData>::New();
+    copy->DeepCopy(mesh.polyData);
+    copy->GetCellData()->AddArray(partaware::vtk::ToDataArray(r.labels, "PartId"));
+    return copy;
+  }
 
   /// Points at the centroids of `faces` (the red source dots).
   vtkSmartPointer<vtkPolyData> Dots(const std::vector<int>& faces)
@@ -175,7 +200,6 @@ private:
   vtkNew<vtkPartAwareVolumetricShapeImage> Vsi;
   vtkNew<vtkPartAwareDistance> Distance;
   vtkNew<vtkPartAwareSegmentation> Segmentation;
-  const double DefaultSigmaScale = this->Segmentation->GetSigmaScale();
 };
 
 /// Where the inputs are and what to write.
@@ -470,8 +494,9 @@ void Figures::Fig9()
       { "part-aware", kPartAware } };
     for (size_t r = 0; r < std::size(metrics); ++r)
     {
-      vtkSmartPointer<vtkPolyData> parts = m.Segments(metrics[r].second, k,
-        r == 0 ? kGeodesicAngularSigma : m.DefaultSigma());
+      vtkSmartPointer<vtkPolyData> parts = r == 0
+        ? m.Segments(metrics[r].second, k, kGeodesicAngularSigma)
+        : m.Segments(metrics[r].second, k);
       // the benchmark's k, and the number found when it differs (small parts are merged)
       const int found =
         static_cast<int>(parts->GetCellData()->GetArray("PartId")->GetRange()[1]) + 1;

@@ -19,7 +19,6 @@ reader.SetFileName(mesh)
 
 refs = vtkPartAwareReferencePoints()          # §4.2: shape diameter and reference points
 refs.SetInputConnection(reader.GetOutputPort())
-refs.SetConeOpeningAngle(80.0)
 refs.SetNumberOfRays(31)
 refs.SetSmoothingIterations(3)
 
@@ -29,7 +28,7 @@ vsi.SetNumberOfDirections(100)
 
 distance = vtkPartAwareDistance()             # §4.4: alpha*G + beta*A + gamma*VSI, Dijkstra
 distance.SetInputConnection(vsi.GetOutputPort(0))
-distance.SetWeightsToSegmentation()           # (0.01, 0.195, 0.795)
+distance.SetMetricToSegmentation()            # weights (0.01, 0.195, 0.795, 0)
 distance.SetSourceFace(source)
 
 writer = vtkXMLPolyDataWriter()

@@ -31,7 +31,7 @@ vsi.SetInputConnection(refs.GetOutputPort(0))
 
 sampling = vtkPartAwareSampling()             # §5.3: max-min sampling under the metric
 sampling.SetInputConnection(vsi.GetOutputPort(0))
-sampling.SetWeightsToSampling()               # (0.01, 0, 0.99), also the default
+sampling.SetMetricToSampling()                # weights (0.01, 0, 0.99, 0), the default
 sampling.SetSamplingRate(rate)                # 10 % of the faces, as in the paper
 sampling.SetNumberOfSamples(0)                # 0: use the rate
 

@@ -24,7 +24,7 @@ vsi.SetInputConnection(refs.GetOutputPort(0))
 
 segmentation = vtkPartAwareSegmentation()     # §5.1: spectral clustering (Liu & Zhang 2004)
 segmentation.SetInputConnection(vsi.GetOutputPort(0))
-segmentation.SetWeightsToSegmentation()
+segmentation.SetMetricToSegmentation()
 segmentation.SetMethodToSpectral()
 segmentation.SetNumberOfParts(parts)
 segmentation.Update()

@@ -14,6 +14,7 @@ endfunction()
 
 partaware_add_filter_test(TestPartAwareOFFReader)
 partaware_add_filter_test(TestPartAwareDistance)
+partaware_add_filter_test(TestPartAwareMetricFilter)
 partaware_add_filter_test(TestBadInput)
 partaware_add_filter_test(TestDeterminism)
 partaware_add_filter_test(TestLocatorRayCaster)

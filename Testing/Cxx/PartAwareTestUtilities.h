@@ -8,8 +8,14 @@
 #include <vtkObject.h>
 #include <vtkSmartPointer.h>
 
+#include <gtest/gtest.h>
+
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <string>
+
+#include <unistd.h>
 
 namespace partaware
 {
@@ -51,6 +57,73 @@ private:
   unsigned long Tags[2];
   vtkNew<vtkCallbackCommand> Command;
 };
+
+/// Updates `algorithm` and expects an error event whose text contains `text`; returns the
+/// errors.
+inline std::string ExpectUpdateError(vtkAlgorithm* algorithm, const std::string& text)
+{
+  EventCatcher events(algorithm);
+  algorithm->Update();
+  EXPECT_NE(events.errors.find(text), std::string::npos)
+    << "no '" << text << "' in the errors: " << events.errors;
+  return events.errors;
+}
+
+/// Updates `algorithm` and expects no error event.
+inline void ExpectUpdateWithoutError(vtkAlgorithm* algorithm)
+{
+  EventCatcher events(algorithm);
+  algorithm->Update();
+  EXPECT_TRUE(events.errors.empty()) << events.errors;
+}
+
+/// Counts the ProgressEvents of an algorithm, checks that they never decrease and asks the
+/// algorithm to stop at the first one past `abortAt`.
+class ProgressWatch
+{
+public:
+  explicit ProgressWatch(vtkAlgorithm* algorithm)
+  {
+    this->Command->SetCallback(&ProgressWatch::Callback);
+    this->Command->SetClientData(this);
+    algorithm->AddObserver(vtkCommand::ProgressEvent, this->Command);
+  }
+  ProgressWatch(const ProgressWatch&) = delete;
+  ProgressWatch& operator=(const ProgressWatch&) = delete;
+  void Reset(double abortAtProgress)
+  {
+    this->events = 0;
+    this->last = -1.0;
+    this->increasing = true;
+    this->abortAt = abortAtProgress;
+  }
+  int events = 0;
+  double last = -1.0, abortAt = 2.0;
+  bool increasing = true;
+
+private:
+  static void Callback(vtkObject* caller, unsigned long, void* clientData, void* callData)
+  {
+    auto* self = static_cast<ProgressWatch*>(clientData);
+    const double p = *static_cast<double*>(callData);
+    self->increasing = self->increasing && p >= self->last;
+    self->last = p;
+    ++self->events;
+    if (p > self->abortAt)
+      static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
+  }
+  vtkNew<vtkCallbackCommand> Command;
+};
+
+/// Writes text (binary, as given) to a file of the temporary folder named after the process and
+/// name, and returns its path.
+inline std::string WriteTemp(const std::string& name, const std::string& text)
+{
+  const std::filesystem::path p = std::filesystem::temp_directory_path() /
+    ("partaware_test_" + std::to_string(::getpid()) + "_" + name);
+  std::ofstream(p, std::ios::binary) << text;
+  return p.string();
+}
 
 /// The benchmark folder from the environment (set by ctest), or "" when absent.
 inline std::string PsbDir()

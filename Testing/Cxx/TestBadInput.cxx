@@ -40,6 +40,8 @@
 
 namespace fs = std::filesystem;
 using partaware::test::EventCatcher;
+using partaware::test::ExpectUpdateError;
+using partaware::test::WriteTemp;
 
 namespace
 {
@@ -134,12 +136,6 @@ vtkSmartPointer<vtkPolyData> TwoSpheres()
   return out;
 }
 
-std::string WriteTemp(const std::string& name, const std::string& text)
-{
-  const fs::path p = fs::temp_directory_path() / ("partaware_badinput_" + name);
-  std::ofstream(p, std::ios::binary) << text;
-  return p.string();
-}
 
 bool Contains(const std::string& text, const std::string& part)
 {
@@ -239,9 +235,9 @@ void ExpectEveryFilterRejects(
   vtkNew<vtkPartAwareReferencePoints> refs;
   vtkNew<vtkPartAwareVolumetricShapeImage> vsi;
   vtkNew<vtkPartAwareDistance> distance;
-  distance->SetWeightsToGeodesic(); // needs no upstream array: the mesh itself must be rejected
+  distance->SetMetricToGeodesic(); // needs no upstream array: the mesh itself must be rejected
   vtkNew<vtkPartAwareSegmentation> seg;
-  seg->SetWeightsToGeodesicAngular();
+  seg->SetMetricToGeodesicAngular();
   vtkPolyDataAlgorithm* filters[] = { refs, vsi, distance, seg };
   for (vtkPolyDataAlgorithm* f : filters)
   {
@@ -348,15 +344,10 @@ TEST(BadInputFile, MissingFileAndNoFileName)
 {
   vtkNew<vtkPartAwareOFFReader> reader;
   {
-    EventCatcher events(reader);
-    reader->Update();
-    EXPECT_TRUE(Contains(events.errors, "No FileName")) << events.errors;
+    ExpectUpdateError(reader, "No FileName");
   }
   reader->SetFileName("/nonexistent/folder/mesh.off");
-  EventCatcher events(reader);
-  reader->Update();
-  EXPECT_TRUE(Contains(events.errors, "/nonexistent/folder/mesh.off: cannot open"))
-    << events.errors;
+  ExpectUpdateError(reader, "/nonexistent/folder/mesh.off: cannot open");
   EXPECT_EQ(reader->GetOutput()->GetNumberOfCells(), 0);
 }
 
@@ -369,7 +360,7 @@ TEST(BadInputFile, PolygonsAreKeptByTheReaderAndTriangulatedWithAWarning)
   reader->SetFileName(path.c_str());
   vtkNew<vtkPartAwareDistance> distance;
   distance->SetInputConnection(reader->GetOutputPort());
-  distance->SetWeightsToGeodesicAngular();
+  distance->SetMetricToGeodesicAngular();
   EventCatcher readerEvents(reader), events(distance);
   distance->Update();
   EXPECT_FALSE(readerEvents.HasError()) << readerEvents.errors;
@@ -391,26 +382,22 @@ TEST(BadInputFile, SegFileWithTheWrongNumberOfLines)
   const std::string gap = WriteTemp("gap.seg", "0\n\n1\n");
   const std::string ok = WriteTemp("ok.seg", "0\n1\n1\n");
   EXPECT_EQ(partaware::ReadSegFile(ok, 3), (std::vector<int>{ 0, 1, 1 }));
-  try
-  {
-    partaware::ReadSegFile(fewer, 3);
-    ADD_FAILURE() << "a .seg with 2 lines for 3 faces was accepted";
-  }
-  catch (const std::runtime_error& e)
-  {
-    EXPECT_TRUE(Contains(e.what(), fewer + ":3:")) << e.what();
-    EXPECT_TRUE(Contains(e.what(), "the mesh has 3 faces")) << e.what();
-  }
-  try
-  {
-    partaware::ReadSegFile(more, 3);
-    ADD_FAILURE() << "a .seg with 4 lines for 3 faces was accepted";
-  }
-  catch (const std::runtime_error& e)
-  {
-    EXPECT_TRUE(Contains(e.what(), more + ":4:")) << e.what();
-    EXPECT_TRUE(Contains(e.what(), "more labels than the mesh's 3 faces")) << e.what();
-  }
+  // The error names the file, the line and the count.
+  const auto expectError = [](const std::string& path, const std::string& where,
+                             const std::string& what) {
+    try
+    {
+      partaware::ReadSegFile(path, 3);
+      ADD_FAILURE() << path << " was accepted for 3 faces";
+    }
+    catch (const std::runtime_error& e)
+    {
+      EXPECT_TRUE(Contains(e.what(), path + where)) << e.what();
+      EXPECT_TRUE(Contains(e.what(), what)) << e.what();
+    }
+  };
+  expectError(fewer, ":3:", "the mesh has 3 faces");
+  expectError(more, ":4:", "more labels than the mesh's 3 faces");
   EXPECT_THROW(partaware::ReadSegFile(gap, 2), std::runtime_error);
   for (const std::string& p : { fewer, more, gap, ok })
     fs::remove(p);
@@ -480,7 +467,7 @@ TEST(BadInputMesh, PolygonsAreTriangulatedWithAWarning)
   // the metric filters given the quads directly triangulate and warn as well
   vtkNew<vtkPartAwareSegmentation> seg;
   seg->SetInputData(QuadCube());
-  seg->SetWeightsToGeodesicAngular();
+  seg->SetMetricToGeodesicAngular();
   seg->SetNumberOfParts(2);
   EventCatcher events(seg);
   seg->Update();
@@ -659,13 +646,10 @@ TEST(BadInputMesh, MorePartsThanFaces)
 {
   vtkNew<vtkPartAwareSegmentation> seg;
   seg->SetInputData(Octahedron());
-  seg->SetWeightsToGeodesicAngular();
+  seg->SetMetricToGeodesicAngular();
   seg->SetNumberOfParts(9);
   {
-    EventCatcher events(seg);
-    seg->Update();
-    EXPECT_TRUE(Contains(events.errors, "NumberOfParts 9 is larger than the number of faces (8)"))
-      << events.errors;
+    ExpectUpdateError(seg, "NumberOfParts 9 is larger than the number of faces (8)");
     EXPECT_EQ(seg->GetOutput()->GetNumberOfCells(), 0);
   }
   // k equal to the number of faces is allowed: one face per part
@@ -686,37 +670,23 @@ TEST(BadInputMesh, WeightsOutsideTheRangeOrNotSummingToOne)
   for (vtkPartAwareMetricFilter* f : filters)
   {
     f->SetInputData(Sphere());
-    // the setters do not clamp: a wrong weight is an error at update time, naming it
-    f->SetWeights(0.5, 0.5, 0.0, 0.0);
-    f->SetBeta(7.0);
-    EXPECT_EQ(f->GetBeta(), 7.0);
+    // the setter does not clamp: a wrong blend is an error at update time, naming the weights
+    f->SetWeights(0.5, 7.0, 0.0, 0.0);
+    EXPECT_EQ(f->GetWeights()[1], 7.0);
+    for (const auto& bad : { std::make_pair(std::array<double, 4>{ 0.5, 7.0, 0.0, 0.0 },
+                               "Weights (0.5, 7, 0, 0) must each lie in [0, 1] and sum to 1"),
+           std::make_pair(std::array<double, 4>{ -0.2, 0.6, 0.0, 0.6 }, "Weights (-0.2, 0.6, 0, 0.6)"),
+           std::make_pair(std::array<double, 4>{ 0.5, std::numeric_limits<double>::quiet_NaN(),
+                            0.0, 0.5 },
+             "Weights (0.5, nan, 0, 0.5)"),
+           std::make_pair(std::array<double, 4>{ 0.5, 0.2, 0.0, 0.0 }, "Weights (0.5, 0.2, 0, 0)") })
     {
+      f->SetWeights(bad.first[0], bad.first[1], bad.first[2], bad.first[3]);
       EventCatcher events(f);
       f->Update();
-      EXPECT_TRUE(Contains(events.errors, "beta (angular) = 7 is outside [0, 1]"))
-        << f->GetClassName() << events.errors;
+      EXPECT_TRUE(Contains(events.errors, bad.second)) << f->GetClassName() << events.errors;
       EXPECT_EQ(f->GetOutput()->GetNumberOfCells(), 0);
     }
-    f->SetWeights(-0.2, 0.6, 0.0, 0.6);
-    {
-      EventCatcher events(f);
-      f->Update();
-      EXPECT_TRUE(Contains(events.errors, "alpha (geodesic) = -0.2 is outside [0, 1]"))
-        << f->GetClassName() << events.errors;
-      EXPECT_EQ(f->GetOutput()->GetNumberOfCells(), 0);
-    }
-    f->SetWeights(0.5, std::numeric_limits<double>::quiet_NaN(), 0.0, 0.5);
-    {
-      EventCatcher events(f);
-      f->Update();
-      EXPECT_TRUE(Contains(events.errors, "beta (angular)")) << f->GetClassName() << events.errors;
-    }
-    f->SetWeights(0.5, 0.2, 0.0, 0.0);
-    EventCatcher events(f);
-    f->Update();
-    EXPECT_TRUE(Contains(events.errors, "sum to 1 (alpha + beta + gamma + delta = 0.7)"))
-      << f->GetClassName() << events.errors;
-    EXPECT_EQ(f->GetOutput()->GetNumberOfCells(), 0);
   }
 }
 
@@ -726,10 +696,7 @@ TEST(BadInputMesh, NegativeWeightsAreErrors)
   vtkNew<vtkPartAwareDistance> distance;
   distance->SetInputData(Sphere());
   distance->SetWeights(-0.5, 1.5, 0.0, 0.0);
-  EventCatcher events(distance);
-  distance->Update();
-  EXPECT_TRUE(Contains(events.errors, "alpha (geodesic) = -0.5 is outside [0, 1]"))
-    << events.errors;
+  ExpectUpdateError(distance, "Weights (-0.5, 1.5, 0, 0) must each lie in [0, 1]");
   EXPECT_EQ(distance->GetOutput()->GetNumberOfCells(), 0);
 }
 
@@ -738,7 +705,7 @@ TEST(BadInputMesh, SourceFaceOutOfRange)
   vtkSmartPointer<vtkPolyData> mesh = Octahedron();
   vtkNew<vtkPartAwareDistance> distance;
   distance->SetInputData(mesh);
-  distance->SetWeightsToGeodesic();
+  distance->SetMetricToGeodesic();
   for (vtkIdType bad : { vtkIdType(8), vtkIdType(1000000), vtkIdType(-1) })
   {
     distance->SetSourceFace(bad);
@@ -753,14 +720,10 @@ TEST(BadInputMesh, SourceFaceOutOfRange)
   distance->SetSourceFace(1);
   distance->AddSourceFace(99);
   {
-    EventCatcher events(distance);
-    distance->Update();
-    EXPECT_TRUE(Contains(events.errors, "Source face 99")) << events.errors;
+    ExpectUpdateError(distance, "Source face 99");
   }
   distance->RemoveAllSourceFaces();
-  EventCatcher events(distance);
-  distance->Update();
-  EXPECT_TRUE(Contains(events.errors, "No source face")) << events.errors;
+  ExpectUpdateError(distance, "No source face");
 }
 
 TEST(BadInputMesh, MissingUpstreamArrays)
@@ -768,26 +731,20 @@ TEST(BadInputMesh, MissingUpstreamArrays)
   {
     vtkNew<vtkPartAwareVolumetricShapeImage> vsi;
     vsi->SetInputData(Sphere());
-    EventCatcher events(vsi);
-    vsi->Update();
-    EXPECT_TRUE(Contains(events.errors, "'ReferencePoint'")) << events.errors;
+    ExpectUpdateError(vsi, "'ReferencePoint'");
     EXPECT_EQ(vsi->GetOutput()->GetNumberOfCells(), 0);
   }
   {
     vtkNew<vtkPartAwareDistance> distance;
     distance->SetInputData(Sphere());
-    distance->SetWeightsToSegmentation(); // gamma > 0
-    EventCatcher events(distance);
-    distance->Update();
-    EXPECT_TRUE(Contains(events.errors, "'VolumetricShapeImage'")) << events.errors;
+    distance->SetMetricToSegmentation(); // gamma > 0
+    ExpectUpdateError(distance, "'VolumetricShapeImage'");
   }
   {
     vtkNew<vtkPartAwareSegmentation> seg;
     seg->SetInputData(Sphere());
-    seg->SetWeightsToShapeDiameter(); // delta > 0
-    EventCatcher events(seg);
-    seg->Update();
-    EXPECT_TRUE(Contains(events.errors, "'ShapeDiameter'")) << events.errors;
+    seg->SetMetricToShapeDiameter(); // delta > 0
+    ExpectUpdateError(seg, "'ShapeDiameter'");
     EXPECT_EQ(seg->GetOutput()->GetNumberOfCells(), 0);
   }
 }
@@ -811,15 +768,11 @@ TEST(BadInputMesh, WrongSizedUpstreamArrays)
   {
     vtkNew<vtkPartAwareVolumetricShapeImage> vsi;
     vsi->SetInputData(mesh);
-    EventCatcher events(vsi);
-    vsi->Update();
-    EXPECT_TRUE(Contains(events.errors, "'ReferencePoint'")) << events.errors;
+    ExpectUpdateError(vsi, "'ReferencePoint'");
   }
   vtkNew<vtkPartAwareDistance> distance;
   distance->SetInputData(mesh);
-  EventCatcher events(distance);
-  distance->Update();
-  EXPECT_TRUE(Contains(events.errors, "one tuple per face")) << events.errors;
+  ExpectUpdateError(distance, "one tuple per face");
 }
 
 TEST(BadInputMesh, BadVsiParameters)
@@ -830,22 +783,9 @@ TEST(BadInputMesh, BadVsiParameters)
   vsi->SetInputConnection(refs->GetOutputPort());
   vsi->SetNumberOfDirections(31);
   {
-    EventCatcher events(vsi);
-    vsi->Update();
-    EXPECT_TRUE(Contains(events.errors, "must be even")) << events.errors;
+    ExpectUpdateError(vsi, "must be even");
   }
   vsi->SetNumberOfDirections(20);
   vsi->SetProbeFace(100000);
-  EventCatcher events(vsi);
-  vsi->Update();
-  EXPECT_TRUE(Contains(events.errors, "ProbeFace 100000 is outside")) << events.errors;
-}
-
-TEST(BadInputMesh, BadPresetName)
-{
-  vtkNew<vtkPartAwareDistance> distance;
-  EventCatcher events(distance);
-  EXPECT_FALSE(distance->SetWeightsToPreset("no-such-metric"));
-  EXPECT_FALSE(distance->SetWeightsToPreset(nullptr));
-  EXPECT_TRUE(events.HasError());
+  ExpectUpdateError(vsi, "ProbeFace 100000 is outside");
 }

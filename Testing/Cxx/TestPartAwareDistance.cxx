@@ -4,7 +4,6 @@
 #include "vtkPartAwareVolumetricShapeImage.h"
 
 #include "PartAwareTestUtilities.h"
-#include "VsiWeights.h"
 
 #include <vtkAppendPolyData.h>
 #include <vtkCellData.h>
@@ -19,6 +18,7 @@
 #include <cmath>
 
 using partaware::test::EventCatcher;
+using partaware::test::ExpectUpdateError;
 
 namespace
 {
@@ -50,7 +50,7 @@ TEST(PartAwareDistance, GeodesicMetricInvariantsOnSphere)
 {
   vtkNew<vtkPartAwareDistance> f;
   f->SetInputData(Sphere());
-  f->SetWeightsToGeodesic();
+  f->SetMetricToGeodesic();
   const int faces[] = { 0, 100, 555, 1200, 2000 };
   std::vector<std::vector<double>> d;
   for (int s : faces)
@@ -77,7 +77,7 @@ TEST(PartAwareDistance, MultipleSourcesGiveTheMinimum)
 {
   vtkNew<vtkPartAwareDistance> f;
   f->SetInputData(Sphere());
-  f->SetWeightsToGeodesic();
+  f->SetMetricToGeodesic();
   f->SetSourceFace(10);
   const std::vector<double> a = Distances(f);
   f->SetSourceFace(900);
@@ -95,22 +95,21 @@ TEST(PartAwareDistance, BadParametersAndMissingArraysAreErrors)
   f->SetInputData(Sphere());
   {
     // default weights are the paper's segmentation setting: gamma > 0 needs the VSI array
-    EventCatcher events(f);
-    f->Update();
-    EXPECT_NE(events.errors.find("VolumetricShapeImage"), std::string::npos) << events.errors;
+    ExpectUpdateError(f, "VolumetricShapeImage");
   }
   {
     f->SetWeights(0.5, 0.4, 0.0, 0.0);
     EventCatcher events(f);
     f->Update();
-    EXPECT_NE(events.errors.find("sum to 1"), std::string::npos) << events.errors;
+    EXPECT_NE(events.errors.find("Weights (0.5, 0.4, 0, 0) must each lie in [0, 1] and sum to 1"),
+      std::string::npos)
+      << events.errors;
+    EXPECT_EQ(f->GetOutput()->GetNumberOfCells(), 0) << "no output for an invalid blend";
   }
   {
-    f->SetWeightsToGeodesic();
+    f->SetMetricToGeodesic();
     f->SetSourceFace(1000000);
-    EventCatcher events(f);
-    f->Update();
-    EXPECT_NE(events.errors.find("outside"), std::string::npos) << events.errors;
+    ExpectUpdateError(f, "outside");
   }
   {
     vtkNew<vtkPartAwareDistance> g;
@@ -120,16 +119,12 @@ TEST(PartAwareDistance, BadParametersAndMissingArraysAreErrors)
     EXPECT_TRUE(events.HasError());
   }
   {
-    EventCatcher events(f);
-    EXPECT_FALSE(f->SetWeightsToPreset("no-such-metric"));
-    EXPECT_TRUE(events.HasError());
-  }
-  {
     // out-of-range weights are an error at update time, never clamped into a valid blend
     f->SetWeights(1.5, -0.5, 0.0, 0.0);
     EventCatcher events(f);
     f->Update();
-    EXPECT_NE(events.errors.find("outside [0, 1]"), std::string::npos) << events.errors;
+    EXPECT_NE(events.errors.find("Weights (1.5, -0.5, 0, 0)"), std::string::npos)
+      << events.errors;
   }
 }
 
@@ -141,7 +136,7 @@ TEST(PartAwareDistance, DisconnectedComponentsAreUnreachable)
   append->Update();
   vtkNew<vtkPartAwareDistance> f;
   f->SetInputConnection(append->GetOutputPort());
-  f->SetWeightsToGeodesic();
+  f->SetMetricToGeodesic();
   EventCatcher events(f);
   const std::vector<double> d = Distances(f);
   const vtkIdType half = append->GetOutput()->GetNumberOfCells() / 2;
@@ -157,7 +152,7 @@ TEST(PartAwareDistance, QuadsAreTriangulatedWithAWarning)
   plane->SetResolution(10, 10);
   vtkNew<vtkPartAwareDistance> f;
   f->SetInputConnection(plane->GetOutputPort());
-  f->SetWeightsToGeodesic();
+  f->SetMetricToGeodesic();
   EventCatcher events(f);
   const std::vector<double> d = Distances(f);
   EXPECT_FALSE(events.HasError()) << events.errors;
@@ -187,7 +182,7 @@ TEST(PartAwareDistance, FullPartAwarePipelineOnSphere)
   vtkSphereSource* sphere = p.sphere;
   vtkNew<vtkPartAwareDistance> f;
   f->SetInputConnection(p.vsi->GetOutputPort());
-  f->SetWeightsToSegmentation();
+  f->SetMetricToSegmentation();
   EventCatcher events(f);
   const std::vector<double> d = Distances(f);
   EXPECT_FALSE(events.HasError()) << events.errors;
@@ -202,22 +197,17 @@ TEST(PartAwareDistance, FullPartAwarePipelineOnSphere)
   EXPECT_EQ(refs->GetOutput()->GetMTime(), refsTime);
 }
 
-TEST(PartAwareDistance, VsiWeightingParameters)
+TEST(PartAwareDistance, VsiWeightingRules)
 {
-  // The filter's defaults are the core's.
   vtkNew<vtkPartAwareDistance> f;
-  const partaware::VsiWeightParameters core;
-  EXPECT_EQ(f->GetVsiWeighting(), 3);
-  EXPECT_EQ(core.fit, partaware::VsiGaussianFit::Clipped);
-  EXPECT_EQ(f->GetVsiOutlierDeviations(), core.outlierDeviations);
-  EXPECT_EQ(f->GetVsiMedianPasses(), core.medianRings);
-  EXPECT_EQ(f->GetVsiClipSlope(), core.clipSlope);
-  // ranges are clamped
-  f->SetVsiMedianPasses(9);
-  EXPECT_EQ(f->GetVsiMedianPasses(), 5);
-  f->SetVsiClipSlope(-1.0);
-  EXPECT_EQ(f->GetVsiClipSlope(), 0.0);
-  f->SetVsiMedianPasses(core.medianRings);
+  EXPECT_EQ(f->GetVsiWeighting(), vtkPartAwareMetricFilter::CLIPPED);
+  f->SetVsiWeighting(9);
+  EXPECT_EQ(f->GetVsiWeighting(), vtkPartAwareMetricFilter::MEDIAN) << "clamped";
+  f->SetVsiWeightingToGlobal();
+  EXPECT_EQ(f->GetVsiWeighting(), vtkPartAwareMetricFilter::GLOBAL);
+  f->SetVsiWeightingToMedian();
+  EXPECT_EQ(f->GetVsiWeighting(), vtkPartAwareMetricFilter::MEDIAN);
+  f->SetVsiWeightingToClipped();
 
   SphereVsiPipeline p;
   vtkPartAwareReferencePoints* refs = p.refs;
@@ -229,27 +219,17 @@ TEST(PartAwareDistance, VsiWeightingParameters)
   ASSERT_FALSE(events.HasError()) << events.errors;
   const vtkMTimeType refsTime = refs->GetOutput()->GetMTime();
 
-  // each parameter reaches the VSI weights (the cached graph is rebuilt), and going back
-  // restores the result exactly
-  f->SetVsiMedianPasses(1);
+  // each rule reaches the VSI weights (the cached graph is rebuilt), and going back restores
+  // the result exactly
+  f->SetVsiWeightingToGlobal();
+  const std::vector<double> global = Distances(f);
+  f->SetVsiWeightingToMedian();
   const std::vector<double> median = Distances(f);
+  EXPECT_NE(global, base);
   EXPECT_NE(median, base);
-  f->SetVsiMedianPasses(core.medianRings);
+  EXPECT_NE(median, global);
+  f->SetVsiWeightingToClipped();
   EXPECT_EQ(Distances(f), base);
-  f->SetVsiOutlierDeviations(1.0);
-  EXPECT_NE(Distances(f), base);
-  f->SetVsiOutlierDeviations(core.outlierDeviations);
-  EXPECT_EQ(Distances(f), base);
-  // slope 1 leaves every value unclipped: the plain mean, i.e. VsiWeighting 2 (none)
-  f->SetVsiClipSlope(1.0);
-  const std::vector<double> unclipped = Distances(f);
-  f->SetVsiClipSlope(core.clipSlope);
-  f->SetVsiWeightingToNone();
-  const std::vector<double> none = Distances(f);
-  ASSERT_EQ(none.size(), unclipped.size());
-  EXPECT_NE(none, base);
-  for (size_t i = 0; i < none.size(); ++i)
-    EXPECT_NEAR(unclipped[i], none[i], 1e-9 * (1.0 + none[i])) << i;
   // none of this re-ran the ray casting upstream
   EXPECT_EQ(refs->GetOutput()->GetMTime(), refsTime);
   EXPECT_FALSE(events.HasError()) << events.errors;

@@ -14,16 +14,7 @@
 
 namespace fs = std::filesystem;
 using partaware::test::EventCatcher;
-
-namespace
-{
-std::string WriteTemp(const std::string& name, const std::string& text)
-{
-  const fs::path p = fs::temp_directory_path() / ("partaware_test_" + name);
-  std::ofstream(p) << text;
-  return p.string();
-}
-} // namespace
+using partaware::test::WriteTemp;
 
 TEST(PartAwareOFFReader, ReadsTriangleAndQuadFaces)
 {

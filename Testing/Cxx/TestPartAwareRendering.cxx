@@ -89,7 +89,7 @@ RenderPanel DistancePanel()
 {
   vtkNew<vtkPartAwareDistance> distance;
   distance->SetInputData(TShape());
-  distance->SetWeightsToGeodesicAngular();
+  distance->SetMetricToGeodesicAngular();
   distance->SetSourceFace(48); // low on the post's front (see dev.sh demo)
   distance->Update();
   RenderPanel p;

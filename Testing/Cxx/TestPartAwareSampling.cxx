@@ -11,8 +11,6 @@
 #include "PartAwareTestUtilities.h"
 
 #include <vtkAppendPolyData.h>
-#include <vtkCallbackCommand.h>
-#include <vtkCommand.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
@@ -29,6 +27,9 @@
 #include <vector>
 
 using partaware::test::EventCatcher;
+using partaware::test::ExpectUpdateError;
+using partaware::test::ExpectUpdateWithoutError;
+using partaware::test::ProgressWatch;
 
 namespace
 {
@@ -107,7 +108,7 @@ TEST(PartAwareSampling, ArraysPortsAndRegionsOnSphere)
 {
   vtkNew<vtkPartAwareSampling> sampling;
   sampling->SetInputData(Sphere());
-  sampling->SetWeightsToGeodesic();
+  sampling->SetMetricToGeodesic();
   sampling->SetNumberOfSamples(50);
   sampling->Update();
   vtkPolyData* mesh = sampling->GetOutput(0);
@@ -132,7 +133,7 @@ TEST(PartAwareSampling, ArraysPortsAndRegionsOnSphere)
   EXPECT_EQ(flagged, 50);
   vtkNew<vtkPartAwareDistance> check; // distance from all samples: the same field
   check->SetInputData(Sphere());
-  check->SetWeightsToGeodesic();
+  check->SetMetricToGeodesic();
   check->RemoveAllSourceFaces();
   for (int k = 0; k < 50; ++k)
   {
@@ -162,9 +163,10 @@ TEST(PartAwareSampling, ArraysPortsAndRegionsOnSphere)
 TEST(PartAwareSampling, RateAndPresetDefaults)
 {
   vtkNew<vtkPartAwareSampling> sampling;
-  EXPECT_DOUBLE_EQ(sampling->GetAlpha(), 0.01); // the sampling preset of §5.3
-  EXPECT_DOUBLE_EQ(sampling->GetBeta(), 0.0);
-  EXPECT_DOUBLE_EQ(sampling->GetGamma(), 0.99);
+  EXPECT_EQ(sampling->GetMetric(), vtkPartAwareMetricFilter::SAMPLING); // §5.3
+  EXPECT_DOUBLE_EQ(sampling->GetWeights()[0], 0.01);
+  EXPECT_DOUBLE_EQ(sampling->GetWeights()[1], 0.0);
+  EXPECT_DOUBLE_EQ(sampling->GetWeights()[2], 0.99);
   EXPECT_DOUBLE_EQ(sampling->GetSamplingRate(), 0.1);
   EXPECT_EQ(sampling->GetNumberOfSamples(), 0);
   const vtkSmartPointer<vtkPolyData> sphere = Sphere();
@@ -174,7 +176,7 @@ TEST(PartAwareSampling, RateAndPresetDefaults)
     sampling->Update();
     EXPECT_TRUE(events.HasError());
   }
-  sampling->SetWeightsToGeodesic();
+  sampling->SetMetricToGeodesic();
   sampling->Update();
   const vtkIdType nf = sphere->GetNumberOfCells();
   EXPECT_EQ(sampling->GetNumberOfSamplesTaken(), std::lround(0.1 * nf));
@@ -191,7 +193,7 @@ TEST(PartAwareSampling, BadParametersAreErrors)
   const vtkSmartPointer<vtkPolyData> sphere = Sphere();
   vtkNew<vtkPartAwareSampling> sampling;
   sampling->SetInputData(sphere);
-  sampling->SetWeightsToGeodesic();
+  sampling->SetMetricToGeodesic();
   auto fails = [&](const char* what) {
     EventCatcher events(sampling);
     sampling->Update();
@@ -224,13 +226,9 @@ TEST(PartAwareSampling, EveryComponentIsSeeded)
   append->Update();
   vtkNew<vtkPartAwareSampling> sampling;
   sampling->SetInputConnection(append->GetOutputPort());
-  sampling->SetWeightsToGeodesic();
+  sampling->SetMetricToGeodesic();
   sampling->SetNumberOfSamples(1);
-  {
-    EventCatcher events(sampling);
-    sampling->Update();
-    EXPECT_NE(events.errors.find("component"), std::string::npos) << events.errors;
-  }
+  ExpectUpdateError(sampling, "component");
   sampling->SetNumberOfSamples(10);
   EventCatcher events(sampling); // the "several components" warning of the metric
   sampling->Update();
@@ -333,14 +331,10 @@ TEST(PartAwareSampleTessellation, InputWithoutSampleArraysIsAnError)
 {
   vtkNew<vtkPartAwareSampleTessellation> tessellation;
   tessellation->SetInputData(Sphere());
-  {
-    EventCatcher events(tessellation);
-    tessellation->Update();
-    EXPECT_NE(events.errors.find("PartAwareSample"), std::string::npos) << events.errors;
-  }
+  ExpectUpdateError(tessellation, "PartAwareSample");
   vtkNew<vtkPartAwareSampling> sampling;
   sampling->SetInputData(Sphere());
-  sampling->SetWeightsToGeodesic();
+  sampling->SetMetricToGeodesic();
   sampling->Update();
   vtkNew<vtkPolyData> broken;
   broken->DeepCopy(sampling->GetOutput(0));
@@ -352,45 +346,19 @@ TEST(PartAwareSampleTessellation, InputWithoutSampleArraysIsAnError)
   EXPECT_EQ(tessellation->GetOutput()->GetNumberOfPoints(), 0);
 }
 
-namespace
-{
-/// Counts ProgressEvents; asks the algorithm to stop at the first one past `abortAt`.
-struct ProgressWatch
-{
-  int events = 0;
-  double last = -1.0, abortAt = 2.0;
-  bool increasing = true;
-  static void Callback(vtkObject* caller, unsigned long, void* clientData, void* callData)
-  {
-    auto* self = static_cast<ProgressWatch*>(clientData);
-    const double p = *static_cast<double*>(callData);
-    self->increasing = self->increasing && p >= self->last;
-    self->last = p;
-    ++self->events;
-    if (p > self->abortAt)
-      static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
-  }
-};
-} // namespace
-
 TEST(PartAwareSampling, ProgressEventsAndAbort)
 {
   vtkNew<vtkPartAwareSampling> sampling;
   sampling->SetInputData(Sphere());
-  sampling->SetWeightsToGeodesic();
+  sampling->SetMetricToGeodesic();
   sampling->SetSamplingRate(0.5);
-  ProgressWatch watch;
-  vtkNew<vtkCallbackCommand> command;
-  command->SetCallback(&ProgressWatch::Callback);
-  command->SetClientData(&watch);
-  sampling->AddObserver(vtkCommand::ProgressEvent, command);
+  ProgressWatch watch(sampling);
   sampling->Update();
   EXPECT_GT(watch.events, 50); // one per 1 % of the samples, plus the start and the end
   EXPECT_TRUE(watch.increasing);
   EXPECT_DOUBLE_EQ(watch.last, 1.0);
   // stopping half-way: a warning, no output
-  watch = ProgressWatch();
-  watch.abortAt = 0.5;
+  watch.Reset(0.5);
   sampling->SetSamplingRate(0.4);
   EventCatcher events(sampling);
   sampling->Update();

@@ -7,10 +7,9 @@
 #include "vtkPartAwareVolumetricShapeImage.h"
 
 #include "PartAwareTestUtilities.h"
-#include "ShapeDistribution.h"
+#include "ShapeDistributionInternal.h"
 
 #include <vtkAppendPolyData.h>
-#include <vtkCallbackCommand.h>
 #include <vtkCellArray.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
@@ -32,6 +31,8 @@
 #include <vector>
 
 using partaware::test::EventCatcher;
+using partaware::test::ExpectUpdateError;
+using partaware::test::ProgressWatch;
 
 namespace
 {
@@ -97,6 +98,15 @@ struct Histogram
   vtkIdType skipped = 0;
 };
 
+/// The three descriptors the tests compare: the filter's metric (retrieval, part-aware), the
+/// geodesic metric, and Osada's D2.
+enum Descriptor
+{
+  PART_AWARE,
+  GEODESIC,
+  EUCLIDEAN_D2
+};
+
 /// Runs the descriptor on `mesh` (with reference points and VSIs for PART_AWARE).
 Histogram Describe(vtkPolyData* mesh, int descriptor, int threads = 0, int samples = 512)
 {
@@ -107,11 +117,14 @@ Histogram Describe(vtkPolyData* mesh, int descriptor, int threads = 0, int sampl
   vsi->SetInputConnection(refs->GetOutputPort(0));
   vsi->SetNumberOfThreads(threads);
   vtkNew<vtkPartAwareShapeDistribution> sd;
-  if (descriptor == vtkPartAwareShapeDistribution::PART_AWARE)
+  if (descriptor == PART_AWARE)
     sd->SetInputConnection(vsi->GetOutputPort(0));
   else
     sd->SetInputData(mesh);
-  sd->SetDescriptor(descriptor);
+  if (descriptor == GEODESIC)
+    sd->SetMetricToGeodesic();
+  sd->SetDescriptor(descriptor == EUCLIDEAN_D2 ? vtkPartAwareShapeDistribution::EUCLIDEAN_D2
+                                               : vtkPartAwareShapeDistribution::METRIC);
   sd->SetNumberOfThreads(threads);
   sd->SetNumberOfSamples(samples);
   EventCatcher events(sd);
@@ -148,32 +161,17 @@ TEST(PartAwareShapeDistribution, OutputTable)
 {
   vtkSmartPointer<vtkPolyData> t = ReadOff(DataFile("t_shape.off"));
   vtkNew<vtkPartAwareShapeDistribution> sd;
-  EXPECT_EQ(sd->GetDescriptor(), vtkPartAwareShapeDistribution::PART_AWARE);
-  EXPECT_DOUBLE_EQ(sd->GetAlpha(), 0.02); // the retrieval preset
-  EXPECT_DOUBLE_EQ(sd->GetBeta(), 0.0);
-  EXPECT_DOUBLE_EQ(sd->GetGamma(), 0.98);
+  EXPECT_EQ(sd->GetDescriptor(), vtkPartAwareShapeDistribution::METRIC);
+  EXPECT_EQ(sd->GetMetric(), vtkPartAwareMetricFilter::RETRIEVAL); // the retrieval preset
+  EXPECT_DOUBLE_EQ(sd->GetWeights()[0], 0.02);
+  EXPECT_DOUBLE_EQ(sd->GetWeights()[2], 0.98);
   EXPECT_EQ(sd->GetNumberOfSamples(), 512);
   EXPECT_EQ(sd->GetNumberOfBins(), 64);
-  EXPECT_DOUBLE_EQ(sd->GetRange(), 4.0);
   sd->SetInputData(t);
-  sd->SetDescriptorToGeodesic();
+  sd->SetMetricToGeodesic();
   sd->SetNumberOfBins(20);
   sd->SetNumberOfSamples(100);
-  int progressEvents = 0;
-  double lastProgress = -1;
-  vtkNew<vtkCallbackCommand> onProgress;
-  struct Data
-  {
-    int* count;
-    double* last;
-  } data{ &progressEvents, &lastProgress };
-  onProgress->SetClientData(&data);
-  onProgress->SetCallback([](vtkObject*, unsigned long, void* client, void* call) {
-    auto* d = static_cast<Data*>(client);
-    ++*d->count;
-    *d->last = *static_cast<double*>(call);
-  });
-  sd->AddObserver(vtkCommand::ProgressEvent, onProgress);
+  ProgressWatch watch(sd);
   sd->Update();
   vtkTable* table = sd->GetOutputTable();
   ASSERT_NE(table, nullptr);
@@ -198,8 +196,9 @@ TEST(PartAwareShapeDistribution, OutputTable)
   EXPECT_DOUBLE_EQ(mean->GetTuple1(0), sd->GetMeanDistance());
   ASSERT_NE(table->GetFieldData()->GetArray("NumberOfPairs"), nullptr);
   EXPECT_EQ(table->GetFieldData()->GetArray("NumberOfPairs")->GetTuple1(0), 4950);
-  EXPECT_GT(progressEvents, 2);
-  EXPECT_DOUBLE_EQ(lastProgress, 1.0);
+  EXPECT_GT(watch.events, 2);
+  EXPECT_TRUE(watch.increasing);
+  EXPECT_DOUBLE_EQ(watch.last, 1.0);
 }
 
 TEST(PartAwareShapeDistribution, TransformedCopyIsCloseAndAnotherShapeFar)
@@ -214,8 +213,8 @@ TEST(PartAwareShapeDistribution, TransformedCopyIsCloseAndAnotherShapeFar)
   vtkSmartPointer<vtkPolyData> copy = TransformedCopy(t);
   ASSERT_EQ(copy->GetNumberOfCells(), 4 * t->GetNumberOfCells());
   vtkSmartPointer<vtkPolyData> snake = ReadOff(DataFile("snake.off"));
-  for (int descriptor : { vtkPartAwareShapeDistribution::PART_AWARE,
-         vtkPartAwareShapeDistribution::GEODESIC, vtkPartAwareShapeDistribution::EUCLIDEAN_D2 })
+  for (int descriptor : { PART_AWARE,
+         GEODESIC, EUCLIDEAN_D2 })
   {
     SCOPED_TRACE(descriptor);
     const Histogram a = Describe(t, descriptor), b = Describe(copy, descriptor),
@@ -234,7 +233,7 @@ TEST(PartAwareShapeDistribution, FaceOrderThreadsAndRuns)
   vtkSmartPointer<vtkPolyData> shuffled = ShuffledCells(t);
   // graph and Euclidean descriptors: identical for the shuffled faces
   for (int descriptor :
-    { vtkPartAwareShapeDistribution::GEODESIC, vtkPartAwareShapeDistribution::EUCLIDEAN_D2 })
+    { GEODESIC, EUCLIDEAN_D2 })
   {
     const Histogram a = Describe(t, descriptor), b = Describe(shuffled, descriptor);
     ASSERT_TRUE(a.ok && b.ok);
@@ -242,10 +241,10 @@ TEST(PartAwareShapeDistribution, FaceOrderThreadsAndRuns)
   }
   // part-aware: the VSI fit sums over edges in another order, so a pair may cross a bin edge
   // in the last bits; with 130816 pairs one pair moving a bin is 5e-7 EMD. Bound 1e-4.
-  const Histogram one = Describe(t, vtkPartAwareShapeDistribution::PART_AWARE, 1);
-  const Histogram two = Describe(t, vtkPartAwareShapeDistribution::PART_AWARE, 2);
-  const Histogram again = Describe(t, vtkPartAwareShapeDistribution::PART_AWARE, 2);
-  const Histogram perm = Describe(shuffled, vtkPartAwareShapeDistribution::PART_AWARE, 2);
+  const Histogram one = Describe(t, PART_AWARE, 1);
+  const Histogram two = Describe(t, PART_AWARE, 2);
+  const Histogram again = Describe(t, PART_AWARE, 2);
+  const Histogram perm = Describe(shuffled, PART_AWARE, 2);
   ASSERT_TRUE(one.ok && two.ok && again.ok && perm.ok);
   EXPECT_EQ(one.frequency, two.frequency);
   EXPECT_EQ(two.frequency, again.frequency);
@@ -266,12 +265,12 @@ TEST(PartAwareShapeDistribution, ComponentsAreSkippedAndCounted)
   vtkNew<vtkTriangleFilter> tri;
   tri->SetInputConnection(both->GetOutputPort());
   tri->Update();
-  const Histogram g = Describe(tri->GetOutput(), vtkPartAwareShapeDistribution::GEODESIC, 0, 200);
+  const Histogram g = Describe(tri->GetOutput(), GEODESIC, 0, 200);
   ASSERT_TRUE(g.ok) << g.errors;
   EXPECT_GT(g.skipped, 0);
   EXPECT_NE(g.warnings.find("different connected components"), std::string::npos) << g.warnings;
   const Histogram d =
-    Describe(tri->GetOutput(), vtkPartAwareShapeDistribution::EUCLIDEAN_D2, 0, 200);
+    Describe(tri->GetOutput(), EUCLIDEAN_D2, 0, 200);
   ASSERT_TRUE(d.ok) << d.errors;
   EXPECT_EQ(d.skipped, 0);
 }
@@ -284,22 +283,20 @@ TEST(PartAwareShapeDistribution, BadInputIsAnError)
   {
     vtkNew<vtkPartAwareShapeDistribution> sd;
     sd->SetInputData(t);
-    EventCatcher events(sd);
-    sd->Update();
-    EXPECT_NE(events.errors.find("VolumetricShapeImage"), std::string::npos) << events.errors;
+    ExpectUpdateError(sd, "VolumetricShapeImage");
     EXPECT_EQ(sd->GetOutputTable()->GetNumberOfRows(), 0);
   }
   // weights that do not sum to 1
   {
     vtkNew<vtkPartAwareShapeDistribution> sd;
     sd->SetInputData(t);
-    sd->SetWeights(0.5, 0.5, 0.5);
+    sd->SetWeights(0.5, 0.5, 0.5, 0.0);
     EventCatcher events(sd);
     sd->Update();
     EXPECT_TRUE(events.HasError());
   }
-  // empty mesh, every descriptor
-  for (int descriptor : { 0, 1, 2 })
+  // empty mesh, both descriptors
+  for (int descriptor : { 0, 1 })
   {
     vtkNew<vtkPolyData> empty;
     vtkNew<vtkPartAwareShapeDistribution> sd;
@@ -315,8 +312,6 @@ TEST(PartAwareShapeDistribution, BadInputIsAnError)
   EXPECT_EQ(sd->GetNumberOfSamples(), 2);
   sd->SetNumberOfBins(0);
   EXPECT_EQ(sd->GetNumberOfBins(), 1);
-  sd->SetRange(-1);
-  EXPECT_DOUBLE_EQ(sd->GetRange(), 0.01);
   sd->SetDescriptor(7);
   EXPECT_EQ(sd->GetDescriptor(), vtkPartAwareShapeDistribution::EUCLIDEAN_D2);
 }

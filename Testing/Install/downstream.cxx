@@ -16,7 +16,7 @@ int main()
   vtkNew<vtkSphereSource> sphere;
   vtkNew<vtkPartAwareDistance> distance;
   distance->SetInputConnection(sphere->GetOutputPort());
-  distance->SetWeightsToGeodesic();
+  distance->SetMetricToGeodesic();
   distance->Update();
   vtkDataArray* d = distance->GetOutput()->GetCellData()->GetArray("PartAwareDistance");
   partaware::TriangleMesh m;

@@ -16,15 +16,10 @@ import tempfile
 
 from vtkmodules.vtkIOImage import vtkPNGReader
 
+from checks import check, failures, finish
+
 program, data, psb = sys.argv[1:4]
 WIDTH = 480
-failures = []
-
-
-def check(condition, message):
-    if not condition:
-        failures.append(message)
-        print("FAIL:", message)
 
 
 def read_png(path):
@@ -127,4 +122,4 @@ with tempfile.TemporaryDirectory() as tmp:
           "a missing --data folder was not an error")
 
 print("%d failed" % len(failures) if failures else "all checks passed")
-sys.exit(1 if failures else 0)
+finish()

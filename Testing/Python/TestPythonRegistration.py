@@ -15,13 +15,7 @@ from vtkmodules.vtkFiltersSources import vtkPlaneSource
 from partaware import (vtkPartAwareOFFReader, vtkPartAwareReferencePoints,
                        vtkPartAwareRegistration, vtkPartAwareVolumetricShapeImage)
 
-failures = []
-
-
-def check(condition, message):
-    if not condition:
-        failures.append(message)
-        print("FAIL:", message)
+from checks import DATA, check, finish
 
 
 def with_vsi(port):
@@ -32,7 +26,7 @@ def with_vsi(port):
     return refs, vsi
 
 
-data = os.environ.get("PARTAWARE_DATA_DIR", os.path.join(os.path.dirname(__file__), "..", "..", "Data"))
+data = DATA
 reader = vtkPartAwareOFFReader()
 reader.SetFileName(os.path.join(data, "t_shape.off"))
 transform = vtkTransform()
@@ -44,8 +38,7 @@ source_stage = with_vsi(reader.GetOutputPort())
 target_stage = with_vsi(moved.GetOutputPort())
 
 reg = vtkPartAwareRegistration()
-check(abs(reg.GetAlpha() - 0.1) < 1e-12 and abs(reg.GetGamma() - 0.9) < 1e-12,
-      "defaults are the paper's registration weights")
+check(reg.GetWeights() == (0.1, 0.9), "defaults are the paper's registration weights")
 reg.SetSourceConnection(source_stage[1].GetOutputPort(0))
 reg.SetTargetConnection(target_stage[1].GetOutputPort(0))
 progress = []
@@ -101,9 +94,8 @@ check(len(errors) >= 1, "VSIs with different numbers of directions are an error"
 errors.clear()
 bad.SetSourceConnection(reader.GetOutputPort())
 bad.SetTargetConnection(reader.GetOutputPort())
-bad.SetAlpha(1.0)
-bad.SetGamma(0.0)
+bad.SetWeights(1.0, 0.0)
 bad.Update()
 check(not errors and bad.GetOutput(0).GetNumberOfPoints() == n, "geodesic-only needs no VSI")
 
-sys.exit(1 if failures else 0)
+finish()

@@ -6,17 +6,12 @@ import sys
 from partaware import (vtkPartAwareOFFReader, vtkPartAwareReferencePoints,
                        vtkPartAwareShapeDistribution, vtkPartAwareVolumetricShapeImage)
 
-data = os.environ.get("PARTAWARE_DATA_DIR", os.path.join(os.path.dirname(__file__), "..", "..", "Data"))
-failures = []
+from checks import DATA, check, finish
+
+data = DATA
 
 
-def check(condition, message):
-    if not condition:
-        failures.append(message)
-        print("FAIL:", message)
-
-
-def histogram(name, seed=1, descriptor=vtkPartAwareShapeDistribution.PART_AWARE):
+def histogram(name, seed=1, descriptor=vtkPartAwareShapeDistribution.METRIC):
     reader = vtkPartAwareOFFReader()
     reader.SetFileName(os.path.join(data, name))
     refs = vtkPartAwareReferencePoints()
@@ -55,4 +50,4 @@ snake = histogram("snake.off")
 print("T vs T (other seed): %.4f, T vs snake: %.4f" % (emd(t1, t2), emd(t1, snake)))
 check(emd(t1, t2) < 0.05, "two seeds on the T are close")
 check(emd(t1, snake) > 3 * emd(t1, t2), "the snake is farther")
-sys.exit(1 if failures else 0)
+finish()
