@@ -60,15 +60,14 @@ demo() {
   local tool="$BUILD_DIR/bin/partaware" mesh=Data/t_shape.off
   local view=(--up z --view -y --size 600x600)
   "$tool" info "$mesh" | tee out/t_shape_info.txt
-  # Fig. 1: distance from a face low on the post's front, under four metrics
+  # Fig. 1: distance from a face low on the post's front, under three metrics
   for metric in geodesic geodesic-angular segmentation; do
     with_display "$tool" distance "$mesh" --source-near 0,-0.5,0.3 --metric "$metric" \
       --out "out/t_shape_distance_$metric.vtp" --png "out/t_shape_distance_$metric.png" "${view[@]}"
   done
   with_display "$tool" render out/t_shape_distance_geodesic.vtp \
     out/t_shape_distance_geodesic-angular.vtp out/t_shape_distance_segmentation.vtp \
-    --array PartAwareDistance --titles "geodesic,geodesic+angular,part-aware" \
-    --out out/t_shape_distances.png --up z --view -y --size 500x500
+    --array PartAwareDistance --out out/t_shape_distances.png --up z --view -y --size 500x500
   # the main job: segmentation with the part-aware metric
   with_display "$tool" segment "$mesh" --parts 2 --seg out/t_shape.seg --out out/t_shape_parts.vtp \
     --png out/t_shape_parts.png "${view[@]}"

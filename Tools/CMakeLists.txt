@@ -1,6 +1,8 @@
 # The `partaware` command-line tool (build/bin/partaware) and its support library, which the
-# examples and tests also use (mesh I/O by extension, safe writes, off-screen pictures).
+# examples and tests also use (option tables, mesh I/O by extension, off-screen pictures). It
+# includes installed headers of PartAware::Filters, ::Core and ::Evaluation only.
 add_library(partaware_tool_support STATIC
+  PartAwareOptions.cxx
   PartAwareIO.cxx
   PartAwareRender.cxx
   PartAwarePipeline.cxx
@@ -13,7 +15,7 @@ add_library(partaware_tool_support STATIC
 target_include_directories(partaware_tool_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(partaware_tool_support PRIVATE PARTAWARE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(partaware_tool_support PUBLIC
-  PartAware::Filters partaware_core
+  PartAware::Filters PartAware::Core PartAware::Evaluation
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersSources
   VTK::IOCore VTK::IOLegacy VTK::IOXML VTK::IOPLY VTK::IOGeometry VTK::IOImage
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingAnnotation

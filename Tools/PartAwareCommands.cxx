@@ -8,10 +8,9 @@
 #include "vtkPartAwareReferencePoints.h"
 #include "vtkPartAwareVolumetricShapeImage.h"
 
-#include "DualGraph.h"
 #include "Mesh.h"
 #include "MeshCheck.h"
-#include "PartAwareMetric.h"
+#include "PartAwareMeshAdapter.h"
 
 #include <vtkAlgorithm.h>
 #include <vtkCallbackCommand.h>
@@ -40,126 +39,6 @@ namespace partaware
 {
 namespace tool
 {
-
-// ---------------------------------------------------------------------------------------------
-// Arguments
-// ---------------------------------------------------------------------------------------------
-
-Arguments::Arguments(int argc, char** argv, int first, const std::set<std::string>& valued,
-  const std::set<std::string>& flags)
-{
-  for (int i = first; i < argc; ++i)
-  {
-    std::string a = argv[i];
-    if (a.size() > 2 && a.compare(0, 2, "--") == 0)
-    {
-      std::string name = a.substr(2), value;
-      const size_t eq = name.find('=');
-      const bool inlineValue = eq != std::string::npos;
-      if (inlineValue)
-      {
-        value = name.substr(eq + 1);
-        name = name.substr(0, eq);
-      }
-      if (valued.count(name))
-      {
-        if (!inlineValue)
-        {
-          if (i + 1 >= argc)
-            throw UsageError("option --" + name + " needs a value");
-          value = argv[++i];
-        }
-        this->Values[name] = value;
-      }
-      else if (flags.count(name) && !inlineValue)
-      {
-        this->Flags.insert(name);
-      }
-      else
-      {
-        throw UsageError("unknown option --" + name);
-      }
-    }
-    else if (a.size() > 1 && a[0] == '-' && !(std::isdigit(static_cast<unsigned char>(a[1])) || a[1] == '.'))
-    {
-      if (a == "-h" && flags.count("help"))
-        this->Flags.insert("help");
-      else
-        throw UsageError("unknown option " + a);
-    }
-    else
-    {
-      this->Free.push_back(a);
-    }
-  }
-}
-
-bool Arguments::Has(const std::string& name) const
-{
-  return this->Values.count(name) || this->Flags.count(name);
-}
-
-std::string Arguments::Get(const std::string& name, const std::string& fallback) const
-{
-  auto it = this->Values.find(name);
-  return it == this->Values.end() ? fallback : it->second;
-}
-
-double Arguments::GetDouble(const std::string& name, double fallback, double lo, double hi) const
-{
-  auto it = this->Values.find(name);
-  if (it == this->Values.end())
-    return fallback;
-  char* end = nullptr;
-  const double v = std::strtod(it->second.c_str(), &end);
-  if (it->second.empty() || *end != '\0' || !std::isfinite(v))
-    throw UsageError("--" + name + " needs a number, not '" + it->second + "'");
-  if (v < lo || v > hi)
-  {
-    std::ostringstream msg;
-    msg << "--" << name << " = " << v << " is outside [" << lo << ", " << hi << "]";
-    throw UsageError(msg.str());
-  }
-  return v;
-}
-
-int Arguments::GetInt(const std::string& name, int fallback, int lo, int hi) const
-{
-  auto it = this->Values.find(name);
-  if (it == this->Values.end())
-    return fallback;
-  char* end = nullptr;
-  const long v = std::strtol(it->second.c_str(), &end, 10);
-  if (it->second.empty() || *end != '\0')
-    throw UsageError("--" + name + " needs a whole number, not '" + it->second + "'");
-  if (v < lo || v > hi)
-  {
-    std::ostringstream msg;
-    msg << "--" << name << " = " << v << " is outside [" << lo << ", " << hi << "]";
-    throw UsageError(msg.str());
-  }
-  return static_cast<int>(v);
-}
-
-std::vector<int> Arguments::GetIntList(const std::string& name) const
-{
-  std::vector<int> out;
-  auto it = this->Values.find(name);
-  if (it == this->Values.end())
-    return out;
-  std::stringstream ss(it->second);
-  std::string item;
-  while (std::getline(ss, item, ','))
-  {
-    char* end = nullptr;
-    const long v = std::strtol(item.c_str(), &end, 10);
-    if (item.empty() || *end != '\0')
-      throw UsageError("--" + name + " needs whole numbers separated by commas, not '" +
-        it->second + "'");
-    out.push_back(static_cast<int>(v));
-  }
-  return out;
-}
 
 // ---------------------------------------------------------------------------------------------
 // PipelineMonitor
@@ -264,6 +143,14 @@ void PipelineMonitor::Watch(vtkAlgorithm* algorithm, const std::string& stage)
   algorithm->AddObserver(vtkCommand::ErrorEvent, cb);
   algorithm->AddObserver(vtkCommand::WarningEvent, cb);
   this->S->commands.push_back(cb);
+}
+
+void PipelineMonitor::Run(vtkAlgorithm* algorithm, const std::string& stage)
+{
+  this->Watch(algorithm, stage);
+  algorithm->Update();
+  this->EndLine();
+  this->ThrowIfFailed();
 }
 
 void PipelineMonitor::ThrowIfFailed() const
@@ -397,35 +284,27 @@ int Main(int argc, char** argv)
 
 int CommandInfo(int argc, char** argv)
 {
-  const char* help = R"(Usage: partaware info MESH [--quiet]
-
-Reads MESH and prints its statistics and checks: vertices, faces, edges, boundary edges,
+  Options options("partaware info MESH [options]",
+    R"(Reads MESH and prints its statistics and checks: vertices, faces, edges, boundary edges,
 non-manifold edges and vertices, inconsistently oriented edges, degenerate (zero-area or
 repeated-vertex) and duplicate faces, unreferenced and non-finite vertices, connected components,
 Euler characteristic, bounding-box diagonal, area and signed volume. Polygons with more than three
 corners are triangulated first (with a warning). The PartAware algorithms want a closed, manifold,
-consistently oriented mesh with one component; the last line says whether MESH is one.
-
-Exit status: 0 when MESH was read (whatever the checks say), 1 when it cannot be read, 2 usage.
-)";
-  Arguments args(argc, argv, 2, {}, { "help", "quiet" });
-  if (args.Has("help"))
-  {
-    std::cout << help;
+consistently oriented mesh with one component; the last line says whether MESH is one.)");
+  options.Add(Flag("quiet", "no warnings about triangulated cells"))
+    .Epilogue("Exit status: 0 when MESH was read (whatever the checks say), 1 when it cannot be "
+              "read, 2 usage error.\n");
+  if (!options.Parse(argc, argv, 1, 1, "info takes exactly one MESH"))
     return 0;
-  }
-  if (args.Positional().size() != 1)
-    throw UsageError("info takes exactly one MESH");
-  const std::string path = args.Positional()[0];
+  const std::string path = options.Positional()[0];
   vtkSmartPointer<vtkPolyData> pd = ReadMesh(path);
-  TriangleMesh mesh;
-  const int splitCells = ToTriangleMeshForInfo(pd, mesh);
-  if (splitCells > 0)
-  {
-    std::cerr << "partaware info: warning: " << splitCells
-              << " cells are not triangles and were triangulated\n";
-  }
-  const MeshReport report = CheckMesh(mesh);
+  vtk::TriangulatedInput mesh;
+  std::string error;
+  if (!vtk::ConvertToTriangleMesh(pd, mesh, error))
+    throw std::runtime_error(path + ": " + error);
+  if (!mesh.warning.empty() && !options.Has("quiet"))
+    std::cerr << "partaware info: warning: " << mesh.warning << "\n";
+  const MeshReport report = CheckMesh(mesh.mesh);
   std::cout << "mesh: " << path << "\n" << FormatReport(report);
   return 0;
 }
@@ -436,104 +315,67 @@ Exit status: 0 when MESH was read (whatever the checks say), 1 when it cannot be
 
 int CommandDistance(int argc, char** argv)
 {
-  std::string help = R"(Usage: partaware distance MESH --source F[,F...] --out OUT.vtp [options]
-
-Distance of every face from the nearest source face along the dual graph, under the blended
+  vtkNew<vtkPartAwareDistance> distance;
+  Options options("partaware distance MESH (--source F[,F...] | --source-near X,Y,Z) --out OUT "
+                  "[options]",
+    R"(Distance of every face from the nearest source face along the dual graph, under the blended
 metric w = alpha*geodesic + beta*angular + gamma*VSI + delta*SDF (paper eq. 3; each term
 normalised to [0,1] by its maximum). With gamma > 0 the reference points and volumetric shape
-images are computed first (ray casting); with delta > 0 the shape diameter.
-
-Required (one of):
-  --source F[,F...]   source face ids (0-based, in the mesh's face order)
-  --source-near X,Y,Z the face whose centroid is nearest to the point (X, Y, Z)
-  --out FILE          output mesh with the cell and point array "PartAwareDistance"
-                      (.vtp .vtk .ply .stl .off; .vtp keeps the arrays)
-Options:
-  --png FILE          also write a picture: hue-coloured field (blue small), 10 iso-contours
-  --size WxH          picture size in pixels (default 800x800)
-  --view V            camera direction: iso (default), x, -x, y, -y, z, -z
-  --up A              view-up axis x, y (default) or z
-)";
-  help += MetricOptionsHelp();
-  help += R"(  --quiet             no progress line
-Exit status: 0 success, 1 failure (unreadable mesh, bad source id, missing folder...), 2 usage.
-)";
-  std::set<std::string> valued = { "source", "source-near", "out", "png", "size", "view", "up" };
-  AddMetricOptions(valued);
-  Arguments args(argc, argv, 2, valued, { "help", "quiet" });
-  if (args.Has("help"))
-  {
-    std::cout << help;
+images are computed first (ray casting); with delta > 0 the shape diameter.)");
+  options
+    .Add(Flag("source", "source face ids (0-based, in the mesh's face order)"), "Sources (one of)")
+    .Add(Flag("source-near", "the face whose centroid is nearest to the point (X, Y, Z)"))
+    .Add(Flag("out",
+           "output mesh with the cell and point array PartAwareDistance (.vtp .vtk .ply .stl "
+           ".off; .vtp keeps the arrays)"),
+      "Output");
+  AddCommonOptions(options, distance, true);
+  options.Epilogue("Exit status: 0 success, 1 failure (unreadable mesh, bad source id, missing "
+                   "folder...), 2 usage error.\n");
+  if (!options.Parse(argc, argv, 1, 1, "distance takes exactly one MESH"))
     return 0;
-  }
-  if (args.Positional().size() != 1)
-    throw UsageError("distance takes exactly one MESH");
-  if (args.Has("source") == args.Has("source-near"))
+  if (options.Has("source") == options.Has("source-near"))
     throw UsageError("give one of --source and --source-near");
-  if (!args.Has("out"))
-    throw UsageError("--out is required");
-  const std::string meshPath = args.Positional()[0];
-  std::vector<int> sources = args.GetIntList("source");
-  double near[3] = { 0, 0, 0 };
-  if (args.Has("source-near"))
-  {
-    char extra = 0;
-    if (std::sscanf(args.Get("source-near").c_str(), "%lf,%lf,%lf%c", &near[0], &near[1],
-          &near[2], &extra) != 3)
-      throw UsageError("--source-near needs X,Y,Z");
-  }
-  else if (sources.empty())
-    throw UsageError("--source needs at least one face id");
-  const MetricSettings metric = ParseMetricOptions(args);
-  RenderOptions render = ParseRenderOptions(args);
-  CheckOutputPath(args.Get("out"), meshPath);
-  if (args.Has("png"))
-  {
-    CheckOutputPath(args.Get("png"), meshPath);
-    RequireXDisplay();
-  }
+  const std::string meshPath = options.Positional()[0];
+  const std::string outPath = options.Text("out");
+  std::vector<int> sources = options.Has("source") ? options.IntegerList("source") : std::vector<int>();
+  const MetricSettings metric = ParseMetricOptions(options);
+  const RenderOptions render = ParseRenderOptions(options);
+  CheckOutputs(options, { "out", "png" }, { meshPath });
 
   vtkSmartPointer<vtkPolyData> input = ReadMesh(meshPath);
-  if (args.Has("source-near"))
-    sources = { NearestFace(input, near) };
-  PipelineMonitor monitor(args.Has("quiet"));
+  if (options.Has("source-near"))
+    sources = { NearestFace(input, options.Point("source-near").data()) };
+  PipelineMonitor monitor(options.Has("quiet"));
   MetricPipeline pipeline(input, metric, monitor);
-  vtkNew<vtkPartAwareDistance> distance;
   distance->SetInputConnection(pipeline.Output());
-  distance->SetWeights(metric.weights.geodesic, metric.weights.angular, metric.weights.vsi,
-    metric.weights.sdf);
-  ApplyVsiWeighting(distance, metric);
+  ApplyMetric(distance, metric);
   distance->RemoveAllSourceFaces();
   for (int s : sources)
     distance->AddSourceFace(s);
-  monitor.Watch(distance, "distance");
-  distance->Update();
-  monitor.EndLine();
-  monitor.ThrowIfFailed();
+  monitor.Run(distance, "distance");
   vtkPolyData* out = distance->GetOutput();
-  WriteMesh(out, args.Get("out"), meshPath);
   double range[2];
-  out->GetCellData()->GetArray("PartAwareDistance")->GetRange(range);
+  out->GetCellData()->GetArray(distance->GetDistanceArrayName())->GetRange(range);
   std::cout << "faces: " << out->GetNumberOfCells() << "\nsources:";
   for (int s : sources)
     std::cout << " " << s;
-  std::cout << "\nmetric: alpha " << metric.weights.geodesic << " beta " << metric.weights.angular
-            << " gamma " << metric.weights.vsi << " delta " << metric.weights.sdf
-            << "\nmaximum distance: " << range[1]
-            << "\nunreachable faces: " << distance->GetNumberOfUnreachableFaces()
-            << "\nwrote: " << args.Get("out") << "\n";
-  if (args.Has("png"))
+  std::cout << "\nmetric: " << metric.name << " (alpha " << metric.weights.geodesic << " beta "
+            << metric.weights.angular << " gamma " << metric.weights.vsi << " delta "
+            << metric.weights.sdf << ")\nmaximum distance: " << range[1]
+            << "\nunreachable faces: " << distance->GetNumberOfUnreachableFaces() << "\n";
+  WriteOutput(out, outPath, meshPath);
+  if (options.Has("png"))
   {
     RenderPanel panel;
     panel.mesh = out;
     panel.mode = RenderPanel::Mode::ScalarField;
-    panel.arrayName = "PartAwareDistance";
+    panel.arrayName = distance->GetDistanceArrayName();
     panel.points = FaceCentroids(out, sources);
     panel.pointColor[0] = 1;
     panel.pointColor[1] = 0;
     panel.pointColor[2] = 0;
-    RenderToPng({ panel }, render, args.Get("png"));
-    std::cout << "wrote: " << args.Get("png") << "\n";
+    WritePicture({ panel }, render, options.Text("png"));
   }
   return 0;
 }
@@ -544,81 +386,50 @@ Exit status: 0 success, 1 failure (unreadable mesh, bad source id, missing folde
 
 int CommandReferencePoints(int argc, char** argv)
 {
-  std::string help = R"(Usage: partaware reference-points MESH --out OUT.vtp [options]
-
-Shape diameter (SDF) and reference point of every face (paper §4.2): a cone of rays into the shape
+  Options options("partaware reference-points MESH --out OUT.vtp [options]",
+    R"(Shape diameter (SDF) and reference point of every face (paper §4.2): a cone of rays into the shape
 from each face centroid gives d_i = min |l_k| / cos(theta_k); r_i = c_i - d_i/2 n_i, then Laplacian
-smoothing over adjacent faces and nearest reference points.
-
-Required:
-  --out FILE          mesh with cell arrays ShapeDiameter, ReferencePoint, RawReferencePoint,
-                      AllRaysMissed, MissedRays
-Options:
-  --points FILE       the reference points as a point set (.vtp)
-  --png FILE          picture of the reference points inside the translucent surface (Fig. 6)
-  --size WxH, --view V, --up A  picture size and camera (see `partaware render --help`)
-  --rays N            rays per face (default 31, range 1..1000)
-  --cone DEG          full cone opening angle in degrees (default 80, range 1..179)
-  --smoothing N       Laplacian smoothing passes (default 20, range 0..1000)
-  --neighbours K      Euclidean neighbours joined for smoothing (default 0, range 0..64)
-  --threads N         OpenMP threads (default 0 = all cores)
-  --backend B         ray casting: embree (default) or vtk (vtkStaticCellLocator)
-  --quiet             no progress line
-)";
-  Arguments args(argc, argv, 2,
-    { "out", "points", "png", "size", "view", "up", "rays", "cone", "smoothing", "neighbours",
-      "threads", "backend" },
-    { "help", "quiet" });
-  if (args.Has("help"))
-  {
-    std::cout << help;
+smoothing over adjacent faces. The picture shows the reference points inside the translucent
+surface (Fig. 6).)");
+  options
+    .Add(Flag("out",
+           "mesh with cell arrays ShapeDiameter, ReferencePoint, RawReferencePoint, "
+           "AllRaysMissed, MissedRays"),
+      "Output")
+    .Add(Flag("points", "also write the reference points as a point set (.vtp)"))
+    .Add(Flag("quiet", "no progress line"))
+    .Add(ThreadsOption());
+  AddPictureOptions(options);
+  AddRayCastingOptions(options, false);
+  options.Epilogue("Exit status: 0 success, 1 failure (unreadable mesh, missing folder...), 2 "
+                   "usage error.\n");
+  if (!options.Parse(argc, argv, 1, 1, "reference-points takes exactly one MESH"))
     return 0;
-  }
-  if (args.Positional().size() != 1)
-    throw UsageError("reference-points takes exactly one MESH");
-  if (!args.Has("out"))
-    throw UsageError("--out is required");
-  const std::string meshPath = args.Positional()[0];
-  CheckOutputPath(args.Get("out"), meshPath);
-  if (args.Has("points"))
-    CheckOutputPath(args.Get("points"), meshPath);
-  if (args.Has("png"))
-  {
-    CheckOutputPath(args.Get("png"), meshPath);
-    RequireXDisplay();
-  }
-  RenderOptions render = ParseRenderOptions(args);
+  const std::string meshPath = options.Positional()[0];
+  const std::string outPath = options.Text("out");
+  CheckOutputs(options, { "out", "points", "png" }, { meshPath });
+  RenderOptions render = ParseRenderOptions(options);
   vtkSmartPointer<vtkPolyData> input = ReadMesh(meshPath);
-  PipelineMonitor monitor(args.Has("quiet"));
+  PipelineMonitor monitor(options.Has("quiet"));
   vtkNew<vtkPartAwareReferencePoints> refs;
   refs->SetInputData(input);
-  refs->SetNumberOfRays(args.GetInt("rays", 31, 1, 1000));
-  refs->SetConeOpeningAngle(args.GetDouble("cone", 80, 1, 179));
-  refs->SetSmoothingIterations(args.GetInt("smoothing", 20, 0, 1000));
-  refs->SetEuclideanNeighbours(args.GetInt("neighbours", 0, 0, 64));
-  refs->SetNumberOfThreads(args.GetInt("threads", 0, 0, 1024));
-  refs->SetRayCastingBackend(ParseBackend(args.Get("backend", "embree")));
-  monitor.Watch(refs, "reference points");
-  refs->Update();
-  monitor.EndLine();
-  monitor.ThrowIfFailed();
-  WriteMesh(refs->GetOutput(0), args.Get("out"), meshPath);
+  refs->SetNumberOfRays(options.Integer("rays"));
+  refs->SetNumberOfThreads(options.Integer("threads"));
+  refs->SetRayCastingBackend(options.Text("backend") == "vtk" ? vtkPartAwareAlgorithm::VTK_LOCATOR
+                                                              : vtkPartAwareAlgorithm::EMBREE);
+  monitor.Run(refs, "reference points");
   std::cout << "faces: " << refs->GetOutput(0)->GetNumberOfCells()
-            << "\nfaces without a hit: " << refs->GetNumberOfFacesWithoutHit()
-            << "\nwrote: " << args.Get("out") << "\n";
-  if (args.Has("points"))
-  {
-    WriteMesh(refs->GetOutput(1), args.Get("points"), meshPath);
-    std::cout << "wrote: " << args.Get("points") << "\n";
-  }
-  if (args.Has("png"))
+            << "\nfaces without a hit: " << refs->GetNumberOfFacesWithoutHit() << "\n";
+  WriteOutput(refs->GetOutput(0), outPath, meshPath);
+  if (options.Has("points"))
+    WriteOutput(refs->GetOutput(1), options.Text("points"), meshPath);
+  if (options.Has("png"))
   {
     RenderPanel panel;
     panel.mesh = refs->GetOutput(0);
     panel.points = refs->GetOutput(1);
     render.surfaceOpacityForPoints = true;
-    RenderToPng({ panel }, render, args.Get("png"));
-    std::cout << "wrote: " << args.Get("png") << "\n";
+    WritePicture({ panel }, render, options.Text("png"));
   }
   return 0;
 }

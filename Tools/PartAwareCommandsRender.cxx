@@ -7,6 +7,7 @@
 #include "SegIO.h"
 
 #include <vtkCellData.h>
+#include <vtkType.h>
 #include <vtkDataArray.h>
 #include <vtkIntArray.h>
 #include <vtkPointData.h>
@@ -19,76 +20,69 @@ namespace partaware
 namespace tool
 {
 
+namespace
+{
+/// True for arrays of whole numbers (segment ids, labels): drawn as labels, not as a field.
+bool IsLabelArray(vtkDataArray* array)
+{
+  switch (array->GetDataType())
+  {
+    case VTK_CHAR:
+    case VTK_SIGNED_CHAR:
+    case VTK_UNSIGNED_CHAR:
+    case VTK_SHORT:
+    case VTK_UNSIGNED_SHORT:
+    case VTK_INT:
+    case VTK_UNSIGNED_INT:
+    case VTK_LONG:
+    case VTK_UNSIGNED_LONG:
+    case VTK_LONG_LONG:
+    case VTK_UNSIGNED_LONG_LONG:
+    case VTK_ID_TYPE:
+      return array->GetNumberOfComponents() == 1;
+    default:
+      return false;
+  }
+}
+} // namespace
+
 int CommandRender(int argc, char** argv)
 {
-  const char* help = R"(Usage: partaware render MESH [MESH...] --out OUT.png [options]
-
-Draws each MESH in its own panel, side by side, with one fixed camera framing them all
-(see --view). Colouring, per panel:
-  --array NAME        a scalar cell or point array: linear hue ramp (blue = small, red = large,
-                      paper §3) with iso-contours
-  --contours N        iso-contours from the minimum to the maximum (default 10, 0 = none)
-  --labels NAME       an integer cell array of segment ids: distinct colours, black boundaries
-  --seg FILE[,FILE..] segment ids from .seg files (one per MESH, in order): as --labels
-  (default: plain grey surface)
-Options:
-  --titles T1,T2,...  a caption per panel
-  --size WxH          size of each panel in pixels (default 800x800)
-  --view V            camera direction: iso (default: from (1, 0.6, 1.4)), x, -x, y, -y, z, -z;
-                      the camera looks at the centre of each mesh's bounding box, framed on its
-                      bounding sphere, 30 degree view angle
-  --up A              view-up axis: x, y (default) or z
+  Options options("partaware render MESH [MESH...] --out OUT.png [options]",
+    R"(Draws each MESH in its own panel, side by side, with one fixed camera framing them all (see
+--view): the camera looks at the centre of each mesh's bounding box, framed on its bounding
+sphere, 30 degree view angle. Colouring, per panel (default: plain grey surface): an array of
+whole numbers (segment ids) in distinct colours with black boundaries; another array as a linear
+hue ramp (blue = small, red = large, paper §3) with 10 iso-contours.
 Rendering is off-screen but needs an X display: run under `xvfb-run -a` where there is none.
 Without DISPLAY, or when no X server accepts connections there, the command fails (exit 1)
-before any work and writes nothing; the same holds for --png of the other commands.
-)";
-  Arguments args(argc, argv, 2, { "out", "array", "labels", "seg", "titles", "size", "view", "up", "contours" },
-    { "help" });
-  if (args.Has("help"))
-  {
-    std::cout << help;
+before any work and writes nothing; the same holds for --png of the other commands.)");
+  options.Add(Flag("out", "the picture (.png)"), "Output")
+    .Add(Flag("array", "colour by this cell or point array"), "Colouring")
+    .Add(Flag("seg", "colour by segment ids from .seg files, one per MESH, in order"));
+  AddPictureOptions(options, false);
+  options.Epilogue("Exit status: 0 success, 1 failure (unreadable mesh, unknown array, no X "
+                   "display...), 2 usage error.\n");
+  if (!options.Parse(argc, argv, 1, SIZE_MAX, "render needs at least one MESH"))
     return 0;
-  }
-  if (args.Positional().empty())
-    throw UsageError("render needs at least one MESH");
-  if (!args.Has("out"))
-    throw UsageError("--out is required");
-  if (Extension(args.Get("out")) != "png")
+  const std::string outPath = options.Text("out");
+  if (Extension(outPath) != "png")
     throw UsageError("--out must name a .png file");
-  CheckOutputPath(args.Get("out"));
-  const RenderOptions options = ParseRenderOptions(args);
-  RequireXDisplay();
-  const int contours = args.GetInt("contours", 10, 0, 100);
-  std::vector<std::string> segs, titles;
-  auto split = [](const std::string& s) {
-    std::vector<std::string> out;
-    size_t start = 0;
-    while (start <= s.size())
-    {
-      const size_t comma = s.find(',', start);
-      out.push_back(s.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
-      if (comma == std::string::npos)
-        break;
-      start = comma + 1;
-    }
-    return out;
-  };
-  if (args.Has("seg"))
+  std::vector<std::string> segs;
+  if (options.Has("seg"))
   {
-    segs = split(args.Get("seg"));
-    if (segs.size() != args.Positional().size())
+    segs = options.PathList("seg");
+    if (segs.size() != options.Positional().size())
       throw UsageError("--seg needs one .seg file per MESH");
   }
-  if (args.Has("titles"))
-    titles = split(args.Get("titles"));
+  CheckOutputPath(outPath);
+  const RenderOptions render = ParseRenderOptions(options);
+  RequireXDisplay();
   std::vector<RenderPanel> panels;
-  for (size_t i = 0; i < args.Positional().size(); ++i)
+  for (size_t i = 0; i < options.Positional().size(); ++i)
   {
     RenderPanel p;
-    p.mesh = ReadMesh(args.Positional()[i]);
-    p.contours = contours;
-    if (i < titles.size())
-      p.title = titles[i];
+    p.mesh = ReadMesh(options.Positional()[i]);
     if (!segs.empty())
     {
       const std::vector<int> labels =
@@ -101,20 +95,19 @@ before any work and writes nothing; the same holds for --png of the other comman
       p.mode = RenderPanel::Mode::Labels;
       p.arrayName = "SegmentId";
     }
-    else if (args.Has("labels"))
+    else if (options.Has("array"))
     {
-      p.mode = RenderPanel::Mode::Labels;
-      p.arrayName = args.Get("labels");
-    }
-    else if (args.Has("array"))
-    {
-      p.mode = RenderPanel::Mode::ScalarField;
-      p.arrayName = args.Get("array");
+      p.arrayName = options.Text("array");
+      vtkDataArray* cells = p.mesh->GetCellData()->GetArray(p.arrayName.c_str());
+      vtkDataArray* points = p.mesh->GetPointData()->GetArray(p.arrayName.c_str());
+      if (!cells && !points)
+        throw std::runtime_error(options.Positional()[i] + ": no array '" + p.arrayName + "'");
+      p.mode = cells && IsLabelArray(cells) ? RenderPanel::Mode::Labels
+                                            : RenderPanel::Mode::ScalarField;
     }
     panels.push_back(p);
   }
-  RenderToPng(panels, options, args.Get("out"));
-  std::cout << "wrote: " << args.Get("out") << "\n";
+  WritePicture(panels, render, outPath);
   return 0;
 }
 

@@ -3,6 +3,7 @@
 #include "PartAwareIO.h"
 #include "PartAwarePipeline.h"
 
+#include "AtomicFile.h"
 #include "ShapeDistribution.h"
 
 #include "vtkPartAwareShapeDistribution.h"
@@ -20,6 +21,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <set>
 #include <sstream>
 #include <system_error>
 
@@ -33,59 +35,26 @@ namespace tool
 namespace
 {
 
-const char* kRetrieveHelp = R"(Usage: partaware retrieve QUERY --database DIR [options]
-
-Ranks the meshes of DIR by how similar their shape distribution is to QUERY's (paper §5.4;
+const char* kRetrieveDescription =
+  R"(Ranks the meshes of DIR by how similar their shape distribution is to QUERY's (paper §5.4;
 Osada et al., "Shape Distributions", 2002) and prints them, most similar first.
 
 The shape distribution of a mesh: S faces drawn with probability proportional to their area
-(std::mt19937_64 seeded with --seed; the draw depends on the geometry, not on the face order),
-the distances of all S(S-1)/2 pairs of samples divided by their mean (so the scale does not
-matter), binned into B bins on [0, R] means; pairs beyond R go to the last bin. Pairs in
-different connected components are left out (graph metrics only) and counted.
+(the draw depends on the geometry, not on the face order), the distances of all S(S-1)/2 pairs
+of samples divided by their mean (so the scale does not matter), binned into 64 bins on [0, 4]
+means (vtkPartAwareShapeDistribution). Histograms are compared by their L1 distance. Pairs in
+different connected components are left out (graph metrics only) and counted. --metric d2 is
+Osada's D2 (Euclidean distances of face centroids; no ray casting).
 
-Required:
-  QUERY               the query mesh (.off .ply .obj .stl .vtp .vtk)
-  --database DIR      a folder of meshes (same extensions; not recursive; files that are not
-                      meshes by extension are ignored). A mesh that cannot be read or measured
-                      is skipped with a warning; the file QUERY itself, if it is in DIR, is
-                      left out of the ranking.
-Options:
-  --metric M          the pair distance (default part-aware):
-                        part-aware  the part-aware metric with the paper's retrieval weights
-                                    (alpha 0.02, beta 0, gamma 0.98; reference points and VSIs
-                                    are ray-cast first)
-                        geodesic    dual-graph geodesic distance (alpha 1)
-                        d2          Euclidean distance of face centroids (Osada's D2)
-  --distance D        histogram distance (default l1):
-                        l1          sum of |p - q| (within [0, 2]); the default: it ranked
-                                    best on the PSB subset (Testing/Benchmark/
-                                    RESULTS-retrieval.md)
-                        emd         earth mover's distance, the L1 distance of the cumulative
-                                    histograms times the bin width (in means, within [0, R]);
-                                    a small shift of mass costs little, so it is the most
-                                    robust to remeshing and sampling noise, but it ranked worse
-                        chi2        1/2 sum of (p - q)^2 / (p + q) (within [0, 1])
-  --top N             print the N best matches (default 10; 0 = all)
-  --samples S         sampled faces (default 512, range 2..10000)
-  --bins B            histogram bins (default 64, range 1..10000)
-  --range R           histogram end in means (default 4, range 0.01..1000)
-  --seed N            sampling seed (default 1, range 0..2147483647)
-  --no-cache          neither read nor write the descriptor cache
-  --quiet             no progress lines
-Threads (all metrics), ray casting and VSIs (part-aware only):
-)";
+QUERY is a mesh (.off .ply .obj .stl .vtp .vtk); DIR a folder of meshes (same extensions, not
+recursive). A mesh that cannot be read or measured is skipped with a warning; QUERY itself, if
+it is in DIR, is left out of the ranking.)";
 
-const char* kRetrieveHelpEnd = R"(
-VSI weighting: retrieve's default is global (vtkPartAwareShapeDistribution's default), not
-clipped: on the 76 PSB meshes part-aware MAP (L1, seed 1) was 0.472 with global and 0.425 with
-clipped (Testing/Benchmark/RESULTS-retrieval.md).
-
-Cache: the descriptors of the database meshes are kept in DIR/.partaware-cache/, one text file
+const char* kRetrieveEpilogue =
+  R"(Cache: the descriptors of the database meshes are kept in DIR/.partaware-cache/, one text file
 per mesh and parameter set, named after the mesh and a hash of the key. The key holds the mesh
-file's name, size and modification time and every parameter that changes the descriptor (metric,
-samples, bins, range, seed, rays, smoothing, directions, VSI weighting and subset, backend;
-not --threads: the result does not depend on it). A cache file whose key, format or checksum does
+file's name, size and modification time and every parameter that changes the descriptor (not
+--threads: the result does not depend on it). A cache file whose key, format or checksum does
 not match is recomputed and rewritten, never trusted. When DIR is not writable the command works
 without the cache and says so. The query's descriptor is always computed.
 
@@ -98,24 +67,25 @@ Exit status: 0 success, 1 failure (QUERY unreadable, DIR missing or without a us
 
 struct DescriptorSettings
 {
-  std::string metric = "part-aware";
-  MetricSettings ray;
-  int samples = 512;
-  int bins = 64;
-  double range = 4.0;
-  int seed = 1;
+  MetricSettings metric;
+  bool d2 = false; ///< Osada's D2 instead of the metric
+  int samples = 0;
 
   /// Everything that changes the descriptor (not the thread count).
   std::string Key() const
   {
     std::ostringstream k;
-    k << std::setprecision(17) << "metric=" << this->metric << " samples=" << this->samples
-      << " bins=" << this->bins << " range=" << this->range << " seed=" << this->seed;
-    if (this->metric == "part-aware")
-      k << " rays=" << this->ray.rays << " smoothing=" << this->ray.smoothing
-        << " directions=" << this->ray.directions << " vsi-weighting=" << this->ray.vsiWeighting
-        << " vsi-median=" << this->ray.vsiMedian << " vsi-clip-slope=" << this->ray.vsiClipSlope
-        << " vsi-subset=" << this->ray.subset << " backend=" << this->ray.backend;
+    k << std::setprecision(17) << "metric=" << (this->d2 ? "d2" : this->metric.name)
+      << " samples=" << this->samples;
+    if (!this->d2)
+    {
+      const MetricWeights& w = this->metric.weights;
+      k << " weights=" << w.geodesic << "," << w.angular << "," << w.vsi << "," << w.sdf
+        << " vsi-weighting=" << this->metric.vsiWeighting;
+      if (w.vsi > 0 || w.sdf > 0)
+        k << " rays=" << this->metric.rays << " directions=" << this->metric.directions
+          << " vsi-subset=" << this->metric.subset << " backend=" << this->metric.backend;
+    }
     return k.str();
   }
 };
@@ -131,30 +101,20 @@ Descriptor ComputeDescriptor(vtkPolyData* mesh, const DescriptorSettings& s, boo
   const std::string& label)
 {
   PipelineMonitor monitor(quiet);
-  MetricSettings metric = s.ray;
-  metric.weights = MetricWeights::Preset(s.metric == "part-aware" ? "retrieval" : "geodesic");
+  MetricSettings metric = s.metric;
+  if (s.d2)
+    metric.weights = MetricWeights::Preset(Metric::Geodesic); // no ray casting
   MetricPipeline pipeline(mesh, metric, monitor);
   vtkNew<vtkPartAwareShapeDistribution> sd;
   sd->SetInputConnection(pipeline.Output());
-  sd->SetWeights(metric.weights.geodesic, metric.weights.angular, metric.weights.vsi,
-    metric.weights.sdf);
-  ApplyVsiWeighting(sd, metric);
-  sd->SetDescriptor(s.metric == "part-aware"
-      ? vtkPartAwareShapeDistribution::PART_AWARE
-      : (s.metric == "geodesic" ? vtkPartAwareShapeDistribution::GEODESIC
-                                : vtkPartAwareShapeDistribution::EUCLIDEAN_D2));
+  ApplyMetric(sd, metric);
+  sd->SetDescriptor(s.d2 ? vtkPartAwareShapeDistribution::EUCLIDEAN_D2
+                         : vtkPartAwareShapeDistribution::METRIC);
   sd->SetNumberOfSamples(s.samples);
-  sd->SetNumberOfBins(s.bins);
-  sd->SetRange(s.range);
-  sd->SetSeed(s.seed);
-  sd->SetNumberOfThreads(metric.threads);
-  monitor.Watch(sd, label + "shape distribution");
-  sd->Update();
-  monitor.EndLine();
-  monitor.ThrowIfFailed();
+  monitor.Run(sd, label + "shape distribution");
   vtkTable* table = sd->GetOutputTable();
   vtkDataArray* f = table ? vtkDataArray::SafeDownCast(table->GetColumnByName("Frequency")) : nullptr;
-  if (!f || f->GetNumberOfTuples() != s.bins)
+  if (!f || f->GetNumberOfTuples() != sd->GetNumberOfBins())
     throw std::runtime_error("the shape distribution filter gave no Frequency column");
   Descriptor d;
   for (vtkIdType i = 0; i < f->GetNumberOfTuples(); ++i)
@@ -286,20 +246,15 @@ public:
       body << v << "\n";
     const std::string head = std::string(kCacheMagic) + "\nkey " + key + "\n";
     const fs::path path = this->PathOf(file, key);
-    const fs::path tmp = path.string() + ".partaware-tmp";
+    try
     {
-      std::ofstream out(tmp);
-      out << head << body.str() << "checksum " << Hex(Fnv1a(head + body.str())) << "\n";
-      if (!out)
-      {
-        std::cerr << "partaware retrieve: warning: could not write " << path.string() << "\n";
-        return;
-      }
+      WriteFileAtomically(
+        path.string(), head + body.str() + "checksum " + Hex(Fnv1a(head + body.str())) + "\n");
     }
-    std::error_code ec;
-    fs::rename(tmp, path, ec);
-    if (ec)
-      fs::remove(tmp, ec);
+    catch (const std::exception& e)
+    {
+      std::cerr << "partaware retrieve: warning: could not write " << e.what() << "\n";
+    }
   }
 
 private:
@@ -318,41 +273,39 @@ bool IsMeshFile(const fs::path& p)
 
 int CommandRetrieve(int argc, char** argv)
 {
-  std::set<std::string> valued = { "database", "metric", "distance", "top", "samples", "bins",
-    "range", "seed" };
-  AddRayCastingOptions(valued);
-  Arguments args(argc, argv, 2, valued, { "help", "quiet", "no-cache" });
-  if (args.Has("help"))
-  {
-    std::cout << kRetrieveHelp << RayCastingOptionsHelp("global") << kRetrieveHelpEnd;
+  vtkNew<vtkPartAwareShapeDistribution> sd;
+  std::vector<std::string> metrics = FaceMetricNames();
+  metrics.push_back("d2");
+  Options options("partaware retrieve QUERY --database DIR [options]", kRetrieveDescription);
+  options.Add(Flag("database", "the folder of meshes to rank"), "Retrieval")
+    .Add(Ranged("top", "print the N best matches; 0 = all", 10, 0, 1e9))
+    .Add(Ranged("samples", "sampled faces per mesh: more lower the noise, at one Dijkstra each",
+      sd->GetNumberOfSamples(), sd->GetNumberOfSamplesMinValue(),
+      sd->GetNumberOfSamplesMaxValue()))
+    .Add(Flag("no-cache", "neither read nor write the descriptor cache"))
+    .Add(Flag("quiet", "no progress lines"))
+    .Add(ThreadsOption());
+  AddMetricOptions(options, metrics, MetricNameOf(sd), sd);
+  options.Epilogue(kRetrieveEpilogue);
+  if (!options.Parse(argc, argv, 1, 1, "retrieve takes exactly one QUERY mesh"))
     return 0;
-  }
-  if (args.Positional().size() != 1)
-    throw UsageError("retrieve takes exactly one QUERY mesh");
-  if (!args.Has("database"))
-    throw UsageError("--database DIR is required");
   DescriptorSettings settings;
-  settings.metric = args.Get("metric", "part-aware");
-  if (settings.metric != "part-aware" && settings.metric != "geodesic" && settings.metric != "d2")
-    throw UsageError("--metric must be part-aware, geodesic or d2, not '" + settings.metric + "'");
-  HistogramMetric distance;
-  try
+  settings.d2 = options.Text("metric") == "d2";
+  if (settings.d2 && options.Has("weights"))
+    throw UsageError("give either --metric or --weights");
+  if (settings.d2)
   {
-    distance = HistogramMetricFromName(args.Get("distance", "l1"));
+    settings.metric.threads = options.Integer("threads");
+    settings.metric.name = "d2";
   }
-  catch (const std::invalid_argument& e)
-  {
-    throw UsageError(e.what());
-  }
-  const int top = args.GetInt("top", 10, 0, 1000000000);
-  settings.samples = args.GetInt("samples", 512, 2, 10000);
-  settings.bins = args.GetInt("bins", 64, 1, 10000);
-  settings.range = args.GetDouble("range", 4.0, 0.01, 1000.0);
-  settings.seed = args.GetInt("seed", 1, 0, 2147483647);
-  ParseRayCastingOptions(args, settings.ray, "global"); // retrieval's own default, see help
-  const bool quiet = args.Has("quiet");
+  else
+    settings.metric = ParseMetricOptions(options);
+  settings.samples = options.Integer("samples");
+  const int top = options.Integer("top");
+  const std::string databaseName = options.Text("database");
+  const bool quiet = options.Has("quiet");
 
-  const fs::path database = args.Get("database");
+  const fs::path database = databaseName;
   std::error_code ec;
   if (!fs::is_directory(database, ec))
     throw std::runtime_error("the database " + database.string() + " is not a folder");
@@ -363,7 +316,7 @@ int CommandRetrieve(int argc, char** argv)
   if (ec)
     throw std::runtime_error("cannot list " + database.string() + ": " + ec.message());
   std::sort(files.begin(), files.end());
-  const fs::path queryPath = args.Positional()[0];
+  const fs::path queryPath = options.Positional()[0];
   files.erase(std::remove_if(files.begin(), files.end(),
                 [&](const fs::path& f) {
                   std::error_code e;
@@ -376,9 +329,8 @@ int CommandRetrieve(int argc, char** argv)
 
   vtkSmartPointer<vtkPolyData> query = ReadMesh(queryPath.string());
   const Descriptor q = ComputeDescriptor(query, settings, quiet, "query: ");
-  const double binWidth = settings.range / settings.bins;
 
-  DescriptorCache cache(database, !args.Has("no-cache"));
+  DescriptorCache cache(database, !options.Has("no-cache"));
   struct Match
   {
     double distance;
@@ -396,7 +348,7 @@ int CommandRetrieve(int argc, char** argv)
     try
     {
       const std::string key = DescriptorCache::FileKey(file, settings);
-      if (cache.Read(file, key, settings.bins, d))
+      if (cache.Read(file, key, static_cast<int>(q.frequency.size()), d))
         ++cached;
       else
       {
@@ -410,7 +362,7 @@ int CommandRetrieve(int argc, char** argv)
       ++skipped;
       continue;
     }
-    matches.push_back({ CompareHistograms(q.frequency, d.frequency, distance, binWidth), name });
+    matches.push_back({ HistogramDistance(q.frequency, d.frequency), name });
   }
   if (matches.empty())
     throw std::runtime_error("no mesh of the database could be measured");
@@ -418,10 +370,9 @@ int CommandRetrieve(int argc, char** argv)
     [](const Match& a, const Match& b) { return a.distance < b.distance; });
 
   std::cout << "query: " << queryPath.string() << " (" << query->GetNumberOfCells() << " faces)\n"
-            << "descriptor: " << settings.metric << ", " << settings.samples << " samples, "
-            << settings.bins << " bins on [0, " << settings.range << "] means, seed "
-            << settings.seed << "\n"
-            << "distance: " << HistogramMetricName(distance) << "\n";
+            << "descriptor: " << settings.metric.name << ", " << settings.samples << " samples, "
+            << q.frequency.size() << " bins\n"
+            << "distance: l1\n";
   if (q.skippedPairs > 0)
     std::cout << "query pairs skipped (different components): " << q.skippedPairs << "\n";
   std::cout << "rank  distance    mesh\n";

@@ -2,8 +2,10 @@
 
 #include "vtkPartAwareOFFReader.h"
 
+#include "AtomicFile.h"
 #include "Mesh.h"
 #include "OffIO.h"
+#include "PartAwareMeshAdapter.h"
 
 #include <vtkAlgorithm.h>
 #include <vtkCallbackCommand.h>
@@ -25,6 +27,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <stdexcept>
 
 namespace fs = std::filesystem;
@@ -70,6 +73,17 @@ vtkSmartPointer<vtkPolyData> RunReader(vtkAlgorithm* reader, const std::string& 
   copy->ShallowCopy(out);
   return copy;
 }
+/// Runs a reader of type Reader on `path` (after `configure`, when given).
+template <typename Reader>
+vtkSmartPointer<vtkPolyData> Read(
+  const std::string& path, const std::function<void(Reader*)>& configure = nullptr)
+{
+  vtkNew<Reader> reader;
+  reader->SetFileName(path.c_str());
+  if (configure)
+    configure(reader);
+  return RunReader(reader, path);
+}
 } // namespace
 
 std::string VtkMessageText(const char* message)
@@ -105,46 +119,20 @@ vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path)
   }
   const std::string ext = Extension(path);
   if (ext == "off")
-  {
-    vtkNew<vtkPartAwareOFFReader> r;
-    r->SetFileName(path.c_str());
-    return RunReader(r, path);
-  }
+    return Read<vtkPartAwareOFFReader>(path);
   if (ext == "ply")
-  {
-    vtkNew<vtkPLYReader> r;
-    r->SetFileName(path.c_str());
-    return RunReader(r, path);
-  }
+    return Read<vtkPLYReader>(path);
   if (ext == "obj")
-  {
-    vtkNew<vtkOBJReader> r;
-    r->SetFileName(path.c_str());
-    return RunReader(r, path);
-  }
-  if (ext == "stl")
-  {
-    vtkNew<vtkSTLReader> r;
-    r->SetFileName(path.c_str());
-    r->MergingOn(); // STL repeats vertices per triangle: merge them, or no face has a neighbour
-    return RunReader(r, path);
-  }
+    return Read<vtkOBJReader>(path);
+  if (ext == "stl") // STL repeats vertices per triangle: merge them, or no face has a neighbour
+    return Read<vtkSTLReader>(path, [](vtkSTLReader* r) { r->MergingOn(); });
   if (ext == "vtp")
-  {
-    vtkNew<vtkXMLPolyDataReader> r;
-    r->SetFileName(path.c_str());
-    return RunReader(r, path);
-  }
+    return Read<vtkXMLPolyDataReader>(path);
   if (ext == "vtk")
-  {
-    vtkNew<vtkPolyDataReader> r;
-    r->SetFileName(path.c_str());
-    if (!r->IsFilePolyData())
-    {
-      throw std::runtime_error(path + ": not a legacy VTK polydata file");
-    }
-    return RunReader(r, path);
-  }
+    return Read<vtkPolyDataReader>(path, [&path](vtkPolyDataReader* r) {
+      if (!r->IsFilePolyData())
+        throw std::runtime_error(path + ": not a legacy VTK polydata file");
+    });
   throw std::runtime_error(path + ": unknown mesh format '." + ext +
     "' (known: .off .ply .obj .stl .vtp .vtk)");
 }
@@ -169,83 +157,53 @@ void CheckOutputPath(const std::string& path, const std::string& protectedPath)
   }
 }
 
+namespace
+{
+/// Runs a VTK writer into `file`; throws when it reports a failure.
+template <typename Writer>
+void RunWriter(vtkPolyData* mesh, const std::string& file, const std::string& path,
+  const std::function<void(Writer*)>& configure = nullptr)
+{
+  vtkNew<Writer> writer;
+  writer->SetInputData(mesh);
+  writer->SetFileName(file.c_str());
+  if (configure)
+    configure(writer);
+  if (!writer->Write())
+    throw std::runtime_error(path + ": writing failed");
+}
+} // namespace
+
 void WriteMesh(vtkPolyData* mesh, const std::string& path, const std::string& protectedPath)
 {
   CheckOutputPath(path, protectedPath);
   const std::string ext = Extension(path);
-  const std::string tmp = path + ".partaware-tmp";
-  int ok = 0;
-  if (ext == "vtp")
+  if (ext == "off")
   {
-    vtkNew<vtkXMLPolyDataWriter> w;
-    w->SetInputData(mesh);
-    w->SetFileName(tmp.c_str());
-    w->SetDataModeToBinary();
-    ok = w->Write();
-  }
-  else if (ext == "vtk")
-  {
-    vtkNew<vtkPolyDataWriter> w;
-    w->SetInputData(mesh);
-    w->SetFileName(tmp.c_str());
-    w->SetFileTypeToBinary();
-    ok = w->Write();
-  }
-  else if (ext == "ply")
-  {
-    vtkNew<vtkPLYWriter> w;
-    w->SetInputData(mesh);
-    w->SetFileName(tmp.c_str());
-    ok = w->Write();
-  }
-  else if (ext == "stl")
-  {
-    vtkNew<vtkSTLWriter> w;
-    w->SetInputData(mesh);
-    w->SetFileName(tmp.c_str());
-    ok = w->Write();
-  }
-  else if (ext == "off")
-  {
-    TriangleMesh m;
-    m.vertices.resize(mesh->GetNumberOfPoints(), 3);
-    for (vtkIdType v = 0; v < mesh->GetNumberOfPoints(); ++v)
-    {
-      double p[3];
-      mesh->GetPoint(v, p);
-      m.vertices.row(v) << p[0], p[1], p[2];
-    }
-    m.faces.resize(mesh->GetNumberOfPolys(), 3);
-    vtkIdType npts;
-    const vtkIdType* pts;
-    int f = 0;
-    vtkCellArray* polys = mesh->GetPolys();
-    for (polys->InitTraversal(); polys->GetNextCell(npts, pts); ++f)
-    {
-      if (npts != 3)
-        throw std::runtime_error(path + ": OFF output needs a triangle mesh");
-      m.faces.row(f) << int(pts[0]), int(pts[1]), int(pts[2]);
-    }
-    WriteOffFile(path, m); // writes its own temporary file and renames it
+    vtk::TriangulatedInput triangles;
+    std::string error;
+    if (!vtk::ConvertToTriangleMesh(mesh, triangles, error) || !triangles.warning.empty())
+      throw std::runtime_error(path + ": OFF output needs a triangle mesh");
+    WriteOffFile(path, triangles.mesh);
     return;
   }
-  else
+  if (ext != "vtp" && ext != "vtk" && ext != "ply" && ext != "stl")
   {
     throw std::runtime_error(path + ": unknown output format '." + ext +
       "' (known: .vtp .vtk .ply .stl .off)");
   }
-  std::error_code ec;
-  if (!ok)
-  {
-    fs::remove(tmp, ec);
-    throw std::runtime_error(path + ": writing failed");
-  }
-  fs::rename(tmp, path, ec);
-  if (ec)
-  {
-    fs::remove(tmp, ec);
-    throw std::runtime_error(path + ": cannot rename the temporary file (" + ec.message() + ")");
-  }
+  WriteFileAtomically(path, [&](const std::string& file) {
+    if (ext == "vtp")
+      RunWriter<vtkXMLPolyDataWriter>(
+        mesh, file, path, [](vtkXMLPolyDataWriter* w) { w->SetDataModeToBinary(); });
+    else if (ext == "vtk")
+      RunWriter<vtkPolyDataWriter>(
+        mesh, file, path, [](vtkPolyDataWriter* w) { w->SetFileTypeToBinary(); });
+    else if (ext == "ply")
+      RunWriter<vtkPLYWriter>(mesh, file, path);
+    else
+      RunWriter<vtkSTLWriter>(mesh, file, path);
+  });
 }
 
 } // namespace tool

@@ -1,5 +1,5 @@
-// Mesh and segmentation files for the command-line tool and the examples: reader chosen by
-// extension, writers that write to a temporary file and rename it over the target.
+// Mesh files for the command-line tool and the examples: reader and writer chosen by extension;
+// every file is written completely or not at all (partaware::WriteFileAtomically).
 #pragma once
 
 #include <vtkSmartPointer.h>
@@ -19,9 +19,8 @@ namespace tool
 /// error, empty mesh).
 vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path);
 
-/// Writes .vtp, .vtk, .ply, .stl or .off, to "<path>.partaware-tmp" first and then renames it.
-/// Refuses (std::runtime_error) to overwrite `protectedPath` (the input) and to write into a
-/// missing folder.
+/// Writes .vtp, .vtk, .ply, .stl or .off (WriteFileAtomically). Refuses (std::runtime_error) to
+/// overwrite `protectedPath` (the input) and to write into a missing folder.
 void WriteMesh(vtkPolyData* mesh, const std::string& path, const std::string& protectedPath = "");
 
 /// The text of a VTK error or warning event without VTK's "ERROR: In /path/file.cxx, line N\n

@@ -1,73 +1,82 @@
-// The metric part of the tool's pipelines: reading the metric options and chaining
-// vtkPartAwareReferencePoints -> vtkPartAwareVolumetricShapeImage in front of the filters that
-// need them.
+// The metric part of the tool's pipelines: the metric and picture options of the commands, and
+// the chain vtkPartAwareReferencePoints -> vtkPartAwareVolumetricShapeImage in front of the
+// filters that need it.
 #pragma once
 
 #include "PartAwareCommands.h"
 #include "PartAwareRender.h"
 
-#include "Mesh.h"
 #include "PartAwareMetric.h"
-#include "VsiWeights.h"
 
 #include <vtkSmartPointer.h>
 
-#include <set>
 #include <string>
 #include <vector>
 
 class vtkAlgorithmOutput;
 class vtkPartAwareMetricFilter;
+class vtkPartAwareReferencePoints;
+class vtkPartAwareVolumetricShapeImage;
 class vtkPolyData;
-#include "vtkPartAwareReferencePoints.h"
-#include "vtkPartAwareVolumetricShapeImage.h"
-#include <vtkTrivialProducer.h>
+class vtkTrivialProducer;
 
 namespace partaware
 {
 namespace tool
 {
 
+/// What the metric options say.
 struct MetricSettings
 {
   MetricWeights weights;
-  std::string name = "part-aware"; ///< preset name or "custom"
+  std::string name; ///< a metric name, or "custom" for --weights
   int threads = 0;
-  int backend = 0;
-  int rays = 31;
-  int smoothing = 20;
-  int directions = 100;
-  double subset = 0.0;
-  int vsiWeighting = 3; ///< 0 per-edge Gaussian, 1 global Gaussian, 2 none, 3 clipped (default)
-  int vsiMedian = VsiWeightParameters().medianRings;   ///< --vsi-median
-  double vsiClipSlope = VsiWeightParameters().clipSlope; ///< --vsi-clip-slope
+  int backend = 0;     ///< vtkPartAwareAlgorithm::RayCastingBackends
+  int rays = 0;        ///< vtkPartAwareReferencePoints::NumberOfRays
+  int directions = 0;  ///< vtkPartAwareVolumetricShapeImage::NumberOfDirections
+  double subset = 0.0; ///< vtkPartAwareVolumetricShapeImage::SubsetCellSize
+  int vsiWeighting = 0; ///< vtkPartAwareMetricFilter::VsiWeightings
 };
 
-/// Hands the VSI weighting of `settings` to a metric filter (VsiWeighting, VsiMedianPasses,
-/// VsiClipSlope).
-void ApplyVsiWeighting(vtkPartAwareMetricFilter* filter, const MetricSettings& settings);
+/// --threads, with the filters' default.
+Option ThreadsOption();
 
-/// Help text of the metric options (shared by distance, segment, ...).
-std::string MetricOptionsHelp(const std::string& defaultMetric = "part-aware");
-void AddMetricOptions(std::set<std::string>& valued);
-MetricSettings ParseMetricOptions(const Arguments& args, const std::string& defaultMetric = "part-aware");
-/// The ray-casting and VSI part of the metric options (--threads --backend --rays --smoothing
-/// --directions --vsi-weighting --vsi-subset), for commands that choose the weights themselves.
-std::string RayCastingOptionsHelp(const std::string& defaultVsiWeighting = "clipped");
-void AddRayCastingOptions(std::set<std::string>& valued);
-void ParseRayCastingOptions(const Arguments& args, MetricSettings& settings,
-  const char* defaultVsiWeighting = "clipped");
-RenderOptions ParseRenderOptions(const Arguments& args);
-int ParseBackend(const std::string& name);
+/// The ray-casting options (--backend --rays, and with `vsiOptions` --directions --vsi-subset),
+/// defaults from the filters.
+void AddRayCastingOptions(Options& options, bool vsiOptions = true);
 
-/// Source of the mesh with the arrays the metric needs.
+/// --metric (among `metrics`, default `defaultMetric`), --weights, the ray-casting options and
+/// --vsi-weighting (default: `filter`'s).
+void AddMetricOptions(Options& options, const std::vector<std::string>& metrics,
+  const std::string& defaultMetric, vtkPartAwareMetricFilter* filter);
+
+/// What distance, segment and sample share: --quiet and --threads (under "Output"), the
+/// picture options (with --png when `png`) and the metric options with `filter`'s defaults.
+void AddCommonOptions(Options& options, vtkPartAwareMetricFilter* filter, bool png);
+
+/// The metrics of the face metric filters' --metric, and the one `filter` uses by default.
+std::vector<std::string> FaceMetricNames();
+std::string MetricNameOf(vtkPartAwareMetricFilter* filter);
+
+/// Reads the options AddMetricOptions() added (--weights instead of --metric gives "custom";
+/// --vsi-weighting only when the table has it).
+MetricSettings ParseMetricOptions(const Options& options);
+
+/// Hands the metric of `settings` to a metric filter (weights, VSI outlier rule, threads).
+void ApplyMetric(vtkPartAwareMetricFilter* filter, const MetricSettings& settings);
+
+/// --png (when `png`), --size, --view, --up; defaults from RenderOptions.
+void AddPictureOptions(Options& options, bool png = true);
+RenderOptions ParseRenderOptions(const Options& options);
+
+/// The source of the mesh with the arrays the metric needs: the input, through reference points
+/// (delta > 0) and volumetric shape images (gamma > 0).
 class MetricPipeline
 {
 public:
   MetricPipeline(vtkPolyData* input, const MetricSettings& settings, PipelineMonitor& monitor);
   ~MetricPipeline();
   vtkAlgorithmOutput* Output();
-  vtkPartAwareReferencePoints* ReferencePoints() { return this->Refs; }
 
 private:
   vtkSmartPointer<vtkTrivialProducer> Producer;
@@ -75,15 +84,23 @@ private:
   vtkSmartPointer<vtkPartAwareVolumetricShapeImage> Vsi;
 };
 
+/// Checks the outputs among `names` that the command line gives before any work: each path
+/// with CheckOutputPath against every one of `inputs`, and the X display when --png is given.
+void CheckOutputs(const Options& options, const std::vector<std::string>& names,
+  const std::vector<std::string>& inputs);
+
+/// WriteMesh, then "wrote: PATH" on stdout.
+void WriteOutput(vtkPolyData* mesh, const std::string& path, const std::string& input);
+
+/// RenderToPng, then "wrote: PATH" on stdout.
+void WritePicture(
+  const std::vector<RenderPanel>& panels, const RenderOptions& options, const std::string& path);
+
 /// Points at the centroids of the given faces (for source dots in pictures).
 vtkSmartPointer<vtkPolyData> FaceCentroids(vtkPolyData* mesh, const std::vector<int>& faces);
 
 /// The cell whose centroid is nearest to `point` (-1 for a mesh without cells).
 int NearestFace(vtkPolyData* mesh, const double point[3]);
-
-/// The triangle mesh of `pd` for `info` (no validation, so broken meshes can be reported);
-/// returns the number of cells that were not triangles (triangulated).
-int ToTriangleMeshForInfo(vtkPolyData* pd, TriangleMesh& mesh);
 
 } // namespace tool
 } // namespace partaware

@@ -1,5 +1,7 @@
 #include "PartAwareRender.h"
 
+#include "AtomicFile.h"
+
 #include <dlfcn.h>
 
 #include <vtkActor.h>
@@ -144,6 +146,20 @@ vtkSmartPointer<vtkPolyData> LabelBoundaries(vtkPolyData* mesh, vtkDataArray* la
   return lines;
 }
 
+/// Draws `lines` (iso-contours, label boundaries) in black, unlit, `width` pixels wide.
+void AddBlackLines(vtkRenderer* renderer, vtkPolyData* lines, double width)
+{
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(lines);
+  mapper->ScalarVisibilityOff();
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(0, 0, 0);
+  actor->GetProperty()->SetLineWidth(width);
+  actor->GetProperty()->SetLighting(false);
+  renderer->AddActor(actor);
+}
+
 void AddPanel(vtkRenderer* renderer, const RenderPanel& panel, const RenderOptions& options,
   const LookupOverride& lutOverride)
 {
@@ -231,15 +247,8 @@ void AddPanel(vtkRenderer* renderer, const RenderPanel& panel, const RenderOptio
       {
         contour->SetValue(k, range[0] + (range[1] - range[0]) * (k + 1) / (panel.contours + 1));
       }
-      vtkNew<vtkPolyDataMapper> cmapper;
-      cmapper->SetInputConnection(contour->GetOutputPort());
-      cmapper->ScalarVisibilityOff();
-      vtkNew<vtkActor> lines;
-      lines->SetMapper(cmapper);
-      lines->GetProperty()->SetColor(0, 0, 0);
-      lines->GetProperty()->SetLineWidth(2.0);
-      lines->GetProperty()->SetLighting(false);
-      renderer->AddActor(lines);
+      contour->Update();
+      AddBlackLines(renderer, contour->GetOutput(), 2.0);
     }
   }
   else if (panel.mode == RenderPanel::Mode::PointColours)
@@ -290,15 +299,7 @@ void AddPanel(vtkRenderer* renderer, const RenderPanel& panel, const RenderOptio
     mapper->SetScalarModeToUseCellFieldData();
     mapper->SelectColorArray("PartAwareLabelColour");
     mapper->SetColorModeToMapScalars();
-    vtkNew<vtkPolyDataMapper> bmapper;
-    bmapper->SetInputData(LabelBoundaries(mesh, labels));
-    bmapper->ScalarVisibilityOff();
-    vtkNew<vtkActor> boundary;
-    boundary->SetMapper(bmapper);
-    boundary->GetProperty()->SetColor(0, 0, 0);
-    boundary->GetProperty()->SetLineWidth(2.5);
-    boundary->GetProperty()->SetLighting(false);
-    renderer->AddActor(boundary);
+    AddBlackLines(renderer, LabelBoundaries(mesh, labels), 2.5);
   }
 
   if (panel.points && panel.points->GetNumberOfPoints() > 0)
@@ -344,10 +345,10 @@ namespace
 {
 /// The probe's X connection, kept open for the life of the process once a server accepted it.
 /// An X server resets when its last client disconnects, and a connection attempted during the
-/// reset fails: VTK 9.1 then aborts ("bad X server connection"). Measured under xvfb-run: an
-/// XOpenDisplay + XCloseDisplay probe, or a bare socket probe, made VTK's next connection fail
-/// in 1 run of 5 to 1 of 30; with this connection held, no server reset can happen while the
-/// process runs, not even between two render windows.
+/// reset fails: VTK 9.1 then aborts ("bad X server connection"); a probe that closes its
+/// connection sometimes made VTK's next connection fail under xvfb-run. With this connection
+/// held, no server reset can happen while the process runs, not even between two render
+/// windows.
 void* gProbeDisplay = nullptr;
 
 /// True when the X server at `display` accepts a connection (Xlib's XOpenDisplay, looked up in
@@ -478,22 +479,16 @@ vtkSmartPointer<vtkImageData> RenderToImage(
 
 void WritePng(vtkImageData* image, const std::string& path)
 {
-  const std::string tmp = path + ".partaware-tmp.png";
-  vtkNew<vtkPNGWriter> writer;
-  writer->SetInputData(image);
-  writer->SetFileName(tmp.c_str());
-  writer->Write();
-  std::error_code ec;
-  if (writer->GetErrorCode() != 0 || !std::filesystem::exists(tmp, ec))
-  {
-    std::filesystem::remove(tmp, ec);
-    throw std::runtime_error(path + ": cannot write the picture");
-  }
-  std::filesystem::rename(tmp, path, ec);
-  if (ec)
-  {
-    throw std::runtime_error(path + ": cannot rename the temporary picture (" + ec.message() + ")");
-  }
+  WriteFileAtomically(path, [&](const std::string& file) {
+    vtkNew<vtkPNGWriter> writer;
+    writer->SetInputData(image);
+    writer->SetFileName(file.c_str());
+    writer->Write();
+    if (writer->GetErrorCode() != 0)
+    {
+      throw std::runtime_error(path + ": cannot write the picture");
+    }
+  });
 }
 
 void RenderToPng(

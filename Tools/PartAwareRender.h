@@ -51,6 +51,8 @@ struct RenderPanel
 
 struct RenderOptions
 {
+  static constexpr int kMinimumSide = 16; ///< of a panel, in pixels
+  static constexpr int kMaximumSide = 8192;
   int width = 800;  ///< of each panel, in pixels
   int height = 800;
   std::string view = "iso";
@@ -77,8 +79,7 @@ void RequireXDisplay();
 vtkSmartPointer<vtkRenderWindow> BuildRenderWindow(const std::vector<RenderPanel>& panels,
   const RenderOptions& options, const LookupOverride& lut = LookupOverride());
 
-/// Renders the panels side by side into a PNG at `path` (written to a temporary file, then
-/// renamed). Needs an X display (run under xvfb-run -a where there is none). Throws
+/// Renders the panels side by side into a PNG at `path` (WritePng). Needs an X display (run under xvfb-run -a where there is none). Throws
 /// std::runtime_error on a bad view name, an unknown array, or a write failure.
 void RenderToPng(const std::vector<RenderPanel>& panels, const RenderOptions& options,
   const std::string& path);
@@ -88,7 +89,7 @@ void RenderToPng(const std::vector<RenderPanel>& panels, const RenderOptions& op
 vtkSmartPointer<vtkImageData> RenderToImage(
   const std::vector<RenderPanel>& panels, const RenderOptions& options);
 
-/// Writes `image` as a PNG at `path`: to a temporary file first, then renamed over `path`.
+/// Writes `image` as a PNG at `path`, completely or not at all (WriteFileAtomically).
 /// Throws std::runtime_error when it cannot be written.
 void WritePng(vtkImageData* image, const std::string& path);
 

@@ -1,65 +1,28 @@
 #!/usr/bin/env bash
 # Usage: TestToolBadInput.sh PARTAWARE DATA_DIR PSB_DIR
-# Issue 7, items 2 and 3, through the command-line tool: every bad-input case gives a specific
+# Bad input through the command-line tool: every bad-input case gives a specific
 # message and a non-zero exit (or, for the cases that must work, exit 0 with the documented
 # warning), nothing is written to an output path on failure, no temporary file is left behind,
 # and an input file is never overwritten.
 #
-# Cases the library does not handle as the issue asks yet are checked with `known` instead of
+# Cases the library does not handle as asked yet are checked with `known` instead of
 # `expect`: they print "KNOWN ISSUE: ..." and do not fail the test, so that a fix shows up as
 # "FIXED: ..." (turn the line into a plain check then).
-set -u
 tool=$1
 data=$2
 psb=${3:-}
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-pass=0
-fail=0
+source "$(dirname "$0")/ToolTestLib.sh"
 known_count=0
 
-# run CMD...: runs it with stdout/stderr in $tmp/out and $tmp/err, exit code in $code
-run() {
-  "$@" >"$tmp/out" 2>"$tmp/err"
-  code=$?
-}
-check() { # check CONDITION-RESULT(0/1) DESCRIPTION
-  if [ "$1" -eq 0 ]; then
-    pass=$((pass + 1))
-  else
-    fail=$((fail + 1))
-    echo "FAIL: $2 (exit $code)"
-    sed 's/^/    /' "$tmp/err" | head -6
-  fi
-}
-# expect CODE DESCRIPTION -- COMMAND...
-expect() {
-  local want=$1 what=$2
-  shift 3
-  run "$@"
-  [ "$code" -eq "$want" ]
-  check $? "$what: expected exit $want"
-}
-# says PATTERN DESCRIPTION: the last command's stderr+stdout contains PATTERN (grep -E)
-says() {
-  grep -qE -- "$1" "$tmp/err" "$tmp/out"
-  check $? "$2: no '$1' in the output"
-}
+check() { ok "$@"; } # check RESULT(0/1) DESCRIPTION
 # no_output FILE... : none of the files exists
 no_output() {
   local f
   for f in "$@"; do
-    [ ! -e "$f" ]
-    check $? "$f was written although the command failed"
+    expect_absent "$f" "the command failed"
   done
 }
-# clean_folder DIR: no temporary file (*.partaware-tmp, *.tmp.*, .*.tmp-*) left in DIR
-clean_folder() {
-  local left
-  left=$(find "$1" -maxdepth 1 \( -name '*partaware-tmp*' -o -name '*.tmp.*' -o -name '.*.tmp-*' \) | head -3)
-  [ -z "$left" ]
-  check $? "temporary files left in $1: $left"
-}
+clean_folder() { no_temporary "$@"; } # clean_folder DIR: no temporary file left in DIR
 # known DESCRIPTION -- COMMAND-THAT-SUCCEEDS-WHEN-FIXED...
 known() {
   local what=$1
@@ -223,9 +186,9 @@ expect 2 "k out of the option range" -- "$tool" segment "$in/octa.off" --parts 1
 says "outside" "k range message"
 
 # --- metric weights -----------------------------------------------------------------------------
-for w in "--alpha -0.1 --beta 0.6 --gamma 0.5:outside \[0, 1\]" \
-  "--alpha 0.5 --beta 0.2:sum to 1" "--alpha 0.5 --beta 0.5 --gamma 0.5:sum to 1" \
-  "--alpha 1.5 --beta -0.5:outside \[0, 1\]" "--gamma nan --alpha 1:needs a number"; do
+for w in "--weights -0.1,0.6,0.5,0:Weights \(-0.1, 0.6, 0.5, 0\) must each lie in \[0, 1\]" \
+  "--weights 0.5,0.2,0,0:sum to 1" "--weights 0.5,0.5,0.5,0:sum to 1" \
+  "--weights 1.5,-0.5,0,0:Weights \(1.5, -0.5, 0, 0\)" "--weights nan,1,0,0:four numbers"; do
   args=${w%%:*}
   msg=${w#*:}
   # shellcheck disable=SC2086
@@ -237,7 +200,7 @@ for w in "--alpha -0.1 --beta 0.6 --gamma 0.5:outside \[0, 1\]" \
 done
 no_output "$out/w.seg" "$out/w.vtp"
 expect 2 "unknown metric" -- "$tool" segment "$in/octa.off" --metric foo --seg "$out/w.seg"
-expect 2 "metric and weights together" -- "$tool" segment "$in/octa.off" --metric geodesic --alpha 1 --seg "$out/w.seg"
+expect 2 "metric and weights together" -- "$tool" segment "$in/octa.off" --metric geodesic --weights 1,0,0,0 --seg "$out/w.seg"
 
 # --- source face id out of range -------------------------------------------------------------------
 for s in 8 99999999 -1 "0,8"; do

@@ -1,16 +1,9 @@
 #!/usr/bin/env bash
 # Usage: TestToolRegister.sh PARTAWARE DATA_DIR PYTHON (an interpreter that sees python3-vtk9)
 # partaware register: results, exit codes, messages, and that nothing is written on failure.
-set -u
 tool=$1
 data=$2
 python=$3
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-pass=0
-fail=0
-
-# expect, expect_text, expect_absent
 source "$(dirname "$0")/ToolTestLib.sh"
 # check_identity FILE: every CorrespondingVertex equals its point id (read with VTK's Python)
 check_identity() {
@@ -32,11 +25,10 @@ assert not bad, "%d vertices not mapped to themselves, e.g. %s" % (len(bad), bad
 assert max(d.GetTuple1(i) for i in range(n)) < 1e-9, "non-zero residual"
 PY
   then
-    pass=$((pass + 1))
+    ok 0 ""
   else
-    fail=$((fail + 1))
-    echo "FAIL: identity correspondence in $1"
-    sed 's/^/    /' "$tmp/py" | head -5
+    cp "$tmp/py" "$tmp/err"
+    ok 1 "identity correspondence in $1"
   fi
 }
 
@@ -44,21 +36,22 @@ t="$data/t_shape.off"
 s="$data/snake.off"
 expect 0 "help" -- "$tool" register --help
 expect_text "CorrespondingVertex" "help documents the output array"
-expect_text "alpha A --gamma C" "help documents the weights"
+expect_text "--weights A,0,C,0" "help documents the weights"
 expect 0 "main help lists register" -- "$tool" --help
 expect_text "register SOURCE TARGET" "main help entry"
 
 # identity pair, geodesic only (no ray casting) and the default part-aware weights
-expect 0 "T with itself, geodesic" -- "$tool" register "$t" "$t" --alpha 1 --gamma 0 --quiet --out "$tmp/tt.vtp"
+expect 0 "T with itself, geodesic" -- "$tool" register "$t" "$t" --weights 1,0,0,0 --quiet --out "$tmp/tt.vtp"
 expect_text "metric: custom (alpha 1 gamma 0)" "prints the metric"
 check_identity "$tmp/tt.vtp"
 expect 0 "T with itself, part-aware" -- "$tool" register "$t" "$t" --out "$tmp/tv.vtp" --png "$tmp/tv.png" --size 200x200
 expect_text "metric: registration (alpha 0.1 gamma 0.9)" "the default metric is the registration preset"
 expect_text "registration" "progress line names the stage"
 check_identity "$tmp/tv.vtp"
-if [ -s "$tmp/tv.png" ]; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL: no picture"; fi
+[ -s "$tmp/tv.png" ]
+ok $? "no picture"
 # two different shapes
-expect 0 "T to snake" -- "$tool" register "$t" "$s" --metric geodesic --landmarks 100 --dimension 4 --quiet --out "$tmp/ts.vtp"
+expect 0 "T to snake" -- "$tool" register "$t" "$s" --metric geodesic --landmarks 100 --quiet --out "$tmp/ts.vtp"
 expect_text "target vertices: 2258" "target vertex count"
 expect_text "candidates: " "candidates printed"
 
@@ -66,15 +59,13 @@ expect_text "candidates: " "candidates printed"
 expect 2 "one mesh" -- "$tool" register "$t" --out "$tmp/u1.vtp"
 expect_absent "$tmp/u1.vtp" "one mesh"
 expect 2 "no output" -- "$tool" register "$t" "$t"
-expect 2 "beta" -- "$tool" register "$t" "$t" --alpha 0.5 --beta 0.5 --out "$tmp/u2.vtp"
+expect 2 "beta" -- "$tool" register "$t" "$t" --weights 0.5,0.5,0,0 --out "$tmp/u2.vtp"
 expect_text "no angular or SDF term" "beta message"
 expect 2 "segmentation preset" -- "$tool" register "$t" "$t" --metric segmentation --out "$tmp/u2.vtp"
-expect 2 "weights not summing to 1" -- "$tool" register "$t" "$t" --alpha 0.5 --gamma 0.6 --out "$tmp/u2.vtp"
+expect 2 "weights not summing to 1" -- "$tool" register "$t" "$t" --weights 0.5,0,0.6,0 --out "$tmp/u2.vtp"
 expect_text "sum to 1" "sum message"
-expect 2 "vsi weighting" -- "$tool" register "$t" "$t" --vsi-weighting none --out "$tmp/u2.vtp"
-expect 2 "vsi median" -- "$tool" register "$t" "$t" --vsi-median 1 --out "$tmp/u2.vtp"
-expect 2 "dimension out of range" -- "$tool" register "$t" "$t" --dimension 11 --out "$tmp/u2.vtp"
-expect 2 "trim out of range" -- "$tool" register "$t" "$t" --trim 0 --out "$tmp/u2.vtp"
+expect 2 "vsi weighting" -- "$tool" register "$t" "$t" --vsi-weighting global --out "$tmp/u2.vtp"
+expect 2 "landmarks out of range" -- "$tool" register "$t" "$t" --landmarks 0 --out "$tmp/u2.vtp"
 expect_absent "$tmp/u2.vtp" "usage errors"
 
 # failures: exit 1, nothing written
@@ -102,7 +93,7 @@ OFF
 3 4 7 6
 3 5 6 7
 EOM
-expect 1 "disconnected target" -- "$tool" register "$t" "$tmp/two.off" --alpha 1 --gamma 0 --dimension 2 --out "$tmp/f2.vtp"
+expect 1 "disconnected target" -- "$tool" register "$t" "$tmp/two.off" --weights 1,0,0,0 --out "$tmp/f2.vtp"
 expect_text "connected components" "disconnected message"
 expect_absent "$tmp/f2.vtp" "disconnected target"
 # a cube of quads
@@ -124,12 +115,11 @@ OFF
 4 2 3 7 6
 4 3 0 4 7
 EOM
-expect 1 "quad mesh" -- "$tool" register "$tmp/quads.off" "$t" --alpha 1 --gamma 0 --dimension 2 --out "$tmp/f3.vtp"
+expect 1 "quad mesh" -- "$tool" register "$tmp/quads.off" "$t" --weights 1,0,0,0 --out "$tmp/f3.vtp"
 expect_text "not a triangle mesh" "quad message"
 expect_absent "$tmp/f3.vtp" "quad mesh"
 # the input is never overwritten
 cp "$t" "$tmp/copy.off"
-expect 1 "output over the input" -- "$tool" register "$tmp/copy.off" "$t" --alpha 1 --gamma 0 --out "$tmp/copy.off"
+expect 1 "output over the input" -- "$tool" register "$tmp/copy.off" "$t" --weights 1,0,0,0 --out "$tmp/copy.off"
 
-echo "register tool tests: $pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish

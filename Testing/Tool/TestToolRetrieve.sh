@@ -4,36 +4,11 @@
 # scaled copy of the query ranks first), malformed database meshes skipped with a warning, and
 # the descriptor cache (reused, invalidated by a changed file, a corrupt entry recomputed, an
 # unwritable cache folder tolerated, --no-cache).
-set -u
 tool=$1
 data=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-pass=0
-fail=0
+source "$(dirname "$0")/ToolTestLib.sh"
+t() { want "$@"; } # t CODE PATTERN DESCRIPTION -- COMMAND...
 
-# t CODE PATTERN DESCRIPTION -- COMMAND...: exit code CODE and, unless PATTERN is "", PATTERN
-# (grep -E) in stdout+stderr
-t() {
-  local want=$1 pattern=$2 what=$3
-  shift 4
-  "$@" >"$tmp/out" 2>"$tmp/err"
-  local got=$?
-  if [ "$got" -ne "$want" ]; then
-    fail=$((fail + 1))
-    echo "FAIL: $what: exit $got, expected $want"
-    sed 's/^/    /' "$tmp/err" | head -5
-  elif [ -n "$pattern" ] && ! grep -qE -- "$pattern" "$tmp/out" "$tmp/err"; then
-    fail=$((fail + 1))
-    echo "FAIL: $what: no '$pattern' in the output"
-    sed 's/^/    /' "$tmp/out" "$tmp/err" | head -8
-  else
-    pass=$((pass + 1))
-  fi
-}
-ok() { # ok CONDITION-RESULT DESCRIPTION
-  if [ "$1" -eq 0 ]; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL: $2"; fi
-}
 # first_match: the file name on the first ranking line of the last output
 first_match() { awk '$1 == "1" && NF == 3 { print $3; exit }' "$tmp/out"; }
 
@@ -52,14 +27,14 @@ q=$data/t_shape.off
 
 t 0 "retrieve QUERY --database DIR" "main help lists retrieve" -- "$tool" --help
 t 0 "\.partaware-cache" "help documents the cache" -- "$tool" retrieve --help
-t 0 "emd .*earth mover" "help documents the distances" -- "$tool" retrieve --help
+t 0 "L1 distance" "help documents the histogram distance" -- "$tool" retrieve --help
 t 2 "exactly one QUERY" "no query" -- "$tool" retrieve --database "$db"
-t 2 "--database DIR is required" "no database" -- "$tool" retrieve "$q"
-t 2 "--metric must be" "bad metric" -- "$tool" retrieve "$q" --database "$db" --metric retrieval
-t 2 "unknown histogram distance" "bad distance" -- "$tool" retrieve "$q" --database "$db" --distance l2
+t 2 "--database is required" "no database" -- "$tool" retrieve "$q"
+t 2 "--metric must be one of" "bad metric" -- "$tool" retrieve "$q" --database "$db" --metric part
+t 2 "unknown option --distance" "the histogram distance is no option" -- "$tool" retrieve "$q" --database "$db" --distance l2
 t 2 "outside" "negative --top" -- "$tool" retrieve "$q" --database "$db" --top -1
 t 2 "outside" "too few samples" -- "$tool" retrieve "$q" --database "$db" --samples 1
-t 2 "whole number" "bins not a number" -- "$tool" retrieve "$q" --database "$db" --bins x
+t 2 "whole number" "samples not a number" -- "$tool" retrieve "$q" --database "$db" --samples x
 t 2 "unknown option --frob" "unknown option" -- "$tool" retrieve "$q" --database "$db" --frob
 t 1 "is not a folder" "missing database" -- "$tool" retrieve "$q" --database "$tmp/none"
 mkdir "$tmp/empty"
@@ -68,7 +43,7 @@ t 1 "holds no mesh" "empty database" -- "$tool" retrieve "$q" --database "$tmp/e
 t 1 "none.off" "missing query" -- "$tool" retrieve "$tmp/none.off" --database "$db" --metric d2
 
 # rankings: the copy first under every metric
-for m in d2 geodesic part-aware; do
+for m in d2 geodesic retrieval; do
   t 0 "ranked: 3" "retrieve --metric $m" -- "$tool" retrieve "$q" --database "$db" --metric $m --quiet
   [ "$(first_match)" = t_copy.off ]
   ok $? "--metric $m ranks the rotated, scaled copy first (got $(first_match))"
@@ -76,7 +51,7 @@ done
 t 0 "from cache: 3" "second run reads the cache" -- "$tool" retrieve "$q" --database "$db" --metric d2 --quiet
 cp "$tmp/out" "$tmp/cached.out"
 t 0 "distance: l1" "l1 is the default distance" -- "$tool" retrieve "$q" --database "$db" --metric d2 --quiet
-t 0 "skipped: 0" "distance emd" -- "$tool" retrieve "$q" --database "$db" --metric d2 --distance emd --top 1 --quiet
+t 0 "skipped: 0" "top 1" -- "$tool" retrieve "$q" --database "$db" --metric d2 --top 1 --quiet
 [ "$(grep -c '^ *[0-9]  ' "$tmp/out")" -eq 1 ]
 ok $? "--top 1 prints one match"
 
@@ -96,10 +71,10 @@ t 0 "from cache: 2" "truncated cache entry ignored" -- "$tool" retrieve "$q" --d
 printf '# touched\n' >>"$db/snake.off"
 t 0 "from cache: 2" "changed file is recomputed" -- "$tool" retrieve "$q" --database "$db" --metric d2 --quiet
 # other parameters are other entries
-t 0 "from cache: 0" "another seed is another entry" -- "$tool" retrieve "$q" --database "$db" --metric d2 --seed 2 --quiet
-t 0 "from cache: 0" "another VSI median filter is another entry" -- "$tool" retrieve "$q" --database "$db" --metric part-aware --vsi-median 1 --quiet
-t 0 "from cache: 0" "another VSI clip slope is another entry" -- "$tool" retrieve "$q" --database "$db" --metric part-aware --vsi-median 1 --vsi-clip-slope 0.5 --quiet
-t 0 "from cache: 3" "the same VSI options read the cache" -- "$tool" retrieve "$q" --database "$db" --metric part-aware --vsi-median 1 --vsi-clip-slope 0.5 --quiet
+t 0 "from cache: 0" "another sample count is another entry" -- "$tool" retrieve "$q" --database "$db" --metric d2 --samples 100 --quiet
+t 0 "from cache: 0" "another VSI rule is another entry" -- "$tool" retrieve "$q" --database "$db" --vsi-weighting median --quiet
+t 0 "from cache: 0" "other weights are another entry" -- "$tool" retrieve "$q" --database "$db" --vsi-weighting median --weights 0.05,0,0.95,0 --quiet
+t 0 "from cache: 3" "the same options read the cache" -- "$tool" retrieve "$q" --database "$db" --vsi-weighting median --weights 0.05,0,0.95,0 --quiet
 
 # a malformed mesh is skipped with a warning
 printf 'OFF\n3 1 0\n0 0 0\n1 0 0\n' >"$db/bad.off"
@@ -129,7 +104,5 @@ ok $? "--no-cache writes no cache"
 mkdir "$tmp/bad"
 cp "$db/bad.off" "$tmp/bad/"
 t 1 "no mesh of the database could be measured" "database of malformed meshes" -- "$tool" retrieve "$q" --database "$tmp/bad" --metric d2 --quiet
-ls "$db/.partaware-cache" | grep -q partaware-tmp && ok 1 "temporary cache file left" || ok 0 ""
-
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+no_temporary "$db/.partaware-cache"
+finish
