@@ -18,10 +18,12 @@ BUILD_TYPE=${BUILD_TYPE:-Release}
 
 # Debian 12 packages: compilers and build tools, VTK 9.1 with Python, Eigen, Boost.Graph,
 # GoogleTest, Embree (fast ray casting), Xvfb (rendering without a display), CGAL (benchmark
-# comparison only), clang + compiler-rt (fuzzing and sanitizers).
+# comparison only), clang + compiler-rt (fuzzing and sanitizers), Dask distributed (the
+# `dask scheduler` / `dask worker` commands and LocalCluster of `python3 -m partaware.batch`;
+# psutil, which it depends on, gives the batch rows their peak memory).
 PACKAGES=(build-essential cmake g++ libvtk9-dev python3-vtk9 libeigen3-dev libboost-graph-dev
   libgtest-dev libembree-dev xvfb xauth libcgal-dev libgmp-dev libmpfr-dev clang
-  libclang-rt-14-dev)
+  libclang-rt-14-dev python3-dask python3-distributed python3-psutil)
 
 deps() {
   local missing=()

@@ -19,3 +19,19 @@ vtk_module_wrap_python(
 set(_init "${CMAKE_BINARY_DIR}/${PARTAWARE_PYTHON_DESTINATION}/partaware/__init__.py")
 configure_file(partaware/__init__.py "${_init}" COPYONLY)
 install(FILES "${_init}" DESTINATION "${PARTAWARE_PYTHON_DESTINATION}/partaware")
+
+# partaware.batch (dataset batches on Dask, docs/batch.md): pure Python, copied into the build
+# tree's package and installed with it. _paths.py tells it where the `partaware` tool is from the
+# package folder; the build tree mirrors the install layout, so one relative path serves both.
+set(_batch_sources __init__.py __main__.py _engine.py _filters.py _store.py _tasks.py)
+set(_batch_dir "${CMAKE_BINARY_DIR}/${PARTAWARE_PYTHON_DESTINATION}/partaware/batch")
+set(_batch_files)
+foreach(_f IN LISTS _batch_sources)
+  configure_file(partaware/batch/${_f} "${_batch_dir}/${_f}" COPYONLY)
+  list(APPEND _batch_files "${_batch_dir}/${_f}")
+endforeach()
+file(RELATIVE_PATH PARTAWARE_TOOL_FROM_PACKAGE "/prefix/${PARTAWARE_PYTHON_DESTINATION}/partaware"
+  "/prefix/${CMAKE_INSTALL_BINDIR}/partaware")
+configure_file(partaware/batch/_paths.py.in "${_batch_dir}/_paths.py" @ONLY)
+list(APPEND _batch_files "${_batch_dir}/_paths.py")
+install(FILES ${_batch_files} DESTINATION "${PARTAWARE_PYTHON_DESTINATION}/partaware/batch")

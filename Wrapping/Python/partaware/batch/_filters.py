@@ -1,0 +1,238 @@
+"""The PartAware filters as a batch task runs them: the mesh reader chosen by extension, the
+filter chain of `partaware segment` and of `partaware retrieve`'s descriptors, and the key of the
+descriptor cache that `partaware retrieve --database` reads.
+
+Every call into the PartAware filter API is in build_pipeline(); the rest of the batch only
+sees its result (the last filter, the filters to watch, the settings it used).
+VTK is imported inside the functions: a task imports it on the worker, never in the client.
+"""
+
+import os
+
+# The tool's presets (partaware::MetricWeights::Preset) by name, mapped to the filter method
+# that selects each.
+METRIC_PRESETS = {
+    "part-aware": "SetWeightsToSegmentation",
+    "segmentation": "SetWeightsToSegmentation",
+    "registration": "SetWeightsToRegistration",
+    "sampling": "SetWeightsToSampling",
+    "retrieval": "SetWeightsToRetrieval",
+    "geodesic": "SetWeightsToGeodesic",
+    "geodesic-angular": "SetWeightsToGeodesicAngular",
+    "sdf": "SetWeightsToShapeDiameter",
+}
+
+# `partaware retrieve --metric`: the descriptor, and the metric preset its graph uses.
+DESCRIPTOR_METRICS = ("part-aware", "geodesic", "d2")
+
+MESH_EXTENSIONS = ("off", "ply", "obj", "stl", "vtp", "vtk")
+
+
+class TaskError(Exception):
+    """A mesh that cannot be processed; the message goes to the row of results.csv."""
+
+
+def extension(path):
+    return os.path.splitext(path)[1][1:].lower()
+
+
+def vtk_message_text(message):
+    """The text of a VTK error or warning event without VTK's "ERROR: In file, line N\\n
+    vtkClass (0x...): " prefix (the tool's VtkMessageText)."""
+    text = message or ""
+    p = text.find("): ")
+    if p >= 0:
+        text = text[p + 3:]
+    return text.rstrip("\n ")
+
+
+class Monitor:
+    """Collects the error and warning events of the algorithms it watches, instead of letting
+    VTK print them (the tool's PipelineMonitor without the progress line)."""
+
+    def __init__(self):
+        self.errors = []
+        self.warnings = []
+
+    def watch(self, algorithm, stage):
+        from vtkmodules.vtkCommonCore import vtkCommand
+
+        def on_error(_obj, _event, data=None):
+            self.errors.append("%s: %s" % (stage, vtk_message_text(data)))
+
+        def on_warning(_obj, _event, data=None):
+            self.warnings.append("%s: %s" % (stage, vtk_message_text(data)))
+
+        # The wrapped callback receives the event's message when it declares a string call data.
+        on_error.CallDataType = "string0"
+        on_warning.CallDataType = "string0"
+        algorithm.AddObserver(vtkCommand.ErrorEvent, on_error)
+        algorithm.AddObserver(vtkCommand.WarningEvent, on_warning)
+
+    def raise_if_failed(self):
+        if self.errors:
+            raise TaskError("; ".join(self.errors))
+
+
+_window = []  # this process's vtkStringOutputWindow of the current task
+
+
+def start_vtk_messages():
+    """Sends VTK's messages of objects no Monitor watches to a fresh string (instead of the
+    worker's stderr, through vtkLogger); take_vtk_messages() returns them."""
+    from vtkmodules.vtkCommonCore import vtkLogger, vtkOutputWindow, vtkStringOutputWindow
+    vtkLogger.SetStderrVerbosity(vtkLogger.VERBOSITY_OFF)
+    _window[:] = [vtkStringOutputWindow()]
+    vtkOutputWindow.SetInstance(_window[0])
+
+
+def take_vtk_messages():
+    """The messages since start_vtk_messages(), without the executive's "returned failure for
+    request" (the filter's own error says what failed), as the tool's output window does."""
+    if not _window:
+        return []
+    blocks = [b.strip() for b in _window[0].GetOutput().split("\n\n") if b.strip()]
+    return ["vtk: " + vtk_message_text(b.split("\n", 1)[-1].split("\n")[0]) for b in blocks
+            if "returned failure for request" not in b]
+
+
+def read_mesh(path):
+    """The mesh of `path`, read as the tool reads it (Tools/PartAwareIO.cxx ReadMesh): .off by
+    vtkPartAwareOFFReader, .ply .obj .stl (points merged) .vtp .vtk (legacy polydata) by VTK's
+    readers. Raises TaskError with a readable message."""
+    if not os.path.exists(path):
+        raise TaskError(path + ": no such file")
+    if os.path.isdir(path):
+        raise TaskError(path + ": is a folder, not a mesh file")
+    if not os.path.isfile(path):
+        raise TaskError(path + ": not a regular file (a FIFO or device is not read)")
+    if not os.access(path, os.R_OK):
+        raise TaskError(path + ": cannot be read (permission denied)")
+    ext = extension(path)
+    if ext == "off":
+        from partaware import vtkPartAwareOFFReader as reader_class
+    elif ext == "ply":
+        from vtkmodules.vtkIOPLY import vtkPLYReader as reader_class
+    elif ext == "obj":
+        from vtkmodules.vtkIOGeometry import vtkOBJReader as reader_class
+    elif ext == "stl":
+        from vtkmodules.vtkIOGeometry import vtkSTLReader as reader_class
+    elif ext == "vtp":
+        from vtkmodules.vtkIOXML import vtkXMLPolyDataReader as reader_class
+    elif ext == "vtk":
+        from vtkmodules.vtkIOLegacy import vtkPolyDataReader as reader_class
+    else:
+        raise TaskError("%s: unknown mesh format '.%s' (known: %s)"
+                        % (path, ext, " ".join("." + e for e in MESH_EXTENSIONS)))
+    reader = reader_class()
+    reader.SetFileName(path)
+    if ext == "stl":
+        reader.MergingOn()  # STL repeats vertices per triangle: merge them, as the tool does
+    if ext == "vtk" and not reader.IsFilePolyData():
+        raise TaskError(path + ": not a legacy VTK polydata file")
+    monitor = Monitor()
+    monitor.watch(reader, "read")
+    reader.Update()
+    if monitor.errors:
+        raise TaskError("; ".join(e[len("read: "):] for e in monitor.errors))
+    from vtkmodules.vtkCommonDataModel import vtkPolyData
+    out = reader.GetOutputDataObject(0)
+    if not isinstance(out, vtkPolyData) or out.GetNumberOfCells() == 0:
+        raise TaskError(path + ": the file holds no mesh cells (empty or not a mesh)")
+    mesh = vtkPolyData()
+    mesh.ShallowCopy(out)
+    return mesh
+
+
+def build_pipeline(mesh, options, monitor):
+    """The filters of one task on `mesh`, configured from `options` (a dict):
+      command "segment": metric (preset name) or weights (a, b, c, d), method
+        ("spectral"/"fuzzy"), parts (0 = automatic), max_parts;
+      command "descriptors": descriptor ("part-aware"/"geodesic"/"d2"), samples;
+      threads: the filters' thread count (0 = all cores).
+    Returns (last filter, settings): settings holds the effective weights and, for descriptors,
+    every value the cache key needs, read back from the filters. Reference points and volumetric
+    shape images are only computed when the weights use them, as in the tool's MetricPipeline.
+    """
+    import partaware as pa
+    from vtkmodules.vtkCommonExecutionModel import vtkTrivialProducer
+
+    threads = int(options.get("threads", 1))
+    if options["command"] == "segment":
+        last = pa.vtkPartAwareSegmentation()
+        if options.get("weights"):
+            last.SetWeights(*options["weights"])
+        else:
+            getattr(last, METRIC_PRESETS[options["metric"]])()
+        last.SetMethod(last.FUZZY if options["method"] == "fuzzy" else last.SPECTRAL)
+        last.SetNumberOfParts(int(options["parts"]))
+        last.SetMaxParts(int(options["max_parts"]))
+        stage = "segmentation"
+    else:
+        last = pa.vtkPartAwareShapeDistribution()
+        descriptor = options["descriptor"]
+        if descriptor == "part-aware":
+            last.SetWeightsToRetrieval()
+            last.SetDescriptorToPartAware()
+        else:
+            last.SetWeightsToGeodesic()
+            if descriptor == "geodesic":
+                last.SetDescriptorToGeodesic()
+            else:
+                last.SetDescriptorToEuclideanD2()
+        last.SetNumberOfSamples(int(options["samples"]))
+        stage = "shape distribution"
+    weights = (last.GetAlpha(), last.GetBeta(), last.GetGamma(), last.GetDelta())
+    settings = {"weights": weights}
+
+    producer = vtkTrivialProducer()
+    producer.SetOutput(mesh)
+    upstream = producer
+    if weights[2] > 0 or weights[3] > 0:
+        refs = pa.vtkPartAwareReferencePoints()
+        refs.SetInputConnection(upstream.GetOutputPort(0))
+        refs.SetNumberOfThreads(threads)
+        monitor.watch(refs, "reference points")
+        settings.update(rays=refs.GetNumberOfRays(), smoothing=refs.GetSmoothingIterations(),
+                        backend=refs.GetRayCastingBackend())
+        upstream = refs
+    if weights[2] > 0:
+        vsi = pa.vtkPartAwareVolumetricShapeImage()
+        vsi.SetInputConnection(upstream.GetOutputPort(0))
+        vsi.SetNumberOfThreads(threads)
+        monitor.watch(vsi, "volumetric shape images")
+        settings.update(directions=vsi.GetNumberOfDirections(), subset=vsi.GetSubsetCellSize())
+        upstream = vsi
+    last.SetInputConnection(upstream.GetOutputPort(0))
+    last.SetNumberOfThreads(threads)
+    monitor.watch(last, stage)
+    # The outputs are read through the Python wrapper; keep the upstream filters alive with it.
+    last._partaware_upstream = (producer, upstream)
+    if options["command"] == "descriptors":
+        settings.update(samples=last.GetNumberOfSamples(), bins=last.GetNumberOfBins(),
+                        range=last.GetRange(), seed=last.GetSeed(),
+                        vsi_weighting=last.GetVsiWeighting(),
+                        vsi_median=last.GetVsiMedianPasses(),
+                        vsi_clip_slope=last.GetVsiClipSlope())
+    return last, settings
+
+
+def format_double(value):
+    """A double as C++ streams it with std::setprecision(17) (printf's %.17g)."""
+    return "%.17g" % value
+
+
+def descriptor_key(file_name, size, mtime_count, descriptor, settings):
+    """The key of a `partaware retrieve` cache entry (Tools/PartAwareCommandsRetrieve.cxx,
+    DescriptorCache::FileKey and DescriptorSettings::Key), character for character."""
+    key = "file=%s size=%d mtime=%d metric=%s samples=%d bins=%d range=%s seed=%d" % (
+        file_name, size, mtime_count, descriptor, settings["samples"], settings["bins"],
+        format_double(settings["range"]), settings["seed"])
+    if descriptor == "part-aware":
+        key += (" rays=%d smoothing=%d directions=%d vsi-weighting=%d vsi-median=%d"
+                " vsi-clip-slope=%s vsi-subset=%s backend=%d") % (
+            settings["rays"], settings["smoothing"], settings["directions"],
+            settings["vsi_weighting"], settings["vsi_median"],
+            format_double(settings["vsi_clip_slope"]), format_double(settings["subset"]),
+            settings["backend"])
+    return key

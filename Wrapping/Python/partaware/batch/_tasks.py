@@ -1,0 +1,264 @@
+"""What a worker does for one mesh: segment it, score a segmentation of it, or compute its
+retrieval descriptor. Each task takes a small dict of paths and options and returns a small
+row dict; it never raises for a bad mesh (the row says `error` and why)."""
+
+import os
+import re
+import resource
+import socket
+import subprocess
+import tempfile
+import time
+
+from . import _filters, _store
+
+CACHE_FOLDER = ".partaware-cache"
+CACHE_MAGIC = "partaware-shape-distribution 1"
+# libstdc++'s std::filesystem clock counts nanoseconds from 2174-01-01, 6437664000 s after the
+# Unix epoch: fs::last_write_time(f).time_since_epoch().count() = st_mtime_ns - this.
+FILE_CLOCK_OFFSET_NS = 6437664000 * 10**9
+
+# `partaware evaluate`'s score lines and the result fields they fill.
+EVALUATE_SCORES = (
+    ("rand index error", "rand_index_error"),
+    ("cut discrepancy", "cut_discrepancy"),
+    ("hamming distance", "hamming_distance"),
+    ("hamming rm", "hamming_rm"),
+    ("hamming rf", "hamming_rf"),
+    ("global consistency error", "global_consistency_error"),
+    ("local consistency error", "local_consistency_error"),
+)
+
+
+def run(job):
+    """Entry point of every task (the function the client maps over the jobs)."""
+    start = time.perf_counter()
+    _filters.start_vtk_messages()
+    peak_reset = _reset_peak_memory()
+    row = {"command": job["command"], "name": job["name"], "mesh": job["mesh"],
+           "worker": "%s:%d" % (socket.gethostname(), os.getpid())}
+    try:
+        row.update(_COMMANDS[job["command"]](job))
+        row["status"] = "ok"
+    except (_filters.TaskError, _store.OutputError, OSError, ValueError) as e:
+        row.update(status="error", message=str(e))
+    except Exception as e:  # a bug must still leave a row, with what went wrong
+        row.update(status="error", message="%s: %s" % (type(e).__name__, e))
+    notes = [m for m in [row.get("message")] + _filters.take_vtk_messages() if m]
+    row["message"] = "; ".join(notes)
+    row["seconds"] = time.perf_counter() - start
+    if "peak_mb" not in row:
+        row["peak_mb"] = _peak_memory_mb() if peak_reset else None
+    return row
+
+
+def _reset_peak_memory():
+    """Resets this process's peak resident size (Linux: 5 > /proc/self/clear_refs), so that
+    VmHWM afterwards is the task's peak; False where that is not possible."""
+    try:
+        with open("/proc/self/clear_refs", "w") as f:
+            f.write("5")
+        return True
+    except OSError:
+        return False
+
+
+def _peak_memory_mb():
+    try:
+        with open("/proc/self/status") as f:
+            for line in f:
+                if line.startswith("VmHWM:"):
+                    return int(line.split()[1]) / 1024.0
+    except (OSError, ValueError, IndexError):
+        pass
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
+
+
+def _run_filters(mesh, options):
+    monitor = _filters.Monitor()
+    last, settings = _filters.build_pipeline(mesh, options, monitor)
+    last.Update()
+    monitor.raise_if_failed()
+    return last, settings, monitor
+
+
+def _labels(segmentation):
+    ids = segmentation.GetOutput().GetCellData().GetArray("PartId")
+    if ids is None:
+        raise _filters.TaskError("the segmentation produced no PartId array")
+    return [int(ids.GetTuple1(i)) for i in range(ids.GetNumberOfTuples())]
+
+
+def segment(job):
+    """OUTDIR/NAME.seg from the mesh, exactly as `partaware segment MESH --seg` writes it."""
+    _store._write_target(job["seg"])  # a bad output path fails before the work
+    mesh = _filters.read_mesh(job["mesh"])
+    options = dict(job["options"], command="segment", threads=job.get("threads", 1))
+    seg, _, monitor = _run_filters(mesh, options)
+    labels = _labels(seg)
+    if len(labels) != mesh.GetNumberOfCells():
+        raise _filters.TaskError(
+            "the segmentation refers to a triangulation of the mesh, not to its faces; .seg "
+            "output needs a triangle mesh")
+    _store.atomic_write(job["seg"], "".join("%d\n" % v for v in labels))
+    result = {"faces": len(labels), "parts": seg.GetNumberOfPartsFound()}
+    _store.write_stamp(job["stamp"], [job["mesh"]], job["options"], [job["seg"]], result)
+    return dict(result, message="; ".join(monitor.warnings))
+
+
+def find_tool():
+    """The `partaware` executable for evaluate: $PARTAWARE_TOOL, else the one installed with
+    this package (the build tree mirrors the install layout: bin/ next to lib/, see
+    _paths.TOOL_FROM_PACKAGE), else the first on PATH."""
+    explicit = os.environ.get("PARTAWARE_TOOL")
+    if explicit:
+        return explicit
+    try:
+        from ._paths import TOOL_FROM_PACKAGE
+    except ImportError:
+        TOOL_FROM_PACKAGE = None
+    if TOOL_FROM_PACKAGE:
+        package = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+        candidate = os.path.normpath(os.path.join(package, TOOL_FROM_PACKAGE))
+        if os.access(candidate, os.X_OK):
+            return candidate
+    import shutil
+    found = shutil.which("partaware")
+    if not found:
+        raise _filters.TaskError("the partaware tool was not found next to the package or on "
+                                 "PATH (set PARTAWARE_TOOL)")
+    return found
+
+
+def run_tool(command):
+    """Runs `command`: (exit code, stdout text, stderr text, the child's peak resident MB)."""
+    with tempfile.TemporaryFile() as err:
+        process = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=err)
+        out = process.stdout.read()
+        process.stdout.close()
+        # wait4 gives this child's own peak (ru_maxrss, KiB), not that of the worker's others
+        _, status, usage = os.wait4(process.pid, 0)
+        process.returncode = os.waitstatus_to_exitcode(status)
+        err.seek(0)
+        message = err.read().decode(errors="replace").strip()
+    return process.returncode, out.decode(errors="replace"), message, usage.ru_maxrss / 1024.0
+
+
+def parse_evaluate_output(text):
+    """The mean scores `partaware evaluate` prints (before any per-reference block)."""
+    scores = {"faces": None, "references": None}
+    names = dict(EVALUATE_SCORES)
+    for line in text.splitlines():
+        if line.startswith("reference ") and line.rstrip().endswith(":"):
+            break
+        m = re.match(r"mesh: .* \((\d+) faces\)$", line)
+        if m:
+            scores["faces"] = int(m.group(1))
+            continue
+        label, _, value = line.partition(": ")
+        if label == "references":
+            scores["references"] = int(value)
+        elif label in names:
+            scores[names[label]] = None if value.startswith("n/a") else float(value)
+    missing = [field for _, field in EVALUATE_SCORES if field not in scores]
+    if missing:
+        raise _filters.TaskError("partaware evaluate printed no " + ", ".join(missing))
+    return scores
+
+
+def evaluate(job):
+    """The scores of OUTDIR/NAME.seg against the human segmentations, by `partaware evaluate`
+    (the scoring lives in the C++ tool)."""
+    if not job["references"]:
+        raise _filters.TaskError("no human segmentation %s/%s/*.seg" % (job["human"], job["name"]))
+    command = [job.get("tool") or find_tool(), "evaluate", job["mesh"], job["seg"]]
+    command += job["references"] + ["--threads", str(job.get("threads", 1))]
+    code, out, message, peak_mb = run_tool(command)
+    if code != 0:
+        message = message or "exit status %d" % code
+        raise _filters.TaskError("partaware evaluate: " + message.splitlines()[-1])
+    scores = parse_evaluate_output(out)
+    result = {"faces": scores.pop("faces"), "scores": scores}
+    inputs = [job["mesh"], job["seg"]] + job["references"]
+    _store.write_stamp(job["stamp"], inputs, job["options"], [], result)
+    return dict(result, peak_mb=peak_mb)
+
+
+def fnv1a(data):
+    h = 1469598103934665603
+    for byte in data:
+        h ^= byte
+        h = (h * 1099511628211) & 0xFFFFFFFFFFFFFFFF
+    return "%016x" % h
+
+
+def cache_entry(mesh_path, descriptor, settings):
+    """(path, key) of the `partaware retrieve --database DIR` cache entry of `mesh_path` (in
+    DIR/.partaware-cache/, DIR the mesh's folder), from the file's current size and mtime."""
+    st = os.stat(mesh_path)
+    name = os.path.basename(mesh_path)
+    key = _filters.descriptor_key(name, st.st_size, st.st_mtime_ns - FILE_CLOCK_OFFSET_NS,
+                                  descriptor, settings)
+    digest = fnv1a(os.fsencode(key))
+    return os.path.join(os.path.dirname(mesh_path), CACHE_FOLDER, name + "." + digest + ".txt"), key
+
+
+def read_cache_entry(path, key, bins):
+    """The frequencies of a valid entry (the checks of the tool's DescriptorCache::Read), else
+    None."""
+    try:
+        with open(path, "rb") as f:
+            lines = f.read().decode("utf-8", errors="surrogateescape").split("\n")
+    except OSError:
+        return None
+    if len(lines) < 4 or lines[0] != CACHE_MAGIC or lines[1] != "key " + key:
+        return None
+    body, values, skipped, checksum = "", [], None, None
+    for line in lines[2:]:
+        if line.startswith("checksum "):
+            checksum = line[len("checksum "):]
+            break
+        body += line + "\n"
+        if line.startswith("skipped "):
+            try:
+                skipped = int(line.split()[1])
+            except (ValueError, IndexError):
+                return None
+            continue
+        try:
+            values.append(float(line))
+        except ValueError:
+            return None
+    head = lines[0] + "\n" + lines[1] + "\n"
+    if checksum != fnv1a(os.fsencode(head + body)) or len(values) != bins or skipped is None \
+            or skipped < 0 or any(not v >= 0.0 for v in values) or abs(sum(values) - 1.0) >= 1e-9:
+        return None
+    return values
+
+
+def descriptors(job):
+    """The shape distribution of the mesh, written as the cache entry `partaware retrieve`
+    writes for it."""
+    path, key = cache_entry(job["mesh"], job["options"]["descriptor"], job["settings"])
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    _store._write_target(path)
+    mesh = _filters.read_mesh(job["mesh"])
+    options = dict(job["options"], command="descriptors", threads=job.get("threads", 1))
+    sd, settings, monitor = _run_filters(mesh, options)
+    if settings != job["settings"]:
+        raise _filters.TaskError("the worker's filters have other defaults than the client's "
+                                 "(%s against %s): mixed PartAware versions?"
+                                 % (settings, job["settings"]))
+    frequency = sd.GetOutputDataObject(0).GetColumnByName("Frequency")
+    if frequency is None or frequency.GetNumberOfTuples() != settings["bins"]:
+        raise _filters.TaskError("the shape distribution filter gave no Frequency column")
+    head = "%s\nkey %s\n" % (CACHE_MAGIC, key)
+    body = "skipped %d\n" % sd.GetNumberOfSkippedPairs()
+    body += "".join(_filters.format_double(frequency.GetTuple1(i)) + "\n"
+                    for i in range(frequency.GetNumberOfTuples()))
+    text = head + body + "checksum " + fnv1a(os.fsencode(head + body)) + "\n"
+    _store.atomic_write(path, text)
+    return {"faces": mesh.GetNumberOfCells(), "message": "; ".join(monitor.warnings)}
+
+
+_COMMANDS = {"segment": segment, "evaluate": evaluate, "descriptors": descriptors}
