@@ -32,3 +32,19 @@ add_test(NAME Examples.PaperFigures
 set_tests_properties(Examples.PaperFigures PROPERTIES TIMEOUT 900)
 partaware_add_python_test(TestPythonShapeDistribution)
 partaware_add_python_test(TestPythonRegistration)
+
+# partaware.batch (Dask): TestBatchReference writes the 8-mesh set and the tool's segmentations
+# of it (the fixture); the others compare the batch with them. PARTAWARE_TOOL_EXE is the tool the
+# tests call themselves; the batch finds it next to the package on its own.
+set(_batch_work "${CMAKE_CURRENT_BINARY_DIR}/Batch")
+function(partaware_add_batch_test name)
+  add_test(NAME Python.${name} COMMAND ${PARTAWARE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/${name}.py)
+  set_tests_properties(Python.${name} PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${_pythonpath};PARTAWARE_DATA_DIR=${PARTAWARE_DATA_DIR};PARTAWARE_PSB_DIR=${PARTAWARE_PSB_DIR};PARTAWARE_BATCH_WORK=${_batch_work};PARTAWARE_TOOL_EXE=$<TARGET_FILE:partaware>"
+    SKIP_RETURN_CODE 77 TIMEOUT 600 ${ARGN})
+endfunction()
+partaware_add_batch_test(TestBatchReference FIXTURES_SETUP PartAwareBatch)
+foreach(_t TestBatchLocalCluster TestBatchScheduler TestBatchErrors TestBatchResume
+    TestBatchEvaluate TestBatchDescriptors)
+  partaware_add_batch_test(${_t} FIXTURES_REQUIRED PartAwareBatch)
+endforeach()
