@@ -17,7 +17,7 @@ STAMP_FOLDER = ".partaware-batch"
 STAMP_VERSION = 1
 
 
-class OutputError(Exception):
+class OutputError(OSError):
     """An output path the batch must not or cannot write."""
 
 
