@@ -2,8 +2,9 @@
 filter chain of `partaware segment` and of `partaware retrieve`'s descriptors, and the key of the
 descriptor cache that `partaware retrieve --database` reads.
 
-Every call into the PartAware filter API is in build_pipeline(); the rest of the batch only
-sees its result (the last filter, the filters to watch, the settings it used).
+Every call into the PartAware filter API that the simplified API changes is in
+build_pipeline() (the OFF reader's FileName stays); the rest of the batch only sees its result
+(the last filter and the settings it used). descriptor_key() mirrors the tool's cache key.
 VTK is imported inside the functions: a task imports it on the worker, never in the client.
 """
 

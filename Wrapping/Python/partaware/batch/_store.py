@@ -21,7 +21,7 @@ class OutputError(OSError):
     """An output path the batch must not or cannot write."""
 
 
-def _write_target(path):
+def check_output_path(path):
     """The file a write of `path` replaces: a symlink is written through (its target is
     replaced, the link stays); a FIFO, device or folder is refused."""
     target = os.path.realpath(path)
@@ -37,7 +37,7 @@ def _write_target(path):
 def atomic_write(path, text):
     """Writes `text` to a temporary file next to `path`, flushes it to disk and renames it over
     `path`: a reader sees the old file or the whole new one, never a part."""
-    target = _write_target(path)
+    target = check_output_path(path)
     folder = os.path.dirname(target) or "."
     fd, tmp = tempfile.mkstemp(prefix="." + os.path.basename(target) + ".", suffix=".partaware-tmp",
                                dir=folder)

@@ -91,7 +91,7 @@ def _labels(segmentation):
 
 def segment(job):
     """OUTDIR/NAME.seg from the mesh, exactly as `partaware segment MESH --seg` writes it."""
-    _store._write_target(job["seg"])  # a bad output path fails before the work
+    _store.check_output_path(job["seg"])  # a bad output path fails before the work
     mesh = _filters.read_mesh(job["mesh"])
     options = dict(job["options"], command="segment", threads=job.get("threads", 1))
     seg, _, monitor = _run_filters(mesh, options)
@@ -241,7 +241,7 @@ def descriptors(job):
     writes for it."""
     path, key = cache_entry(job["mesh"], job["options"]["descriptor"], job["settings"])
     os.makedirs(os.path.dirname(path), exist_ok=True)
-    _store._write_target(path)
+    _store.check_output_path(path)
     mesh = _filters.read_mesh(job["mesh"])
     options = dict(job["options"], command="descriptors", threads=job.get("threads", 1))
     sd, settings, monitor = _run_filters(mesh, options)
