@@ -33,7 +33,7 @@ import re
 import time
 
 from . import _engine, _filters, _store, _tasks
-from ._filters import DESCRIPTOR_METRICS, MESH_EXTENSIONS, METRIC_PRESETS
+from ._filters import DEFAULT_DESCRIPTOR, DESCRIPTOR_METRICS, MESH_EXTENSIONS, METRIC_PRESETS
 from ._store import RESULT_FIELDS, read_results
 
 __all__ = ["segment_dataset", "evaluate_dataset", "descriptors_dataset", "read_results",
@@ -112,7 +112,7 @@ def _skipped(command, name, mesh, result, message="outputs up to date"):
 
 
 def segment_dataset(paths, outdir, parts=0, parts_from=None, method="spectral",
-                    metric="part-aware", weights=None, max_parts=10, force=False, threads=1,
+                    metric="segmentation", weights=None, max_parts=10, force=False, threads=1,
                     client=None, scheduler=None, workers=None, retries=3, progress=False):
     """Segments every mesh of `paths` (files or folders) into OUTDIR/NAME.seg (NAME: the file
     name without extension), as `partaware segment MESH --seg OUTDIR/NAME.seg` would.
@@ -256,7 +256,7 @@ def evaluation_table(rows):
     return "\n".join(lines) + "\n"
 
 
-def descriptors_dataset(paths, outdir, descriptor="part-aware", samples=512, force=False,
+def descriptors_dataset(paths, outdir, descriptor=DEFAULT_DESCRIPTOR, samples=512, force=False,
                         threads=1, client=None, scheduler=None, workers=None, retries=3,
                         progress=False):
     """Computes the shape distribution of every mesh of `paths` into the cache entry that

@@ -40,7 +40,7 @@ def _non_negative(text):
 
 
 def parser():
-    from . import DESCRIPTOR_METRICS, METRIC_PRESETS
+    from . import DEFAULT_DESCRIPTOR, DESCRIPTOR_METRICS, METRIC_PRESETS
 
     engine = argparse.ArgumentParser(add_help=False)
     g = engine.add_argument_group("engine")
@@ -76,7 +76,7 @@ def parser():
                    help="upper bound of the automatic k (default 10)")
     s.add_argument("--method", choices=("spectral", "fuzzy"), default="spectral")
     m = s.add_mutually_exclusive_group()
-    m.add_argument("--metric", choices=sorted(METRIC_PRESETS), default="part-aware")
+    m.add_argument("--metric", choices=sorted(METRIC_PRESETS), default="segmentation")
     m.add_argument("--weights", type=_weights, metavar="A,B,C,D",
                    help="explicit metric weights instead of --metric")
 
@@ -96,8 +96,8 @@ def parser():
                                    "mesh's folder). OUTDIR gets results.csv.")
     d.add_argument("outdir", metavar="OUTDIR")
     d.add_argument("meshes", metavar="MESH", nargs="+")
-    d.add_argument("--metric", choices=DESCRIPTOR_METRICS, default="part-aware",
-                   help="as `partaware retrieve --metric` (default part-aware)")
+    d.add_argument("--metric", choices=DESCRIPTOR_METRICS, default=DEFAULT_DESCRIPTOR,
+                   help="as `partaware retrieve --metric` (default %s)" % DEFAULT_DESCRIPTOR)
     d.add_argument("--samples", type=int, default=512, metavar="S",
                    help="sampled faces (default 512)")
     return top

@@ -10,21 +10,21 @@ VTK is imported inside the functions: a task imports it on the worker, never in 
 
 import os
 
-# The tool's presets (partaware::MetricWeights::Preset) by name, mapped to the filter method
-# that selects each.
+# The tool's metric names (`partaware segment --metric`), mapped to the filter method that
+# selects each preset (vtkPartAwareMetricFilter::Metrics).
 METRIC_PRESETS = {
-    "part-aware": "SetWeightsToSegmentation",
-    "segmentation": "SetWeightsToSegmentation",
-    "registration": "SetWeightsToRegistration",
-    "sampling": "SetWeightsToSampling",
-    "retrieval": "SetWeightsToRetrieval",
-    "geodesic": "SetWeightsToGeodesic",
-    "geodesic-angular": "SetWeightsToGeodesicAngular",
-    "sdf": "SetWeightsToShapeDiameter",
+    "segmentation": "SetMetricToSegmentation",
+    "part-aware": "SetMetricToSegmentation",
+    "sampling": "SetMetricToSampling",
+    "retrieval": "SetMetricToRetrieval",
+    "geodesic": "SetMetricToGeodesic",
+    "geodesic-angular": "SetMetricToGeodesicAngular",
+    "sdf": "SetMetricToShapeDiameter",
 }
 
-# `partaware retrieve --metric`: the descriptor, and the metric preset its graph uses.
-DESCRIPTOR_METRICS = ("part-aware", "geodesic", "d2")
+# `partaware retrieve --metric`: a metric of the shape distribution's graph, or Osada's D2.
+DESCRIPTOR_METRICS = tuple(METRIC_PRESETS) + ("d2",)
+DEFAULT_DESCRIPTOR = "retrieval"
 
 MESH_EXTENSIONS = ("off", "ply", "obj", "stl", "vtp", "vtk")
 
@@ -149,7 +149,7 @@ def build_pipeline(mesh, options, monitor):
     """The filters of one task on `mesh`, configured from `options` (a dict):
       command "segment": metric (preset name) or weights (a, b, c, d), method
         ("spectral"/"fuzzy"), parts (0 = automatic), max_parts;
-      command "descriptors": descriptor ("part-aware"/"geodesic"/"d2"), samples;
+      command "descriptors": descriptor (DESCRIPTOR_METRICS), samples;
       threads: the filters' thread count (0 = all cores).
     Returns (last filter, settings): settings holds the effective weights and, for descriptors,
     every value the cache key needs, read back from the filters. Reference points and volumetric
@@ -172,37 +172,34 @@ def build_pipeline(mesh, options, monitor):
     else:
         last = pa.vtkPartAwareShapeDistribution()
         descriptor = options["descriptor"]
-        if descriptor == "part-aware":
-            last.SetWeightsToRetrieval()
-            last.SetDescriptorToPartAware()
+        if descriptor == "d2":
+            last.SetMetricToGeodesic()  # no ray casting
+            last.SetDescriptorToEuclideanD2()
         else:
-            last.SetWeightsToGeodesic()
-            if descriptor == "geodesic":
-                last.SetDescriptorToGeodesic()
-            else:
-                last.SetDescriptorToEuclideanD2()
+            getattr(last, METRIC_PRESETS[descriptor])()
+            last.SetDescriptorToMetric()
         last.SetNumberOfSamples(int(options["samples"]))
         stage = "shape distribution"
-    weights = (last.GetAlpha(), last.GetBeta(), last.GetGamma(), last.GetDelta())
+    weights = tuple(last.GetWeights())
     settings = {"weights": weights}
 
     producer = vtkTrivialProducer()
     producer.SetOutput(mesh)
     upstream = producer
+    refs = pa.vtkPartAwareReferencePoints()
+    vsi = pa.vtkPartAwareVolumetricShapeImage()
+    settings.update(rays=refs.GetNumberOfRays(), smoothing=refs.GetSmoothingIterations(),
+                    backend=refs.GetRayCastingBackend(), directions=vsi.GetNumberOfDirections(),
+                    subset=vsi.GetSubsetCellSize())
     if weights[2] > 0 or weights[3] > 0:
-        refs = pa.vtkPartAwareReferencePoints()
         refs.SetInputConnection(upstream.GetOutputPort(0))
         refs.SetNumberOfThreads(threads)
         monitor.watch(refs, "reference points")
-        settings.update(rays=refs.GetNumberOfRays(), smoothing=refs.GetSmoothingIterations(),
-                        backend=refs.GetRayCastingBackend())
         upstream = refs
     if weights[2] > 0:
-        vsi = pa.vtkPartAwareVolumetricShapeImage()
         vsi.SetInputConnection(upstream.GetOutputPort(0))
         vsi.SetNumberOfThreads(threads)
         monitor.watch(vsi, "volumetric shape images")
-        settings.update(directions=vsi.GetNumberOfDirections(), subset=vsi.GetSubsetCellSize())
         upstream = vsi
     last.SetInputConnection(upstream.GetOutputPort(0))
     last.SetNumberOfThreads(threads)
@@ -211,10 +208,7 @@ def build_pipeline(mesh, options, monitor):
     last._partaware_upstream = (producer, upstream)
     if options["command"] == "descriptors":
         settings.update(samples=last.GetNumberOfSamples(), bins=last.GetNumberOfBins(),
-                        range=last.GetRange(), seed=last.GetSeed(),
-                        vsi_weighting=last.GetVsiWeighting(),
-                        vsi_median=last.GetVsiMedianPasses(),
-                        vsi_clip_slope=last.GetVsiClipSlope())
+                        seed=last.GetSeed(), vsi_weighting=last.GetVsiWeighting())
     return last, settings
 
 
@@ -226,14 +220,14 @@ def format_double(value):
 def descriptor_key(file_name, size, mtime_count, descriptor, settings):
     """The key of a `partaware retrieve` cache entry (Tools/PartAwareCommandsRetrieve.cxx,
     DescriptorCache::FileKey and DescriptorSettings::Key), character for character."""
-    key = "file=%s size=%d mtime=%d metric=%s samples=%d bins=%d range=%s seed=%d" % (
-        file_name, size, mtime_count, descriptor, settings["samples"], settings["bins"],
-        format_double(settings["range"]), settings["seed"])
-    if descriptor == "part-aware":
-        key += (" rays=%d smoothing=%d directions=%d vsi-weighting=%d vsi-median=%d"
-                " vsi-clip-slope=%s vsi-subset=%s backend=%d") % (
-            settings["rays"], settings["smoothing"], settings["directions"],
-            settings["vsi_weighting"], settings["vsi_median"],
-            format_double(settings["vsi_clip_slope"]), format_double(settings["subset"]),
-            settings["backend"])
+    key = "file=%s size=%d mtime=%d metric=%s samples=%d" % (
+        file_name, size, mtime_count, descriptor, settings["samples"])
+    if descriptor != "d2":
+        weights = settings["weights"]
+        key += " weights=%s vsi-weighting=%d" % (
+            ",".join(format_double(w) for w in weights), settings["vsi_weighting"])
+        if weights[2] > 0 or weights[3] > 0:
+            key += " rays=%d directions=%d vsi-subset=%s backend=%d" % (
+                settings["rays"], settings["directions"], format_double(settings["subset"]),
+                settings["backend"])
     return key
