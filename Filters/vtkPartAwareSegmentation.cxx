@@ -11,6 +11,8 @@
 #include <vtkPolyData.h>
 #include <vtkUnsignedCharArray.h>
 
+#include <string>
+
 vtkStandardNewMacro(vtkPartAwareSegmentation);
 
 vtkPartAwareSegmentation::vtkPartAwareSegmentation()
@@ -52,6 +54,7 @@ int vtkPartAwareSegmentation::RequestData(
   std::vector<int> labels;
   Eigen::MatrixXd memberships;
   std::vector<bool> fuzzy;
+  std::string shortfall;
   const auto common = [this](auto& p) {
     p.numberOfParts = this->NumberOfParts;
     p.maxParts = this->MaxParts;
@@ -68,6 +71,7 @@ int vtkPartAwareSegmentation::RequestData(
             cache->Graph(), cache->Geometry(), cache->BlendedWeights(), p, progress);
           labels = std::move(r.labels);
           this->NumberOfPartsFound = r.numberOfParts;
+          shortfall = std::move(r.partsShortfall);
         }
         else
         {
@@ -89,10 +93,13 @@ int vtkPartAwareSegmentation::RequestData(
   }
   if (this->NumberOfParts > 0 && this->NumberOfPartsFound != this->NumberOfParts)
   {
+    if (shortfall.empty())
+    {
+      shortfall = "clusters split into several large connected pieces are kept as parts, and "
+                  "tiny parts are merged into a neighbour";
+    }
     vtkWarningMacro("Found " << this->NumberOfPartsFound << " parts instead of the "
-                             << this->NumberOfParts
-                             << " asked for: clusters split into several large connected pieces "
-                                "are kept as parts, and tiny parts are merged into a neighbour.");
+                             << this->NumberOfParts << " asked for: " << shortfall << ".");
   }
   output->ShallowCopy(cache->Input().polyData);
   output->GetCellData()->AddArray(partaware::vtk::ToDataArray(labels, this->SegmentArrayName));

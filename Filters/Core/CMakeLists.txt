@@ -33,6 +33,7 @@ set(PARTAWARE_CORE_SOURCES
   Landmarks.cpp
   SpectralEmbedding.cpp
   SpectralSegmentation.cpp
+  PartHierarchy.cpp
   FuzzySegmentation.cpp
   OffIO.cpp
   MeshCheck.cpp
@@ -50,6 +51,7 @@ set(PARTAWARE_CORE_SOURCES
 # benchmarks and tests vary.
 set(PARTAWARE_CORE_PRIVATE_HEADERS
   Parallel.h
+  PartHierarchy.h
   SegmentationInternal.h
   ShapeDistributionInternal.h
   VsiWeightsInternal.h

@@ -29,12 +29,34 @@ struct SpectralSegmentationTuning
   /// seed of the k-means++ initialisations (restart r uses seed + r)
   unsigned seed = 12345;
   double refineEpsilon = 0.2;
-  /// faces within this many dual-edge rings of a cluster boundary are also made movable
-  int refineRings = 0;
   /// η of the cut capacities on convex edges (KT03)
   double convexEta = 0.2;
   /// parts smaller than this fraction of the total area are merged into a neighbour
   double minPartAreaFraction = 0.005;
+
+  // From the k-means clusters to exactly k parts (SegmentSpectralEmbedding, PartHierarchy.h).
+  /// Initial k-means clusters K0 = min(ceil(overSegmentation × k), maxKMeansClusters, embedding
+  /// dimension); merges of the worst boundaries bring the count back to k.
+  double overSegmentation = 1.5;
+  int maxKMeansClusters = 40;
+  /// Capacity of a dual edge: 1 / (1 + metricStrength × w / median(w)), w the metric's edge
+  /// weight (high across part walls: thickness changes, concave creases).
+  double metricStrength = 10.0;
+  /// Score of a boundary of length L and cut cost C between pieces of areas A1, A2, with
+  /// A = min(A1, A2): (C / L) (L / √A)^lengthExponent / (A / A_total)^areaExponent; C / L is
+  /// the mean capacity along the boundary. Lower is a better cut.
+  double lengthExponent = 0.5;
+  double areaExponent = 0.25;
+  /// Swap moves at the final k: the worst boundary is merged and the best split applied while
+  /// that split scores below (1 − swapMargin) × the merged boundary; at most maxSwaps.
+  int maxSwaps = 20;
+  double swapMargin = 0.1;
+  /// Pieces a scored split may leave, as a fraction of the total area (at most 1 / (2k));
+  /// smaller splits only when nothing else can reach k.
+  double minSplitAreaFraction = 0.01;
+  /// Automatic k: the over-segmentation of maxParts is merged while its worst boundary scores
+  /// above this threshold.
+  double autoThreshold = 0.07;
 };
 
 /// Constants of FuzzySegmentation() that are not user parameters.

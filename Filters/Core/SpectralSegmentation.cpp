@@ -2,6 +2,7 @@
 
 #include "KMeans.h"
 #include "Landmarks.h"
+#include "PartHierarchy.h"
 #include "SegmentationInternal.h"
 #include "SegmentationPostProcessing.h"
 #include "SpectralEmbedding.h"
@@ -18,54 +19,6 @@ namespace partaware
 namespace
 {
 
-/// Marks the faces within `rings` dual-edge rings of a label boundary.
-void AddBoundaryRings(
-  const DualGraph& graph, const std::vector<int>& labels, int rings, std::vector<bool>& mask)
-{
-  if (rings <= 0)
-  {
-    return;
-  }
-  const int nf = graph.numberOfFaces;
-  std::vector<int> ring(nf, -1);
-  std::vector<int> front;
-  for (const auto& e : graph.edges)
-  {
-    if (labels[e[0]] != labels[e[1]])
-    {
-      for (int f : { e[0], e[1] })
-      {
-        if (ring[f] < 0)
-        {
-          ring[f] = 0;
-          front.push_back(f);
-        }
-      }
-    }
-  }
-  for (int r = 1; r <= rings; ++r)
-  {
-    std::vector<int> next;
-    for (int u : front)
-    {
-      for (int k = graph.offsets[u]; k < graph.offsets[u + 1]; ++k)
-      {
-        const int v = graph.Opposite(graph.adjacentEdges[k], u);
-        if (ring[v] < 0)
-        {
-          ring[v] = r;
-          next.push_back(v);
-        }
-      }
-    }
-    front.swap(next);
-  }
-  for (int f = 0; f < nf; ++f)
-  {
-    mask[f] = mask[f] || ring[f] >= 0;
-  }
-}
-
 void CheckTuning(const SpectralSegmentationTuning& t)
 {
   const auto fail = [](const std::string& what) {
@@ -79,13 +32,21 @@ void CheckTuning(const SpectralSegmentationTuning& t)
   {
     fail("kmeansRestarts and kmeansMaxIterations must be >= 1");
   }
-  if (!(t.refineEpsilon >= 0.0 && t.refineEpsilon <= 0.5) || t.refineRings < 0)
+  if (!(t.refineEpsilon >= 0.0 && t.refineEpsilon <= 0.5))
   {
-    fail("refineEpsilon must lie in [0, 0.5] and refineRings be >= 0");
+    fail("refineEpsilon must lie in [0, 0.5]");
   }
   if (!(t.minPartAreaFraction >= 0.0 && t.minPartAreaFraction < 1.0))
   {
     fail("minPartAreaFraction must lie in [0, 1)");
+  }
+  if (!(t.overSegmentation >= 1.0) || t.maxKMeansClusters < 1 || !(t.metricStrength >= 0.0) ||
+    t.maxSwaps < 0 || !(t.swapMargin >= 0.0 && t.swapMargin < 1.0) ||
+    !(t.minSplitAreaFraction >= 0.0 && t.minSplitAreaFraction < 0.5) ||
+    !std::isfinite(t.lengthExponent) || !std::isfinite(t.areaExponent) ||
+    !std::isfinite(t.autoThreshold))
+  {
+    fail("the part hierarchy constants are out of range");
   }
 }
 
@@ -227,7 +188,6 @@ SpectralSegmentationResult SpectralSegmentation(const DualGraph& graph,
   const SpectralSegmentationParameters& params, const SpectralSegmentationTuning& tuning,
   const ProgressCallback& progress)
 {
-  const int nf = graph.numberOfFaces;
   CheckSegmentationInput("SpectralSegmentation", graph, geometry, weights, params);
   CheckTuning(tuning);
   const auto sub = [&](double from, double to) -> ProgressCallback {
@@ -243,45 +203,24 @@ SpectralSegmentationResult SpectralSegmentation(const DualGraph& graph,
     graph, weights, params.numberOfLandmarks, params.numberOfThreads, sub(0.0, 0.6));
   result.landmarks = ld.landmarks;
 
-  const int m = std::max(params.numberOfParts, params.maxParts) + 1;
+  const int m = PartHierarchyEmbeddingDimension(params.numberOfParts, params.maxParts, tuning);
   const SpectralEmbedding embedding =
     ComputeSpectralEmbedding(ld, tuning.sigmaScale, m, params.numberOfThreads);
-  result.eigenvalues = embedding.eigenvalues;
+  result.eigenvalues = embedding.eigenvalues.head(
+    std::min(static_cast<int>(embedding.eigenvalues.size()), params.maxParts + 1));
   result.sigma = embedding.sigma;
   result.exact = embedding.exact;
   ReportProgress(progress, 0.8);
 
-  int k = params.numberOfParts > 0
-    ? params.numberOfParts
-    : EigengapNumberOfParts(embedding.eigenvalues, params.maxParts);
-  k = std::min(k, static_cast<int>(embedding.vectors.cols()));
-  result.clusterCount = k;
-
-  EmbeddingClusters clusters =
-    ClusterSpectralEmbedding(embedding.vectors, k, geometry.areas, tuning, params.numberOfThreads);
-  std::vector<int> labels = std::move(clusters.labels);
-  std::vector<bool> fuzzy = std::move(clusters.ambiguous);
-  result.outlierFaces = clusters.outlierFaces;
-  ReportProgress(progress, 0.95);
-
-  if (tuning.refineBoundaries && k > 1)
-  {
-    AddBoundaryRings(graph, labels, tuning.refineRings, fuzzy);
-    for (int f = 0; f < nf; ++f)
-    {
-      fuzzy[f] = fuzzy[f] && labels[f] >= 0;
-      result.fuzzyFaces += fuzzy[f] ? 1 : 0;
-    }
-    CutCapacityParameters cp;
-    cp.convexEta = tuning.convexEta;
-    result.refinedFaces = RefineBoundariesByMinCut(
-      graph, BoundaryCutCapacities(geometry, graph, cp), labels, fuzzy);
-  }
-
-  PartLabels parts =
-    MergeSmallIslands(graph, geometry.areas, labels, tuning.minPartAreaFraction);
+  PartHierarchyResult parts = SegmentSpectralEmbedding(graph, geometry, weights, embedding,
+    params.numberOfParts, params.maxParts, tuning, params.numberOfThreads);
   result.labels = std::move(parts.labels);
   result.numberOfParts = parts.numberOfParts;
+  result.clusterCount = parts.targetParts;
+  result.fuzzyFaces = parts.fuzzyFaces;
+  result.refinedFaces = parts.refinedFaces;
+  result.outlierFaces = parts.outlierFaces;
+  result.partsShortfall = std::move(parts.shortfall);
   ReportProgress(progress, 1.0);
   return result;
 }

@@ -11,17 +11,18 @@
 
 #include <Eigen/Core>
 
+#include <string>
 #include <vector>
 
 namespace partaware
 {
 
-/// Parameters of SpectralSegmentation(): numberOfParts 0 = automatic from the eigengap
-/// (EigengapNumberOfParts, LZ04 §4) with k in [2, maxParts]; maxParts also bounds the number
-/// of eigenvectors computed; numberOfLandmarks is the Nyström sample size s (with #F <= s
-/// every face is a landmark and the dense affinity is decomposed exactly, O(#F³): meant for
-/// small meshes). The method's internal constants (kernel width, k-means restarts, refinement
-/// band) are chosen on the benchmark; see docs/results-segmentation.md.
+/// Parameters of SpectralSegmentation(): numberOfParts 0 = automatic, k in [2, maxParts], from
+/// the strength of the boundaries (PartHierarchy.h); numberOfLandmarks is the Nyström sample
+/// size s (with #F <= s every face is a landmark and the dense affinity is decomposed exactly,
+/// O(#F³): meant for small meshes). The method's internal constants (kernel width, k-means
+/// restarts, refinement band, boundary score) are chosen on the benchmark; see
+/// docs/results-segmentation.md.
 struct SpectralSegmentationParameters : SegmentationParameters
 {
 };
@@ -36,10 +37,9 @@ struct SpectralSegmentationResult
 {
   /// part id of every face in [0, numberOfParts); every part is edge-connected
   std::vector<int> labels;
-  /// parts after post-processing (can differ from clusterCount: a cluster split into several
-  /// large pieces gives several parts, a tiny one is merged away)
+  /// parts found: clusterCount whenever the mesh can hold that many edge-connected parts
   int numberOfParts = 0;
-  /// k given or chosen by the eigengap, used for k-means
+  /// k given or chosen from the boundary scores
   int clusterCount = 0;
   /// leading eigenvalues of the normalised affinity (maxParts + 1 of them, or fewer)
   Eigen::VectorXd eigenvalues;
@@ -52,18 +52,26 @@ struct SpectralSegmentationResult
   /// faces of degenerate (too small) k-means clusters, set aside and re-assigned to the
   /// nearest centre of a re-run without them
   int outlierFaces = 0;
+  /// empty when numberOfParts == clusterCount, else why the mesh cannot hold clusterCount parts
+  std::string partsShortfall;
 };
 
 /// Spectral segmentation of a mesh from the distances of the metric given by `weights`
 /// (Liu & Zhang 2004; paper §5.1): landmark distances → Gaussian affinity → normalised
-/// affinity → leading k eigenvectors (Nyström) → row-normalised embedding (Ng, Jordan, Weiss)
-/// → k-means → minimum-cut refinement of the boundaries inside the band where the embedding is
-/// ambiguous → MergeSmallIslands (every part one edge-connected patch).
-/// @param geometry face areas (island merging) and normals/centroids (cut capacities)
+/// affinity → leading eigenvectors (Nyström) → row-normalised embedding (Ng, Jordan, Weiss)
+/// → k-means over-segmentation with a minimum-cut refinement of the ambiguous boundaries →
+/// merges, splits and swaps scored by boundary strength to exactly k edge-connected parts
+/// (SegmentSpectralEmbedding, PartHierarchy.h). Extra cuts go where the metric shows a part
+/// wall (a rim, a cap, a base, a neck), not lengthwise through a smooth body. With
+/// numberOfParts = 0, k is chosen from the same boundary scores.
+/// Exactly k parts whenever the mesh has at least k faces and at most k connected components;
+/// otherwise partsShortfall says why.
+/// @param geometry face areas (island merging, boundary scores) and normals/centroids (cut
+///        capacities)
 /// @pre weights.size() == graph.NumberOfEdges(), weights finite and >= 0;
 ///      geometry of graph.numberOfFaces >= 1 faces; numberOfParts in [0, #F], maxParts >= 2,
 ///      numberOfLandmarks >= 1 (std::invalid_argument).
-/// Progress: landmarks 0–0.6, embedding –0.8, k-means –0.95, post-processing –1.
+/// Progress: landmarks 0–0.6, embedding –0.8, parts –1.
 SpectralSegmentationResult SpectralSegmentation(const DualGraph& graph,
   const FaceGeometry& geometry, const Eigen::VectorXd& weights,
   const SpectralSegmentationParameters& params = SpectralSegmentationParameters(),

@@ -22,6 +22,7 @@
 #include "FuzzySegmentation.h"
 #include "OffIO.h"
 #include "PartAwareMetric.h"
+#include "PsbSubset.h"
 #include "RayCaster.h"
 #include "ReferencePoints.h"
 #include "SegIO.h"
@@ -123,9 +124,6 @@ Config ParseConfig(const std::string& text)
   return c;
 }
 
-const char* kCategories[] = { "Human", "Cup", "Glasses", "Airplane", "Ant", "Chair", "Octopus",
-  "Table", "Teddy", "Hand", "Plier", "Fish", "Bird", "(none)", "Armadillo", "Bust", "Mech",
-  "Bearing", "Vase", "FourLeg" };
 
 struct Row
 {
@@ -217,20 +215,9 @@ int main(int argc, char* argv[])
     configs.push_back(ParseConfig("part-aware-fuzzy=fuzzy/0.01/0.195/0.795/0.3/200/1"));
     configs.push_back(ParseConfig("geodesic-angular-fuzzy=fuzzy/0.2/0.8/0/0.15/200/1"));
   }
-  std::vector<int> nseg;
-  {
-    std::ifstream in(psb + "/nseg-by-model.txt");
-    int k;
-    while (in >> k)
-      nseg.push_back(k);
-  }
+  const std::vector<int> nseg = bench::ReadBenchmarkParts(psb);
   if (models.empty())
-  {
-    for (const auto& e : fs::directory_iterator(psb + "/off"))
-      if (e.path().extension() == ".off")
-        models.push_back(std::stoi(e.path().stem().string()));
-    std::sort(models.begin(), models.end());
-  }
+    models = bench::ListModels(psb);
   std::map<std::string, std::vector<Row>> rows;
   double metricSeconds = 0;
   std::ofstream csv;
@@ -241,7 +228,7 @@ int main(int argc, char* argv[])
   }
   for (int model : models)
   {
-    const std::string category = kCategories[(model - 1) / 20];
+    const std::string category = bench::PsbCategory(model);
     const std::string id = std::to_string(model);
     const TriangleMesh mesh = TriangulatePolygons(ReadOffFile(psb + "/off/" + id + ".off")).mesh;
     std::vector<std::vector<int>> references;
@@ -335,7 +322,7 @@ int main(int argc, char* argv[])
   std::vector<std::string> categories;
   for (int model : models)
   {
-    const std::string c = kCategories[(model - 1) / 20];
+    const std::string c = bench::PsbCategory(model);
     if (std::find(categories.begin(), categories.end(), c) == categories.end())
       categories.push_back(c);
   }

@@ -31,3 +31,7 @@ target_link_libraries(BenchRetrieval PRIVATE partaware_core)
 # Spectral registration on PSB humans with known correspondences.
 add_executable(BenchRegistration BenchRegistration.cpp)
 target_link_libraries(BenchRegistration PRIVATE partaware_core)
+# The segmentation's boundary-score stage on cached intermediates: variant grids, split-half
+# tables, the automatic k's histogram (docs/results-segmentation.md).
+add_executable(BenchSegmentationCuts BenchSegmentationCuts.cpp)
+target_link_libraries(BenchSegmentationCuts PRIVATE partaware_core partaware_evaluation)

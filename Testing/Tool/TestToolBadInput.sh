@@ -178,10 +178,15 @@ no_output "$out/k9.seg" "$out/k9.vtp"
 expect 1 "k=2 on a single triangle" -- "$tool" segment "$in/triangle.off" --parts 2 --seg "$out/t2.seg" --quiet
 says "larger than the number of faces" "k message on a triangle"
 no_output "$out/t2.seg"
-# another number of parts than K is said (degenerate octahedron, K = 10 of its 11 faces: the
-# clusters of its zero-area faces are merged away, 7 parts remain)
-warns "Found [0-9] parts instead of the 10 asked for" segment "$in/degenerate.off" --parts 10 --seg "$out/k4.seg"
-check $? "fewer parts than --parts K is warned about"
+# K parts whenever the mesh can hold them (degenerate octahedron, K = 10 of its 11 faces:
+# zero-area faces included, one connected component), without a warning
+"$tool" segment "$in/degenerate.off" --parts 10 --seg "$out/k4.seg" --quiet >/dev/null 2>"$tmp/warn"
+[ "$(sort -u "$out/k4.seg" | wc -l)" -eq 10 ] && ! grep -q "parts instead of" "$tmp/warn"
+check $? "K = 10 of 11 faces gives 10 parts"
+# another number of parts than K only where it is impossible, and the warning says why (two
+# components cannot form one connected part)
+warns "Found 2 parts instead of the 1 asked for: .*2 connected components" segment "$in/two.off" --parts 1 --seg "$out/k4.seg"
+check $? "more parts than --parts K is warned about, with the reason"
 expect 2 "k out of the option range" -- "$tool" segment "$in/octa.off" --parts 100000 --seg "$out/kx.seg"
 says "outside" "k range message"
 

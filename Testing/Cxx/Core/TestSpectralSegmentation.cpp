@@ -242,8 +242,11 @@ TEST(SpectralSegmentation, AutomaticNumberOfPartsIsTwoOnTheDumbbell)
   {
     const SpectralSegmentationResult r = SpectralSegmentation(
       p.graph, p.geometry, p.weights, SpectralSegmentationParameters(), tuning);
-    EXPECT_EQ(r.clusterCount, 2) << "sigmaScale " << tuning.sigmaScale;
-    EXPECT_EQ(r.numberOfParts, 2);
+    // The automatic k comes from the boundary scores (PartHierarchy.h): the two spheres, or the
+    // two spheres and the neck between the creases.
+    EXPECT_GE(r.clusterCount, 2) << "sigmaScale " << tuning.sigmaScale;
+    EXPECT_LE(r.clusterCount, 3) << "sigmaScale " << tuning.sigmaScale;
+    EXPECT_EQ(r.numberOfParts, r.clusterCount);
     ASSERT_EQ(r.eigenvalues.size(), 11);
     EXPECT_EQ(EigengapNumberOfParts(r.eigenvalues, 10), 2);
     ExpectSplitAtNeck(p, r.labels, 0.0);

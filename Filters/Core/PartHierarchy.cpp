@@ -1,0 +1,769 @@
+#include "PartHierarchy.h"
+
+#include "SegmentationInternal.h"
+#include "SegmentationPostProcessing.h"
+#include "ShortestPaths.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+#include <limits>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace partaware
+{
+namespace
+{
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// Initial k-means clusters for a target of `aim` parts.
+int InitialClusters(int aim, const SpectralSegmentationTuning& tuning)
+{
+  return std::max(1, std::min(static_cast<int>(std::ceil(tuning.overSegmentation * aim - 1e-9)),
+                       tuning.maxKMeansClusters));
+}
+
+/// Length proxy of the mesh edge under each dual edge, 0.5 (√A_i + √A_j), and its cut cost:
+/// the length times the capacity 1 / (1 + metricStrength × w / median(w)). The median is the
+/// weight of ordinary surface, so a smooth cut has capacity ≈ 1 / (1 + metricStrength) on any
+/// mesh and metric, and the automatic k's threshold is scale-free.
+void EdgeCutCosts(const DualGraph& graph, const FaceGeometry& geometry,
+  const Eigen::VectorXd& weights, const SpectralSegmentationTuning& tuning, Eigen::VectorXd& lengths,
+  Eigen::VectorXd& costs)
+{
+  const int ne = graph.NumberOfEdges();
+  double median = 0.0;
+  if (ne > 0)
+  {
+    std::vector<double> sorted(weights.data(), weights.data() + ne);
+    std::nth_element(sorted.begin(), sorted.begin() + ne / 2, sorted.end());
+    median = sorted[ne / 2];
+  }
+  lengths.resize(ne);
+  costs.resize(ne);
+  for (int e = 0; e < ne; ++e)
+  {
+    const int i = graph.edges[e][0], j = graph.edges[e][1];
+    lengths(e) = 0.5 * (std::sqrt(geometry.areas(i)) + std::sqrt(geometry.areas(j)));
+    const double strength = median > 0.0 ? tuning.metricStrength * weights(e) / median : 0.0;
+    costs(e) = lengths(e) / (1.0 + strength);
+  }
+}
+
+/// A boundary: its cut cost and its length.
+struct Cut
+{
+  double cost = 0.0;
+  double length = 0.0;
+};
+
+/// A part split into two: the faces that leave for the new part, and the split's score.
+struct SplitCandidate
+{
+  double score = kInf;
+  std::vector<int> moved;
+  bool Valid() const { return !moved.empty(); }
+};
+
+/// The connected parts of a segmentation, their boundaries, and the moves on them.
+class PartState
+{
+public:
+  PartState(const DualGraph& graph, const FaceGeometry& geometry, const Eigen::VectorXd& weights,
+    const Eigen::VectorXd& costs, const Eigen::VectorXd& lengths, const SpectralSegmentationTuning& tuning)
+    : Graph(graph)
+    , Areas(geometry.areas)
+    , Weights(weights)
+    , Costs(costs)
+    , Lengths(lengths)
+    , Tuning(tuning)
+    , Local(graph.numberOfFaces, -1)
+  {
+    TotalArea = 0.0;
+    for (int f = 0; f < graph.numberOfFaces; ++f)
+    {
+      TotalArea += Areas(f);
+    }
+    if (!(TotalArea > 0.0))
+    {
+      TotalArea = 1.0;
+    }
+  }
+
+  int Count = 0;
+  double TotalArea = 1.0;
+  /// smallest piece a scored split may leave
+  double MinSplitArea = 0.0;
+
+  /// Replaces the parts by the connected pieces of `parts` (labels in [0, n)).
+  void Reset(const PartLabels& parts)
+  {
+    Label = parts.labels;
+    const int n = parts.numberOfParts;
+    Members.assign(n, {});
+    Area.assign(n, 0.0);
+    Alive.assign(n, 1);
+    Cache.assign(n, SplitCandidate());
+    Cached.assign(n, 0);
+    for (int f = 0; f < Graph.numberOfFaces; ++f)
+    {
+      Members[Label[f]].push_back(f);
+      Area[Label[f]] += Areas(f);
+    }
+    Count = n;
+  }
+
+  /// Score of a boundary between pieces of areas a1 and a2 (PartHierarchy.h; lower: better).
+  double Score(const Cut& cut, double a1, double a2) const
+  {
+    const double smaller = std::max(std::min(a1, a2), 1e-300);
+    if (!(cut.length > 0.0))
+    {
+      return 0.0;
+    }
+    return cut.cost / cut.length *
+      std::pow(cut.length / std::sqrt(smaller), Tuning.lengthExponent) /
+      std::pow(smaller / TotalArea, Tuning.areaExponent);
+  }
+
+  /// Adjacent pairs (a < b) and their cuts, in increasing (a, b) order.
+  std::map<std::pair<int, int>, Cut> Boundaries() const
+  {
+    std::map<std::pair<int, int>, Cut> out;
+    for (int e = 0; e < Graph.NumberOfEdges(); ++e)
+    {
+      const int a = Label[Graph.edges[e][0]], b = Label[Graph.edges[e][1]];
+      if (a != b)
+      {
+        Cut& c = out[{ std::min(a, b), std::max(a, b) }];
+        c.cost += Costs(e);
+        c.length += Lengths(e);
+      }
+    }
+    return out;
+  }
+
+  /// The adjacent pair with the highest score (ties: the lowest pair); false when none.
+  bool WorstBoundary(int& a, int& b, double& score) const
+  {
+    score = -kInf;
+    bool found = false;
+    for (const auto& [pair, cut] : Boundaries())
+    {
+      const double s = Score(cut, Area[pair.first], Area[pair.second]);
+      if (s > score)
+      {
+        score = s;
+        a = pair.first;
+        b = pair.second;
+        found = true;
+      }
+    }
+    return found;
+  }
+
+  void Merge(int a, int b)
+  {
+    for (int f : Members[b])
+    {
+      Label[f] = a;
+    }
+    Members[a] = Union(a, b);
+    Area[a] += Area[b];
+    Members[b].clear();
+    Area[b] = 0.0;
+    Alive[b] = 0;
+    Cached[a] = 0;
+    --Count;
+  }
+
+  /// Moves candidate.moved of part r into a new part (a copy: the cache grows here).
+  void Split(int r, const SplitCandidate candidate)
+  {
+    const int id = static_cast<int>(Members.size());
+    Members.emplace_back();
+    Area.push_back(0.0);
+    Alive.push_back(1);
+    Cache.emplace_back();
+    Cached.push_back(0);
+    for (int f : candidate.moved)
+    {
+      Label[f] = id;
+      Members[id].push_back(f);
+      Area[id] += Areas(f);
+    }
+    std::vector<int> kept;
+    for (int f : Members[r])
+    {
+      if (Label[f] == r)
+      {
+        kept.push_back(f);
+      }
+    }
+    Members[r] = std::move(kept);
+    Area[r] -= Area[id];
+    Cached[r] = 0;
+    ++Count;
+  }
+
+  /// The alive part whose split candidate scores lowest; -1 if none.
+  int BestCandidate()
+  {
+    int best = -1;
+    for (int r = 0; r < static_cast<int>(Members.size()); ++r)
+    {
+      if (Alive[r] && Candidate(r).Valid() &&
+        (best < 0 || Cache[r].score < Cache[best].score))
+      {
+        best = r;
+      }
+    }
+    return best;
+  }
+
+  /// Splits the part whose candidate scores lowest; when none has one, the largest part with
+  /// two faces at its best level whatever the piece sizes. False when no part has two faces.
+  bool SplitBest()
+  {
+    int best = BestCandidate();
+    if (best >= 0)
+    {
+      Split(best, Cache[best]);
+      return true;
+    }
+    for (int r = 0; r < static_cast<int>(Members.size()); ++r)
+    {
+      if (Alive[r] && Members[r].size() >= 2 && (best < 0 || Area[r] > Area[best]))
+      {
+        best = r;
+      }
+    }
+    if (best < 0)
+    {
+      return false;
+    }
+    SplitCandidate c = CandidateOf(Members[best], /*anySize=*/true);
+    if (!c.Valid())
+    {
+      c.moved = { LastInBreadthFirstOrder(Members[best]) }; // a leaf: the rest stays connected
+    }
+    Split(best, c);
+    return true;
+  }
+
+  /// Brings the count to k by merges and splits; false when k cannot be reached.
+  bool Honour(int k, int& merges, int& splits)
+  {
+    while (Count != k)
+    {
+      if (Count > k)
+      {
+        int a, b;
+        double s;
+        if (!WorstBoundary(a, b, s))
+        {
+          return false; // only separate components left
+        }
+        Merge(a, b);
+        ++merges;
+      }
+      else
+      {
+        if (!SplitBest())
+        {
+          return false;
+        }
+        ++splits;
+      }
+    }
+    return true;
+  }
+
+  /// Swap moves (PartHierarchy.h, step 4); returns how many were made.
+  int Swap(int maxSwaps)
+  {
+    int swaps = 0;
+    for (; swaps < maxSwaps; ++swaps)
+    {
+      int a, b;
+      double worst;
+      if (!WorstBoundary(a, b, worst))
+      {
+        break;
+      }
+      // The best split once a and b are merged: of another part, or of the merged pair.
+      const SplitCandidate merged = CandidateOf(Union(a, b));
+      int best = -1;
+      double bestScore = kInf;
+      for (int r = 0; r < static_cast<int>(Members.size()); ++r)
+      {
+        if (!Alive[r] || r == b)
+        {
+          continue;
+        }
+        const SplitCandidate& c = r == a ? merged : Candidate(r);
+        if (c.Valid() && c.score < bestScore)
+        {
+          best = r;
+          bestScore = c.score;
+        }
+      }
+      if (best < 0 || !(bestScore < (1.0 - Tuning.swapMargin) * worst))
+      {
+        break;
+      }
+      Merge(a, b);
+      Split(best, best == a ? merged : Cache[best]);
+    }
+    return swaps;
+  }
+
+  /// Compact labels (parts in order of their lowest face).
+  std::vector<int> Labels() const
+  {
+    std::vector<int> id(Members.size(), -1);
+    std::vector<int> out(Label.size());
+    int next = 0;
+    for (size_t f = 0; f < Label.size(); ++f)
+    {
+      if (id[Label[f]] < 0)
+      {
+        id[Label[f]] = next++;
+      }
+      out[f] = id[Label[f]];
+    }
+    return out;
+  }
+
+private:
+  /// The faces of parts a and b, sorted.
+  std::vector<int> Union(int a, int b) const
+  {
+    std::vector<int> faces;
+    faces.reserve(Members[a].size() + Members[b].size());
+    std::merge(Members[a].begin(), Members[a].end(), Members[b].begin(), Members[b].end(),
+      std::back_inserter(faces));
+    return faces;
+  }
+
+  /// The best split of part r (cached until r changes).
+  const SplitCandidate& Candidate(int r)
+  {
+    if (!Cached[r])
+    {
+      Cache[r] = CandidateOf(Members[r]);
+      Cached[r] = 1;
+    }
+    return Cache[r];
+  }
+
+  /// The face a breadth-first search over a connected set of faces reaches last.
+  int LastInBreadthFirstOrder(const std::vector<int>& faces)
+  {
+    for (size_t i = 0; i < faces.size(); ++i)
+    {
+      Local[faces[i]] = 0;
+    }
+    std::vector<int> queue = { faces[0] };
+    Local[faces[0]] = 1;
+    for (size_t head = 0; head < queue.size(); ++head)
+    {
+      const int u = queue[head];
+      for (int k = Graph.offsets[u]; k < Graph.offsets[u + 1]; ++k)
+      {
+        const int v = Graph.Opposite(Graph.adjacentEdges[k], u);
+        if (Local[v] == 0)
+        {
+          Local[v] = 1;
+          queue.push_back(v);
+        }
+      }
+    }
+    for (int f : faces)
+    {
+      Local[f] = -1;
+    }
+    return queue.back();
+  }
+
+  /// A set of faces as a graph of its own (local ids in the order given, internal edges).
+  struct SubGraph
+  {
+    DualGraph graph;
+    Eigen::VectorXd weights;
+    Eigen::VectorXd costs;
+    Eigen::VectorXd lengths;
+    Eigen::VectorXd areas;
+  };
+
+  SubGraph Build(const std::vector<int>& faces)
+  {
+    const int n = static_cast<int>(faces.size());
+    for (int i = 0; i < n; ++i)
+    {
+      Local[faces[i]] = i;
+    }
+    SubGraph s;
+    s.graph.numberOfFaces = n;
+    std::vector<int> globalEdge;
+    for (int i = 0; i < n; ++i)
+    {
+      const int f = faces[i];
+      for (int k = Graph.offsets[f]; k < Graph.offsets[f + 1]; ++k)
+      {
+        const int e = Graph.adjacentEdges[k];
+        const int j = Local[Graph.Opposite(e, f)];
+        if (j > i)
+        {
+          s.graph.edges.push_back({ i, j });
+          globalEdge.push_back(e);
+        }
+      }
+    }
+    BuildAdjacency(s.graph);
+    const int ne = static_cast<int>(globalEdge.size());
+    s.weights.resize(ne);
+    s.costs.resize(ne);
+    s.lengths.resize(ne);
+    for (int e = 0; e < ne; ++e)
+    {
+      s.weights(e) = Weights(globalEdge[e]);
+      s.costs(e) = Costs(globalEdge[e]);
+      s.lengths(e) = Lengths(globalEdge[e]);
+    }
+    s.areas.resize(n);
+    for (int i = 0; i < n; ++i)
+    {
+      s.areas(i) = Areas(faces[i]);
+      Local[faces[i]] = -1;
+    }
+    return s;
+  }
+
+  /// Makes both sides of a two-way split connected: every piece of a side but its largest goes
+  /// to the other side (at most four passes).
+  static void ConnectSides(const SubGraph& s, std::vector<char>& side)
+  {
+    const int n = s.graph.numberOfFaces;
+    std::vector<int> comp(n);
+    std::vector<int> stack;
+    for (int pass = 0; pass < 4; ++pass)
+    {
+      std::fill(comp.begin(), comp.end(), -1);
+      std::vector<double> compArea;
+      std::vector<char> compSide;
+      for (int start = 0; start < n; ++start)
+      {
+        if (comp[start] >= 0)
+        {
+          continue;
+        }
+        const int id = static_cast<int>(compArea.size());
+        compArea.push_back(0.0);
+        compSide.push_back(side[start]);
+        comp[start] = id;
+        stack.push_back(start);
+        while (!stack.empty())
+        {
+          const int u = stack.back();
+          stack.pop_back();
+          compArea[id] += s.areas(u);
+          for (int k = s.graph.offsets[u]; k < s.graph.offsets[u + 1]; ++k)
+          {
+            const int v = s.graph.Opposite(s.graph.adjacentEdges[k], u);
+            if (comp[v] < 0 && side[v] == side[u])
+            {
+              comp[v] = id;
+              stack.push_back(v);
+            }
+          }
+        }
+      }
+      int largest[2] = { -1, -1 };
+      for (int c = 0; c < static_cast<int>(compArea.size()); ++c)
+      {
+        int& l = largest[static_cast<int>(compSide[c])];
+        if (l < 0 || compArea[c] > compArea[l])
+        {
+          l = c;
+        }
+      }
+      bool changed = false;
+      for (int i = 0; i < n; ++i)
+      {
+        if (comp[i] != largest[static_cast<int>(side[i])] && largest[1 - side[i]] >= 0)
+        {
+          side[i] = static_cast<char>(1 - side[i]);
+          changed = true;
+        }
+      }
+      if (!changed)
+      {
+        return;
+      }
+    }
+  }
+
+  /// Score of a two-way split of a sub-graph; +inf when a side is empty or, unless anySize,
+  /// not larger than MinSplitArea.
+  double SplitScore(const SubGraph& s, const std::vector<char>& side, bool anySize) const
+  {
+    Cut cut;
+    double area1 = 0.0, area0 = 0.0;
+    for (int e = 0; e < s.graph.NumberOfEdges(); ++e)
+    {
+      if (side[s.graph.edges[e][0]] != side[s.graph.edges[e][1]])
+      {
+        cut.cost += s.costs(e);
+        cut.length += s.lengths(e);
+      }
+    }
+    for (int i = 0; i < s.graph.numberOfFaces; ++i)
+    {
+      (side[i] ? area1 : area0) += s.areas(i);
+    }
+    if (anySize)
+    {
+      // any two non-empty sides (zero-area faces included)
+      const int ones = static_cast<int>(std::count(side.begin(), side.end(), 1));
+      if (ones == 0 || ones == s.graph.numberOfFaces)
+      {
+        return kInf;
+      }
+      const double floor = 1e-12 * TotalArea;
+      return Score(cut, std::max(area0, floor), std::max(area1, floor));
+    }
+    if (!(area0 > MinSplitArea && area1 > MinSplitArea) || area0 <= 0.0 || area1 <= 0.0)
+    {
+      return kInf;
+    }
+    return Score(cut, area0, area1);
+  }
+
+  /// The best split of a connected set of faces: the level sets of d_a / (d_a + d_b) between
+  /// its two ends a, b in the metric (a farthest from the first face, b farthest from a) are
+  /// swept in order, the level with the lowest score is taken, both sides are made connected.
+  SplitCandidate CandidateOf(const std::vector<int>& faces, bool anySize = false)
+  {
+    SplitCandidate best;
+    const int n = static_cast<int>(faces.size());
+    if (n < 2)
+    {
+      return best;
+    }
+    const SubGraph s = Build(faces);
+    const ShortestPaths paths(s.graph, s.weights);
+    const auto argmax = [](const std::vector<double>& d) {
+      int arg = 0;
+      for (int i = 1; i < static_cast<int>(d.size()); ++i)
+      {
+        if (std::isfinite(d[i]) && (!std::isfinite(d[arg]) || d[i] > d[arg]))
+        {
+          arg = i;
+        }
+      }
+      return arg;
+    };
+    const int a = argmax(paths.Distances({ 0 }));
+    const std::vector<double> da = paths.Distances({ a });
+    const int b = argmax(da);
+    const std::vector<double> db = paths.Distances({ b });
+    std::vector<double> u(n);
+    for (int i = 0; i < n; ++i)
+    {
+      const double sum = da[i] + db[i];
+      u[i] = std::isfinite(sum) && sum > 0.0 ? da[i] / sum : 0.5;
+    }
+    std::vector<int> order(n);
+    for (int i = 0; i < n; ++i)
+    {
+      order[i] = i;
+    }
+    std::sort(order.begin(), order.end(),
+      [&](int x, int y) { return u[x] < u[y] || (u[x] == u[y] && x < y); });
+    // Cut and area of the first `step + 1` faces of the order, updated face by face.
+    std::vector<char> inFirst(n, 0);
+    Cut cut;
+    double area = 0.0, total = 0.0;
+    for (int i = 0; i < n; ++i)
+    {
+      total += s.areas(i);
+    }
+    const double minArea = anySize ? 0.0 : MinSplitArea;
+    int bestStep = -1;
+    double bestSweep = kInf;
+    for (int step = 0; step + 1 < n; ++step)
+    {
+      const int f = order[step];
+      inFirst[f] = 1;
+      area += s.areas(f);
+      for (int k = s.graph.offsets[f]; k < s.graph.offsets[f + 1]; ++k)
+      {
+        const int e = s.graph.adjacentEdges[k];
+        const double sign = inFirst[s.graph.Opposite(e, f)] ? -1.0 : 1.0;
+        cut.cost += sign * s.costs(e);
+        cut.length += sign * s.lengths(e);
+      }
+      if (u[order[step + 1]] == u[f])
+      {
+        continue; // split only between distinct levels
+      }
+      if (anySize || (area > minArea && total - area > minArea))
+      {
+        Cut clamped;
+        clamped.cost = std::max(cut.cost, 0.0);
+        clamped.length = std::max(cut.length, 0.0);
+        const double floor = 1e-12 * TotalArea;
+        const double score = Score(clamped, std::max(area, floor), std::max(total - area, floor));
+        if (score < bestSweep)
+        {
+          bestSweep = score;
+          bestStep = step;
+        }
+      }
+    }
+    if (bestStep < 0)
+    {
+      return best;
+    }
+    std::vector<char> side(n, 1);
+    for (int step = 0; step <= bestStep; ++step)
+    {
+      side[order[step]] = 0;
+    }
+    ConnectSides(s, side);
+    best.score = SplitScore(s, side, anySize);
+    if (best.score < kInf)
+    {
+      for (int i = 0; i < n; ++i)
+      {
+        if (side[i])
+        {
+          best.moved.push_back(faces[i]);
+        }
+      }
+    }
+    return best;
+  }
+
+  const DualGraph& Graph;
+  const Eigen::VectorXd& Areas;
+  const Eigen::VectorXd& Weights;
+  const Eigen::VectorXd& Costs;
+  const Eigen::VectorXd& Lengths;
+  const SpectralSegmentationTuning& Tuning;
+  std::vector<int> Label;
+  std::vector<std::vector<int>> Members;
+  std::vector<double> Area;
+  std::vector<char> Alive;
+  std::vector<SplitCandidate> Cache;
+  std::vector<char> Cached;
+  std::vector<int> Local;
+};
+
+} // namespace
+
+int PartHierarchyEmbeddingDimension(
+  int numberOfParts, int maxParts, const SpectralSegmentationTuning& tuning)
+{
+  const int aim = numberOfParts > 0 ? numberOfParts : maxParts;
+  return std::max(maxParts + 1, InitialClusters(aim, tuning));
+}
+
+PartHierarchyResult SegmentSpectralEmbedding(const DualGraph& graph, const FaceGeometry& geometry,
+  const Eigen::VectorXd& weights, const SpectralEmbedding& embedding, int k, int maxParts,
+  const SpectralSegmentationTuning& tuning, int numberOfThreads)
+{
+  const int nf = graph.numberOfFaces;
+  if (weights.size() != graph.NumberOfEdges() || geometry.areas.size() != nf ||
+    embedding.vectors.rows() != nf)
+  {
+    throw std::invalid_argument("SegmentSpectralEmbedding: the weights, face geometry and "
+                                "embedding must match the dual graph");
+  }
+  if (k < 0 || k > nf)
+  {
+    throw std::invalid_argument("SegmentSpectralEmbedding: k must lie in [0, " +
+      std::to_string(nf) + "], got " + std::to_string(k));
+  }
+  if (maxParts < 2)
+  {
+    throw std::invalid_argument(
+      "SegmentSpectralEmbedding: maxParts must be >= 2, got " + std::to_string(maxParts));
+  }
+  PartHierarchyResult result;
+  const int aim = k > 0 ? k : maxParts;
+  const int initial = std::max(1, std::min({ InitialClusters(aim, tuning),
+                                    static_cast<int>(embedding.vectors.cols()), nf }));
+  result.initialClusters = initial;
+
+  // 1. Over-segmentation: k-means, the minimum cut of its ambiguous faces, connected pieces.
+  const EmbeddingClusters clusters =
+    ClusterSpectralEmbedding(embedding.vectors, initial, geometry.areas, tuning, numberOfThreads);
+  std::vector<int> labels = clusters.labels;
+  result.outlierFaces = clusters.outlierFaces;
+  if (tuning.refineBoundaries && initial > 1)
+  {
+    std::vector<bool> fuzzy = clusters.ambiguous;
+    for (int f = 0; f < nf; ++f)
+    {
+      fuzzy[f] = fuzzy[f] && labels[f] >= 0;
+      result.fuzzyFaces += fuzzy[f] ? 1 : 0;
+    }
+    CutCapacityParameters cp;
+    cp.convexEta = tuning.convexEta;
+    result.refinedFaces = RefineBoundariesByMinCut(
+      graph, BoundaryCutCapacities(geometry, graph, cp), labels, fuzzy);
+  }
+  Eigen::VectorXd lengths, costs;
+  EdgeCutCosts(graph, geometry, weights, tuning, lengths, costs);
+  PartState state(graph, geometry, weights, costs, lengths, tuning);
+  state.Reset(MergeSmallIslands(
+    graph, geometry.areas, labels, std::min(tuning.minPartAreaFraction, 0.25 / aim)));
+
+  // 2. Automatic k: merge while the worst boundary scores above the threshold.
+  int target = k;
+  if (k == 0)
+  {
+    while (state.Count > 2)
+    {
+      int a, b;
+      double worst;
+      if (!state.WorstBoundary(a, b, worst) ||
+        (state.Count <= maxParts && worst <= tuning.autoThreshold))
+      {
+        break;
+      }
+      state.Merge(a, b);
+      ++result.merges;
+    }
+    target = std::max(2, std::min(state.Count, maxParts));
+  }
+  target = std::min(target, nf);
+  result.targetParts = target;
+  state.MinSplitArea = std::min(tuning.minSplitAreaFraction, 0.5 / target) * state.TotalArea;
+
+  // 3–4. Exactly k parts, then swaps of poor boundaries for better cuts.
+  const bool reached = state.Honour(target, result.merges, result.splits);
+  if (reached)
+  {
+    result.swaps = state.Swap(tuning.maxSwaps);
+  }
+  result.labels = state.Labels();
+  result.numberOfParts = state.Count;
+  if (result.numberOfParts != target)
+  {
+    std::vector<int> component;
+    const int components = ConnectedComponents(graph, &component);
+    result.shortfall = std::to_string(result.numberOfParts) + " parts instead of " +
+      std::to_string(target) + ": parts are edge-connected and the mesh has " +
+      std::to_string(components) + " connected components";
+  }
+  return result;
+}
+
+} // namespace partaware

@@ -1,0 +1,83 @@
+// PartAware core, private (not installed): from a spectral embedding to exactly k connected
+// parts, with the cuts placed where the metric shows a part wall (a thickness change, a concave
+// crease) instead of bisecting smooth regions. The last stage of SpectralSegmentation().
+// VTK-free.
+#pragma once
+
+#include "DualGraph.h"
+#include "Mesh.h"
+#include "SpectralEmbedding.h"
+
+#include <Eigen/Core>
+
+#include <string>
+#include <vector>
+
+namespace partaware
+{
+
+struct SpectralSegmentationTuning;
+
+/// Result of SegmentSpectralEmbedding().
+struct PartHierarchyResult
+{
+  /// part id of every face in [0, numberOfParts); every part is edge-connected
+  std::vector<int> labels;
+  int numberOfParts = 0;
+  /// the k aimed at (given, or chosen from the boundary scores)
+  int targetParts = 0;
+  /// k-means clusters of the initial over-segmentation
+  int initialClusters = 0;
+  int merges = 0;
+  int splits = 0;
+  int swaps = 0;
+  /// faces made movable for the minimum cut of the k-means boundaries, and those it changed
+  int fuzzyFaces = 0;
+  int refinedFaces = 0;
+  /// faces of degenerate k-means clusters (ClusterSpectralEmbedding)
+  int outlierFaces = 0;
+  /// empty when numberOfParts == targetParts, else why the mesh cannot hold targetParts
+  std::string shortfall;
+};
+
+/// Eigenpairs SegmentSpectralEmbedding() uses for numberOfParts (0 = automatic) and maxParts.
+int PartHierarchyEmbeddingDimension(
+  int numberOfParts, int maxParts, const SpectralSegmentationTuning& tuning);
+
+/// Parts from the leading eigenvectors of the normalised affinity (ComputeSpectralEmbedding).
+///
+/// 1. Over-segmentation: k-means on the row-normalised embedding with K0 = ⌈1.5 k⌉ clusters (at
+///    most 40; ClusterSpectralEmbedding), the minimum-cut refinement of its ambiguous faces
+///    (RefineBoundariesByMinCut with Katz & Tal's capacities), then the connected pieces
+///    (MergeSmallIslands).
+/// 2. Boundary score. A dual edge has capacity 1 / (1 + 10 w / median(w)), w the metric's
+///    edge weight, and a length 0.5 (√A_i + √A_j). A boundary of length L, summed capacity ×
+///    length C, between pieces whose smaller one has area A scores
+///        (C / L) · (L / √A)^0.5 / (A / A_total)^0.25:
+///    the mean capacity, low on the metric's part walls, times a mild penalty for long
+///    boundaries and small pieces. A cut through a smooth region scores high; a short cut
+///    around a compact piece along a thickness change or crease (a rim, a cap, a base, a
+///    neck) scores low. The median weight is that of ordinary surface, so the score does not
+///    depend on the mesh's scale or the metric's units.
+/// 3. Exactly k parts: while there are more, the adjacent pair with the worst (highest) score
+///    is merged; while there are fewer, the part whose best split scores lowest is split. The
+///    split candidate of a part is the best level set of d_a / (d_a + d_b), a and b the two
+///    ends of the part in the metric (distances inside the part), with each side made
+///    connected and at least 1 % of the area (at most 1 / (2k)). When no part can be split so,
+///    the largest part is split at its best level regardless, down to single faces: k is
+///    reached whenever the mesh has at least k faces and at most k connected components.
+/// 4. Swap moves (at most 20): merge the worst boundary and apply the best split candidate
+///    (of any part, or of the merged pair) while it scores below 0.9 × the merged boundary.
+///    This replaces k-means' bisections of smooth bodies by cuts at part walls.
+/// k = 0 chooses k: the over-segmentation of maxParts parts is merged while its worst
+/// boundary scores above 0.07, and the parts left (at least 2, at most maxParts) are the k of
+/// steps 3–4.
+/// The constants are those of `tuning` (SegmentationInternal.h), chosen on the benchmark; see
+/// docs/results-segmentation.md. Deterministic and independent of the thread count.
+/// @pre weights.size() == graph.NumberOfEdges(); geometry and embedding of graph.numberOfFaces
+///      faces; 0 <= k <= #F; maxParts >= 2 (std::invalid_argument otherwise).
+PartHierarchyResult SegmentSpectralEmbedding(const DualGraph& graph, const FaceGeometry& geometry,
+  const Eigen::VectorXd& weights, const SpectralEmbedding& embedding, int k, int maxParts,
+  const SpectralSegmentationTuning& tuning, int numberOfThreads = 0);
+
+} // namespace partaware

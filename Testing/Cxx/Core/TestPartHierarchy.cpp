@@ -1,0 +1,230 @@
+// PartHierarchy (SegmentSpectralEmbedding, through SpectralSegmentation): exactly k connected
+// parts whenever the mesh can hold them, extra cuts across smooth bodies rather than along
+// them, the dumbbell's creases kept, the impossible cases explained; a PSB mesh with k in the
+// hundreds.
+#include "DualGraph.h"
+#include "Mesh.h"
+#include "OffIO.h"
+#include "PartAwareMetric.h"
+#include "PartHierarchy.h"
+#include "SegmentationInternal.h"
+#include "SegmentationEvaluation.h"
+#include "SpectralSegmentation.h"
+#include "TestMeshes.h"
+#include "TestSegmentationHelpers.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <set>
+
+using namespace partaware;
+
+namespace
+{
+
+using partaware::test::MakeDumbbell;
+using partaware::test::Prepare;
+using partaware::test::Prepared;
+
+/// Number of edge-connected parts of a labelling (the benchmark's count).
+int ConnectedParts(const DualGraph& graph, const std::vector<int>& labels)
+{
+  const std::vector<int> split = SplitIntoConnectedSegments(graph, labels);
+  return static_cast<int>(std::set<int>(split.begin(), split.end()).size());
+}
+
+int DistinctLabels(const std::vector<int>& labels)
+{
+  return static_cast<int>(std::set<int>(labels.begin(), labels.end()).size());
+}
+
+/// A capsule: a cylinder of radius 0.5 and length `length` closed by two hemispheres; a smooth
+/// body without a crease, elongated along z.
+TriangleMesh MakeCapsule(double length, double spacing = 0.1)
+{
+  return MakeDumbbell(32, spacing, 0.5, 0.5, length);
+}
+
+/// SpectralSegmentation of a prepared mesh into k parts (0 = automatic).
+SpectralSegmentationResult Segment(const Prepared& p, int k, int landmarks = 200)
+{
+  SpectralSegmentationParameters params;
+  params.numberOfParts = k;
+  params.numberOfLandmarks = landmarks;
+  return SpectralSegmentation(p.graph, p.geometry, p.weights, params);
+}
+
+} // namespace
+
+TEST(PartHierarchy, ExactlyKConnectedPartsOnTheDumbbell)
+{
+  const Prepared p = Prepare(MakeDumbbell(24, 0.12));
+  for (int k : { 1, 2, 3, 4, 5, 7, 10, 16 })
+  {
+    const SpectralSegmentationResult r = Segment(p, k, 120);
+    EXPECT_EQ(r.numberOfParts, k);
+    EXPECT_EQ(DistinctLabels(r.labels), k);
+    EXPECT_EQ(ConnectedParts(p.graph, r.labels), k) << "k = " << k;
+    EXPECT_TRUE(r.partsShortfall.empty()) << r.partsShortfall;
+  }
+}
+
+TEST(PartHierarchy, DumbbellKeepsItsNeckCutsWithMoreParts)
+{
+  // k = 3 and 4 on a dumbbell: the two sphere bodies stay apart (the neck creases are cut
+  // first) whatever else is cut.
+  const Prepared p = Prepare(MakeDumbbell(32, 0.1));
+  for (int k : { 3, 4 })
+  {
+    const SpectralSegmentationResult r = Segment(p, k);
+    ASSERT_EQ(r.numberOfParts, k);
+    std::set<int> low, high;
+    for (int f = 0; f < p.mesh.NumberOfFaces(); ++f)
+    {
+      const double z = p.geometry.centroids(f, 2);
+      if (z < -0.6)
+        low.insert(r.labels[f]);
+      if (z > 0.6)
+        high.insert(r.labels[f]);
+    }
+    for (int l : low)
+      EXPECT_EQ(high.count(l), 0u) << "k = " << k << ": a part spans both spheres";
+  }
+}
+
+TEST(PartHierarchy, SmoothCapsuleIsCutAcrossNotAlong)
+{
+  // No crease at all: the cuts of an elongated smooth body go across it (rings), never along
+  // it (strips): every part reaches all the way round the axis.
+  const Prepared p = Prepare(MakeCapsule(4.0));
+  for (int k : { 2, 3, 4 })
+  {
+    const SpectralSegmentationResult r = Segment(p, k);
+    ASSERT_EQ(r.numberOfParts, k);
+    std::map<int, std::set<int>> sectors; // azimuth octants each part touches
+    for (int f = 0; f < p.mesh.NumberOfFaces(); ++f)
+    {
+      const double a = std::atan2(p.geometry.centroids(f, 1), p.geometry.centroids(f, 0));
+      sectors[r.labels[f]].insert(std::min(7, static_cast<int>((a + M_PI) / (2 * M_PI) * 8)));
+    }
+    for (const auto& [label, octants] : sectors)
+      EXPECT_EQ(octants.size(), 8u) << "k = " << k << ": part " << label << " is a strip";
+  }
+}
+
+TEST(PartHierarchy, KInTheHundredsOnASmallMesh)
+{
+  // 2304 faces: k up to 256 gives exactly k parts (more parts than landmarks and than
+  // eigenvectors: the extra parts come from splits).
+  const Prepared p = Prepare(MakeDumbbell(24, 0.12));
+  for (int k : { 150, 201, 256 })
+  {
+    const SpectralSegmentationResult r = Segment(p, k, 120);
+    EXPECT_EQ(r.numberOfParts, k);
+    EXPECT_EQ(ConnectedParts(p.graph, r.labels), k);
+  }
+  // Every face its own part.
+  EXPECT_EQ(Segment(p, p.mesh.NumberOfFaces(), 120).numberOfParts, p.mesh.NumberOfFaces());
+}
+
+TEST(PartHierarchy, ZeroAreaFacesStillCountAsParts)
+{
+  // An icosahedron with a collapsed face on one of its edges: 21 faces, one of zero area; any k
+  // up to 21 gives k parts (a split always leaves two non-empty sides, also of zero area).
+  TriangleMesh m = test::MakeIcosphere(0);
+  m.faces.conservativeResize(m.faces.rows() + 1, 3);
+  m.faces.row(m.faces.rows() - 1) << m.faces(0, 0), m.faces(0, 1), m.faces(0, 1);
+  const Prepared p = Prepare(m);
+  for (int k : { 2, 10, 20, 21 })
+  {
+    const SpectralSegmentationResult r = Segment(p, k, 10);
+    EXPECT_EQ(r.numberOfParts, k);
+    EXPECT_EQ(DistinctLabels(r.labels), k) << "k = " << k;
+    EXPECT_EQ(ConnectedParts(p.graph, r.labels), k) << "k = " << k;
+  }
+}
+
+TEST(PartHierarchy, ImpossibleCountsAreExplained)
+{
+  // Two separate spheres cannot form one connected part: two parts and the reason.
+  const Prepared p = Prepare(test::TwoSpheres());
+  SpectralSegmentationParameters params;
+  params.numberOfParts = 1;
+  params.numberOfLandmarks = 100;
+  const SpectralSegmentationResult r = SpectralSegmentation(p.graph, p.geometry, p.weights, params);
+  EXPECT_EQ(r.numberOfParts, 2);
+  EXPECT_NE(r.partsShortfall.find("2 connected components"), std::string::npos) << r.partsShortfall;
+  // Three parts are possible: no shortfall.
+  params.numberOfParts = 3;
+  const SpectralSegmentationResult three =
+    SpectralSegmentation(p.graph, p.geometry, p.weights, params);
+  EXPECT_EQ(three.numberOfParts, 3);
+  EXPECT_TRUE(three.partsShortfall.empty());
+}
+
+TEST(PartHierarchy, AutomaticKOnSimpleShapes)
+{
+  // k from the boundary scores: two separate spheres are two parts; a smooth capsule has no
+  // part wall, so it gets the smallest automatic k, 2; the dumbbell its two spheres (and
+  // possibly the neck between the creases).
+  {
+    EXPECT_EQ(Segment(Prepare(test::TwoSpheres()), 0, 100).numberOfParts, 2);
+  }
+  {
+    EXPECT_EQ(Segment(Prepare(MakeCapsule(4.0)), 0).numberOfParts, 2);
+  }
+  {
+    const Prepared p = Prepare(MakeDumbbell(32, 0.1));
+    const SpectralSegmentationResult r = Segment(p, 0);
+    EXPECT_GE(r.numberOfParts, 2);
+    EXPECT_LE(r.numberOfParts, 3);
+    test::ExpectSplitAtNeck(p, r.labels, 0.0);
+  }
+}
+
+TEST(PartHierarchy, DeterministicAndIndependentOfThreadCount)
+{
+  const Prepared p = Prepare(MakeDumbbell(24, 0.12));
+  SpectralSegmentationParameters params;
+  params.numberOfParts = 6;
+  params.numberOfLandmarks = 120;
+  params.numberOfThreads = 1;
+  const SpectralSegmentationResult one = SpectralSegmentation(p.graph, p.geometry, p.weights, params);
+  params.numberOfThreads = 2;
+  const SpectralSegmentationResult two = SpectralSegmentation(p.graph, p.geometry, p.weights, params);
+  EXPECT_EQ(one.labels, two.labels);
+}
+
+TEST(PartHierarchy, RejectsMismatchedInput)
+{
+  const Prepared p = Prepare(MakeDumbbell(16, 0.2));
+  SpectralEmbedding e;
+  e.vectors = Eigen::MatrixXd::Zero(3, 2);
+  e.eigenvalues = Eigen::VectorXd::Ones(2);
+  const SpectralSegmentationTuning tuning;
+  EXPECT_THROW(SegmentSpectralEmbedding(p.graph, p.geometry, p.weights, e, 2, 10, tuning),
+    std::invalid_argument);
+}
+
+// PSB model 1 (skipped without the data): k = 150, 201 and 256 give exactly k parts.
+TEST(PartHierarchy, PsbModelOneWithHundredsOfParts)
+{
+  if (test::PsbDirWithModelOne().empty())
+  {
+    GTEST_SKIP() << "PARTAWARE_PSB_DIR not set or without off/1.off";
+  }
+  test::PsbModelOne model;
+  ASSERT_NO_FATAL_FAILURE(test::LoadPsbModelOne(model));
+  const Prepared p = Prepare(model.tri.mesh);
+  for (int k : { 150, 201, 256 })
+  {
+    const SpectralSegmentationResult r = Segment(p, k);
+    EXPECT_EQ(r.numberOfParts, k);
+    EXPECT_EQ(ConnectedParts(p.graph, r.labels), k);
+    EXPECT_TRUE(r.partsShortfall.empty()) << r.partsShortfall;
+  }
+}
