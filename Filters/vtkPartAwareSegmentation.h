@@ -8,15 +8,21 @@
  *   landmarks in the metric, NumberOfLandmarks Dijkstra runs in parallel) -> Gaussian affinity
  *   -> symmetric normalisation -> leading eigenvectors by the Nyström method (Fowlkes et al.
  *   2004; exact when the mesh has no more faces than landmarks) -> row-normalised embedding ->
- *   k-means (k-means++ seeding, fixed seed, restarts) -> minimum-cut refinement of the
- *   boundaries. See partaware::SpectralSegmentation.
+ *   k-means over-segmentation (k-means++ seeding, fixed seed, restarts) with a minimum-cut
+ *   refinement of its boundaries -> merges of the weakest boundaries, splits at the cheapest
+ *   cuts and swaps between them, scored by the metric's boundary strength, to exactly k
+ *   parts. Extra cuts go where the metric shows a part wall (a rim, a cap, a base, a neck)
+ *   rather than lengthwise through a smooth body. See partaware::SpectralSegmentation.
  * - Fuzzy (Katz & Tal 2003): k representatives by max-min in the metric, fuzzy memberships,
  *   a fuzzy region between parts (FuzzyEpsilon), exact boundaries inside it by a minimum cut
  *   (Boost.Graph) with capacities from the angular term. See
  *   partaware::FuzzySegmentationParameters.
- * NumberOfParts = 0 picks the number automatically (eigengap, or Katz & Tal's representative
- * distance drop), within [2, MaxParts]. Every part is edge-connected: stray islands and parts
- * smaller than 0.5 % of the area are merged into a neighbour.
+ * NumberOfParts = 0 picks the number automatically within [2, MaxParts] (spectral: the
+ * over-segmentation is merged while its weakest boundary is weak; fuzzy: Katz & Tal's
+ * representative distance drop). Every part is edge-connected. Spectral gives exactly
+ * NumberOfParts parts whenever the mesh has that many faces and at most that many connected
+ * components, and warns with the reason otherwise; fuzzy merges stray islands and parts
+ * smaller than 0.5 % of the area into a neighbour.
  *
  * Input: a triangle mesh carrying the arrays the metric needs (for gamma > 0 the output of
  * vtkPartAwareVolumetricShapeImage). Changing only the segmentation parameters does not re-run
@@ -59,9 +65,9 @@ public:
 
   ///@{
   /**
-   * Number of parts k; 0 (default) = automatic within [2, MaxParts] (the eigengap, or the drop
-   * of the fuzzy representatives' distances). Range [0, 256]. A k larger than the number of
-   * faces is an error.
+   * Number of parts k; 0 (default) = automatic within [2, MaxParts] (spectral: from the
+   * boundary strengths; fuzzy: the drop of the representatives' distances). Range [0, 256]. A
+   * k larger than the number of faces is an error.
    */
   vtkSetClampMacro(NumberOfParts, int, 0, 256);
   vtkGetMacro(NumberOfParts, int);
