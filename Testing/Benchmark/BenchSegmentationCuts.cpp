@@ -1,6 +1,7 @@
-// Research harness for the segmentation's cuts (where the extra cuts go, k honoured, automatic
-// k, the fair geodesic-angular baseline), scored on the Princeton Segmentation Benchmark subset
-// with the split-half protocol.
+// The spectral segmentation's last stage (SegmentSpectralEmbedding: where the cuts go, k
+// honoured, automatic k) over grids of its constants, metrics and kernel widths, scored on the
+// Princeton Segmentation Benchmark subset with the split-half protocol; the geodesic-angular
+// baseline is one more metric of the grid.
 //
 // Run mode: segments every mesh for every (metric, sigma, variant) and appends one CSV row per
 // configuration and model to RESULTS (rows already there are skipped, so a grid can grow over
