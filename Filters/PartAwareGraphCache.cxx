@@ -76,7 +76,7 @@ bool GraphCache::Update(vtkPolyData* input, const MetricWeights& weights,
         return false;
       }
       this->Weights.vsi =
-        NormalizeWeights(VsiWeights(reaches.cast<float>(), this->Dual, vsiWeighting));
+        NormalizeWeights(VsiWeights(ReachMatrix(reaches), this->Dual, vsiWeighting));
       this->VsiWeighting = vsiWeighting;
       this->HasVsi = true;
       this->VsiName = vsiArrayName;

@@ -2,6 +2,7 @@
 
 #include <vtkCellArray.h>
 #include <vtkGenericCell.h>
+#include <vtkIdList.h>
 #include <vtkNew.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -39,7 +40,11 @@ LocatorRayCaster::LocatorRayCaster(vtkPolyData* triangles)
   }
   // (vtkPoints bounds skip NaN coordinates, so every point is checked.)
   vtkPoints* points = triangles->GetPoints();
-  for (vtkIdType i = 0; points && i < points->GetNumberOfPoints(); ++i)
+  if (!points)
+  {
+    throw std::invalid_argument("LocatorRayCaster: the input has no points");
+  }
+  for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
   {
     double x[3];
     points->GetPoint(i, x);
@@ -50,9 +55,22 @@ LocatorRayCaster::LocatorRayCaster(vtkPolyData* triangles)
     }
   }
   double bounds[6];
+  points->GetBounds(bounds);
+  Frame = internal::UnitBoxFrame::OfBox(Eigen::Vector3d(bounds[0], bounds[2], bounds[4]),
+    Eigen::Vector3d(bounds[1], bounds[3], bounds[5]));
+  vtkNew<vtkPoints> framed;
+  framed->SetDataTypeToDouble();
+  framed->SetNumberOfPoints(points->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
+  {
+    double x[3];
+    points->GetPoint(i, x);
+    framed->SetPoint(i, Frame.ToFrame(x).data());
+  }
 
   Mesh = vtkSmartPointer<vtkPolyData>::New();
-  Mesh->ShallowCopy(triangles);
+  Mesh->SetPolys(triangles->GetPolys());
+  Mesh->SetPoints(framed);
   // Everything the parallel queries read lazily is built here, on the calling thread: the
   // polydata's cell map (GetCell), the bounds and the locator itself.
   Mesh->BuildCells();
@@ -62,6 +80,20 @@ LocatorRayCaster::LocatorRayCaster(vtkPolyData* triangles)
   Locator->BuildLocator();
   vtkNew<vtkGenericCell> prime;
   Mesh->GetCell(0, prime);
+  Normals.resize(static_cast<std::size_t>(numberOfPolys));
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < numberOfPolys; ++c)
+  {
+    Mesh->GetCellPoints(c, ids);
+    Eigen::Vector3d x[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      framed->GetPoint(ids->GetId(k), x[k].data());
+    }
+    const Eigen::Vector3d n = (x[1] - x[0]).cross(x[2] - x[0]);
+    const Eigen::Vector3f unit = (n.norm() > 0.0 ? Eigen::Vector3d(n.normalized()) : n).cast<float>();
+    Normals[c] = { unit.x(), unit.y(), unit.z() };
+  }
 
   const double dx = bounds[1] - bounds[0], dy = bounds[3] - bounds[2], dz = bounds[5] - bounds[4];
   const double diagonal = std::sqrt(dx * dx + dy * dy + dz * dz);
@@ -83,7 +115,8 @@ void LocatorRayCaster::Intersect(const Ray* rays, RayHit* hits, std::size_t coun
     const Ray& ray = rays[i];
     RayHit& hit = hits[i];
     hit = RayHit();
-    const double o[3] = { ray.origin[0], ray.origin[1], ray.origin[2] };
+    const Eigen::Vector3d origin = Frame.ToFrame(ray.origin);
+    const double* o = origin.data();
     const double d[3] = { ray.direction[0], ray.direction[1], ray.direction[2] };
     const double length = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
     if (!(length > 0.0) || !std::isfinite(length))
@@ -95,9 +128,9 @@ void LocatorRayCaster::Intersect(const Ray* rays, RayHit* hits, std::size_t coun
     const double oc[3] = { o[0] - Center[0], o[1] - Center[1], o[2] - Center[2] };
     const double reach =
       std::sqrt(oc[0] * oc[0] + oc[1] * oc[1] + oc[2] * oc[2]) + Radius + margin;
-    const double tEnd = std::min(static_cast<double>(ray.tFar), reach / length);
+    const double tEnd = std::min(ray.tFar * Frame.scale, reach / length);
     const double skip = 2.0 * Tolerance / length + 1e-12 * reach / length;
-    double tStart = ray.tNear;
+    double tStart = ray.tNear * Frame.scale;
     for (int attempt = 0; attempt < 5 && tStart <= tEnd; ++attempt)
     {
       double p1[3], p2[3];
@@ -117,8 +150,10 @@ void LocatorRayCaster::Intersect(const Ray* rays, RayHit* hits, std::size_t coun
       const double t = tStart + s * (tEnd - tStart);
       if (cellId != ray.ignoreFace)
       {
-        hit.distance = static_cast<float>(t);
+        hit.distance = t / Frame.scale; // exact: the scale is a power of two
         hit.face = static_cast<int>(cellId);
+        const std::array<float, 3>& n = Normals[cellId];
+        hit.cosine = static_cast<float>((n[0] * d[0] + n[1] * d[1] + n[2] * d[2]) / length);
         break;
       }
       tStart = t + skip * (1 << (2 * attempt)); // past the ignored face, a larger step each time

@@ -66,13 +66,8 @@ int vtkPartAwareReferencePoints::RequestData(
           this, this->RayCastingBackend, mesh.mesh, mesh.polyData);
         this->UpdateProgress(0.05);
         partaware::ReferencePointParameters p;
-        p.coneOpeningAngleDegrees = this->ConeOpeningAngle;
         p.numberOfRays = this->NumberOfRays;
         p.smoothingIterations = this->SmoothingIterations;
-        p.smoothingWeight = this->SmoothingWeight;
-        p.euclideanNeighbours = this->EuclideanNeighbours;
-        p.euclideanRadius = this->EuclideanRadius;
-        p.keepVisible = this->KeepVisible;
         p.numberOfThreads = this->NumberOfThreads;
         result = partaware::ComputeReferencePoints(mesh.mesh, geometry, graph, *caster, p,
           partaware::vtk::MakeProgressCallback(this, 0.05, 0.95));

@@ -146,7 +146,7 @@ int vtkPartAwareRegistration::RequestData(
                                                "or set Gamma to 0.");
         return 0;
       }
-      reaches[side] = values.cast<float>();
+      reaches[side] = values;
     }
   }
   if (this->Gamma > 0.0 && reaches[0].cols() != reaches[1].cols())

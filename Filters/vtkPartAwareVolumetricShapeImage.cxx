@@ -7,7 +7,7 @@
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
-#include <vtkFloatArray.h>
+#include <vtkDoubleArray.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkObjectFactory.h>
@@ -84,7 +84,6 @@ int vtkPartAwareVolumetricShapeImage::RequestData(
         partaware::VolumetricShapeImageParameters p;
         p.numberOfDirections = this->NumberOfDirections;
         p.subsetCellSize = this->SubsetCellSize;
-        p.interpolationNeighbours = this->InterpolationNeighbours;
         p.numberOfThreads = this->NumberOfThreads;
         const partaware::Points points = refs;
         vsi = partaware::ComputeVolumetricShapeImages(
@@ -102,7 +101,7 @@ int vtkPartAwareVolumetricShapeImage::RequestData(
           {
             for (int c = 0; c < 3; ++c)
             {
-              rays[k].origin[c] = static_cast<float>(refs(this->ProbeFace, c));
+              rays[k].origin[c] = refs(this->ProbeFace, c);
               rays[k].direction[c] = static_cast<float>(vsi.directions(k, c));
             }
           }
@@ -126,7 +125,7 @@ int vtkPartAwareVolumetricShapeImage::RequestData(
     return 0;
   }
   const int pairs = static_cast<int>(vsi.reaches.cols());
-  vtkNew<vtkFloatArray> reaches;
+  vtkNew<vtkDoubleArray> reaches;
   reaches->SetName(this->VolumetricShapeImageArrayName);
   reaches->SetNumberOfComponents(pairs);
   reaches->SetNumberOfTuples(nf);

@@ -28,6 +28,9 @@ set(PARTAWARE_CORE_SOURCES
   DualGraph.cpp
   ShortestPaths.cpp
   RayCaster.cpp
+  RayCasterInternal.h # private: not installed
+  RayLoops.cpp
+  RayLoops.h # private: not installed
   SegmentationPostProcessing.cpp
   SpectralSegmentation.cpp
   FuzzySegmentation.cpp

@@ -3,6 +3,7 @@
 
 #include "KdTree.h"
 #include "Parallel.h"
+#include "RayLoops.h"
 
 #include <omp.h>
 
@@ -25,9 +26,17 @@ namespace
 
 constexpr double kPi = 3.14159265358979323846;
 
-/// Faces per unit of parallel work: 64 faces x 31 rays = ~2000 rays per Intersect() call, large
-/// enough for the backend to batch and small enough to balance two threads.
+/// Faces per unit of parallel work: 64 Morton-consecutive faces x 31 rays = ~2000 rays per
+/// IntersectCoherent() call, each cone ray a run of 64 (whole packets of 4, 8 or 16 lanes), and
+/// enough chunks to balance the threads.
 constexpr int kFacesPerChunk = 64;
+/// The visibility loop casts one ray per face: larger chunks.
+constexpr int kFacesPerVisibilityChunk = 256;
+/// Laplacian step lambda: r <- (1 - lambda) r + lambda * mean(neighbours).
+constexpr double kSmoothingWeight = 0.5;
+/// Ray start offset tNear as a fraction of the bounding-box diagonal: stops a ray from hitting,
+/// in single precision, the faces adjacent to the face it leaves from.
+constexpr double kRelativeRayOffset = 1e-5;
 
 using internal::ParallelChunks;
 using internal::ThreadCount;
@@ -36,11 +45,6 @@ void CheckParameters(const ReferencePointParameters& p)
 {
   auto fail = [](const std::string& what)
   { throw std::invalid_argument("ComputeReferencePoints: " + what); };
-  if (!(p.coneOpeningAngleDegrees > 0.0 && p.coneOpeningAngleDegrees < 180.0))
-  {
-    fail("coneOpeningAngleDegrees must lie in (0, 180), got " +
-      std::to_string(p.coneOpeningAngleDegrees));
-  }
   if (p.numberOfRays < 1)
   {
     fail("numberOfRays must be >= 1, got " + std::to_string(p.numberOfRays));
@@ -49,28 +53,11 @@ void CheckParameters(const ReferencePointParameters& p)
   {
     fail("smoothingIterations must be >= 0, got " + std::to_string(p.smoothingIterations));
   }
-  if (!(p.smoothingWeight >= 0.0 && p.smoothingWeight <= 1.0))
-  {
-    fail("smoothingWeight must lie in [0, 1], got " + std::to_string(p.smoothingWeight));
-  }
-  if (p.euclideanNeighbours < 0)
-  {
-    fail("euclideanNeighbours must be >= 0, got " + std::to_string(p.euclideanNeighbours));
-  }
-  if (!(p.euclideanRadius >= 0.0) || !std::isfinite(p.euclideanRadius))
-  {
-    fail("euclideanRadius must be finite and >= 0, got " + std::to_string(p.euclideanRadius));
-  }
-  if (!(p.relativeRayOffset > 0.0 && p.relativeRayOffset < 0.1))
-  {
-    fail("relativeRayOffset must lie in (0, 0.1), got " + std::to_string(p.relativeRayOffset));
-  }
   if (p.numberOfThreads < 0)
   {
     fail("numberOfThreads must be >= 0, got " + std::to_string(p.numberOfThreads));
   }
 }
-
 
 // ---- steps of ComputeReferencePoints -----------------------------------------------------------
 
@@ -130,67 +117,32 @@ std::vector<std::uint8_t> FillMissingDiameters(
   return unknown;
 }
 
-/// CSR neighbourhood used for smoothing: dual-graph neighbours plus the k nearest raw points,
-/// without duplicates, faces in `excluded` neither smoothed nor used as neighbours.
-void SmoothingGraph(const DualGraph& graph, const Points& rawPoints,
-  const Eigen::VectorXd& diameters, const std::vector<std::uint8_t>& excluded, int k, double radius,
-  int threads, std::vector<int>& offsets, std::vector<int>& neighbours)
+/// CSR neighbourhood used for smoothing: the dual-graph neighbours of each face, faces in
+/// `excluded` neither smoothed nor used as neighbours.
+void SmoothingGraph(const DualGraph& graph, const std::vector<std::uint8_t>& excluded,
+  std::vector<int>& offsets, std::vector<int>& neighbours)
 {
   const int faces = graph.numberOfFaces;
-  std::vector<int> used;
+  offsets.assign(faces + 1, 0);
+  neighbours.clear();
   for (int f = 0; f < faces; ++f)
   {
     if (!excluded[f])
     {
-      used.push_back(f);
-    }
-  }
-  // kNN over the included points only (indices into `used`).
-  Points subset(used.size(), 3);
-  for (std::size_t i = 0; i < used.size(); ++i)
-  {
-    subset.row(i) = rawPoints.row(used[i]);
-  }
-  Eigen::Matrix<int, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> knn;
-  if (k > 0 && !used.empty())
-  {
-    knn = NearestNeighbours(subset, subset, k, true, threads);
-  }
-  std::vector<std::vector<int>> lists(faces);
-#pragma omp parallel for schedule(static) num_threads(threads)
-  for (int i = 0; i < static_cast<int>(used.size()); ++i)
-  {
-    const int f = used[i];
-    std::vector<int>& list = lists[f];
-    for (int a = graph.offsets[f]; a < graph.offsets[f + 1]; ++a)
-    {
-      const int g = graph.Opposite(graph.adjacentEdges[a], f);
-      if (!excluded[g])
+      for (int a = graph.offsets[f]; a < graph.offsets[f + 1]; ++a)
       {
-        list.push_back(g);
+        const int g = graph.Opposite(graph.adjacentEdges[a], f);
+        if (!excluded[g])
+        {
+          neighbours.push_back(g);
+        }
       }
+      // Ascending and without repeats (two faces may share more than one edge).
+      const auto first = neighbours.begin() + offsets[f];
+      std::sort(first, neighbours.end());
+      neighbours.erase(std::unique(first, neighbours.end()), neighbours.end());
     }
-    const double limit = radius * diameters[f];
-    for (int j = 0; j < knn.cols(); ++j)
-    {
-      if (knn(i, j) >= 0 &&
-        (radius <= 0.0 || (rawPoints.row(used[knn(i, j)]) - rawPoints.row(f)).norm() <= limit))
-      {
-        list.push_back(used[knn(i, j)]);
-      }
-    }
-    std::sort(list.begin(), list.end());
-    list.erase(std::unique(list.begin(), list.end()), list.end());
-  }
-  offsets.assign(faces + 1, 0);
-  for (int f = 0; f < faces; ++f)
-  {
-    offsets[f + 1] = offsets[f] + static_cast<int>(lists[f].size());
-  }
-  neighbours.resize(offsets[faces]);
-  for (int f = 0; f < faces; ++f)
-  {
-    std::copy(lists[f].begin(), lists[f].end(), neighbours.begin() + offsets[f]);
+    offsets[f + 1] = static_cast<int>(neighbours.size());
   }
 }
 
@@ -309,6 +261,17 @@ ReferencePoints ComputeReferencePoints(const TriangleMesh& mesh, const FaceGeome
   const DualGraph& graph, const RayCaster& caster, const ReferencePointParameters& parameters,
   const ProgressCallback& progress)
 {
+  return internal::ComputeReferencePoints(
+    mesh, geometry, graph, caster, parameters, progress, internal::OriginOrder::Morton);
+}
+
+namespace internal
+{
+
+ReferencePoints ComputeReferencePoints(const TriangleMesh& mesh, const FaceGeometry& geometry,
+  const DualGraph& graph, const RayCaster& caster, const ReferencePointParameters& parameters,
+  const ProgressCallback& progress, OriginOrder order)
+{
   CheckParameters(parameters);
   const std::string invalid = ValidateMesh(mesh);
   if (!invalid.empty())
@@ -328,94 +291,130 @@ ReferencePoints ComputeReferencePoints(const TriangleMesh& mesh, const FaceGeome
   }
 
   const int threads = ThreadCount(parameters.numberOfThreads);
-  const Points cone = ConeDirections(parameters.numberOfRays, parameters.coneOpeningAngleDegrees);
+  const Points cone = ConeDirections(parameters.numberOfRays, kConeOpeningAngleDegrees);
   const int raysPerFace = static_cast<int>(cone.rows());
-  const float tNear = static_cast<float>(parameters.relativeRayOffset * BoundingBoxDiagonal(mesh));
+  const double tNear = kRelativeRayOffset * BoundingBoxDiagonal(mesh);
 
   ReferencePoints result;
   result.diameters = Eigen::VectorXd::Zero(faces);
   result.missedRays = Eigen::VectorXi::Constant(faces, raysPerFace);
   std::vector<std::uint8_t> missed(faces, 1);
 
-  // 1. Shape diameter: rays from the centroid into the cone around -n (paper §4.2).
-  //    Rays are ordered ray-major within a chunk (ray k of every face, then ray k+1), so
-  //    consecutive rays start at neighbouring faces in nearly the same direction.
-  const bool smooth = parameters.smoothingIterations > 0 && parameters.smoothingWeight > 0.0;
-  const double castShare = parameters.keepVisible ? 0.85 : 0.95;
-  ReportProgress(progress, 0.0);
+  // Faces with a normal (degenerate faces have no direction to cast along), in Morton order of
+  // their centroids: neighbouring faces share packets.
+  std::vector<int> castable;
+  for (int f = 0; f < faces; ++f)
   {
-    ParallelChunks(faces, kFacesPerChunk, threads, progress, 0.0, castShare,
-      [&](int begin, int end)
-      {
-        thread_local std::vector<Ray> rays;
-        thread_local std::vector<RayHit> hits;
-        thread_local std::vector<std::pair<int, int>> rayOf;             // (face, cone ray)
-        thread_local std::vector<std::array<Eigen::Vector3d, 3>> frames; // (b1, b2, n)
-        rays.clear();
-        rayOf.clear();
-        frames.resize(end - begin);
-        for (int f = begin; f < end; ++f)
-        {
-          auto& frame = frames[f - begin];
-          frame[2] = geometry.normals.row(f).transpose();
-          TangentFrame(frame[2], frame[0], frame[1]);
-        }
-        for (int k = 0; k < raysPerFace; ++k)
-        {
-          for (int f = begin; f < end; ++f)
-          {
-            const auto& frame = frames[f - begin];
-            if (frame[2].squaredNorm() < 0.25)
-            {
-              continue; // degenerate face: no direction to cast along
-            }
-            const Eigen::Vector3d d =
-              cone(k, 0) * frame[0] + cone(k, 1) * frame[1] - cone(k, 2) * frame[2];
-            Ray ray;
-            for (int c = 0; c < 3; ++c)
-            {
-              ray.origin[c] = static_cast<float>(geometry.centroids(f, c));
-              ray.direction[c] = static_cast<float>(d[c]);
-            }
-            ray.tNear = tNear;
-            ray.ignoreFace = f;
-            rays.push_back(ray);
-            rayOf.emplace_back(f, k);
-          }
-        }
-        hits.assign(rays.size(), RayHit());
-        caster.Intersect(rays.data(), hits.data(), rays.size());
-        for (std::size_t r = 0; r < rays.size(); ++r)
-        {
-          const int f = rayOf[r].first;
-          const int k = rayOf[r].second;
-          const RayHit& hit = hits[r];
-          if (hit.face < 0 || hit.face >= faces || !std::isfinite(hit.distance))
-          {
-            continue;
-          }
-          const Ray& ray = rays[r];
-          const double facing = ray.direction[0] * geometry.normals(hit.face, 0) +
-            ray.direction[1] * geometry.normals(hit.face, 1) +
-            ray.direction[2] * geometry.normals(hit.face, 2);
-          if (!(facing > 0.0))
-          {
-            continue; // entered a face from outside: the ray did not run inside the shape
-          }
-          const double length = hit.distance / cone(k, 2);
-          if (missed[f])
-          {
-            missed[f] = 0;
-            result.diameters[f] = length;
-          }
-          else
-          {
-            result.diameters[f] = std::min(result.diameters[f], length);
-          }
-          --result.missedRays[f];
-        }
-      });
+    if (geometry.normals.row(f).squaredNorm() >= 0.25)
+    {
+      castable.push_back(f);
+    }
   }
+  const std::vector<int> visit = VisitOrder(geometry.centroids, castable, order);
+
+  // 1. Shape diameter: rays from the centroid into the cone around -n (paper §4.2). Ray k of
+  //    every face of a chunk forms one coherent run. The axis ray goes first, then the rings
+  //    outwards; the diameter d_i found so far bounds the next ring (tFar = d_i cos theta_k): a
+  //    ray can only lower d_i = min_k t_k / cos theta_k with a hit before that, so nothing
+  //    beyond is searched, and the diameters are those of unbounded rays. No ignoreFace: face i
+  //    lies at t = 0 (up to the rounding of the origin), far below tNear for rays at most 40°
+  //    off -n_i.
+  const bool smooth = parameters.smoothingIterations > 0;
+  constexpr double castShare = 0.85;
+  ReportProgress(progress, 0.0);
+  const double unbounded = std::numeric_limits<double>::infinity();
+  // The first cone ray of each ring (ConeDirections lists the axis, then ring after ring
+  // outwards, each at one polar angle), and raysPerFace.
+  std::vector<int> rings = { 0 };
+  for (int k = 1; k < raysPerFace; ++k)
+  {
+    if (cone(k, 2) != cone(k - 1, 2))
+    {
+      rings.push_back(k);
+    }
+  }
+  rings.push_back(raysPerFace);
+  // Counts ray k of face f: a valid hit (on the inner side of a face: the ray ran inside the
+  // shape) updates d_f; a bounded ray with nothing before its bound counts as valid too (it
+  // ran inside up to there, and cannot lower d_f). Returns false for an invalid ray.
+  auto count = [&](int f, int k, const Ray& ray, const RayHit& hit)
+  {
+    if (hit.face < 0 || hit.face >= faces || !(hit.distance < ray.tFar))
+    {
+      return !std::isinf(ray.tFar);
+    }
+    if (!(hit.cosine > 0.0f))
+    {
+      return false; // entered a face from outside: the ray did not run inside the shape
+    }
+    const double length = hit.distance / cone(k, 2);
+    result.diameters[f] = missed[f] ? length : std::min(result.diameters[f], length);
+    missed[f] = 0;
+    return true;
+  };
+  auto castCone = [&](int begin, int end)
+  {
+    thread_local std::vector<Ray> rays;
+    thread_local std::vector<RayHit> hits;
+    thread_local std::vector<Eigen::Vector3d> b1, b2;
+    const int n = end - begin;
+    rays.resize(static_cast<std::size_t>(n) * raysPerFace);
+    hits.resize(rays.size());
+    b1.resize(n);
+    b2.resize(n);
+    for (int p = 0; p < n; ++p)
+    {
+      TangentFrame(geometry.normals.row(visit[begin + p]).transpose(), b1[p], b2[p]);
+    }
+    // Ray k of every face of the chunk, with tFar = d_f cos theta_k (unbounded without d_f).
+    auto fill = [&](int k)
+    {
+      for (int p = 0; p < n; ++p)
+      {
+        const int f = visit[begin + p];
+        const Eigen::Vector3d d =
+          cone(k, 0) * b1[p] + cone(k, 1) * b2[p] - cone(k, 2) * geometry.normals.row(f).transpose();
+        Ray& ray = rays[static_cast<std::size_t>(k) * n + p];
+        for (int c = 0; c < 3; ++c)
+        {
+          ray.origin[c] = geometry.centroids(f, c);
+          ray.direction[c] = static_cast<float>(d[c]);
+        }
+        ray.tNear = tNear;
+        ray.tFar = missed[f] ? unbounded : result.diameters[f] * cone(k, 2);
+        ray.ignoreFace = -1;
+      }
+    };
+    auto tally = [&](int kBegin, int kEnd)
+    {
+      for (int k = kBegin; k < kEnd; ++k)
+      {
+        for (int p = 0; p < n; ++p)
+        {
+          const std::size_t r = static_cast<std::size_t>(k) * n + p;
+          const int f = visit[begin + p];
+          if (count(f, k, rays[r], hits[r]))
+          {
+            --result.missedRays[f];
+          }
+        }
+      }
+    };
+    // Ring by ring, from the axis outwards: each ring is bounded by the diameters so far.
+    for (std::size_t r = 0; r + 1 < rings.size(); ++r)
+    {
+      for (int k = rings[r]; k < rings[r + 1]; ++k)
+      {
+        fill(k);
+      }
+      const std::size_t first = static_cast<std::size_t>(rings[r]) * n;
+      caster.IntersectCoherent(rays.data() + first, hits.data() + first,
+        static_cast<std::size_t>(rings[r + 1] - rings[r]) * n, n, RayOrigins::Surface);
+      tally(rings[r], rings[r + 1]);
+    }
+  };
+  ParallelChunks(
+    static_cast<int>(visit.size()), kFacesPerChunk, threads, progress, 0.0, castShare, castCone);
 
   // 2. Faces without any valid ray: median of their neighbours (see ReferencePoints docs).
   result.allRaysMissed = missed;
@@ -425,16 +424,14 @@ ReferencePoints ComputeReferencePoints(const TriangleMesh& mesh, const FaceGeome
   result.rawPoints = geometry.centroids -
     0.5 * (geometry.normals.array().colwise() * result.diameters.array()).matrix();
 
-  // 4. Laplacian smoothing over dual-graph + Euclidean neighbours (Jacobi passes: every point
-  //    moves from the previous pass's positions, so the face order does not matter).
+  // 4. Laplacian smoothing over the dual graph (Jacobi passes: every point moves from the
+  //    previous pass's positions, so the face order does not matter).
   result.points = result.rawPoints;
   if (smooth)
   {
     std::vector<int> offsets, neighbours;
-    SmoothingGraph(graph, result.rawPoints, result.diameters, unknown,
-      parameters.euclideanNeighbours, parameters.euclideanRadius, threads, offsets, neighbours);
+    SmoothingGraph(graph, unknown, offsets, neighbours);
     Points next = result.points;
-    const double lambda = parameters.smoothingWeight;
     // A pass costs ~#F * 4 multiply-adds: not worth a barrier per pass on small meshes.
     const bool parallelPasses = faces >= 200000;
     for (int iteration = 0; iteration < parameters.smoothingIterations; ++iteration)
@@ -454,71 +451,74 @@ ReferencePoints ComputeReferencePoints(const TriangleMesh& mesh, const FaceGeome
           mean += result.points.row(neighbours[a]);
         }
         mean /= count;
-        next.row(f) = (1.0 - lambda) * result.points.row(f) + lambda * mean;
+        next.row(f) = (1.0 - kSmoothingWeight) * result.points.row(f) + kSmoothingWeight * mean;
       }
       result.points.swap(next);
     }
   }
   ReportProgress(progress, castShare + 0.05);
 
-  // 5. Visibility clamp: one ray from c_i towards r_i.
-  if (parameters.keepVisible && smooth)
+  // 5. Visibility clamp: one ray from c_i towards r_i, faces in Morton order (neighbouring
+  //    faces look in nearly the same direction, about -n).
+  if (smooth)
   {
     std::vector<std::uint8_t> clamped(faces, 0);
-    ParallelChunks(faces, 4 * kFacesPerChunk, threads, progress, castShare + 0.05, 1.0,
-      [&](int begin, int end)
+    std::vector<int> candidates;
+    for (int f = 0; f < faces; ++f)
+    {
+      if (unknown[f])
       {
-        thread_local std::vector<Ray> rays;
-        thread_local std::vector<RayHit> hits;
-        thread_local std::vector<int> rayFace;
-        thread_local std::vector<double> rayLength;
-        rays.clear();
-        rayFace.clear();
-        rayLength.clear();
-        for (int f = begin; f < end; ++f)
+        continue;
+      }
+      const Eigen::Vector3d c = geometry.centroids.row(f).transpose();
+      const Eigen::Vector3d offset = result.points.row(f).transpose() - c;
+      const double length = offset.norm();
+      if (!(length > tNear))
+      {
+        continue;
+      }
+      if (offset.dot(geometry.normals.row(f).transpose()) >= 0.0)
+      {
+        // r_i is on the outer side of face i: fall back to the raw point.
+        result.points.row(f) = result.rawPoints.row(f);
+        clamped[f] = 1;
+        continue;
+      }
+      candidates.push_back(f);
+    }
+    const std::vector<int> seen = VisitOrder(geometry.centroids, candidates, order);
+    CastCoherentChunks(caster, RayOrigins::Surface, static_cast<int>(seen.size()),
+      kFacesPerVisibilityChunk, 1, threads, progress, castShare + 0.05, 1.0,
+      [&](int begin, int end, Ray* rays)
+      {
+        for (int p = 0; p < end - begin; ++p)
         {
-          if (unknown[f])
-          {
-            continue;
-          }
+          const int f = seen[begin + p];
           const Eigen::Vector3d c = geometry.centroids.row(f).transpose();
           const Eigen::Vector3d offset = result.points.row(f).transpose() - c;
           const double length = offset.norm();
-          if (!(length > tNear))
-          {
-            continue;
-          }
           const Eigen::Vector3d u = offset / length;
-          if (u.dot(geometry.normals.row(f).transpose()) >= 0.0)
+          Ray& ray = rays[p];
+          for (int k = 0; k < 3; ++k)
           {
-            // r_i is on the outer side of face i: fall back to the raw point.
-            result.points.row(f) = result.rawPoints.row(f);
-            clamped[f] = 1;
-            continue;
-          }
-          Ray ray;
-          for (int c3 = 0; c3 < 3; ++c3)
-          {
-            ray.origin[c3] = static_cast<float>(c[c3]);
-            ray.direction[c3] = static_cast<float>(u[c3]);
+            ray.origin[k] = c[k];
+            ray.direction[k] = static_cast<float>(u[k]);
           }
           ray.tNear = tNear;
-          ray.tFar = static_cast<float>(length);
+          ray.tFar = length;
           ray.ignoreFace = f;
-          rays.push_back(ray);
-          rayFace.push_back(f);
-          rayLength.push_back(length);
         }
-        hits.assign(rays.size(), RayHit());
-        caster.Intersect(rays.data(), hits.data(), rays.size());
-        for (std::size_t r = 0; r < rays.size(); ++r)
+      },
+      [&](int begin, int end, const Ray* rays, const RayHit* hits)
+      {
+        for (int p = 0; p < end - begin; ++p)
         {
-          const RayHit& hit = hits[r];
-          if (hit.face >= 0 && std::isfinite(hit.distance) && hit.distance < rayLength[r])
+          const RayHit& hit = hits[p];
+          if (hit.face >= 0 && std::isfinite(hit.distance) && hit.distance < rays[p].tFar)
           {
-            const int f = rayFace[r];
+            const int f = seen[begin + p];
             const Eigen::Vector3d u(
-              rays[r].direction[0], rays[r].direction[1], rays[r].direction[2]);
+              rays[p].direction[0], rays[p].direction[1], rays[p].direction[2]);
             result.points.row(f) =
               geometry.centroids.row(f) + 0.5 * hit.distance * u.normalized().transpose();
             clamped[f] = 1;
@@ -532,4 +532,5 @@ ReferencePoints ComputeReferencePoints(const TriangleMesh& mesh, const FaceGeome
   return result;
 }
 
+} // namespace internal
 } // namespace partaware

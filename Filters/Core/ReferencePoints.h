@@ -12,15 +12,15 @@
 namespace partaware
 {
 
-/// Parameters of ComputeReferencePoints(). Defaults follow the paper where it gives a value.
+/// Full apex angle of the cone of rays around -n_i, in degrees. The paper "restricts the cone
+/// opening angle to 80°" (§4.2); we read it as the full opening angle (the angle between two
+/// opposite generators), i.e. rays make at most 40° with -n_i. This is also Shapira et al.'s SDF
+/// convention (their 120° cone is the full angle).
+constexpr double kConeOpeningAngleDegrees = 80.0;
+
+/// Parameters of ComputeReferencePoints(); they mirror vtkPartAwareReferencePoints.
 struct ReferencePointParameters
 {
-  /// Full apex angle of the cone of rays around -n_i, in degrees, in (0, 180). The paper
-  /// "restricts the cone opening angle to 80°" (§4.2); we read it as the full opening angle
-  /// (the angle between two opposite generators), i.e. rays make at most 40° with -n_i. This is
-  /// also Shapira et al.'s SDF convention (their 120° cone is the full angle).
-  double coneOpeningAngleDegrees = 80.0;
-
   /// Rays per face, >= 1: one along -n_i plus R rings at polar angles theta_j = j/R * half-angle
   /// (j = 1..R, so the last ring lies on the cone). R is the smallest number of rings with
   /// 1 + 3R(R+1) >= numberOfRays (the hexagonal packing 1, 6, 12, 18, ...), and the
@@ -28,57 +28,16 @@ struct ReferencePointParameters
   /// remainder), so ray spacing is about the same along and across rings; ring j is rotated by
   /// half a step against ring j-1. Default 31 = 1 + 5 + 10 + 15 (Shapira et al. use 30). The
   /// SDF is a minimum, which is decided by the outer rings, so rings (rather than a spiral) keep
-  /// it isotropic. Measured against 121 rays (BenchMetric --sensitivity, PSB 1, 121, 284): the
-  /// diameters change by a median of 0.5-0.9 % (90th percentile 1.7-3.3 %) with 31 rays,
-  /// 0.8-1.4 % (2.5-5 %) with 19 and 3-5 % (10-15 %) with 7; the part-boundary contrast of the
-  /// VSI weights (see smoothingIterations; 10 passes, k = 8) is the same for 19, 31 and 61
-  /// rays (0.855, 0.854, 0.855; with k = 0: 0.884 for 19, 0.885 for 31). 19 rays would save
-  /// 40 % of this stage; 31 keeps the SDF itself (SdfWeights) closer to converged.
+  /// it isotropic. Fewer rays are faster and noisier; chosen on the benchmark, see
+  /// docs/results-rays.md.
   int numberOfRays = 31;
 
   /// Laplacian smoothing passes over the reference points, >= 0 (paper §4.2: "smoothed using
-  /// Laplacian smoothing"; the number is not given). Chosen, with euclideanNeighbours, by the
-  /// part-boundary contrast of the resulting VSI weights: the ROC AUC of the weights of dual
-  /// edges between the segments of the first human segmentation against edges inside segments
-  /// (BenchMetric --contrast; angular weights score 0.754). With no Euclidean neighbours, on PSB
-  /// 1 21 81 121 181 201 281 381: 5 passes 0.872, 10: 0.885, 20: 0.892, 40: 0.900, 80: 0.901;
-  /// on the held-out PSB 2 22 82 122 182 202 282 382: 10: 0.901, 20: 0.909. 20 is where the
-  /// gain flattens while the mean boundary/inside weight ratio is still high (it falls beyond,
-  /// e.g. PSB 121: 21 at 20 passes, 16 at 40, 12 at 80). Passes are counted in dual-graph
-  /// steps, so the smoothing radius shrinks on denser meshes.
+  /// Laplacian smoothing"; the number is not given). Passes are counted in dual-graph steps, so
+  /// the smoothing radius shrinks on denser meshes; noisy meshes want more. Chosen on the
+  /// benchmark by the part-boundary contrast of the resulting VSI weights; see
+  /// docs/results-rays.md.
   int smoothingIterations = 20;
-
-  /// Laplacian step lambda in [0, 1]: r <- (1 - lambda) r + lambda * mean(neighbours).
-  double smoothingWeight = 0.5;
-
-  /// Number k >= 0 of nearest raw reference points (Euclidean, excluding the point itself)
-  /// added to the smoothing neighbourhood of each face, besides its dual-graph neighbours. The
-  /// paper joins reference points that are "close Euclidean neighbors" without saying how
-  /// close; their purpose is to smooth the reference points of the two sides of a thin part
-  /// together. Measured (same contrast as above, 10 passes): k = 0: 0.885, k = 8: 0.854,
-  /// k = 16: 0.847, k = 8 limited to 0.1 d_i: 0.865; on the held-out set 20 passes with
-  /// k = 0 give 0.909 against 0.866 for 3 passes with k = 8. Euclidean neighbours mix the
-  /// reference points of different parts where their medial sheets meet (at every junction),
-  /// which blurs exactly the VSI change the metric looks for. Default 0, i.e. off; set k > 0
-  /// (and optionally euclideanRadius) for the paper's neighbourhood graph. (On the synthetic T
-  /// shape of TestVsiWeights k = 8 does better, 4.1 against 2.7 boundary/inside ratio at 10
-  /// passes: its box parts have no neighbouring parts to mix with.)
-  int euclideanNeighbours = 0;
-
-  /// Radius limit of the Euclidean neighbours as a fraction of the face's diameter d_i (>= 0;
-  /// 0 = no limit): of the k nearest, only those within euclideanRadius * d_i are used.
-  double euclideanRadius = 0.0;
-
-  /// After smoothing, a reference point r_i that is not visible from its face (the segment from
-  /// the centroid c_i to r_i crosses the surface at distance t < |r_i - c_i|, or r_i lies on the
-  /// outer side of face i) is moved to c_i + 0.5 t (r_i - c_i)/|r_i - c_i|: the midpoint of the
-  /// visible part of the segment. Smoothing can otherwise push points of thin, bent parts out of
-  /// the shape. One extra ray per face.
-  bool keepVisible = true;
-
-  /// Ray start offset tNear as a fraction of the bounding-box diagonal (> 0): stops a ray from
-  /// hitting, in single precision, the faces adjacent to the face it leaves from.
-  double relativeRayOffset = 1e-5;
 
   /// OpenMP threads, >= 0; 0 = the OpenMP default. Results do not depend on it.
   int numberOfThreads = 0;
@@ -99,24 +58,42 @@ struct ReferencePoints
   /// rounds outwards from faces with hits; a face with no such face in its connected component
   /// keeps d_i = 0 (r_i = c_i) and is left out of smoothing.
   std::vector<std::uint8_t> allRaysMissed;
-  /// Number of rays of face i without a valid hit, in [0, numberOfRays]. A ray is invalid when
-  /// it misses, or when it first hits the outer side of a face (n_hit . direction <= 0), which
-  /// means it did not travel inside the shape (precondition: outward normals).
+  /// Number of invalid rays of face i, in [0, numberOfRays]: rays that first hit the outer side
+  /// of a face (n_hit . direction <= 0, so they did not travel inside the shape; precondition:
+  /// outward normals), and rays that miss. A ring ray is searched only up to the diameter found
+  /// by the rays before it (see ComputeReferencePoints()); one with nothing that close counts
+  /// as valid.
   Eigen::VectorXi missedRays;
-  /// Number of points moved by the visibility clamp (ReferencePointParameters::keepVisible).
+  /// Number of points moved by the visibility clamp (see ComputeReferencePoints()).
   int numberOfClampedPoints = 0;
 };
 
 /// Shape diameter and reference (medial) point of every face (paper §4.2).
 ///
 /// From each face centroid c_i, numberOfRays rays are cast into the cone of full opening angle
-/// coneOpeningAngleDegrees around -n_i (ignoreFace = i, tNear = relativeRayOffset * bounding-box
-/// diagonal). The diameter of the maximal inscribed sphere touching c_i is approximated by the
-/// paper's d_i = min_k |l_k| / cos(theta_k) (the paper uses the minimum; Shapira et al.'s
-/// median-based outlier rejection is not used: the cone is already narrow and the result is
-/// smoothed). Then r_i = c_i - 0.5 d_i n_i, smoothed with `smoothingIterations` Laplacian passes
-/// over the graph that joins dual-graph neighbours and the `euclideanNeighbours` nearest raw
-/// reference points.
+/// kConeOpeningAngleDegrees around -n_i (ignoreFace = i, tNear = 1e-5 x the bounding-box
+/// diagonal, which keeps single-precision backends off the faces adjacent to face i). The
+/// diameter of the maximal inscribed sphere touching c_i is approximated by the paper's
+/// d_i = min_k |l_k| / cos(theta_k) (the paper uses the minimum; Shapira et al.'s median-based
+/// outlier rejection is not used: the cone is already narrow and the result is smoothed). Then
+/// r_i = c_i - 0.5 d_i n_i, smoothed with `smoothingIterations` Jacobi passes
+/// r <- 0.5 r + 0.5 mean(dual-graph neighbours). The paper also joins "close Euclidean
+/// neighbors"; we do not: they mix the reference points of different parts where their medial
+/// sheets meet, which blurs the VSI change the metric looks for (measured; see
+/// docs/results-rays.md).
+///
+/// Visibility: a smoothed point r_i that is not visible from its face (the segment c_i -> r_i
+/// crosses the surface at distance t < |r_i - c_i|, or r_i lies on the outer side of face i) is
+/// moved to c_i + 0.5 t (r_i - c_i)/|r_i - c_i|, the midpoint of the visible part of the
+/// segment (the raw point when it is on the outer side). Smoothing can otherwise push points of
+/// thin, bent parts out of the shape. One extra ray per face.
+///
+/// The axis ray of a face is cast first, then the rings outwards; once face i has a diameter d,
+/// ring ray k is searched only up to d cos theta_k, since a farther hit cannot lower the
+/// minimum (the diameters are those of unbounded rays, at a fraction of the cost). The rays of faces neighbouring in
+/// Morton order of their centroids are cast together (one cone ray, or the visibility ray, of
+/// up to RayCaster::PacketWidth(RayOrigins::Surface) faces per packet: see
+/// RayCaster::IntersectCoherent()); results do not depend on the packet width or the order.
 ///
 /// @pre mesh valid (ValidateMesh), geometry = ComputeFaceGeometry(mesh), graph =
 ///      BuildDualGraph(mesh), caster built on the same mesh; a closed (or nearly closed)
@@ -130,7 +107,8 @@ ReferencePoints ComputeReferencePoints(const TriangleMesh& mesh, const FaceGeome
 
 /// The local ray directions used by ComputeReferencePoints(), in the frame where -n_i is +z:
 /// numberOfRays by 3 unit vectors, row 0 = (0, 0, 1). Exposed for tests and for visualisation.
-Points ConeDirections(int numberOfRays, double coneOpeningAngleDegrees);
+Points ConeDirections(
+  int numberOfRays, double coneOpeningAngleDegrees = kConeOpeningAngleDegrees);
 
 /// The frame ComputeReferencePoints() turns ConeDirections() into, for a unit normal n: an
 /// orthonormal basis (b1, b2) of the plane orthogonal to n (Duff et al. 2017, "Building an
@@ -144,7 +122,6 @@ void TangentFrame(const Eigen::Vector3d& n, Eigen::Vector3d& b1, Eigen::Vector3d
 /// data row i is never returned for query row i (use it with queries == data). Rows of the
 /// result are padded with -1 when fewer than k candidates exist. A kd-tree built once, queries
 /// in parallel (numberOfThreads as above); the result does not depend on the thread count.
-/// (A general utility; it lives here because reference-point smoothing is its first user.)
 Eigen::Matrix<int, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> NearestNeighbours(
   const Points& data, const Points& queries, int k, bool skipSameIndex, int numberOfThreads = 0);
 

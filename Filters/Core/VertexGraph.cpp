@@ -73,7 +73,7 @@ ReachMatrix VertexReaches(
       const int v = mesh.faces(f, c);
       for (int k = 0; k < pairs; ++k)
       {
-        const float r = faceReaches(f, k);
+        const double r = faceReaches(f, k);
         if (std::isfinite(r))
         {
           sum(v, k) += a * r;
@@ -87,8 +87,8 @@ ReachMatrix VertexReaches(
   {
     for (int k = 0; k < pairs; ++k)
     {
-      out(v, k) = weight(v, k) > 0.0 ? static_cast<float>(sum(v, k) / weight(v, k))
-                                     : std::numeric_limits<float>::quiet_NaN();
+      out(v, k) = weight(v, k) > 0.0 ? sum(v, k) / weight(v, k)
+                                     : std::numeric_limits<double>::quiet_NaN();
     }
   }
   return out;

@@ -2,6 +2,7 @@
 #include "VolumetricShapeImage.h"
 
 #include "Parallel.h"
+#include "RayLoops.h"
 #include "ReferencePoints.h" // NearestNeighbours
 
 #include <omp.h>
@@ -22,9 +23,12 @@ namespace
 {
 
 constexpr double kPi = 3.14159265358979323846;
-/// Reference points per unit of parallel work: 32 x 100 rays per Intersect() call.
+/// Reference points per unit of parallel work: 32 Morton-consecutive points x 100 rays per
+/// IntersectCoherent() call, each direction a run of 32 (whole packets of 4, 8 or 16 lanes).
 constexpr int kPointsPerChunk = 32;
 constexpr int kRelaxationSteps = 100;
+/// Ray-cast points used to interpolate one other point in subset mode.
+constexpr int kInterpolationNeighbours = 4;
 
 using internal::ParallelChunks;
 using internal::ThreadCount;
@@ -40,10 +44,6 @@ void CheckParameters(const VolumetricShapeImageParameters& p)
   if (!(p.subsetCellSize >= 0.0 && std::isfinite(p.subsetCellSize)))
   {
     fail("subsetCellSize must be >= 0, got " + std::to_string(p.subsetCellSize));
-  }
-  if (p.interpolationNeighbours < 1)
-  {
-    fail("interpolationNeighbours must be >= 1, got " + std::to_string(p.interpolationNeighbours));
   }
   if (p.numberOfThreads < 0)
   {
@@ -151,6 +151,18 @@ VolumetricShapeImages ComputeVolumetricShapeImages(const TriangleMesh& mesh,
   const Points& referencePoints, const RayCaster& caster,
   const VolumetricShapeImageParameters& parameters, const ProgressCallback& progress)
 {
+  return internal::ComputeVolumetricShapeImages(
+    mesh, referencePoints, caster, parameters, progress, internal::OriginOrder::Morton);
+}
+
+namespace internal
+{
+
+VolumetricShapeImages ComputeVolumetricShapeImages(const TriangleMesh& mesh,
+  const Points& referencePoints, const RayCaster& caster,
+  const VolumetricShapeImageParameters& parameters, const ProgressCallback& progress,
+  OriginOrder order)
+{
   CheckParameters(parameters);
   const std::string invalid = ValidateMesh(mesh);
   if (!invalid.empty())
@@ -171,7 +183,7 @@ VolumetricShapeImages ComputeVolumetricShapeImages(const TriangleMesh& mesh,
   const int threads = ThreadCount(parameters.numberOfThreads);
   const int m = parameters.numberOfDirections;
   const int pairs = m / 2;
-  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
 
   VolumetricShapeImages result;
   result.directions = SphereDirections(m);
@@ -179,15 +191,6 @@ VolumetricShapeImages ComputeVolumetricShapeImages(const TriangleMesh& mesh,
   result.rayCast.assign(faces, 0);
   result.outside.assign(faces, 0);
 
-  // Unnormalised face normals, only their sign against the ray direction is used.
-  Eigen::Matrix<float, Eigen::Dynamic, 3, Eigen::RowMajor> normals(faces, 3);
-  for (int f = 0; f < faces; ++f)
-  {
-    const Eigen::Vector3d a = mesh.vertices.row(mesh.faces(f, 0)).transpose();
-    const Eigen::Vector3d b = mesh.vertices.row(mesh.faces(f, 1)).transpose();
-    const Eigen::Vector3d c = mesh.vertices.row(mesh.faces(f, 2)).transpose();
-    normals.row(f) = (b - a).cross(c - a).cast<float>().transpose();
-  }
   Eigen::Matrix<float, Eigen::Dynamic, 3, Eigen::RowMajor> directions =
     result.directions.cast<float>();
 
@@ -211,37 +214,37 @@ VolumetricShapeImages ComputeVolumetricShapeImages(const TriangleMesh& mesh,
   const bool interpolate = castCount < faces;
   const double castShare = interpolate ? 0.9 : 1.0;
 
+  // Points in Morton order; direction j of every point of a chunk forms one coherent run.
+  const std::vector<int> visit = VisitOrder(referencePoints, cast, order);
   ReportProgress(progress, 0.0);
-  ParallelChunks(castCount, kPointsPerChunk, threads, progress, 0.0, castShare,
-    [&](int begin, int end)
+  CastCoherentChunks(caster, RayOrigins::Interior, castCount, kPointsPerChunk, m, threads,
+    progress, 0.0, castShare,
+    [&](int begin, int end, Ray* rays)
     {
-      thread_local std::vector<Ray> rays;
-      thread_local std::vector<RayHit> hits;
       const int count = end - begin;
-      // Direction-major: direction j of every point of the chunk, then direction j+1, so
-      // consecutive rays are parallel and start from neighbouring points.
-      rays.resize(static_cast<std::size_t>(m) * count);
       for (int j = 0; j < m; ++j)
       {
         for (int p = 0; p < count; ++p)
         {
           Ray& ray = rays[static_cast<std::size_t>(j) * count + p];
-          const int face = cast[begin + p];
+          const int face = visit[begin + p];
           for (int c = 0; c < 3; ++c)
           {
-            ray.origin[c] = static_cast<float>(referencePoints(face, c));
+            ray.origin[c] = referencePoints(face, c);
             ray.direction[c] = directions(j, c);
           }
-          ray.tNear = 0.0f;
-          ray.tFar = std::numeric_limits<float>::infinity();
+          ray.tNear = 0.0;
+          ray.tFar = std::numeric_limits<double>::infinity();
           ray.ignoreFace = -1;
         }
       }
-      hits.assign(rays.size(), RayHit());
-      caster.Intersect(rays.data(), hits.data(), rays.size());
+    },
+    [&](int begin, int end, const Ray*, const RayHit* hits)
+    {
+      const int count = end - begin;
       for (int p = 0; p < count; ++p)
       {
-        const int face = cast[begin + p];
+        const int face = visit[begin + p];
         int entering = 0, hitCount = 0;
         for (int j = 0; j < m; ++j)
         {
@@ -249,10 +252,7 @@ VolumetricShapeImages ComputeVolumetricShapeImages(const TriangleMesh& mesh,
           if (hit.face >= 0 && hit.face < faces && std::isfinite(hit.distance))
           {
             ++hitCount;
-            if (normals.row(hit.face).dot(directions.row(j)) < 0.0f)
-            {
-              ++entering;
-            }
+            entering += hit.cosine < 0.0f ? 1 : 0;
           }
         }
         for (int k = 0; k < pairs; ++k)
@@ -290,7 +290,7 @@ VolumetricShapeImages ComputeVolumetricShapeImages(const TriangleMesh& mesh,
     {
       queryPoints.row(i) = referencePoints.row(others[i]);
     }
-    const int k = std::min(parameters.interpolationNeighbours, castCount);
+    const int k = std::min(kInterpolationNeighbours, castCount);
     const auto nearest = NearestNeighbours(castPoints, queryPoints, k, false, threads);
     const double epsilon = 1e-9 * BoundingBoxDiagonal(mesh);
 #pragma omp parallel num_threads(threads)
@@ -309,7 +309,7 @@ VolumetricShapeImages ComputeVolumetricShapeImages(const TriangleMesh& mesh,
           double sum = 0.0, weightSum = 0.0;
           for (int j = 0; j < k; ++j)
           {
-            const float value = result.reaches(cast[nearest(q, j)], pair);
+            const double value = result.reaches(cast[nearest(q, j)], pair);
             if (!std::isnan(value))
             {
               sum += weights[j] * value;
@@ -318,7 +318,7 @@ VolumetricShapeImages ComputeVolumetricShapeImages(const TriangleMesh& mesh,
           }
           if (weightSum > 0.0)
           {
-            result.reaches(others[q], pair) = static_cast<float>(sum / weightSum);
+            result.reaches(others[q], pair) = sum / weightSum;
           }
         }
       }
@@ -329,4 +329,5 @@ VolumetricShapeImages ComputeVolumetricShapeImages(const TriangleMesh& mesh,
   return result;
 }
 
+} // namespace internal
 } // namespace partaware

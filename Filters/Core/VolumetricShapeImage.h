@@ -12,8 +12,9 @@
 namespace partaware
 {
 
-/// #F by m/2 reaches, single precision (the ray caster's precision); NaN marks a missing entry.
-using ReachMatrix = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+/// #F by m/2 reaches, in the mesh's units (double, so that tiny or huge meshes keep their
+/// precision); NaN marks a missing entry.
+using ReachMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
 /// The m fixed global sampling directions of the VSIs (paper §4.3: m rays "uniformly sampled on
 /// a Gaussian sphere" and arranged in m/2 opposite pairs), as an m by 3 matrix of unit vectors
@@ -30,7 +31,7 @@ using ReachMatrix = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::
 /// @pre m even and >= 2 (std::invalid_argument otherwise).
 Points SphereDirections(int m);
 
-/// Parameters of ComputeVolumetricShapeImages().
+/// Parameters of ComputeVolumetricShapeImages(); they mirror vtkPartAwareVolumetricShapeImage.
 struct VolumetricShapeImageParameters
 {
   /// m, the number of sampling rays (even, >= 2); the paper found m = 100 "a good trade-off
@@ -43,18 +44,11 @@ struct VolumetricShapeImageParameters
   /// of this edge length (as a fraction of the bounding-box diagonal of the mesh); in each
   /// occupied cell only the point nearest to the cell centre (ties: lowest face index) is
   /// ray-cast, and every other point gets, per direction pair, the inverse-distance weighted
-  /// mean (weights 1 / (distance + 1e-9 * diagonal)) of the reaches of its
-  /// `interpolationNeighbours` nearest ray-cast points that have that reach. An entry is
-  /// missing when none has it. A grid (rather than farthest-point sampling, O(#F * samples))
-  /// keeps the selection O(#F) and spatially uniform. Measured (BenchMetric): on PSB 284
-  /// (51K faces) 0.005 ray-casts 10.0K points and costs 0.37 CPU s instead of 1.6, 0.01 casts
-  /// 2.9K (0.15 CPU s); the part-boundary contrast of the VSI weights (ROC AUC, PSB 1 21 81
-  /// 121 181 201 281 381, see VsiWeights) is 0.892 for all points, 0.892 at 0.005, 0.883 at
-  /// 0.01, 0.864 at 0.02.
+  /// mean (weights 1 / (distance + 1e-9 * diagonal)) of the reaches of its 4 nearest ray-cast
+  /// points that have that reach. An entry is missing when none has it. A grid (rather than
+  /// farthest-point sampling, O(#F * samples)) keeps the selection O(#F) and spatially uniform.
+  /// Speed against accuracy: see docs/results-rays.md.
   double subsetCellSize = 0.0;
-
-  /// Ray-cast points used to interpolate one other point in subset mode (>= 1).
-  int interpolationNeighbours = 4;
 
   /// OpenMP threads, >= 0; 0 = the OpenMP default. Results do not depend on it.
   int numberOfThreads = 0;
@@ -85,6 +79,9 @@ struct VolumetricShapeImages
 /// Volumetric shape images of reference points (paper §4.3). From each reference point r_i the
 /// m rays of SphereDirections(m) are cast (no ignoreFace, tNear = 0); the intersection points
 /// s^(j) - r_i form the VSI, stored in the reach form above, which is all the VSI distance uses.
+/// The points are visited in Morton order, and direction j of up to
+/// RayCaster::PacketWidth(RayOrigins::Interior) neighbouring points forms one packet
+/// (RayCaster::IntersectCoherent()); results do not depend on the packet width or the order.
 ///
 /// @pre referencePoints is #F by 3 (e.g. ReferencePoints::points), finite; caster built on
 ///      `mesh`; mesh valid. Violations throw std::invalid_argument.

@@ -20,7 +20,7 @@ namespace
 using internal::ThreadCount;
 
 /// Squared reach differences d_k of the pairs present in both VSIs; returns their number.
-int SquaredDifferences(const float* a, const float* b, int pairs, double* d)
+int SquaredDifferences(const double* a, const double* b, int pairs, double* d)
 {
   int count = 0;
   for (int k = 0; k < pairs; ++k)
@@ -103,10 +103,10 @@ void EdgeSums(const ReachMatrix& reaches, const DualGraph& graph, int threads, T
 }
 
 /// Median of v[0..n) (n >= 1), the mean of the two middle values for even n; reorders v.
-float Median(float* v, int n)
+double Median(double* v, int n)
 {
   std::sort(v, v + n);
-  return n % 2 ? v[n / 2] : 0.5f * (v[n / 2 - 1] + v[n / 2]);
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 } // namespace
@@ -138,27 +138,27 @@ ReachMatrix MedianFilterReaches(
   {
 #pragma omp parallel num_threads(threads)
     {
-      std::vector<float> values;
+      std::vector<double> values;
 #pragma omp for schedule(static)
       for (int f = 0; f < faces; ++f)
       {
         for (int k = 0; k < pairs; ++k)
         {
           values.clear();
-          const float own = current(f, k);
+          const double own = current(f, k);
           if (!std::isnan(own))
           {
             values.push_back(own);
           }
           for (int a = graph.offsets[f]; a < graph.offsets[f + 1]; ++a)
           {
-            const float v = current(graph.Opposite(graph.adjacentEdges[a], f), k);
+            const double v = current(graph.Opposite(graph.adjacentEdges[a], f), k);
             if (!std::isnan(v))
             {
               values.push_back(v);
             }
           }
-          next(f, k) = values.empty() ? std::numeric_limits<float>::quiet_NaN()
+          next(f, k) = values.empty() ? std::numeric_limits<double>::quiet_NaN()
                                       : Median(values.data(), static_cast<int>(values.size()));
         }
       }
@@ -168,7 +168,7 @@ ReachMatrix MedianFilterReaches(
   return current;
 }
 
-double VsiDifference(const float* reachesI, const float* reachesJ, int pairs,
+double VsiDifference(const double* reachesI, const double* reachesJ, int pairs,
   double outlierDeviations, double mu, double sigma, bool clipOutliers, double clipSlope)
 {
   if (pairs < 0 || (pairs > 0 && (!reachesI || !reachesJ)))

@@ -65,7 +65,7 @@ struct VsiWeightParameters
 ///
 /// With `clipOutliers` (VsiGaussianFit::Clipped) no Gaussian weights are used: the result is
 /// the plain mean of min(d_k, mu + c sigma).
-double VsiDifference(const float* reachesI, const float* reachesJ, int pairs,
+double VsiDifference(const double* reachesI, const double* reachesJ, int pairs,
   double outlierDeviations = 2.0, double mu = -1.0, double sigma = -1.0,
   bool clipOutliers = false, double clipSlope = 0.0);
 

@@ -240,7 +240,7 @@ void ExpectBackendsAgree(const TriangleMesh& mesh, int count, const std::string&
         ++agree;
         continue;
       }
-      const double rel = std::abs(a[i].distance - b[i].distance) / std::max(1e-30f, b[i].distance);
+      const double rel = std::abs(a[i].distance - b[i].distance) / std::max(1e-30, b[i].distance);
       worst = std::max(worst, rel);
       agree += rel <= 1e-4;
     }

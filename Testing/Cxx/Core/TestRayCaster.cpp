@@ -1,8 +1,10 @@
 // Tests of the core ray casters (RayCaster.h): analytic hits on a unit cube and an icosphere,
-// misses, ignoreFace exclusion, 1 vs 2 OpenMP threads, and a brute-force comparison
-// (Möller–Trumbore in double over every triangle) on random rays. Every Embree query mode and
-// self-hit policy is run through the same checks.
+// misses, ignoreFace exclusion, 1 vs 2 OpenMP threads, a brute-force comparison (Möller–Trumbore
+// in double over every triangle) on random rays, and meshes far from the origin or at tiny and
+// huge scales. Every packet width (single rays, 4, 8, 16) is run through the same checks, with
+// the rays passed as coherent runs (IntersectCoherent).
 #include "RayCaster.h"
+#include "RayCasterInternal.h"
 #include "TestMeshes.h"
 #include "TestRayHelpers.h"
 
@@ -10,19 +12,18 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <random>
 #include <stdexcept>
 #include <string>
-#include <tuple>
+#include <utility>
 #include <vector>
 
 namespace
 {
-using partaware::EmbreeQueryMode;
-using partaware::EmbreeRayCasterParameters;
-using partaware::EmbreeSelfHitPolicy;
 using partaware::Ray;
 using partaware::RayCaster;
 using partaware::RayHit;
@@ -30,7 +31,7 @@ using partaware::TriangleMesh;
 using namespace partaware::test; // TestMeshes.h, TestRayHelpers.h
 using Vec = Eigen::Vector3d;
 
-constexpr float kInf = std::numeric_limits<float>::infinity();
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
 RayHit Cast(const RayCaster& caster, const Ray& ray)
 {
@@ -39,11 +40,18 @@ RayHit Cast(const RayCaster& caster, const Ray& ray)
   return h;
 }
 
-/// Casts all rays on `threads` OpenMP threads, in batches of 37 (not a multiple of any packet
-/// width, so partial packets are exercised).
+/// Casts all rays on `threads` OpenMP threads, in batches of 37 passed as one coherent run (not a
+/// multiple of any packet width, so partial packets are exercised).
 std::vector<RayHit> CastAll(const RayCaster& caster, const std::vector<Ray>& rays, int threads)
 {
-  return partaware::test::CastAll(caster, rays, threads, 37);
+  return partaware::test::CastAll(caster, rays, threads, 37, true);
+}
+
+partaware::internal::EmbreeOptions Width(int packetWidth)
+{
+  partaware::internal::EmbreeOptions options;
+  options.packetWidth = packetWidth;
+  return options;
 }
 
 /// True when every vertex of face f has coordinate `axis` equal to `value`.
@@ -89,9 +97,8 @@ TEST(RayCaster, InvalidMeshesThrowInvalidArgument)
   TriangleMesh nan = MakeUnitCube();
   nan.vertices(2, 0) = std::nan("");
   EXPECT_THROW(partaware::CreateRayCaster("embree", nan), std::invalid_argument);
-  TriangleMesh tooBigForFloat = MakeUnitCube();
-  tooBigForFloat.vertices(5, 2) = 1e39;
-  EXPECT_THROW(partaware::CreateRayCaster("embree", tooBigForFloat), std::invalid_argument);
+  EXPECT_THROW(partaware::internal::CreateEmbreeRayCaster(MakeUnitCube(), Width(3)),
+    std::invalid_argument);
 }
 
 TEST(RayCaster, EmbreeErrorsBecomeExceptions)
@@ -100,11 +107,11 @@ TEST(RayCaster, EmbreeErrorsBecomeExceptions)
   {
     GTEST_SKIP() << "core built without Embree";
   }
-  EmbreeRayCasterParameters p;
+  partaware::internal::EmbreeOptions p;
   p.deviceConfig = "verbose=not-a-number"; // rtcNewDevice rejects this configuration
   try
   {
-    partaware::CreateEmbreeRayCaster(MakeUnitCube(), p);
+    partaware::internal::CreateEmbreeRayCaster(MakeUnitCube(), p);
     FAIL() << "expected std::runtime_error";
   }
   catch (const std::runtime_error& e)
@@ -123,15 +130,41 @@ TEST(RayCaster, EmptyBatchIsANoOp)
   caster->Intersect(nullptr, nullptr, 0);
 }
 
-TEST(RayCaster, RefinedDistancesAreExactForShortHitsFarFromTheOrigin)
+TEST(RayCaster, MeasuredPacketWidthIsANativeWidth)
 {
   if (!partaware::HasEmbree())
   {
     GTEST_SKIP() << "core built without Embree";
   }
-  // A slab 1e-3 thick at coordinates ~1000: the vertices of its top (z = 1000.001) round to
-  // float with an error of ~2.3e-5, i.e. 2.3% of the thickness. A ray leaving the bottom
-  // (z = 1000, exact in float) upwards, ignoring its own face, must report the thickness.
+  const std::vector<int> native = partaware::internal::NativePacketWidths();
+  std::string list;
+  for (const int w : native)
+  {
+    list += " " + std::to_string(w);
+  }
+  const auto caster = partaware::CreateRayCaster("embree", MakeUnitCube());
+  for (const auto origins : { partaware::RayOrigins::Interior, partaware::RayOrigins::Surface })
+  {
+    const int measured = partaware::internal::MeasuredPacketWidth(origins);
+    const bool interior = origins == partaware::RayOrigins::Interior;
+    std::printf("native packet widths:%s; measured fastest for %s origins: %d\n", list.c_str(),
+      interior ? "interior" : "surface", measured);
+    EXPECT_TRUE(measured == 1 || std::find(native.begin(), native.end(), measured) != native.end());
+    EXPECT_EQ(partaware::internal::MeasuredPacketWidth(origins), measured); // measured once
+    EXPECT_EQ(caster->PacketWidth(origins), measured);
+    RecordProperty(interior ? "InteriorPacketWidth" : "SurfacePacketWidth", measured);
+  }
+}
+
+TEST(RayCaster, DistancesAreExactForShortHitsFarFromTheOrigin)
+{
+  if (!partaware::HasEmbree())
+  {
+    GTEST_SKIP() << "core built without Embree";
+  }
+  // A slab 1e-3 thick at coordinates ~1000: in float, the vertices of its top (z = 1000.001)
+  // would be off by ~2.3e-5, i.e. 2.3% of the thickness. A ray leaving the bottom upwards,
+  // ignoring its own face, must report the thickness: every distance is recomputed in double.
   const double h = 1e-3;
   TriangleMesh slab;
   slab.vertices.resize(8, 3);
@@ -140,26 +173,68 @@ TEST(RayCaster, RefinedDistancesAreExactForShortHitsFarFromTheOrigin)
   slab.faces.resize(4, 3);
   slab.faces << 0, 2, 1, 0, 3, 2, 4, 5, 6, 4, 6, 7;
   const Ray up = MakeRay(Vec(1000.25, 1000.75, 1000.0), Vec(0, 0, 1), 1);
-  ASSERT_EQ(static_cast<double>(up.origin[2]), 1000.0);
+  for (const int width : { 1, 4, 8, 16 })
+  {
+    const auto caster = partaware::internal::CreateEmbreeRayCaster(slab, Width(width));
+    RayHit hit;
+    caster->IntersectCoherent(&up, &hit, 1, 1, partaware::RayOrigins::Surface);
+    ASSERT_GE(hit.face, 2) << width;
+    EXPECT_NEAR(hit.distance, h, 1e-9 * h) << width;
+  }
+}
 
-  EmbreeRayCasterParameters refined;
-  const RayHit exact = Cast(*partaware::CreateEmbreeRayCaster(slab, refined), up);
-  ASSERT_GE(exact.face, 2);
-  EXPECT_NEAR(exact.distance, h, 1e-6 * h);
-
-  EmbreeRayCasterParameters raw;
-  raw.refineDistances = false;
-  const RayHit single = Cast(*partaware::CreateEmbreeRayCaster(slab, raw), up);
-  ASSERT_GE(single.face, 2);
-  EXPECT_GT(std::abs(single.distance - h), 1e-3 * h) << "float vertices should show here";
+TEST(RayCaster, MeshesFarFromTheOriginOrAtAnyScaleGiveTheSameHits)
+{
+  if (!partaware::HasEmbree())
+  {
+    GTEST_SKIP() << "core built without Embree";
+  }
+  // The backend casts in the unit box of its mesh: an icosphere moved by 1e6 or scaled by
+  // 1e-40 (below float's range), 1e-20 or 1e30 gives the same faces and, scaled, the same
+  // distances as the original, in double precision.
+  const TriangleMesh sphere = MakeIcosphere(3);
+  std::mt19937 rng(3);
+  std::vector<Ray> rays;
+  std::uniform_real_distribution<double> radius(0.0, 0.9);
+  for (int i = 0; i < 2000; ++i)
+  {
+    const int f = static_cast<int>(rng() % sphere.NumberOfFaces());
+    rays.push_back(i % 2 ? MakeRay(radius(rng) * RandomUnit(rng), RandomUnit(rng))
+                         : MakeRay(Centroid(sphere, f), -Normal(sphere, f), f));
+  }
+  const auto reference = partaware::CreateRayCaster("embree", sphere);
+  const std::vector<RayHit> expected = CastAll(*reference, rays, 1);
+  for (const auto& [scale, shift] : std::vector<std::pair<double, double>>{
+         { 1.0, 1e6 }, { 1e-40, 0.0 }, { 1e-20, 0.0 }, { 1e30, 0.0 }, { 1e30, 1e31 } })
+  {
+    TriangleMesh moved = sphere;
+    moved.vertices = (sphere.vertices * scale).array() + shift;
+    std::vector<Ray> movedRays = rays;
+    for (Ray& ray : movedRays)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        ray.origin[k] = ray.origin[k] * scale + shift;
+      }
+    }
+    const auto caster = partaware::CreateRayCaster("embree", moved);
+    const std::vector<RayHit> hits = CastAll(*caster, movedRays, 1);
+    int sameFace = 0;
+    for (std::size_t i = 0; i < rays.size(); ++i)
+    {
+      ASSERT_GE(hits[i].face, 0) << "scale " << scale << " shift " << shift << " ray " << i;
+      sameFace += hits[i].face == expected[i].face;
+      EXPECT_NEAR(hits[i].distance / scale, expected[i].distance, 1e-6 * expected[i].distance)
+        << "scale " << scale << " shift " << shift << " ray " << i;
+    }
+    EXPECT_GE(sameFace, static_cast<int>(0.999 * rays.size())) << scale << " " << shift;
+  }
 }
 
 //------------------------------------------------------------------------------------------------
-// Behaviour, for every query mode x self-hit policy x robust flag.
+// Behaviour, for every packet width (1 = single rays).
 
-using Config = std::tuple<EmbreeQueryMode, EmbreeSelfHitPolicy, bool>;
-
-class EmbreeRayCasterTest : public ::testing::TestWithParam<Config>
+class EmbreeRayCasterTest : public ::testing::TestWithParam<int>
 {
 protected:
   void SetUp() override
@@ -172,12 +247,10 @@ protected:
 
   std::unique_ptr<RayCaster> Make(const TriangleMesh& mesh) const
   {
-    EmbreeRayCasterParameters p;
-    p.mode = std::get<0>(GetParam());
-    p.selfHit = std::get<1>(GetParam());
-    p.robust = std::get<2>(GetParam());
-    auto caster = partaware::CreateEmbreeRayCaster(mesh, p);
+    auto caster = partaware::internal::CreateEmbreeRayCaster(mesh, Width(GetParam()));
     EXPECT_NE(caster, nullptr);
+    EXPECT_EQ(caster->PacketWidth(partaware::RayOrigins::Interior), GetParam());
+    EXPECT_EQ(caster->PacketWidth(partaware::RayOrigins::Surface), GetParam());
     return caster;
   }
 };
@@ -299,32 +372,21 @@ TEST_P(EmbreeRayCasterTest, IcosphereAnalyticDistances)
     EXPECT_NEAR(hits[f].distance, Centroid(sphere, f).norm(), 1e-6) << "face " << f;
   }
   // From the centre towards each vertex: distance 1 (the vertex lies on the sphere). Every such
-  // ray passes exactly through a vertex shared by 5 or 6 faces: the robust (watertight) mode
-  // must hit one of them; the fast mode lets some rays slip through, which is why robust is the
-  // default.
+  // ray passes exactly through a vertex shared by 5 or 6 faces: the watertight triangle tests
+  // must hit one of them (Embree's fast tests let some rays slip through).
   rays.clear();
   for (int v = 0; v < sphere.NumberOfVertices(); ++v)
   {
     rays.push_back(MakeRay(Vec::Zero(), sphere.vertices.row(v)));
   }
   hits = CastAll(*caster, rays, 1);
-  const bool robust = std::get<2>(GetParam());
-  int leaks = 0;
   for (int v = 0; v < sphere.NumberOfVertices(); ++v)
   {
-    if (hits[v].face < 0)
-    {
-      ++leaks;
-      EXPECT_FALSE(robust) << "robust mode leaked through vertex " << v;
-      continue;
-    }
+    ASSERT_GE(hits[v].face, 0) << "leaked through vertex " << v;
     EXPECT_NEAR(hits[v].distance, 1.0, 1e-6) << "vertex " << v;
     const auto row = sphere.faces.row(hits[v].face);
     EXPECT_TRUE(row(0) == v || row(1) == v || row(2) == v) << "vertex " << v;
   }
-  // (Measured here: 30 of the 642 vertex rays leak in the fast mode with single rays, 95 with
-  // packets or streams; none in the robust mode.)
-  RecordProperty("VertexRayLeaks", leaks);
 }
 
 TEST_P(EmbreeRayCasterTest, OneAndTwoThreadsGiveIdenticalHits)
@@ -401,7 +463,7 @@ TEST_P(EmbreeRayCasterTest, AgreesWithBruteForceOnRandomRays)
     }
     // Hit distances always agree (single vs double precision); the face may differ only when
     // the ray passes through an edge or vertex, where both faces are at the same distance.
-    EXPECT_NEAR(got.distance, expected.distance, 1e-5 * std::max(1.0f, expected.distance))
+    EXPECT_NEAR(got.distance, expected.distance, 1e-5 * std::max(1.0, expected.distance))
       << "ray " << i;
     if (got.face == expected.face)
     {
@@ -415,21 +477,8 @@ TEST_P(EmbreeRayCasterTest, AgreesWithBruteForceOnRandomRays)
   EXPECT_GE(agree, static_cast<int>(0.999 * rays.size()));
 }
 
-std::string ConfigName(const ::testing::TestParamInfo<Config>& info)
-{
-  static const char* modes[] = { "Single", "Packet4", "Packet8", "Packet16", "Stream" };
-  std::string name = modes[static_cast<int>(std::get<0>(info.param))];
-  name += std::get<1>(info.param) == EmbreeSelfHitPolicy::Recast ? "Recast" : "Filter";
-  name += std::get<2>(info.param) ? "Robust" : "Fast";
-  return name;
-}
-
-INSTANTIATE_TEST_SUITE_P(AllConfigurations, EmbreeRayCasterTest,
-  ::testing::Combine(
-    ::testing::Values(EmbreeQueryMode::Single, EmbreeQueryMode::Packet4, EmbreeQueryMode::Packet8,
-      EmbreeQueryMode::Packet16, EmbreeQueryMode::Stream),
-    ::testing::Values(EmbreeSelfHitPolicy::Recast, EmbreeSelfHitPolicy::Filter),
-    ::testing::Bool()),
-  ConfigName);
+INSTANTIATE_TEST_SUITE_P(PacketWidths, EmbreeRayCasterTest, ::testing::Values(1, 4, 8, 16),
+  [](const ::testing::TestParamInfo<int>& info)
+  { return info.param == 1 ? std::string("Single") : "Packet" + std::to_string(info.param); });
 
 } // namespace

@@ -24,15 +24,16 @@ namespace partaware
 namespace test
 {
 
-/// A ray from `origin` along `direction` (normalised), in the RayCaster's float layout.
+/// A ray from `origin` along `direction` (normalised, then rounded to float like every cast
+/// direction).
 inline Ray MakeRay(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
-  int ignoreFace = -1, float tNear = 0.0f, float tFar = std::numeric_limits<float>::infinity())
+  int ignoreFace = -1, double tNear = 0.0, double tFar = std::numeric_limits<double>::infinity())
 {
   const Eigen::Vector3d d = direction.normalized();
   Ray r;
   for (int k = 0; k < 3; ++k)
   {
-    r.origin[k] = static_cast<float>(origin[k]);
+    r.origin[k] = origin[k];
     r.direction[k] = static_cast<float>(d[k]);
   }
   r.ignoreFace = ignoreFace;
@@ -95,6 +96,13 @@ inline double TriangleHit(const TriangleMesh& m, int f, const Ray& ray)
   return e2.dot(q) / det;
 }
 
+/// n . d / |d| for the unit normal n of face f and the ray's direction d.
+inline double Cosine(const TriangleMesh& m, int f, const Ray& ray)
+{
+  const Eigen::Vector3d d(ray.direction[0], ray.direction[1], ray.direction[2]);
+  return Normal(m, f).dot(d) / d.norm();
+}
+
 /// Nearest hit over all triangles in [tNear, tFar], skipping ignoreFace (the first face wins
 /// a tie).
 inline RayHit BruteForce(const TriangleMesh& m, const Ray& ray)
@@ -116,7 +124,8 @@ inline RayHit BruteForce(const TriangleMesh& m, const Ray& ray)
   }
   RayHit h;
   h.face = face;
-  h.distance = face < 0 ? std::numeric_limits<float>::infinity() : static_cast<float>(best);
+  h.distance = face < 0 ? std::numeric_limits<double>::infinity() : best;
+  h.cosine = face < 0 ? 0.0f : static_cast<float>(Cosine(m, face, ray));
   return h;
 }
 
@@ -149,8 +158,8 @@ public:
         }
       }
       hits[r].face = face;
-      hits[r].distance =
-        face >= 0 ? static_cast<float>(best) : std::numeric_limits<float>::infinity();
+      hits[r].distance = face >= 0 ? best : std::numeric_limits<double>::infinity();
+      hits[r].cosine = face >= 0 ? static_cast<float>(Cosine(Mesh, face, rays[r])) : 0.0f;
     }
   }
   std::string Name() const override { return "brute-force"; }
@@ -180,9 +189,11 @@ inline std::unique_ptr<RayCaster> MakeCaster(const TriangleMesh& mesh)
   return std::make_unique<BruteForceCaster>(mesh);
 }
 
-/// Casts all rays on `threads` OpenMP threads, in batches of `batch` rays.
-inline std::vector<RayHit> CastAll(
-  const RayCaster& caster, const std::vector<Ray>& rays, int threads, long batch)
+/// Casts all rays on `threads` OpenMP threads, in batches of `batch` rays, with Intersect() or,
+/// when `coherent`, with IntersectCoherent() for interior or surface origins (alternately by
+/// batch) and each batch one run.
+inline std::vector<RayHit> CastAll(const RayCaster& caster, const std::vector<Ray>& rays,
+  int threads, long batch, bool coherent = false)
 {
   std::vector<RayHit> hits(rays.size());
   const long batches = (static_cast<long>(rays.size()) + batch - 1) / batch;
@@ -191,7 +202,16 @@ inline std::vector<RayHit> CastAll(
   {
     const long begin = b * batch;
     const long n = std::min(batch, static_cast<long>(rays.size()) - begin);
-    caster.Intersect(rays.data() + begin, hits.data() + begin, static_cast<std::size_t>(n));
+    if (coherent)
+    {
+      caster.IntersectCoherent(rays.data() + begin, hits.data() + begin,
+        static_cast<std::size_t>(n), static_cast<std::size_t>(n),
+        b % 2 ? RayOrigins::Surface : RayOrigins::Interior);
+    }
+    else
+    {
+      caster.Intersect(rays.data() + begin, hits.data() + begin, static_cast<std::size_t>(n));
+    }
   }
   return hits;
 }

@@ -1,4 +1,5 @@
-// Unit tests of ReferencePoints.h: shape diameter, reference points, nearest neighbours.
+// Unit tests of ReferencePoints.h: shape diameter, reference points, the visibility clamp,
+// nearest neighbours.
 #include "DualGraph.h"
 #include "Mesh.h"
 #include "OffIO.h"
@@ -89,7 +90,7 @@ bool Inside(const RayCaster& caster, const Eigen::Vector3d& p, double step)
       break;
     }
     ++crossings;
-    ray.tNear = hit.distance + static_cast<float>(step);
+    ray.tNear = hit.distance + step;
   }
   return crossings % 2 == 1;
 }
@@ -341,19 +342,32 @@ TEST(ReferencePoints, VisibilityClampKeepsHeavilySmoothedPointsInside)
   const Pipeline p(MakeVoxelSurface(
     [](int i, int, int k) { return i < 3 || k < 3; }, { 0, 0, 0 }, { 30, 3, 30 }, 0.1));
   ReferencePointParameters heavy;
-  heavy.smoothingIterations = 200;
-  heavy.smoothingWeight = 1.0;
-  heavy.euclideanNeighbours = 40;
-  heavy.keepVisible = false;
-  const ReferencePoints loose = p.Run(heavy);
-  heavy.keepVisible = true;
+  heavy.smoothingIterations = 400;
   const ReferencePoints kept = p.Run(heavy);
-  const double looseInside = InsideFraction(p.mesh, *p.caster, loose.points);
+  // The same smoothing without the clamp (the Jacobi passes of ComputeReferencePoints), to show
+  // that the scenario really does push points out.
+  Points loose = kept.rawPoints;
+  for (int pass = 0; pass < heavy.smoothingIterations; ++pass)
+  {
+    Points next = loose;
+    for (int f = 0; f < p.mesh.NumberOfFaces(); ++f)
+    {
+      Eigen::RowVector3d mean = Eigen::RowVector3d::Zero();
+      const int count = p.graph.offsets[f + 1] - p.graph.offsets[f];
+      for (int a = p.graph.offsets[f]; a < p.graph.offsets[f + 1]; ++a)
+      {
+        mean += loose.row(p.graph.Opposite(p.graph.adjacentEdges[a], f));
+      }
+      next.row(f) = 0.5 * loose.row(f) + 0.5 * mean / count;
+    }
+    loose.swap(next);
+  }
+  const double looseInside = InsideFraction(p.mesh, *p.caster, loose);
   const double keptInside = InsideFraction(p.mesh, *p.caster, kept.points);
-  std::printf("thin L, 200 passes: %.2f %% inside without the clamp, %.2f %% with (%d clamped)\n",
-    100.0 * looseInside, 100.0 * keptInside, kept.numberOfClampedPoints);
-  EXPECT_LT(looseInside, 0.99); // the scenario really does push points out
-  EXPECT_EQ(loose.numberOfClampedPoints, 0);
+  std::printf("thin L, %d passes: %.2f %% inside without the clamp, %.2f %% with (%d clamped)\n",
+    heavy.smoothingIterations, 100.0 * looseInside, 100.0 * keptInside,
+    kept.numberOfClampedPoints);
+  EXPECT_LT(looseInside, 0.99);
   EXPECT_GT(kept.numberOfClampedPoints, 0);
   EXPECT_GE(keptInside, 0.999);
   // every kept point is visible from its face: the segment c_i -> r_i crosses no face
@@ -365,11 +379,11 @@ TEST(ReferencePoints, VisibilityClampKeepsHeavilySmoothedPointsInside)
     Ray ray;
     for (int k = 0; k < 3; ++k)
     {
-      ray.origin[k] = static_cast<float>(c[k]);
+      ray.origin[k] = c[k];
       ray.direction[k] = static_cast<float>(d.normalized()[k]);
     }
-    ray.tNear = 1e-4f;
-    ray.tFar = static_cast<float>(d.norm() * (1.0 - 1e-4));
+    ray.tNear = 1e-4;
+    ray.tFar = d.norm() * (1.0 - 1e-4);
     ray.ignoreFace = f;
     RayHit hit;
     p.caster->Intersect(&ray, &hit, 1);
@@ -404,9 +418,7 @@ TEST(ReferencePoints, SmoothingParameters)
   none.smoothingIterations = 0;
   const ReferencePoints raw = p.Run(none);
   EXPECT_EQ(raw.points, raw.rawPoints); // no smoothing: points are the raw points
-  ReferencePointParameters zeroWeight;
-  zeroWeight.smoothingWeight = 0.0;
-  EXPECT_EQ(p.Run(zeroWeight).points, raw.rawPoints);
+  EXPECT_EQ(raw.numberOfClampedPoints, 0);
   // Smoothing never changes the diameters and moves points (the caps' points are not on the
   // axis, so the default smoothing moves some).
   const ReferencePoints smooth = p.Run();
@@ -513,19 +525,10 @@ TEST(ReferencePoints, InvalidInput)
   auto run = [&](const ReferencePointParameters& params)
   { return ComputeReferencePoints(p.mesh, p.geometry, p.graph, *p.caster, params); };
   ReferencePointParameters bad;
-  bad.coneOpeningAngleDegrees = 0.0;
-  EXPECT_THROW(run(bad), std::invalid_argument);
-  bad = {};
   bad.numberOfRays = 0;
   EXPECT_THROW(run(bad), std::invalid_argument);
   bad = {};
-  bad.smoothingWeight = 1.5;
-  EXPECT_THROW(run(bad), std::invalid_argument);
-  bad = {};
   bad.smoothingIterations = -1;
-  EXPECT_THROW(run(bad), std::invalid_argument);
-  bad = {};
-  bad.euclideanNeighbours = -2;
   EXPECT_THROW(run(bad), std::invalid_argument);
   bad = {};
   bad.numberOfThreads = -1;

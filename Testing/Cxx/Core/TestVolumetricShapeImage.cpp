@@ -394,9 +394,6 @@ TEST(VolumetricShapeImages, ProgressAbortAndInvalidInput)
   bad.subsetCellSize = -1.0;
   EXPECT_THROW(ComputeVolumetricShapeImages(mesh, points, *caster, bad), std::invalid_argument);
   bad = {};
-  bad.interpolationNeighbours = 0;
-  EXPECT_THROW(ComputeVolumetricShapeImages(mesh, points, *caster, bad), std::invalid_argument);
-  bad = {};
   bad.numberOfThreads = -3;
   EXPECT_THROW(ComputeVolumetricShapeImages(mesh, points, *caster, bad), std::invalid_argument);
   EXPECT_THROW(

@@ -36,7 +36,7 @@ DualGraph TwoFaceGraph()
   return g;
 }
 
-ReachMatrix Rows(const std::vector<std::vector<float>>& rows)
+ReachMatrix Rows(const std::vector<std::vector<double>>& rows)
 {
   ReachMatrix m(rows.size(), rows[0].size());
   for (std::size_t i = 0; i < rows.size(); ++i)
@@ -53,7 +53,7 @@ ReachMatrix Rows(const std::vector<std::vector<float>>& rows)
 
 TEST(VsiDifference, IdenticalImagesGiveZero)
 {
-  const std::vector<float> a = { 1.0f, 2.5f, 0.25f, 7.0f, 3.0f, kNaN };
+  const std::vector<double> a = { 1.0f, 2.5f, 0.25f, 7.0f, 3.0f, kNaN };
   EXPECT_EQ(VsiDifference(a.data(), a.data(), 6), 0.0);
   const ReachMatrix m = Rows({ a, a });
   const Eigen::VectorXd w = VsiWeights(m, TwoFaceGraph());
@@ -65,8 +65,8 @@ TEST(VsiDifference, HandComputedGaussianWeighting)
 {
   // Reach differences 0, 1, 2 -> d = 0, 1, 4: mu = 5/3, sigma^2 = 26/9 (population),
   // mu + 2 sigma = 5.07 keeps all three; (d - mu)^2 / (2 sigma^2) = (25/9, 4/9, 49/9) * 9/52.
-  const std::vector<float> a = { 3.0f, 3.0f, 3.0f };
-  const std::vector<float> b = { 3.0f, 2.0f, 5.0f };
+  const std::vector<double> a = { 3.0f, 3.0f, 3.0f };
+  const std::vector<double> b = { 3.0f, 2.0f, 5.0f };
   const double w0 = std::exp(-25.0 / 52.0), w1 = std::exp(-4.0 / 52.0), w2 = std::exp(-49.0 / 52.0);
   const double expected = (0.0 * w0 + 1.0 * w1 + 4.0 * w2) / (w0 + w1 + w2); // = 1.2848
   EXPECT_NEAR(VsiDifference(a.data(), b.data(), 3), expected, 1e-12);
@@ -80,7 +80,7 @@ TEST(VsiDifference, OutlierAboveTwoDeviationsIsIgnored)
   // Seven differences of 1 and one of 7: d = 1 (x7), 49. mu = 7, sigma^2 = (7*36 + 42^2)/8
   // = 252, mu + 2 sigma = 38.7 < 49: the outlier gets weight 0, the rest equal weights, so
   // diff = 1 exactly, where the plain mean would be 7.
-  std::vector<float> a(8, 2.0f), b(8, 3.0f);
+  std::vector<double> a(8, 2.0f), b(8, 3.0f);
   b[5] = 9.0f;
   EXPECT_DOUBLE_EQ(VsiDifference(a.data(), b.data(), 8), 1.0);
   // With a looser cut (3 deviations: 54.6 > 49) the outlier counts with its Gaussian weight.
@@ -94,17 +94,17 @@ TEST(VsiDifference, OutlierAboveTwoDeviationsIsIgnored)
 TEST(VsiDifference, ConstantDifferencesAndMissingPairs)
 {
   // sigma = 0: every d_k = 4, the result is mu = 4.
-  const std::vector<float> a = { 1.0f, 2.0f, 3.0f, 4.0f };
-  const std::vector<float> b = { 3.0f, 0.0f, 5.0f, 2.0f };
+  const std::vector<double> a = { 1.0f, 2.0f, 3.0f, 4.0f };
+  const std::vector<double> b = { 3.0f, 0.0f, 5.0f, 2.0f };
   EXPECT_DOUBLE_EQ(VsiDifference(a.data(), b.data(), 4), 4.0);
   // pairs missing on either side are skipped: only k = 0 and 3 remain (d = 4, 0)
-  const std::vector<float> c = { 1.0f, kNaN, 3.0f, 4.0f };
-  const std::vector<float> d = { 3.0f, 0.0f, kNaN, 4.0f };
+  const std::vector<double> c = { 1.0f, kNaN, 3.0f, 4.0f };
+  const std::vector<double> d = { 3.0f, 0.0f, kNaN, 4.0f };
   // d = (4, 0): mu = 2, sigma = 2, limit 6; both weights exp(-4/8): mean 2
   EXPECT_DOUBLE_EQ(VsiDifference(c.data(), d.data(), 4), 2.0);
   // nothing in common: NaN
-  const std::vector<float> e = { kNaN, 1.0f, kNaN, kNaN };
-  const std::vector<float> f = { 1.0f, kNaN, kNaN, kNaN };
+  const std::vector<double> e = { kNaN, 1.0f, kNaN, kNaN };
+  const std::vector<double> f = { 1.0f, kNaN, kNaN, kNaN };
   EXPECT_TRUE(std::isnan(VsiDifference(e.data(), f.data(), 4)));
   EXPECT_THROW(VsiDifference(a.data(), b.data(), 4, -1.0), std::invalid_argument);
 }
@@ -220,12 +220,12 @@ TEST(MedianFilterReaches, RemovesSpikesKeepsSteps)
   const ReachMatrix f = MedianFilterReaches(m, g, 1, 1);
   // pair 0, the step: face 2 sees {1, 1, 3} -> 1, face 3 sees {1, 3, 3} -> 3: it stays put.
   // The end faces see two values: {1, 1} and {3, 3}.
-  const std::vector<float> step = { 1, 1, 1, 3, 3, 3 };
+  const std::vector<double> step = { 1, 1, 1, 3, 3, 3 };
   // pair 1, the spike at face 1: {2, 9, 2} -> 2; faces 0 and 2 see {2, 9} and {9, 2, 2}.
-  const std::vector<float> spike = { 5.5f, 2, 2, 2, 2, 2 };
+  const std::vector<double> spike = { 5.5f, 2, 2, 2, 2, 2 };
   // pair 2, with the missing values left out: face 0 {4} -> 4, face 1 {4, 6} -> 5, face 2
   // {4, 6, 8} -> 6, face 3 {6, 8} -> 7, face 4 {8, 5} -> 6.5, face 5 {5} -> 5.
-  const std::vector<float> missing = { 4, 5, 6, 7, 6.5f, 5 };
+  const std::vector<double> missing = { 4, 5, 6, 7, 6.5f, 5 };
   for (int face = 0; face < 6; ++face)
   {
     EXPECT_FLOAT_EQ(f(face, 0), step[face]) << face;
