@@ -1,11 +1,19 @@
 // Benchmark of the volumetric stages of the part-aware metric (paper §4.2-4.3): reference
-// points (SDF cone rays + smoothing) and volumetric shape images, on PSB meshes.
+// points (SDF cone rays + smoothing + the visibility ray) and volumetric shape images, on PSB
+// meshes.
 //
 // Usage: BenchMetric [--threads N] [--repeat N] [--subset CELL] [--sensitivity] [--contrast]
-//                    [--embree-mode single|packet4|packet8|packet16|stream] [mesh.off ...]
-//   default        timing table: mesh, faces, reference-point time, VSI time, rays/s, and the
-//                  "bare" Intersect() throughput on the same ray batches (no ray generation,
-//                  no reduction, no smoothing) for comparison. Meshes default to PSB 281, 284.
+//                    [mesh.off | PSB id ...]
+//   default        the three ray-loop modes side by side, in one run: single rays with the
+//                  faces in file order, single rays in Morton order, and packets (the width
+//                  measured fastest on this CPU) in Morton order. Per mode and mesh: the
+//                  reference-point stage, its cone loop alone (no smoothing, no visibility
+//                  ray) and the VSI loop, as time, rays per second per thread (rays / process
+//                  CPU time) and fraction of a bare-Embree packet loop on the same rays (the
+//                  rays each loop cast, recorded, packed and traced with rtcIntersect<W> and
+//                  nothing else). The modes are interleaved within each repetition, so load
+//                  changes hit them alike. --threads defaults to 1. Meshes default to PSB 1,
+//                  281, 284.
 //   --subset CELL  also time the VSI subset mode with this cell size (fraction of the diagonal)
 //   --sensitivity  shape-diameter change against 121 rays for 7..61 rays per face
 //   --contrast     part-boundary contrast of the VSI weights against the first human
@@ -18,11 +26,17 @@
 #include "OffIO.h"
 #include "PartAwareMetric.h"
 #include "RayCaster.h"
+#include "RayCasterInternal.h"
+#include "RayLoops.h"
 #include "ReferencePoints.h"
 #include "SegIO.h"
-#include "ShortestPaths.h"
 #include "VolumetricShapeImage.h"
 #include "VsiWeights.h"
+
+#ifdef PARTAWARE_BENCH_WITH_EMBREE
+#include <embree3/rtcore.h>
+#include <xmmintrin.h>
+#endif
 
 #include <omp.h>
 #include <sys/resource.h>
@@ -32,7 +46,9 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <ctime>
+#include <fstream>
 #include <functional>
 #include <limits>
 #include <string>
@@ -41,6 +57,8 @@
 namespace
 {
 using namespace partaware;
+using internal::OriginOrder;
+using internal::RecordingRayCaster;
 
 /// CPU time of the whole process (all threads), seconds.
 double ProcessCpuSeconds()
@@ -50,28 +68,42 @@ double ProcessCpuSeconds()
   return t.tv_sec + 1e-9 * t.tv_nsec;
 }
 
-/// Best wall-clock time of `repeat` runs; *cpu (optional) gets the process CPU time of that run.
-/// On a machine shared with other jobs the wall time grows with the load, the CPU time much less.
-double Seconds(const std::function<void()>& work, int repeat, double* cpu = nullptr)
+/// Wall and process CPU time of one run of `work`.
+struct Time
 {
-  double best = std::numeric_limits<double>::infinity();
-  for (int r = 0; r < repeat; ++r)
+  double wall = std::numeric_limits<double>::infinity();
+  double cpu = std::numeric_limits<double>::infinity();
+  /// Keeps the run with the least CPU time (on a shared machine the wall time grows with the
+  /// load, the CPU time much less).
+  void Keep(const Time& t)
   {
-    const double cpuStart = ProcessCpuSeconds();
-    const auto start = std::chrono::steady_clock::now();
-    work();
-    const double wall =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (wall < best)
+    if (t.cpu < cpu)
     {
-      best = wall;
-      if (cpu)
-      {
-        *cpu = ProcessCpuSeconds() - cpuStart;
-      }
+      *this = t;
     }
   }
-  return best;
+};
+
+Time Measure(const std::function<void()>& work)
+{
+  const double cpuStart = ProcessCpuSeconds();
+  const auto start = std::chrono::steady_clock::now();
+  work();
+  Time t;
+  t.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  t.cpu = ProcessCpuSeconds() - cpuStart;
+  return t;
+}
+
+/// Best wall-clock time of `repeat` runs.
+double Seconds(const std::function<void()>& work, int repeat)
+{
+  Time best;
+  for (int r = 0; r < repeat; ++r)
+  {
+    best.Keep(Measure(work));
+  }
+  return best.wall;
 }
 
 std::string PsbDir()
@@ -96,6 +128,14 @@ std::string BaseName(const std::string& path)
   return dot == std::string::npos ? s : s.substr(0, dot);
 }
 
+std::string LoadAverage()
+{
+  std::ifstream in("/proc/loadavg");
+  std::string a, b, c;
+  in >> a >> b >> c;
+  return a + " " + b + " " + c;
+}
+
 struct Scene
 {
   TriangleMesh mesh;
@@ -104,16 +144,13 @@ struct Scene
   std::unique_ptr<RayCaster> caster;
 };
 
-/// Embree query mode for the benchmark (--embree-mode; default: the backend's default).
-EmbreeRayCasterParameters gEmbree;
-
 Scene Load(const std::string& path)
 {
   Scene s;
   s.mesh = TriangulatePolygons(ReadOffFile(path)).mesh;
   s.geometry = ComputeFaceGeometry(s.mesh);
   s.graph = BuildDualGraph(s.mesh);
-  s.caster = CreateEmbreeRayCaster(s.mesh, gEmbree);
+  s.caster = CreateRayCaster("embree", s.mesh);
   if (!s.caster)
   {
     throw std::runtime_error("BenchMetric needs the Embree backend");
@@ -121,210 +158,452 @@ Scene Load(const std::string& path)
   return s;
 }
 
-/// The ray batches of ComputeReferencePoints' cone stage (chunks of 64 faces, ray-major).
-std::vector<std::vector<Ray>> ConeBatches(const Scene& s, int raysPerFace)
+#ifdef PARTAWARE_BENCH_WITH_EMBREE
+/// Bare Embree on the mesh, set up like the library's backend (unit-box frame, robust,
+/// high-quality BVH, ignoreFace by a context filter), for the reference loops: the recorded rays
+/// are packed beforehand, and the timed loop only copies a packet and traces it.
+class BareEmbree
 {
-  const Points cone = ConeDirections(raysPerFace, 80.0);
-  const float tNear = static_cast<float>(1e-5 * BoundingBoxDiagonal(s.mesh));
-  std::vector<std::vector<Ray>> batches;
-  for (int begin = 0; begin < s.mesh.NumberOfFaces(); begin += 64)
+public:
+  explicit BareEmbree(const TriangleMesh& mesh)
+    : Frame(internal::UnitBoxFrame::Of(mesh))
   {
-    const int end = std::min(s.mesh.NumberOfFaces(), begin + 64);
-    std::vector<Ray> rays;
-    for (int k = 0; k < raysPerFace; ++k)
+    Device = rtcNewDevice(nullptr);
+    Scene = rtcNewScene(Device);
+    rtcSetSceneBuildQuality(Scene, RTC_BUILD_QUALITY_HIGH);
+    rtcSetSceneFlags(Scene,
+      static_cast<RTCSceneFlags>(RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION));
+    RTCGeometry geometry = rtcNewGeometry(Device, RTC_GEOMETRY_TYPE_TRIANGLE);
+    rtcSetGeometryBuildQuality(geometry, RTC_BUILD_QUALITY_HIGH);
+    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0,
+      RTC_FORMAT_FLOAT3, 3 * sizeof(float), mesh.NumberOfVertices()));
+    auto* f = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0,
+      RTC_FORMAT_UINT3, 3 * sizeof(unsigned), mesh.NumberOfFaces()));
+    for (int i = 0; i < mesh.NumberOfVertices(); ++i)
     {
-      for (int f = begin; f < end; ++f)
+      const Eigen::Vector3d x = Frame.ToFrame(Eigen::Vector3d(mesh.vertices.row(i).transpose()));
+      for (int k = 0; k < 3; ++k)
+        v[3 * i + k] = static_cast<float>(x[k]);
+    }
+    for (int i = 0; i < mesh.NumberOfFaces(); ++i)
+      for (int k = 0; k < 3; ++k)
+        f[3 * i + k] = static_cast<unsigned>(mesh.faces(i, k));
+    rtcCommitGeometry(geometry);
+    rtcAttachGeometry(Scene, geometry);
+    rtcReleaseGeometry(geometry);
+    rtcCommitScene(Scene);
+  }
+  ~BareEmbree()
+  {
+    rtcReleaseScene(Scene);
+    rtcReleaseDevice(Device);
+  }
+  BareEmbree(const BareEmbree&) = delete;
+  BareEmbree& operator=(const BareEmbree&) = delete;
+
+  /// The batches as packets of `width` lanes (the runs cut like the library cuts them; stored
+  /// 16 wide, the lanes past `width` masked), or as single rays for width 1.
+  struct Packed
+  {
+    int width = 1;
+    std::vector<RTCRayHit16> packets;
+    std::vector<std::array<int, 16>> valid;
+    std::vector<unsigned char> filtered;
+    std::vector<RTCRayHit> singles;
+    long long rays = 0;
+  };
+
+  Packed Pack(const std::vector<RecordingRayCaster::Batch>& batches, int width) const
+  {
+    Packed out;
+    out.width = width;
+    for (const auto& batch : batches)
+    {
+      const std::size_t n = batch.rays.size();
+      out.rays += static_cast<long long>(n);
+      if (width == 1)
       {
-        const Eigen::Vector3d n = s.geometry.normals.row(f).transpose();
-        if (n.squaredNorm() < 0.25)
+        for (const Ray& ray : batch.rays)
         {
-          continue;
+          out.singles.emplace_back();
+          Fill(ray, out.singles.back());
         }
-        Eigen::Vector3d b1, b2;
-        TangentFrame(n, b1, b2);
-        const Eigen::Vector3d d = cone(k, 0) * b1 + cone(k, 1) * b2 - cone(k, 2) * n;
-        Ray ray;
-        for (int c = 0; c < 3; ++c)
+        continue;
+      }
+      const std::size_t run = batch.runLength > 0 ? batch.runLength : n;
+      for (std::size_t r = 0; r < n; r += run)
+      {
+        const std::size_t end = std::min(n, r + run);
+        for (std::size_t b = r; b < end; b += width)
         {
-          ray.origin[c] = static_cast<float>(s.geometry.centroids(f, c));
-          ray.direction[c] = static_cast<float>(d[c]);
+          RTCRayHit16 packet{};
+          std::array<int, 16> valid{};
+          bool filter = false;
+          for (int i = 0; i < 16; ++i)
+          {
+            const bool used = i < width && b + i < end;
+            const Ray& ray = batch.rays[used ? b + i : b];
+            valid[i] = used ? -1 : 0;
+            RTCRayHit single{};
+            Fill(ray, single);
+            packet.ray.org_x[i] = single.ray.org_x;
+            packet.ray.org_y[i] = single.ray.org_y;
+            packet.ray.org_z[i] = single.ray.org_z;
+            packet.ray.dir_x[i] = single.ray.dir_x;
+            packet.ray.dir_y[i] = single.ray.dir_y;
+            packet.ray.dir_z[i] = single.ray.dir_z;
+            packet.ray.tnear[i] = single.ray.tnear;
+            packet.ray.tfar[i] = single.ray.tfar;
+            packet.ray.mask[i] = ~0u;
+            packet.ray.id[i] = single.ray.id;
+            packet.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+            packet.hit.primID[i] = RTC_INVALID_GEOMETRY_ID;
+            packet.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+            filter = filter || (used && ray.ignoreFace >= 0);
+          }
+          out.packets.push_back(packet);
+          out.valid.push_back(valid);
+          out.filtered.push_back(filter ? 1 : 0);
         }
-        ray.tNear = tNear;
-        ray.ignoreFace = f;
-        rays.push_back(ray);
       }
     }
-    batches.push_back(std::move(rays));
+    return out;
   }
-  return batches;
-}
 
-/// The ray batches of ComputeVolumetricShapeImages (chunks of 32 points, direction-major).
-std::vector<std::vector<Ray>> VsiBatches(const Points& points, int m)
-{
-  const Points directions = SphereDirections(m);
-  std::vector<std::vector<Ray>> batches;
-  for (int begin = 0; begin < points.rows(); begin += 32)
+  /// CPU seconds (summed over `threads` threads) that Embree spends tracing `p`: packets with
+  /// rtcIntersect<width> (`flags` in the context), single rays with rtcIntersect1. The rays are
+  /// copied in blocks that fit the cache before the block is timed, so only the tracing counts.
+  double Trace(const Packed& p, RTCIntersectContextFlags flags, int threads) const
   {
-    const int end = std::min(static_cast<int>(points.rows()), begin + 32);
-    std::vector<Ray> rays;
-    for (int j = 0; j < m; ++j)
+    constexpr long kBlock = 64; // packets (80 KB); for single rays 16 times as many
+    const long items = static_cast<long>(p.width == 1 ? p.singles.size() : p.packets.size());
+    const long block = p.width == 1 ? 16 * kBlock : kBlock;
+    const long blocks = (items + block - 1) / block;
+    double total = 0.0;
+#pragma omp parallel num_threads(threads) reduction(+ : total)
     {
-      for (int p = begin; p < end; ++p)
-      {
-        Ray ray;
-        for (int c = 0; c < 3; ++c)
-        {
-          ray.origin[c] = static_cast<float>(points(p, c));
-          ray.direction[c] = static_cast<float>(directions(j, c));
-        }
-        rays.push_back(ray);
-      }
-    }
-    batches.push_back(std::move(rays));
-  }
-  return batches;
-}
-
-/// Time of Intersect() alone over the batches, same scheduling as the core.
-double BareSeconds(const RayCaster& caster, const std::vector<std::vector<Ray>>& batches,
-  int threads, int repeat, long long* rayCount, double* cpu)
-{
-  long long count = 0;
-  for (const auto& b : batches)
-  {
-    count += static_cast<long long>(b.size());
-  }
-  *rayCount = count;
-  return Seconds(
-    [&]
-    {
-#pragma omp parallel num_threads(threads)
-      {
-        std::vector<RayHit> hits;
+      const unsigned int csr = _mm_getcsr();
+      _mm_setcsr(csr | 0x8040u);
+      RTCIntersectContext plain, filtered;
+      rtcInitIntersectContext(&plain);
+      plain.flags = flags;
+      filtered = plain;
+      filtered.filter = Reject;
+      std::vector<RTCRayHit16> packets(kBlock);
+      std::vector<RTCRayHit> singles(16 * kBlock);
 #pragma omp for schedule(dynamic, 1)
-        for (int i = 0; i < static_cast<int>(batches.size()); ++i)
+      for (long b = 0; b < blocks; ++b)
+      {
+        const long first = b * block, last = std::min(items, first + block);
+        if (p.width == 1)
+          std::copy(p.singles.begin() + first, p.singles.begin() + last, singles.begin());
+        else
+          std::copy(p.packets.begin() + first, p.packets.begin() + last, packets.begin());
+        const double start = ThreadCpuSeconds();
+        for (long i = first; i < last; ++i)
         {
-          hits.assign(batches[i].size(), RayHit());
-          caster.Intersect(batches[i].data(), hits.data(), batches[i].size());
+          if (p.width == 1)
+          {
+            RTCRayHit& rh = singles[i - first];
+            rtcIntersect1(Scene, rh.ray.id != ~0u ? &filtered : &plain, &rh);
+            continue;
+          }
+          RTCIntersectContext* context = p.filtered[i] ? &filtered : &plain;
+          alignas(64) int valid[16]; // Embree wants the mask aligned like the packet
+          std::copy(p.valid[i].begin(), p.valid[i].end(), valid);
+          if (p.width == 16)
+          {
+            rtcIntersect16(valid, Scene, context, &packets[i - first]);
+          }
+          else if (p.width == 8)
+          {
+            RTCRayHit8 packet;
+            Narrow(packets[i - first], packet);
+            rtcIntersect8(valid, Scene, context, &packet);
+          }
+          else
+          {
+            RTCRayHit4 packet;
+            Narrow(packets[i - first], packet);
+            rtcIntersect4(valid, Scene, context, &packet);
+          }
         }
+        total += ThreadCpuSeconds() - start;
       }
-    },
-    repeat, cpu);
+      _mm_setcsr(csr);
+    }
+    return total;
+  }
+
+private:
+  static double ThreadCpuSeconds()
+  {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return t.tv_sec + 1e-9 * t.tv_nsec;
+  }
+  static void Reject(const RTCFilterFunctionNArguments* args)
+  {
+    for (unsigned int i = 0; i < args->N; ++i)
+      if (args->valid[i] == -1 &&
+        RTCHitN_primID(args->hit, args->N, i) == RTCRayN_id(args->ray, args->N, i))
+        args->valid[i] = 0;
+  }
+  template <class Packet>
+  static void Narrow(const RTCRayHit16& from, Packet& to)
+  {
+    constexpr int n = sizeof(to.ray.tnear) / sizeof(float);
+    std::memcpy(to.ray.org_x, from.ray.org_x, n * 4);
+    std::memcpy(to.ray.org_y, from.ray.org_y, n * 4);
+    std::memcpy(to.ray.org_z, from.ray.org_z, n * 4);
+    std::memcpy(to.ray.dir_x, from.ray.dir_x, n * 4);
+    std::memcpy(to.ray.dir_y, from.ray.dir_y, n * 4);
+    std::memcpy(to.ray.dir_z, from.ray.dir_z, n * 4);
+    std::memcpy(to.ray.tnear, from.ray.tnear, n * 4);
+    std::memcpy(to.ray.tfar, from.ray.tfar, n * 4);
+    std::memcpy(to.ray.time, from.ray.time, n * 4);
+    std::memcpy(to.ray.mask, from.ray.mask, n * 4);
+    std::memcpy(to.ray.id, from.ray.id, n * 4);
+    std::memcpy(to.ray.flags, from.ray.flags, n * 4);
+    std::memcpy(to.hit.geomID, from.hit.geomID, n * 4);
+    std::memcpy(to.hit.primID, from.hit.primID, n * 4);
+    std::memcpy(to.hit.instID[0], from.hit.instID[0], n * 4);
+  }
+  void Fill(const Ray& ray, RTCRayHit& rh) const
+  {
+    const Eigen::Vector3d o = Frame.ToFrame(ray.origin);
+    rh.ray.org_x = static_cast<float>(o[0]);
+    rh.ray.org_y = static_cast<float>(o[1]);
+    rh.ray.org_z = static_cast<float>(o[2]);
+    rh.ray.dir_x = ray.direction[0];
+    rh.ray.dir_y = ray.direction[1];
+    rh.ray.dir_z = ray.direction[2];
+    rh.ray.tnear = static_cast<float>(ray.tNear * Frame.scale);
+    rh.ray.tfar = static_cast<float>(ray.tFar * Frame.scale);
+    rh.ray.time = 0.0f;
+    rh.ray.mask = ~0u;
+    rh.ray.id = static_cast<unsigned int>(ray.ignoreFace);
+    rh.ray.flags = 0;
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  }
+
+  internal::UnitBoxFrame Frame;
+  RTCDevice Device = nullptr;
+  RTCScene Scene = nullptr;
+};
+#endif
+
+/// A ray-loop mode of the table.
+struct Mode
+{
+  const char* name;
+  int packetWidth; ///< 1 = single rays, 0 = the measured packet width
+  OriginOrder order;
+};
+
+const Mode kModes[] = { { "single/file", 1, OriginOrder::Input },
+  { "single/Morton", 1, OriginOrder::Morton }, { "packet/Morton", 0, OriginOrder::Morton } };
+constexpr int kModeCount = 3;
+
+/// Splits the recorded batches of a reference-point run into the cone loop's and the visibility
+/// loop's (the rays that ignore their face).
+void SplitReferenceBatches(std::vector<RecordingRayCaster::Batch> all,
+  std::vector<RecordingRayCaster::Batch>& cone, std::vector<RecordingRayCaster::Batch>& visibility)
+{
+  for (auto& b : all)
+  {
+    (!b.rays.empty() && b.rays.front().ignoreFace >= 0 ? visibility : cone).push_back(std::move(b));
+  }
 }
 
 void Timing(const std::vector<std::string>& meshes, int threads, int repeat, double subset)
 {
-  std::printf("Reference points (%d rays/face + 1 visibility ray) and VSIs (m = %d) on %d "
-              "threads, best of %d\n\n",
-    ReferencePointParameters().numberOfRays, VolumetricShapeImageParameters().numberOfDirections,
-    threads, repeat);
-  std::printf("Times in seconds, wall (process CPU); rays/s from the wall time. \"bare\": the "
-              "same ray batches through RayCaster::Intersect alone. Efficiency: bare CPU / our "
-              "CPU per stage (reference points: with the smoothing and the visibility ray; cone "
-              "loop: the same stage without them, i.e. the ray-casting loop over the faces and "
-              "the diameters). Graph: the four edge-weight terms (geodesic, angular, VSI, SDF "
-              "not used), normalised and blended with the segmentation preset, and the Boost CSR "
-              "graph; Dijkstra: one single-source run from face 0 on it. Peak MB: the process's "
-              "maximum resident set so far (meshes are listed smallest first, so it is the "
-              "largest mesh's).%s\n\n",
-    subset > 0 ? " Subset VSIs: one ray-cast point per grid cell of SubsetCellSize x the "
-                 "bounding-box diagonal, the others interpolated; error: mean |l_subset - l| / "
-                 "mean l over the interpolated points' reaches" : "");
-  std::printf("| mesh | faces | BVH | reference points | bare cone rays | VSIs | bare VSI rays | "
-              "ref rays/s | VSI rays/s | efficiency ref / cone loop / VSI | total | missed cone "
-              "rays | missing reaches | graph | one Dijkstra | peak MB |%s\n",
-    subset > 0 ? " subset VSIs | cast | subset error |" : "");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|%s\n",
-    subset > 0 ? "---|---|---|" : "");
+  const int interiorWidth = internal::MeasuredPacketWidth(RayOrigins::Interior);
+  const int surfaceWidth = internal::MeasuredPacketWidth(RayOrigins::Surface);
+  std::string native;
+  for (const int w : internal::NativePacketWidths())
+  {
+    native += (native.empty() ? "" : ", ") + std::to_string(w);
+  }
+  std::printf("Reference points (%d rays/face + 1 visibility ray, %d smoothing passes) and VSIs "
+              "(m = %d) on %d thread(s), best of %d (least CPU time). Native packet widths: %s; "
+              "measured fastest: %d for interior origins (VSI rays), %d for surface origins (cone "
+              "and visibility rays; 1 = single rays). Load average at the start: %s\n\n",
+    ReferencePointParameters().numberOfRays, ReferencePointParameters().smoothingIterations,
+    VolumetricShapeImageParameters().numberOfDirections, threads, repeat, native.c_str(),
+    interiorWidth, surfaceWidth, LoadAverage().c_str());
+  std::printf("Times: wall s (process CPU s). Rays/s per thread = rays / process CPU time. "
+              "vs bare: CPU time of bare Embree on the rays this loop cast, in Morton order and "
+              "in the packets the library traces (%d-wide coherent packets for the VSI rays, "
+              "width %d without the coherent flag for the cone and visibility rays), divided by "
+              "the loop's CPU time. Reference points: the whole stage (cone rays, diameters, "
+              "smoothing, visibility ray); cone loop: the stage without smoothing and visibility "
+              "ray.\n\n",
+    interiorWidth, surfaceWidth);
+  std::printf("| mesh | faces | mode | reference points | cone loop | VSIs | ref rays/s/thread | "
+              "cone rays/s/thread | VSI rays/s/thread | ref vs bare | cone vs bare | VSI vs bare "
+              "|%s\n",
+    subset > 0 ? " subset VSIs | cast |" : "");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|%s\n", subset > 0 ? "---|---|" : "");
+  struct Row
+  {
+    std::string mesh;
+    double refSpeedup, vsiSpeedup, vsiRate;
+  };
+  std::vector<Row> summary;
+  std::vector<std::string> bareRows;
   for (const std::string& name : meshes)
   {
-    Scene s;
-    const double setup = Seconds([&] { s = Load(MeshPath(name)); }, 1);
-    Scene timed;
-    const double bvh = Seconds([&] { timed.caster = CreateEmbreeRayCaster(s.mesh, gEmbree); }, 1);
-    (void)setup;
+    const Scene s = Load(MeshPath(name));
     const int faces = s.mesh.NumberOfFaces();
+    std::unique_ptr<RayCaster> casters[kModeCount];
+    for (int m = 0; m < kModeCount; ++m)
+    {
+      internal::EmbreeOptions options;
+      options.packetWidth = kModes[m].packetWidth;
+      casters[m] = internal::CreateEmbreeRayCaster(s.mesh, options);
+    }
     ReferencePointParameters rp;
     rp.numberOfThreads = threads;
-    ReferencePoints refs;
-    double refCpu = 0.0, vsiCpu = 0.0;
-    const double refTime =
-      Seconds([&] { refs = ComputeReferencePoints(s.mesh, s.geometry, s.graph, *s.caster, rp); },
-        repeat, &refCpu);
-    ReferencePointParameters loopOnly = rp;
-    loopOnly.smoothingIterations = 0;
-    loopOnly.keepVisible = false;
-    double loopCpu = 0.0;
-    Seconds([&] { ComputeReferencePoints(s.mesh, s.geometry, s.graph, *s.caster, loopOnly); },
-      repeat, &loopCpu);
+    ReferencePointParameters coneOnly = rp;
+    coneOnly.smoothingIterations = 0;
     VolumetricShapeImageParameters vp;
     vp.numberOfThreads = threads;
-    VolumetricShapeImages vsi;
-    const double vsiTime =
-      Seconds([&] { vsi = ComputeVolumetricShapeImages(s.mesh, refs.points, *s.caster, vp); },
-        repeat, &vsiCpu);
-    long long coneRays = 0, vsiRays = 0;
-    double bareConeCpu = 0.0, bareVsiCpu = 0.0;
-    const double bareCone = BareSeconds(
-      *s.caster, ConeBatches(s, rp.numberOfRays), threads, repeat, &coneRays, &bareConeCpu);
-    const double bareVsi = BareSeconds(*s.caster, VsiBatches(refs.points, vp.numberOfDirections),
-      threads, repeat, &vsiRays, &bareVsiCpu);
-    const double refRays = double(coneRays + faces);
-    std::printf(
-      "| %s | %d | %.3f | %.3f (%.3f) | %.3f (%.3f) | %.3f (%.3f) | %.3f (%.3f) | %.2fM | "
-      "%.2fM | %.0f %% / %.0f %% / %.0f %% | %.3f (%.3f) | %.2f %% | %.2f %% |",
-      BaseName(name).c_str(), faces, bvh, refTime, refCpu, bareCone, bareConeCpu, vsiTime, vsiCpu,
-      bareVsi, bareVsiCpu, refRays / refTime * 1e-6, vsiRays / vsiTime * 1e-6,
-      100.0 * bareConeCpu / refCpu, 100.0 * bareConeCpu / loopCpu, 100.0 * bareVsiCpu / vsiCpu,
-      refTime + vsiTime, refCpu + vsiCpu,
-      100.0 * refs.missedRays.sum() / double(coneRays),
-      100.0 * vsi.numberOfMissingReaches / double(vsi.reaches.size()));
-    Eigen::VectorXd blended;
-    const double graphTime = Seconds(
-      [&]
-      {
-        EdgeWeightSet terms = SurfaceEdgeWeights(s.mesh, s.geometry, s.graph);
-        terms.vsi = NormalizeWeights(VsiWeights(vsi.reaches, s.graph, VsiWeightParameters()));
-        blended = BlendEdgeWeights(terms, MetricWeights::Preset("segmentation"));
-        const ShortestPaths built(s.graph, blended);
-      },
-      repeat);
-    const ShortestPaths paths(s.graph, blended);
-    const double dijkstra = Seconds([&] { paths.Distances({ 0 }); }, repeat);
-    rusage usage{};
-    getrusage(RUSAGE_SELF, &usage);
-    std::printf(" %.3f | %.4f | %ld |", graphTime, dijkstra, usage.ru_maxrss / 1024);
-    if (subset > 0)
+
+    // The rays of each loop, recorded once per order (single and packet modes cast the same).
+    std::vector<RecordingRayCaster::Batch> cone[2], visibility[2], vsiRays[2];
+    ReferencePoints refs;
+    for (int morton = 0; morton < 2; ++morton)
     {
-      VolumetricShapeImageParameters sp = vp;
-      sp.subsetCellSize = subset;
-      VolumetricShapeImages sparse;
-      double cpu = 0.0;
-      const double t =
-        Seconds([&] { sparse = ComputeVolumetricShapeImages(s.mesh, refs.points, *s.caster, sp); },
-          repeat, &cpu);
-      const long long cast = std::count(sparse.rayCast.begin(), sparse.rayCast.end(), 1);
-      double error = 0.0, total = 0.0;
-      for (int f = 0; f < faces; ++f)
-      {
-        if (sparse.rayCast[f])
-          continue;
-        for (int k = 0; k < vsi.reaches.cols(); ++k)
-        {
-          const float a = vsi.reaches(f, k), b = sparse.reaches(f, k);
-          if (!std::isnan(a) && !std::isnan(b))
-          {
-            error += std::abs(double(b) - a);
-            total += a;
-          }
-        }
-      }
-      std::printf(" %.3f (%.3f) | %lld | %.1f %% |", t, cpu, cast, total > 0 ? 100.0 * error / total : 0.0);
+      const OriginOrder order = morton ? OriginOrder::Morton : OriginOrder::Input;
+      RecordingRayCaster recorder(*casters[morton ? 2 : 0]);
+      refs = internal::ComputeReferencePoints(
+        s.mesh, s.geometry, s.graph, recorder, rp, nullptr, order);
+      SplitReferenceBatches(recorder.Take(), cone[morton], visibility[morton]);
+      internal::ComputeVolumetricShapeImages(s.mesh, refs.points, recorder, vp, nullptr, order);
+      vsiRays[morton] = recorder.Take();
     }
-    std::printf("\n");
-    std::fflush(stdout);
+    auto count = [](const std::vector<RecordingRayCaster::Batch>& batches)
+    {
+      long long n = 0;
+      for (const auto& b : batches)
+        n += static_cast<long long>(b.rays.size());
+      return n;
+    };
+    const long long coneCount = count(cone[1]), visibilityCount = count(visibility[1]),
+                    vsiCount = count(vsiRays[1]);
+
+    Time ref[kModeCount], loop[kModeCount], vsi[kModeCount], sparse;
+    VolumetricShapeImages sparseResult;
+    for (int r = 0; r < repeat; ++r)
+    {
+      for (int m = 0; m < kModeCount; ++m)
+      {
+        const RayCaster& caster = *casters[m];
+        ref[m].Keep(Measure([&] {
+          internal::ComputeReferencePoints(
+            s.mesh, s.geometry, s.graph, caster, rp, nullptr, kModes[m].order);
+        }));
+        loop[m].Keep(Measure([&] {
+          internal::ComputeReferencePoints(
+            s.mesh, s.geometry, s.graph, caster, coneOnly, nullptr, kModes[m].order);
+        }));
+        vsi[m].Keep(Measure([&] {
+          internal::ComputeVolumetricShapeImages(
+            s.mesh, refs.points, caster, vp, nullptr, kModes[m].order);
+        }));
+      }
+      if (subset > 0)
+      {
+        VolumetricShapeImageParameters sp = vp;
+        sp.subsetCellSize = subset;
+        sparse.Keep(Measure(
+          [&] { sparseResult = ComputeVolumetricShapeImages(s.mesh, refs.points, *casters[2], sp); }));
+      }
+    }
+
+    // The bare reference loops on the same rays (each packed set made from the recordings, which
+    // are freed as they go: the rays of a 50K-face mesh take a few hundred MB in each form).
+    Time bareCone, bareVisibility, bareVsi, singleCone, singleVisibility, singleVsi;
+#ifdef PARTAWARE_BENCH_WITH_EMBREE
+    {
+      const BareEmbree bare(s.mesh);
+      const auto coherent = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+      const auto incoherent = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
+      auto time = [&](std::vector<RecordingRayCaster::Batch>& batches, int width,
+                    RTCIntersectContextFlags flags, Time& best)
+      {
+        const BareEmbree::Packed packed = bare.Pack(batches, width);
+        std::vector<RecordingRayCaster::Batch>().swap(batches);
+        for (int r = 0; r < repeat; ++r)
+        {
+          Time t;
+          t.cpu = bare.Trace(packed, flags, threads);
+          t.wall = t.cpu / threads;
+          best.Keep(t);
+        }
+      };
+      time(cone[1], surfaceWidth, incoherent, bareCone);
+      time(visibility[1], surfaceWidth, incoherent, bareVisibility);
+      time(vsiRays[1], interiorWidth, coherent, bareVsi);
+      time(cone[0], 1, incoherent, singleCone);
+      time(visibility[0], 1, incoherent, singleVisibility);
+      time(vsiRays[0], 1, incoherent, singleVsi);
+    }
+#endif
+    const double refBare = bareCone.cpu + bareVisibility.cpu;
+    for (int m = 0; m < kModeCount; ++m)
+    {
+      std::printf("| %s | %d | %s | %.3f (%.3f) | %.3f (%.3f) | %.3f (%.3f) | %.2fM | %.2fM | "
+                  "%.2fM | %.0f %% | %.0f %% | %.0f %% |",
+        BaseName(name).c_str(), faces, kModes[m].name, ref[m].wall, ref[m].cpu, loop[m].wall,
+        loop[m].cpu, vsi[m].wall, vsi[m].cpu, (coneCount + visibilityCount) / ref[m].cpu * 1e-6,
+        coneCount / loop[m].cpu * 1e-6, vsiCount / vsi[m].cpu * 1e-6,
+        100.0 * refBare / ref[m].cpu, 100.0 * bareCone.cpu / loop[m].cpu,
+        100.0 * bareVsi.cpu / vsi[m].cpu);
+      if (subset > 0)
+      {
+        if (m == 2)
+          std::printf(" %.3f (%.3f) | %lld |", sparse.wall, sparse.cpu,
+            static_cast<long long>(
+              std::count(sparseResult.rayCast.begin(), sparseResult.rayCast.end(), 1)));
+        else
+          std::printf(" | |");
+      }
+      std::printf("\n");
+      std::fflush(stdout);
+    }
+    char line[512];
+    std::snprintf(line, sizeof(line),
+      "| %s | %d | %lld / %lld / %lld | %.2fM / %.2fM / %.2fM | %.2fM / %.2fM / %.2fM |",
+      BaseName(name).c_str(), faces, coneCount, visibilityCount, vsiCount,
+      coneCount / bareCone.cpu * 1e-6, visibilityCount / bareVisibility.cpu * 1e-6,
+      vsiCount / bareVsi.cpu * 1e-6, coneCount / singleCone.cpu * 1e-6,
+      visibilityCount / singleVisibility.cpu * 1e-6, vsiCount / singleVsi.cpu * 1e-6);
+    bareRows.push_back(line);
+    summary.push_back({ BaseName(name), ref[0].cpu / ref[2].cpu, vsi[0].cpu / vsi[2].cpu,
+      vsiCount / vsi[2].cpu * 1e-6 });
   }
+  std::printf("\nBare Embree on the same rays, rays/s per thread (CPU): cone / visibility / VSI "
+              "loops\n\n| mesh | faces | rays (cone / visibility / VSI) | library's packets, "
+              "Morton order | single rays, file order |\n|---|---|---|---|---|\n");
+  for (const std::string& row : bareRows)
+  {
+    std::printf("%s\n", row.c_str());
+  }
+  std::printf("\nSpeed-up of packet/Morton over single/file (CPU time)\n\n| mesh | reference "
+              "points | VSIs | VSI rays/s/thread, packet/Morton |\n|---|---|---|---|\n");
+  for (const Row& row : summary)
+  {
+    std::printf("| %s | %.2fx | %.2fx | %.2fM |\n", row.mesh.c_str(), row.refSpeedup,
+      row.vsiSpeedup, row.vsiRate);
+  }
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  std::printf("\nPeak resident set: %ld MB. Load average at the end: %s\n",
+    usage.ru_maxrss / 1024, LoadAverage().c_str());
 }
 
 void Sensitivity(const std::vector<std::string>& meshes, int threads)
@@ -424,67 +703,13 @@ void Contrast(const std::vector<std::string>& meshes, int threads)
   {
     const char* name;
     int iterations;
-    VsiGaussianFit fit;
-    bool plain;
-    int knn = 8;
     int rays = 31;
-    double radius = 0.0;
     double subset = 0.0;
   };
-  const char* only = std::getenv("BENCH_CONTRAST_SET");
-  std::vector<Setting> settings;
-  if (only && std::string(only) == "g")
-  {
-    settings = { { "defaults", 20, VsiGaussianFit::PerEdge, false, 0 },
-      { "subset 0.005", 20, VsiGaussianFit::PerEdge, false, 0, 31, 0.0, 0.005 },
-      { "subset 0.01", 20, VsiGaussianFit::PerEdge, false, 0, 31, 0.0, 0.01 },
-      { "subset 0.02", 20, VsiGaussianFit::PerEdge, false, 0, 31, 0.0, 0.02 } };
-  }
-  else if (only && std::string(only) == "e")
-  {
-    settings = { { "VSI it40 k0", 40, VsiGaussianFit::PerEdge, false, 0 },
-      { "VSI it80 k0", 80, VsiGaussianFit::PerEdge, false, 0 } };
-  }
-  else if (only && std::string(only) == "f")
-  {
-    settings = { { "VSI it3 k8", 3, VsiGaussianFit::PerEdge, false, 8 },
-      { "VSI it10 k0", 10, VsiGaussianFit::PerEdge, false, 0 },
-      { "VSI it20 k0", 20, VsiGaussianFit::PerEdge, false, 0 },
-      { "VSI it20 k0 global", 20, VsiGaussianFit::Global, false, 0 },
-      { "VSI it20 k0 unweighted", 20, VsiGaussianFit::None, false, 0 } };
-  }
-  else if (only && std::string(only) == "d")
-  {
-    settings = { { "VSI it10 k8 r0.1", 10, VsiGaussianFit::PerEdge, false, 8, 31, 0.1 },
-      { "VSI it10 k8 r0.25", 10, VsiGaussianFit::PerEdge, false, 8, 31, 0.25 },
-      { "VSI it10 k0 19 rays", 10, VsiGaussianFit::PerEdge, false, 0, 19 },
-      { "VSI it20 k0", 20, VsiGaussianFit::PerEdge, false, 0 },
-      { "VSI it5 k0", 5, VsiGaussianFit::PerEdge, false, 0 } };
-  }
-  else if (only && std::string(only) == "c")
-  {
-    settings = { { "VSI it10 k0", 10, VsiGaussianFit::PerEdge, false, 0 },
-      { "VSI it10 k16", 10, VsiGaussianFit::PerEdge, false, 16 },
-      { "VSI it10 19 rays", 10, VsiGaussianFit::PerEdge, false, 8, 19 },
-      { "VSI it10 61 rays", 10, VsiGaussianFit::PerEdge, false, 8, 61 } };
-  }
-  else if (only && std::string(only) == "b")
-  {
-    settings = { { "VSI it5 per-edge", 5, VsiGaussianFit::PerEdge, false },
-      { "VSI it10 per-edge", 10, VsiGaussianFit::PerEdge, false },
-      { "VSI it20 per-edge", 20, VsiGaussianFit::PerEdge, false },
-      { "VSI it10 global", 10, VsiGaussianFit::Global, false },
-      { "VSI it10 unweighted", 10, VsiGaussianFit::None, false } };
-  }
-  else
-  {
-    settings = { { "VSI it0 per-edge", 0, VsiGaussianFit::PerEdge, false },
-      { "VSI it3 per-edge", 3, VsiGaussianFit::PerEdge, false },
-      { "VSI it5 per-edge", 5, VsiGaussianFit::PerEdge, false },
-      { "VSI it10 per-edge", 10, VsiGaussianFit::PerEdge, false },
-      { "VSI it3 global", 3, VsiGaussianFit::Global, false },
-      { "VSI it3 no-cut", 3, VsiGaussianFit::PerEdge, true } };
-  }
+  const std::vector<Setting> settings = { { "VSI it0", 0 }, { "VSI it5", 5 }, { "VSI it10", 10 },
+    { "VSI it20 (defaults)", 20 }, { "VSI it40", 40 }, { "VSI it20 19 rays", 20, 19 },
+    { "VSI it20 61 rays", 20, 61 }, { "subset 0.005", 20, 31, 0.005 },
+    { "subset 0.01", 20, 31, 0.01 }, { "subset 0.02", 20, 31, 0.02 } };
   std::printf("| mesh | faces | angular | SDF |");
   for (const auto& s : settings)
   {
@@ -531,9 +756,7 @@ void Contrast(const std::vector<std::string>& meshes, int threads)
     for (std::size_t i = 0; i < settings.size(); ++i)
     {
       rp.smoothingIterations = settings[i].iterations;
-      rp.euclideanNeighbours = settings[i].knn;
       rp.numberOfRays = settings[i].rays;
-      rp.euclideanRadius = settings[i].radius;
       const ReferencePoints refs =
         ComputeReferencePoints(s.mesh, s.geometry, s.graph, *s.caster, rp);
       VolumetricShapeImageParameters vp;
@@ -543,11 +766,6 @@ void Contrast(const std::vector<std::string>& meshes, int threads)
         ComputeVolumetricShapeImages(s.mesh, refs.points, *s.caster, vp);
       VsiWeightParameters wp;
       wp.numberOfThreads = threads;
-      wp.fit = settings[i].fit;
-      if (settings[i].plain)
-      {
-        wp.outlierDeviations = std::numeric_limits<double>::infinity();
-      }
       const Eigen::VectorXd w = VsiWeights(vsi.reaches, s.graph, wp);
       const double auc = Auc(w, boundary);
       sums[i + 2] += auc;
@@ -572,7 +790,7 @@ void Contrast(const std::vector<std::string>& meshes, int threads)
 
 int main(int argc, char** argv)
 {
-  int threads = omp_get_max_threads();
+  int threads = 1;
   int repeat = 3;
   double subset = 0.0;
   bool sensitivity = false, contrast = false;
@@ -591,15 +809,6 @@ int main(int argc, char** argv)
     else if (a == "--subset" && i + 1 < argc)
     {
       subset = std::atof(argv[++i]);
-    }
-    else if (a == "--embree-mode" && i + 1 < argc)
-    {
-      const std::string m = argv[++i];
-      gEmbree.mode = m == "packet4" ? EmbreeQueryMode::Packet4
-        : m == "packet8"            ? EmbreeQueryMode::Packet8
-        : m == "packet16"           ? EmbreeQueryMode::Packet16
-        : m == "stream"             ? EmbreeQueryMode::Stream
-                                    : EmbreeQueryMode::Single;
     }
     else if (a == "--sensitivity")
     {
@@ -627,7 +836,7 @@ int main(int argc, char** argv)
     }
     if (meshes.empty())
     {
-      meshes = { "281", "284" };
+      meshes = { "1", "281", "284" };
     }
     if (sensitivity)
     {

@@ -1,20 +1,23 @@
 // Benchmark of the ray-casting backends on the two workloads of the part-aware metric:
 //   sdf: 30 rays per face from its centroid in a cone around -n (paper §4.2, reference points),
-//        ignoreFace = the face, one Intersect() call per face;
-//   vsi: 100 rays in fixed global directions from an interior point (paper §4.3),
-//        one Intersect() call per point.
-// Prints one table row per (mesh, backend, mode, threads): rays per second of wall-clock time
-// and per second of process CPU time (the per-core speed; it stays meaningful when other jobs
-// share the machine), best of 3 runs.
+//        ignoreFace = the face;
+//   vsi: 100 rays in fixed global directions from an interior point (paper §4.3).
+// Origins come in chunks of 64, ray k of every origin of a chunk one coherent run
+// (RayCaster::IntersectCoherent), the origins either in file order or in Morton order.
+// Prints one table row per (mesh, backend, mode, order, threads): rays per second of wall-clock
+// time and per second of process CPU time (the per-core speed; it stays meaningful when other
+// jobs share the machine), best of 3 runs.
 //
-// Usage: BenchRayCasting [--rays N] [--vtk-rays N] [--cone-degrees A] [--quick] [--mode S]
+// Usage: BenchRayCasting [--rays N] [--vtk-rays N] [--cone-degrees A] [--quick]
 //                        [--device-config "frequency_level=simd512"] mesh.off...
-// (--quick: only the default Embree configuration; --mode S: only configurations whose mode
-// name contains S, e.g. "single" or "ctxfilter")
+// (--quick: only the default Embree configuration, Morton order)
 // With no mesh argument it runs PSB 1, 281 and 284 from $PARTAWARE_PSB_DIR.
 // Built with PARTAWARE_BENCH_WITH_VTK it also times partaware::LocatorRayCaster.
 #include "Mesh.h"
 #include "RayCaster.h"
+#include "RayCasterInternal.h"
+#include "RayLoops.h"
+#include "ReferencePoints.h" // TangentFrame
 
 #ifdef PARTAWARE_BENCH_WITH_VTK
 #include "PartAwareLocatorRayCaster.h"
@@ -34,6 +37,7 @@
 #include <fstream>
 #include <functional>
 #include <memory>
+#include <numeric>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -118,48 +122,76 @@ std::vector<Vec> CapDirections(int n, double halfAngle)
   return dirs;
 }
 
-/// The workload: rays grouped into batches, one Intersect() call per batch.
+/// The workload: rays grouped into batches of `batch` rays (one chunk of origins), one
+/// IntersectCoherent() call per batch with runs of `run` rays.
 struct Workload
 {
   std::string name;
   std::vector<Ray> rays;
   std::size_t batch = 1;
+  std::size_t run = 1;
+  partaware::RayOrigins origins = partaware::RayOrigins::Interior;
 };
 
-Workload MakeSdfWorkload(const TriangleMesh& mesh, const partaware::FaceGeometry& geometry,
-  std::size_t totalRays, double coneDegrees)
+constexpr int kOriginsPerChunk = 64;
+
+/// Rays [origin][k] (origins in the given order) laid out chunk by chunk, ray k of every origin
+/// of a chunk one run.
+Workload Coherent(const std::string& name, const std::vector<std::vector<Ray>>& perOrigin,
+  const std::vector<int>& order, std::size_t totalRays)
+{
+  Workload w{ name, {}, 0, 0,
+    name == "sdf" ? partaware::RayOrigins::Surface : partaware::RayOrigins::Interior };
+  const std::size_t k = perOrigin.front().size();
+  w.batch = k * kOriginsPerChunk;
+  w.run = kOriginsPerChunk;
+  for (std::size_t begin = 0; w.rays.size() < totalRays; begin += kOriginsPerChunk)
+  {
+    for (std::size_t j = 0; j < k; ++j)
+    {
+      for (std::size_t p = 0; p < kOriginsPerChunk; ++p)
+      {
+        w.rays.push_back(perOrigin[order[(begin + p) % order.size()]][j]);
+      }
+    }
+  }
+  w.rays.resize(totalRays - totalRays % w.batch);
+  return w;
+}
+
+/// Per face: 30 rays from its centroid into the cone around -n.
+std::vector<std::vector<Ray>> SdfRays(
+  const TriangleMesh& mesh, const partaware::FaceGeometry& geometry, double coneDegrees)
 {
   const int raysPerFace = 30;
   const std::vector<Vec> cap = CapDirections(raysPerFace, 0.5 * coneDegrees * M_PI / 180.0);
-  Workload w{ "sdf", {}, static_cast<std::size_t>(raysPerFace) };
-  w.rays.reserve(totalRays);
-  for (std::size_t f = 0; w.rays.size() < totalRays; f = (f + 1) % mesh.NumberOfFaces())
+  std::vector<std::vector<Ray>> rays(mesh.NumberOfFaces());
+  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
   {
     const Vec axis = -Vec(geometry.normals.row(f));
-    const Vec helper = std::abs(axis.x()) < 0.9 ? Vec(1, 0, 0) : Vec(0, 1, 0);
-    const Vec u = axis.cross(helper).normalized();
-    const Vec v = axis.cross(u);
+    Vec u, v;
+    partaware::TangentFrame(-axis, u, v);
     for (const Vec& c : cap)
     {
       const Vec d = (c.x() * u + c.y() * v + c.z() * axis).normalized();
       Ray r;
       for (int k = 0; k < 3; ++k)
       {
-        r.origin[k] = static_cast<float>(geometry.centroids(f, k));
+        r.origin[k] = geometry.centroids(f, k);
         r.direction[k] = static_cast<float>(d[k]);
       }
-      r.ignoreFace = static_cast<int>(f);
-      w.rays.push_back(r);
+      r.ignoreFace = f;
+      rays[f].push_back(r);
     }
   }
-  w.rays.resize(totalRays);
-  return w;
+  return rays;
 }
 
 /// Interior points: the midpoint of the -n ray of each face (a crude reference point), then 100
-/// rays in fixed global directions (50 antipodal pairs, paper §4.3) from each.
-Workload MakeVsiWorkload(const TriangleMesh& mesh, const partaware::FaceGeometry& geometry,
-  const RayCaster& caster, std::size_t totalRays)
+/// rays in fixed global directions (50 antipodal pairs, paper §4.3) from each. Returns the rays
+/// per point and the points.
+std::vector<std::vector<Ray>> VsiRays(const TriangleMesh& mesh,
+  const partaware::FaceGeometry& geometry, const RayCaster& caster, partaware::Points& points)
 {
   const int raysPerPoint = 100;
   std::vector<Vec> dirs;
@@ -174,36 +206,41 @@ Workload MakeVsiWorkload(const TriangleMesh& mesh, const partaware::FaceGeometry
   {
     for (int k = 0; k < 3; ++k)
     {
-      inward[f].origin[k] = static_cast<float>(geometry.centroids(f, k));
+      inward[f].origin[k] = geometry.centroids(f, k);
       inward[f].direction[k] = static_cast<float>(-geometry.normals(f, k));
     }
     inward[f].ignoreFace = f;
   }
   std::vector<RayHit> hit(nf);
   caster.Intersect(inward.data(), hit.data(), inward.size());
-  Workload w{ "vsi", {}, static_cast<std::size_t>(raysPerPoint) };
-  w.rays.reserve(totalRays);
-  for (int f = 0; w.rays.size() < totalRays; f = (f + 1) % nf)
+  std::vector<std::vector<Ray>> rays;
+  std::vector<Vec> found;
+  for (int f = 0; f < nf; ++f)
   {
     if (hit[f].face < 0)
     {
       continue;
     }
-    const Vec p = Vec(geometry.centroids.row(f)) -
-      0.5 * static_cast<double>(hit[f].distance) * Vec(geometry.normals.row(f));
+    const Vec p = Vec(geometry.centroids.row(f)) - 0.5 * hit[f].distance * Vec(geometry.normals.row(f));
+    found.push_back(p);
+    rays.emplace_back();
     for (const Vec& d : dirs)
     {
       Ray r;
       for (int k = 0; k < 3; ++k)
       {
-        r.origin[k] = static_cast<float>(p[k]);
+        r.origin[k] = p[k];
         r.direction[k] = static_cast<float>(d[k]);
       }
-      w.rays.push_back(r);
+      rays.back().push_back(r);
     }
   }
-  w.rays.resize(totalRays);
-  return w;
+  points.resize(static_cast<Eigen::Index>(found.size()), 3);
+  for (std::size_t i = 0; i < found.size(); ++i)
+  {
+    points.row(static_cast<Eigen::Index>(i)) = found[i].transpose();
+  }
+  return rays;
 }
 
 struct Timing
@@ -221,8 +258,8 @@ double ProcessCpuSeconds()
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
-/// Best of `repeats` runs of the whole workload on `threads` OpenMP threads, one Intersect()
-/// call per batch.
+/// Best of `repeats` runs of the whole workload on `threads` OpenMP threads, one
+/// IntersectCoherent() call per batch.
 Timing Time(const RayCaster& caster, const Workload& w, int threads, int repeats)
 {
   std::vector<RayHit> hits(w.rays.size());
@@ -232,12 +269,12 @@ Timing Time(const RayCaster& caster, const Workload& w, int threads, int repeats
   {
     const double cpuStart = ProcessCpuSeconds();
     const auto start = std::chrono::steady_clock::now();
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 64)
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
     for (long b = 0; b < batches; ++b)
     {
       const std::size_t begin = static_cast<std::size_t>(b) * w.batch;
       const std::size_t n = std::min(w.batch, w.rays.size() - begin);
-      caster.Intersect(w.rays.data() + begin, hits.data() + begin, n);
+      caster.IntersectCoherent(w.rays.data() + begin, hits.data() + begin, n, w.run, w.origins);
     }
     const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -260,25 +297,6 @@ struct Backend
   bool slow = false; // time on a subset of the rays
 };
 
-const char* ModeName(partaware::EmbreeQueryMode m)
-{
-  switch (m)
-  {
-    case partaware::EmbreeQueryMode::Single:
-      return "single";
-    case partaware::EmbreeQueryMode::Packet4:
-      return "packet4";
-    case partaware::EmbreeQueryMode::Packet8:
-      return "packet8";
-    case partaware::EmbreeQueryMode::Packet16:
-      return "packet16";
-    case partaware::EmbreeQueryMode::Stream:
-      return "stream1M";
-  }
-  return "?";
-}
-
-
 } // namespace
 
 int main(int argc, char** argv)
@@ -286,8 +304,7 @@ int main(int argc, char** argv)
   std::size_t totalRays = 1000000;
   std::size_t vtkRays = 50000;
   double coneDegrees = 60.0;
-  bool quick = false;     // only the default Embree configuration
-  std::string modeFilter; // only Embree configurations whose mode name contains this
+  bool quick = false;       // only the default Embree configuration
   std::string deviceConfig; // passed to rtcNewDevice
   std::vector<std::string> paths;
   for (int i = 1; i < argc; ++i)
@@ -308,10 +325,6 @@ int main(int argc, char** argv)
     else if (a == "--device-config" && i + 1 < argc)
     {
       deviceConfig = argv[++i];
-    }
-    else if (a == "--mode" && i + 1 < argc)
-    {
-      modeFilter = argv[++i];
     }
     else if (a == "--quick")
     {
@@ -336,10 +349,13 @@ int main(int argc, char** argv)
     std::printf("core built without Embree: nothing to time in the core-only build\n");
   }
 
-  std::printf("# %zu rays per workload (VTK: %zu, one run), SDF cone %.0f deg, best of 3 runs\n",
-    totalRays, vtkRays, coneDegrees);
-  std::printf("%-6s %6s %-18s %-30s %-4s %7s %10s %12s %7s %8s\n", "mesh", "faces", "backend",
-    "mode", "work", "threads", "rays/s", "rays/cpu-s", "misses", "build ms");
+  std::printf("# %zu rays per workload (VTK: %zu, one run), SDF cone %.0f deg, best of 3 runs; "
+              "packet widths measured fastest here: %d (interior origins), %d (surface)\n",
+    totalRays, vtkRays, coneDegrees,
+    partaware::internal::MeasuredPacketWidth(partaware::RayOrigins::Interior),
+    partaware::internal::MeasuredPacketWidth(partaware::RayOrigins::Surface));
+  std::printf("%-7s %6s %-18s %-10s %-6s %-4s %7s %10s %12s %7s %8s\n", "mesh", "faces",
+    "backend", "mode", "order", "work", "threads", "rays/s", "rays/cpu-s", "misses", "build ms");
   for (const std::string& path : paths)
   {
     const TriangleMesh mesh = ReadOff(path);
@@ -350,52 +366,24 @@ int main(int argc, char** argv)
     std::vector<Backend> backends;
     if (partaware::HasEmbree())
     {
-      using partaware::EmbreeQueryMode;
-      using partaware::EmbreeSelfHitPolicy;
-      std::vector<partaware::EmbreeRayCasterParameters> configs;
-      configs.emplace_back(); // the defaults
+      std::vector<int> widths = { 0 };
       if (!quick)
       {
-        for (EmbreeQueryMode m : { EmbreeQueryMode::Single, EmbreeQueryMode::Packet4,
-               EmbreeQueryMode::Packet8, EmbreeQueryMode::Packet16, EmbreeQueryMode::Stream })
-        {
-          for (EmbreeSelfHitPolicy s : { EmbreeSelfHitPolicy::Recast, EmbreeSelfHitPolicy::Filter })
-          {
-            for (bool robust : { true, false })
-            {
-              partaware::EmbreeRayCasterParameters p;
-              p.mode = m;
-              p.selfHit = s;
-              p.robust = robust;
-              configs.push_back(p);
-            }
-          }
-        }
+        widths = { 1, 4, 8, 16 };
       }
-      if (!quick)
+      for (const int width : widths)
       {
-        partaware::EmbreeRayCasterParameters p; // the defaults without the double refinement
-        p.refineDistances = false;
-        configs.push_back(p);
-      }
-      for (std::size_t c = 0; c < configs.size(); ++c)
-      {
-        auto p = configs[c];
+        partaware::internal::EmbreeOptions p;
+        p.packetWidth = width;
         p.deviceConfig = deviceConfig;
-        const std::string mode = std::string(ModeName(p.mode)) +
-          (p.selfHit == EmbreeSelfHitPolicy::Recast ? "/recast" : "/filter") +
-          (p.robust ? "/robust" : "") + (p.refineDistances ? "" : "/norefine");
-        if (c > 0 && mode.find(modeFilter) == std::string::npos)
-        {
-          continue;
-        }
-        backends.push_back({ c == 0 ? "embree (default)" : "embree", mode,
-          [&mesh, p] { return partaware::CreateEmbreeRayCaster(mesh, p); } });
+        const std::string mode = width == 0 ? "measured" : width == 1 ? "single" : "packet" + std::to_string(width);
+        backends.push_back({ width == 0 ? "embree (default)" : "embree", mode,
+          [&mesh, p] { return partaware::internal::CreateEmbreeRayCaster(mesh, p); } });
       }
     }
 #ifdef PARTAWARE_BENCH_WITH_VTK
     const vtkSmartPointer<vtkPolyData> polyData = partaware::vtk::ToPolyData(mesh);
-    backends.push_back({ "vtk-locator", "vtkStaticCellLocator",
+    backends.push_back({ "vtk-locator", "single",
       [&polyData] { return std::unique_ptr<RayCaster>(new partaware::LocatorRayCaster(polyData)); },
       true });
 #endif
@@ -406,8 +394,20 @@ int main(int argc, char** argv)
 
     // The VSI interior points come from the default Embree caster (or the first backend).
     const std::unique_ptr<RayCaster> reference = backends.front().create();
-    const Workload sdf = MakeSdfWorkload(mesh, geometry, totalRays, coneDegrees);
-    const Workload vsi = MakeVsiWorkload(mesh, geometry, *reference, totalRays);
+    partaware::Points interior;
+    const std::vector<std::vector<Ray>> sdfRays = SdfRays(mesh, geometry, coneDegrees);
+    const std::vector<std::vector<Ray>> vsiRays = VsiRays(mesh, geometry, *reference, interior);
+    std::vector<int> faces(mesh.NumberOfFaces()), points(interior.rows());
+    std::iota(faces.begin(), faces.end(), 0);
+    std::iota(points.begin(), points.end(), 0);
+    using partaware::internal::OriginOrder;
+    using partaware::internal::VisitOrder;
+    const Workload workloads[2][2] = {
+      { Coherent("sdf", sdfRays, faces, totalRays), Coherent("vsi", vsiRays, points, totalRays) },
+      { Coherent("sdf", sdfRays, VisitOrder(geometry.centroids, faces, OriginOrder::Morton),
+          totalRays),
+        Coherent("vsi", vsiRays, VisitOrder(interior, points, OriginOrder::Morton), totalRays) }
+    };
 
     for (const Backend& backend : backends)
     {
@@ -415,23 +415,27 @@ int main(int argc, char** argv)
       const std::unique_ptr<RayCaster> caster = backend.create();
       const double buildMs =
         1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      for (const Workload* full : { &sdf, &vsi })
+      for (int morton = quick ? 1 : 0; morton < 2; ++morton)
       {
-        Workload subset;
-        const Workload* w = full;
-        if (backend.slow && vtkRays < full->rays.size())
+        for (const Workload& full : workloads[morton])
         {
-          subset = *full;
-          subset.rays.resize(vtkRays);
-          w = &subset;
-        }
-        for (int threads : { 1, 2 })
-        {
-          const Timing t = Time(*caster, *w, threads, backend.slow ? 1 : 3);
-          std::printf("%-6s %6d %-18s %-30s %-4s %7d %10.0f %12.0f %7ld %8.1f\n",
-            meshName.c_str(), mesh.NumberOfFaces(), backend.name.c_str(), backend.mode.c_str(),
-            w->name.c_str(), threads, t.raysPerSecond, t.raysPerCpuSecond, t.misses, buildMs);
-          std::fflush(stdout);
+          Workload subset;
+          const Workload* w = &full;
+          if (backend.slow && vtkRays < full.rays.size())
+          {
+            subset = full;
+            subset.rays.resize(vtkRays - vtkRays % full.batch);
+            w = &subset;
+          }
+          for (int threads : { 1, 2 })
+          {
+            const Timing t = Time(*caster, *w, threads, backend.slow ? 1 : 3);
+            std::printf("%-7s %6d %-18s %-10s %-6s %-4s %7d %10.0f %12.0f %7ld %8.1f\n",
+              meshName.c_str(), mesh.NumberOfFaces(), backend.name.c_str(), backend.mode.c_str(),
+              morton ? "morton" : "file", w->name.c_str(), threads, t.raysPerSecond,
+              t.raysPerCpuSecond, t.misses, buildMs);
+            std::fflush(stdout);
+          }
         }
       }
     }

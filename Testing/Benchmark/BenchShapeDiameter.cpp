@@ -48,12 +48,10 @@ int main(int argc, char* argv[])
     const DualGraph graph = BuildDualGraph(mesh);
     const auto caster = CreateRayCaster("embree", mesh);
 
-    // SDF alone: no smoothing, no visibility pass (what CGAL's sdf_values computes, without its
-    // own smoothing and normalisation)
+    // SDF alone: no smoothing, hence no visibility pass (what CGAL's sdf_values computes,
+    // without its own smoothing and normalisation)
     ReferencePointParameters raw;
     raw.smoothingIterations = 0;
-    raw.keepVisible = false;
-    raw.euclideanNeighbours = 0;
     double t0 = Now();
     const ReferencePoints sdfOnly = ComputeReferencePoints(mesh, geometry, graph, *caster, raw);
     const double ourSdf = Now() - t0;

@@ -7,9 +7,14 @@ if(TARGET PartAware::Filters)
   target_compile_definitions(BenchRayCasting PRIVATE PARTAWARE_BENCH_WITH_VTK=1)
 endif()
 
-# Reference points + VSIs (helper "vsi"): timing, ray-count sensitivity, part-boundary contrast.
+# Reference points + VSIs: the ray-loop modes side by side against bare Embree, ray-count
+# sensitivity, part-boundary contrast.
 add_executable(BenchMetric BenchMetric.cpp)
 target_link_libraries(BenchMetric PRIVATE partaware_core)
+if(TARGET embree)
+  target_link_libraries(BenchMetric PRIVATE embree)
+  target_compile_definitions(BenchMetric PRIVATE PARTAWARE_BENCH_WITH_EMBREE=1)
+endif()
 
 # Segmentation scored on the Princeton Segmentation Benchmark subset (lead).
 add_executable(BenchSegmentation BenchSegmentation.cpp)
