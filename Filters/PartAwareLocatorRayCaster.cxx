@@ -150,7 +150,7 @@ void LocatorRayCaster::Intersect(const Ray* rays, RayHit* hits, std::size_t coun
       const double t = tStart + s * (tEnd - tStart);
       if (cellId != ray.ignoreFace)
       {
-        hit.distance = t / Frame.scale; // exact: the scale is a power of two
+        hit.distance = t / Frame.scale;
         hit.face = static_cast<int>(cellId);
         const std::array<float, 3>& n = Normals[cellId];
         hit.cosine = static_cast<float>((n[0] * d[0] + n[1] * d[1] + n[2] * d[2]) / length);

@@ -25,7 +25,7 @@ namespace partaware
  *
  * The locator is built once in the constructor (before any parallel loop, as VTK's SMPTools
  * guide asks for locators), on a copy of the mesh mapped into its unit box (centred and scaled
- * by a power of two, in double), so VTK's tolerances see the same numbers at any position and
+ * in double), so VTK's tolerances see the same numbers at any position and
  * scale; rays are mapped in and distances back. Intersect() is then thread-safe: every call
  * uses its own vtkGenericCell, and vtkStaticCellLocator::IntersectWithLine keeps its scratch
  * state local. (vtkCellLocator is *not* thread-safe this way, which is why the static locator

@@ -42,11 +42,7 @@ UnitBoxFrame UnitBoxFrame::OfBox(const Eigen::Vector3d& lo, const Eigen::Vector3
   const double halfExtent = (0.5 * hi - 0.5 * lo).maxCoeff();
   if (halfExtent > 0.0 && std::isfinite(halfExtent))
   {
-    // halfExtent = m 2^e with m in [1/2, 1), so halfExtent 2^-(e+1) < 1/2: every coordinate
-    // maps into [-1/2, 1/2], and the largest extent into [1/2, 1).
-    int exponent = 0;
-    std::frexp(halfExtent, &exponent);
-    frame.scale = std::ldexp(1.0, -(exponent + 1));
+    frame.scale = 0.5 / halfExtent; // the largest extent maps to 1
   }
   return frame;
 }
@@ -216,7 +212,7 @@ private:
   void Finish(const Ray& ray, unsigned int geomID, unsigned int primID, float t, RayHit& hit) const;
 
   internal::UnitBoxFrame Frame;
-  double InverseScale = 1.0; ///< 1 / Frame.scale (a power of two)
+  double InverseScale = 1.0; ///< 1 / Frame.scale
   int Widths[2] = { 1, 1 }; ///< packet width for Interior and Surface origins
   std::string DeviceConfig;
   EmbreeErrorLog Errors; // address must stay fixed: Embree holds a pointer to it

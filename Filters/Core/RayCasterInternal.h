@@ -17,9 +17,10 @@ namespace partaware
 namespace internal
 {
 
-/// The similarity x' = (x - centre) * scale that maps a mesh into the box [-1/2, 1/2]^3, where
-/// ray casting in single precision runs. scale is a power of two, so scaling and unscaling are
-/// exact in floating point; only the centring rounds (in double).
+/// The similarity x' = (x - centre) * scale that maps a mesh into the box [-1/2, 1/2]^3 (its
+/// largest extent onto [-1/2, 1/2]), where ray casting in single precision runs. A mesh and a
+/// scaled copy of it map onto the same box up to double rounding, so they round to the same
+/// single-precision scene; a translated copy, up to the rounding of its coordinates.
 struct UnitBoxFrame
 {
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
