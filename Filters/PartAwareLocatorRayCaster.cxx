@@ -91,7 +91,8 @@ LocatorRayCaster::LocatorRayCaster(vtkPolyData* triangles)
       framed->GetPoint(ids->GetId(k), x[k].data());
     }
     const Eigen::Vector3d n = (x[1] - x[0]).cross(x[2] - x[0]);
-    const Eigen::Vector3f unit = (n.norm() > 0.0 ? Eigen::Vector3d(n.normalized()) : n).cast<float>();
+    const Eigen::Vector3f unit =
+      (n.norm() > 0.0 ? Eigen::Vector3d(n.normalized()) : n).cast<float>();
     Normals[c] = { unit.x(), unit.y(), unit.z() };
   }
 
@@ -126,8 +127,7 @@ void LocatorRayCaster::Intersect(const Ray* rays, RayHit* hits, std::size_t coun
     // Past the parameter where the ray leaves the bounding sphere (centre of the box, radius
     // half its diagonal) it cannot hit the mesh.
     const double oc[3] = { o[0] - Center[0], o[1] - Center[1], o[2] - Center[2] };
-    const double reach =
-      std::sqrt(oc[0] * oc[0] + oc[1] * oc[1] + oc[2] * oc[2]) + Radius + margin;
+    const double reach = std::sqrt(oc[0] * oc[0] + oc[1] * oc[1] + oc[2] * oc[2]) + Radius + margin;
     const double tEnd = std::min(ray.tFar * Frame.scale, reach / length);
     const double skip = 2.0 * Tolerance / length + 1e-12 * reach / length;
     double tStart = ray.tNear * Frame.scale;

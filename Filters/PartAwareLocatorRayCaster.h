@@ -33,8 +33,8 @@ namespace partaware
  *
  * Face f of the caster is cell f of the polydata, i.e. face f of the TriangleMesh built from
  * the same polydata (PartAwareMeshAdapter), so results are interchangeable with the Embree
- * backend: same face and, on >= 99.9% of rays, the same distance within 1e-4 relative (Embree
- * works in single precision, this backend in double on the float ray).
+ * backend's (TestLocatorRayCaster compares them ray by ray). Embree finds the face in single
+ * precision and recomputes the distance in double; this backend works in double throughout.
  *
  * Choices the interface leaves open:
  * - A ray is cast as the segment [o + tNear d, o + tEnd d], tEnd = min(tFar, the parameter past
@@ -64,9 +64,9 @@ private:
   vtkSmartPointer<vtkPolyData> Mesh; ///< the input's cells on points in the unit-box frame
   vtkSmartPointer<vtkStaticCellLocator> Locator;
   internal::UnitBoxFrame Frame;
-  double Center[3] = { 0.0, 0.0, 0.0 }; ///< in the frame, like the rest
-  double Radius = 0.0;    ///< half the bounding-box diagonal
-  double Tolerance = 0.0; ///< triangle tolerance passed to IntersectWithLine
+  double Center[3] = { 0.0, 0.0, 0.0 };      ///< in the frame, like the rest
+  double Radius = 0.0;                       ///< half the bounding-box diagonal
+  double Tolerance = 0.0;                    ///< triangle tolerance passed to IntersectWithLine
   std::vector<std::array<float, 3>> Normals; ///< unit normal of each face, for RayHit::cosine
 };
 

@@ -20,7 +20,7 @@ std::unique_ptr<RayCaster> MakeRayCaster(
       return CreateRayCaster("embree", mesh);
     }
     note = "PartAware was built without Embree: ray casting falls back to vtkStaticCellLocator "
-           "(about 20 times slower)";
+           "(much slower)";
   }
   return std::unique_ptr<RayCaster>(new LocatorRayCaster(polyData));
 }

@@ -18,7 +18,7 @@ namespace vtk
 enum RayCastingBackend
 {
   BACKEND_EMBREE = 0,      ///< Embree 3 (default; falls back to VTK, with a warning, when absent)
-  BACKEND_VTK_LOCATOR = 1  ///< vtkStaticCellLocator (always available, ~20x slower)
+  BACKEND_VTK_LOCATOR = 1  ///< vtkStaticCellLocator (always available, much slower)
 };
 
 /// Builds the caster for `mesh` (the triangle mesh; `polyData` is the same mesh as VTK data).

@@ -53,8 +53,8 @@ UnitBoxFrame UnitBoxFrame::Of(const TriangleMesh& mesh)
   {
     return UnitBoxFrame();
   }
-  return OfBox(mesh.vertices.colwise().minCoeff().transpose(),
-    mesh.vertices.colwise().maxCoeff().transpose());
+  return OfBox(
+    mesh.vertices.colwise().minCoeff().transpose(), mesh.vertices.colwise().maxCoeff().transpose());
 }
 
 } // namespace internal
@@ -192,8 +192,8 @@ public:
   EmbreeRayCaster& operator=(const EmbreeRayCaster&) = delete;
 
   void Intersect(const Ray* rays, RayHit* hits, std::size_t count) const override;
-  void IntersectCoherent(const Ray* rays, RayHit* hits, std::size_t count,
-    std::size_t runLength, RayOrigins origins) const override;
+  void IntersectCoherent(const Ray* rays, RayHit* hits, std::size_t count, std::size_t runLength,
+    RayOrigins origins) const override;
   int PacketWidth(RayOrigins origins) const override { return Widths[Index(origins)]; }
   std::string Name() const override { return "embree"; }
 
@@ -213,7 +213,7 @@ private:
 
   internal::UnitBoxFrame Frame;
   double InverseScale = 1.0; ///< 1 / Frame.scale
-  int Widths[2] = { 1, 1 }; ///< packet width for Interior and Surface origins
+  int Widths[2] = { 1, 1 };  ///< packet width for Interior and Surface origins
   std::string DeviceConfig;
   EmbreeErrorLog Errors; // address must stay fixed: Embree holds a pointer to it
   /// Per face, in the unit-box frame and in double: unit normal (x, y, z) and plane offset n . a.
@@ -271,11 +271,11 @@ EmbreeRayCaster::EmbreeRayCaster(const TriangleMesh& mesh, const internal::Embre
     const int nv = mesh.NumberOfVertices();
     const int nf = mesh.NumberOfFaces();
     // Embree allocates the buffers itself (with the padding its SIMD loads need).
-    auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geometry,
-      RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), static_cast<size_t>(nv)));
-    auto* indices = static_cast<unsigned int*>(rtcSetNewGeometryBuffer(geometry,
-      RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned int),
-      static_cast<size_t>(nf)));
+    auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX,
+      0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), static_cast<size_t>(nv)));
+    auto* indices =
+      static_cast<unsigned int*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0,
+        RTC_FORMAT_UINT3, 3 * sizeof(unsigned int), static_cast<size_t>(nf)));
     if (!vertices || !indices)
     {
       ThrowIfError("allocating the geometry buffers");
@@ -382,8 +382,7 @@ inline void EmbreeRayCaster::Finish(
   }
   // Embree found the hit inside [tNear, tFar]; keep the refined value there too.
   const double frameT = (plane[3] - no) / nd;
-  hit.distance =
-    std::min(std::max(frameT * InverseScale, ray.tNear), ray.tFar);
+  hit.distance = std::min(std::max(frameT * InverseScale, ray.tNear), ray.tFar);
 }
 
 void EmbreeRayCaster::IntersectSingle(const Ray* rays, RayHit* hits, std::size_t count) const
@@ -486,8 +485,8 @@ void EmbreeRayCaster::Intersect(const Ray* rays, RayHit* hits, std::size_t count
   IntersectSingle(rays, hits, count);
 }
 
-void EmbreeRayCaster::IntersectCoherent(const Ray* rays, RayHit* hits, std::size_t count,
-  std::size_t runLength, RayOrigins origins) const
+void EmbreeRayCaster::IntersectCoherent(
+  const Ray* rays, RayHit* hits, std::size_t count, std::size_t runLength, RayOrigins origins) const
 {
   if (count == 0)
   {
@@ -621,7 +620,8 @@ std::vector<Ray> CalibrationRays(const TriangleMesh& mesh, RayOrigins origins, i
     int cell[3];
     for (int k = 0; k < 3; ++k)
     {
-      cell[k] = std::min(31, std::max(0, static_cast<int>((geometry.centroids(f, k) + 1.2) / 0.075)));
+      cell[k] =
+        std::min(31, std::max(0, static_cast<int>((geometry.centroids(f, k) + 1.2) / 0.075)));
     }
     int code = 0;
     for (int bit = 0; bit < 5; ++bit)
@@ -648,8 +648,8 @@ std::vector<Ray> CalibrationRays(const TriangleMesh& mesh, RayOrigins origins, i
         const Eigen::Vector3d helper =
           std::abs(n.x()) < 0.9 ? Eigen::Vector3d(1, 0, 0) : Eigen::Vector3d(0, 1, 0);
         const Eigen::Vector3d b1 = n.cross(helper).normalized(), b2 = n.cross(b1);
-        const Eigen::Vector3d d = std::sin(theta) * (std::cos(phi) * b1 + std::sin(phi) * b2) -
-          std::cos(theta) * n;
+        const Eigen::Vector3d d =
+          std::sin(theta) * (std::cos(phi) * b1 + std::sin(phi) * b2) - std::cos(theta) * n;
         Ray ray;
         for (int k = 0; k < 3; ++k)
         {
@@ -692,10 +692,10 @@ std::array<int, 2> MeasurePacketWidths()
       for (std::size_t c = 0; c < candidates.size(); ++c)
       {
         const auto start = std::chrono::steady_clock::now();
-        casters[c]->IntersectCoherent(rays.data(), hits.data(), rays.size(),
-          static_cast<std::size_t>(runLength), origins);
-        best[c] = std::min(best[c],
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+        casters[c]->IntersectCoherent(
+          rays.data(), hits.data(), rays.size(), static_cast<std::size_t>(runLength), origins);
+        best[c] = std::min(
+          best[c], std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
       }
     }
     chosen[origins == RayOrigins::Interior ? 0 : 1] =

@@ -92,11 +92,10 @@ public:
 /// (RTC_SCENE_FLAG_ROBUST, so no ray slips between triangles sharing an edge), a
 /// high-quality BVH built here, once, on the mesh mapped into its unit box (centred and scaled
 /// in double, then rounded to float), and every hit distance recomputed in double against the
-/// plane of the face hit. IntersectCoherent() traces packets of the width measured fastest on this CPU for each
-/// kind of origin (single rays, 4, 8 or 16; see docs/results-speed.md). Returns nullptr for an
-/// unknown or unavailable backend.
-/// Throws std::invalid_argument for a mesh ValidateMesh() rejects and std::runtime_error when
-/// Embree reports an error.
+/// plane of the face hit. IntersectCoherent() traces packets of the width measured fastest on this
+/// CPU for each kind of origin (single rays, 4, 8 or 16; see docs/results-speed.md). Returns
+/// nullptr for an unknown or unavailable backend. Throws std::invalid_argument for a mesh
+/// ValidateMesh() rejects and std::runtime_error when Embree reports an error.
 std::unique_ptr<RayCaster> CreateRayCaster(const std::string& backend, const TriangleMesh& mesh);
 
 /// True when the core was built with Embree.

@@ -33,8 +33,8 @@ struct UnitBoxFrame
 
   Eigen::Vector3d ToFrame(const double x[3]) const
   {
-    return Eigen::Vector3d((x[0] - centre[0]) * scale, (x[1] - centre[1]) * scale,
-      (x[2] - centre[2]) * scale);
+    return Eigen::Vector3d(
+      (x[0] - centre[0]) * scale, (x[1] - centre[1]) * scale, (x[2] - centre[2]) * scale);
   }
   Eigen::Vector3d ToFrame(const Eigen::Vector3d& x) const { return ToFrame(x.data()); }
 };
@@ -64,8 +64,8 @@ std::vector<int> NativePacketWidths();
 /// timing each candidate on a built-in scene: a bumpy sphere, with rays from interior points
 /// (Interior: packets traced with RTC_INTERSECT_CONTEXT_FLAG_COHERENT) or from face centroids
 /// into cones around -n (Surface: packets traced without the coherent flag, which measured
-/// slower there); the candidates are single rays and the native widths. Results do not depend on it: the Embree
-/// backend recomputes every distance in double, so its packet kernels agree with its
+/// slower there); the candidates are single rays and the native widths. Results do not depend on
+/// it: the Embree backend recomputes every distance in double, so its packet kernels agree with its
 /// single-ray kernel. 1 without Embree.
 int MeasuredPacketWidth(RayOrigins origins);
 
@@ -92,8 +92,8 @@ public:
     Record(rays, count, 0, RayOrigins::Interior);
     Target.Intersect(rays, hits, count);
   }
-  void IntersectCoherent(const Ray* rays, RayHit* hits, std::size_t count,
-    std::size_t runLength, RayOrigins origins) const override
+  void IntersectCoherent(const Ray* rays, RayHit* hits, std::size_t count, std::size_t runLength,
+    RayOrigins origins) const override
   {
     Record(rays, count, runLength, origins);
     Target.IntersectCoherent(rays, hits, count, runLength, origins);
@@ -109,8 +109,7 @@ public:
   }
 
 private:
-  void Record(
-    const Ray* rays, std::size_t count, std::size_t runLength, RayOrigins origins) const
+  void Record(const Ray* rays, std::size_t count, std::size_t runLength, RayOrigins origins) const
   {
     Batch batch{ std::vector<Ray>(rays, rays + count), runLength, origins };
     std::lock_guard<std::mutex> guard(Lock);

@@ -28,8 +28,7 @@ std::uint64_t SpreadBits(std::uint64_t v)
 
 } // namespace
 
-std::vector<int> VisitOrder(
-  const Points& points, const std::vector<int>& subset, OriginOrder order)
+std::vector<int> VisitOrder(const Points& points, const std::vector<int>& subset, OriginOrder order)
 {
   std::vector<int> visit = subset;
   if (order == OriginOrder::Input || visit.size() < 2)
@@ -55,7 +54,8 @@ std::vector<int> VisitOrder(
     std::uint64_t code = 0;
     for (int k = 0; k < 3; ++k)
     {
-      const double cell = std::min(kCells, std::max(0.0, (points(visit[n], k) - lo[k]) * factor[k]));
+      const double cell =
+        std::min(kCells, std::max(0.0, (points(visit[n], k) - lo[k]) * factor[k]));
       code |= SpreadBits(static_cast<std::uint64_t>(cell)) << k;
     }
     keys[n] = { code, visit[n] };

@@ -54,8 +54,8 @@ void CastCoherentChunks(const RayCaster& caster, RayOrigins origins, int count, 
       hits.resize(rays.size());
       fill(begin, end, rays.data());
       caster.IntersectCoherent(rays.data(), hits.data(), rays.size(), run, origins);
-      consume(begin, end, static_cast<const Ray*>(rays.data()),
-        static_cast<const RayHit*>(hits.data()));
+      consume(
+        begin, end, static_cast<const Ray*>(rays.data()), static_cast<const RayHit*>(hits.data()));
     });
 }
 

@@ -372,8 +372,8 @@ ReferencePoints ComputeReferencePoints(const TriangleMesh& mesh, const FaceGeome
       for (int p = 0; p < n; ++p)
       {
         const int f = visit[begin + p];
-        const Eigen::Vector3d d =
-          cone(k, 0) * b1[p] + cone(k, 1) * b2[p] - cone(k, 2) * geometry.normals.row(f).transpose();
+        const Eigen::Vector3d d = cone(k, 0) * b1[p] + cone(k, 1) * b2[p] -
+          cone(k, 2) * geometry.normals.row(f).transpose();
         Ray& ray = rays[static_cast<std::size_t>(k) * n + p];
         for (int c = 0; c < 3; ++c)
         {
@@ -487,8 +487,9 @@ ReferencePoints ComputeReferencePoints(const TriangleMesh& mesh, const FaceGeome
       candidates.push_back(f);
     }
     const std::vector<int> seen = VisitOrder(geometry.centroids, candidates, order);
-    CastCoherentChunks(caster, RayOrigins::Surface, static_cast<int>(seen.size()),
-      kFacesPerVisibilityChunk, 1, threads, progress, castShare + 0.05, 1.0,
+    CastCoherentChunks(
+      caster, RayOrigins::Surface, static_cast<int>(seen.size()), kFacesPerVisibilityChunk, 1,
+      threads, progress, castShare + 0.05, 1.0,
       [&](int begin, int end, Ray* rays)
       {
         for (int p = 0; p < end - begin; ++p)

@@ -90,9 +90,9 @@ struct ReferencePoints
 ///
 /// The axis ray of a face is cast first, then the rings outwards; once face i has a diameter d,
 /// ring ray k is searched only up to d cos theta_k, since a farther hit cannot lower the
-/// minimum (the diameters are those of unbounded rays, at a fraction of the cost). The rays of faces neighbouring in
-/// Morton order of their centroids are cast together (one cone ray, or the visibility ray, of
-/// up to RayCaster::PacketWidth(RayOrigins::Surface) faces per packet: see
+/// minimum (the diameters are those of unbounded rays, at a fraction of the cost). The rays of
+/// faces neighbouring in Morton order of their centroids are cast together (one cone ray, or the
+/// visibility ray, of up to RayCaster::PacketWidth(RayOrigins::Surface) faces per packet: see
 /// RayCaster::IntersectCoherent()); results do not depend on the packet width or the order.
 ///
 /// @pre mesh valid (ValidateMesh), geometry = ComputeFaceGeometry(mesh), graph =
@@ -107,8 +107,7 @@ ReferencePoints ComputeReferencePoints(const TriangleMesh& mesh, const FaceGeome
 
 /// The local ray directions used by ComputeReferencePoints(), in the frame where -n_i is +z:
 /// numberOfRays by 3 unit vectors, row 0 = (0, 0, 1). Exposed for tests and for visualisation.
-Points ConeDirections(
-  int numberOfRays, double coneOpeningAngleDegrees = kConeOpeningAngleDegrees);
+Points ConeDirections(int numberOfRays, double coneOpeningAngleDegrees = kConeOpeningAngleDegrees);
 
 /// The frame ComputeReferencePoints() turns ConeDirections() into, for a unit normal n: an
 /// orthonormal basis (b1, b2) of the plane orthogonal to n (Duff et al. 2017, "Building an

@@ -217,8 +217,8 @@ VolumetricShapeImages ComputeVolumetricShapeImages(const TriangleMesh& mesh,
   // Points in Morton order; direction j of every point of a chunk forms one coherent run.
   const std::vector<int> visit = VisitOrder(referencePoints, cast, order);
   ReportProgress(progress, 0.0);
-  CastCoherentChunks(caster, RayOrigins::Interior, castCount, kPointsPerChunk, m, threads,
-    progress, 0.0, castShare,
+  CastCoherentChunks(
+    caster, RayOrigins::Interior, castCount, kPointsPerChunk, m, threads, progress, 0.0, castShare,
     [&](int begin, int end, Ray* rays)
     {
       const int count = end - begin;

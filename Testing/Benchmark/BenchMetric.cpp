@@ -446,7 +446,8 @@ void Timing(const std::vector<std::string>& meshes, int threads, int repeat, dou
               "cone rays/s/thread | VSI rays/s/thread | ref vs bare | cone vs bare | VSI vs bare "
               "|%s\n",
     subset > 0 ? " subset VSIs | cast |" : "");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|%s\n", subset > 0 ? "---|---|" : "");
+  std::printf(
+    "|---|---|---|---|---|---|---|---|---|---|---|---|%s\n", subset > 0 ? "---|---|" : "");
   struct Row
   {
     std::string mesh;
@@ -479,8 +480,8 @@ void Timing(const std::vector<std::string>& meshes, int threads, int repeat, dou
     {
       const OriginOrder order = morton ? OriginOrder::Morton : OriginOrder::Input;
       RecordingRayCaster recorder(*casters[morton ? 2 : 0]);
-      refs = internal::ComputeReferencePoints(
-        s.mesh, s.geometry, s.graph, recorder, rp, nullptr, order);
+      refs =
+        internal::ComputeReferencePoints(s.mesh, s.geometry, s.graph, recorder, rp, nullptr, order);
       SplitReferenceBatches(recorder.Take(), cone[morton], visibility[morton]);
       internal::ComputeVolumetricShapeImages(s.mesh, refs.points, recorder, vp, nullptr, order);
       vsiRays[morton] = recorder.Take();
@@ -502,25 +503,31 @@ void Timing(const std::vector<std::string>& meshes, int threads, int repeat, dou
       for (int m = 0; m < kModeCount; ++m)
       {
         const RayCaster& caster = *casters[m];
-        ref[m].Keep(Measure([&] {
-          internal::ComputeReferencePoints(
-            s.mesh, s.geometry, s.graph, caster, rp, nullptr, kModes[m].order);
-        }));
-        loop[m].Keep(Measure([&] {
-          internal::ComputeReferencePoints(
-            s.mesh, s.geometry, s.graph, caster, coneOnly, nullptr, kModes[m].order);
-        }));
-        vsi[m].Keep(Measure([&] {
-          internal::ComputeVolumetricShapeImages(
-            s.mesh, refs.points, caster, vp, nullptr, kModes[m].order);
-        }));
+        ref[m].Keep(Measure(
+          [&]
+          {
+            internal::ComputeReferencePoints(
+              s.mesh, s.geometry, s.graph, caster, rp, nullptr, kModes[m].order);
+          }));
+        loop[m].Keep(Measure(
+          [&]
+          {
+            internal::ComputeReferencePoints(
+              s.mesh, s.geometry, s.graph, caster, coneOnly, nullptr, kModes[m].order);
+          }));
+        vsi[m].Keep(Measure(
+          [&]
+          {
+            internal::ComputeVolumetricShapeImages(
+              s.mesh, refs.points, caster, vp, nullptr, kModes[m].order);
+          }));
       }
       if (subset > 0)
       {
         VolumetricShapeImageParameters sp = vp;
         sp.subsetCellSize = subset;
-        sparse.Keep(Measure(
-          [&] { sparseResult = ComputeVolumetricShapeImages(s.mesh, refs.points, *casters[2], sp); }));
+        sparse.Keep(Measure([&]
+          { sparseResult = ComputeVolumetricShapeImages(s.mesh, refs.points, *casters[2], sp); }));
       }
     }
 
@@ -560,9 +567,8 @@ void Timing(const std::vector<std::string>& meshes, int threads, int repeat, dou
                   "%.2fM | %.0f %% | %.0f %% | %.0f %% |",
         BaseName(name).c_str(), faces, kModes[m].name, ref[m].wall, ref[m].cpu, loop[m].wall,
         loop[m].cpu, vsi[m].wall, vsi[m].cpu, (coneCount + visibilityCount) / ref[m].cpu * 1e-6,
-        coneCount / loop[m].cpu * 1e-6, vsiCount / vsi[m].cpu * 1e-6,
-        100.0 * refBare / ref[m].cpu, 100.0 * bareCone.cpu / loop[m].cpu,
-        100.0 * bareVsi.cpu / vsi[m].cpu);
+        coneCount / loop[m].cpu * 1e-6, vsiCount / vsi[m].cpu * 1e-6, 100.0 * refBare / ref[m].cpu,
+        100.0 * bareCone.cpu / loop[m].cpu, 100.0 * bareVsi.cpu / vsi[m].cpu);
       if (subset > 0)
       {
         if (m == 2)
@@ -602,8 +608,8 @@ void Timing(const std::vector<std::string>& meshes, int threads, int repeat, dou
   }
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
-  std::printf("\nPeak resident set: %ld MB. Load average at the end: %s\n",
-    usage.ru_maxrss / 1024, LoadAverage().c_str());
+  std::printf("\nPeak resident set: %ld MB. Load average at the end: %s\n", usage.ru_maxrss / 1024,
+    LoadAverage().c_str());
 }
 
 void Sensitivity(const std::vector<std::string>& meshes, int threads)

@@ -221,7 +221,8 @@ std::vector<std::vector<Ray>> VsiRays(const TriangleMesh& mesh,
     {
       continue;
     }
-    const Vec p = Vec(geometry.centroids.row(f)) - 0.5 * hit[f].distance * Vec(geometry.normals.row(f));
+    const Vec p =
+      Vec(geometry.centroids.row(f)) - 0.5 * hit[f].distance * Vec(geometry.normals.row(f));
     found.push_back(p);
     rays.emplace_back();
     for (const Vec& d : dirs)
@@ -354,8 +355,8 @@ int main(int argc, char** argv)
     totalRays, vtkRays, coneDegrees,
     partaware::internal::MeasuredPacketWidth(partaware::RayOrigins::Interior),
     partaware::internal::MeasuredPacketWidth(partaware::RayOrigins::Surface));
-  std::printf("%-7s %6s %-18s %-10s %-6s %-4s %7s %10s %12s %7s %8s\n", "mesh", "faces",
-    "backend", "mode", "order", "work", "threads", "rays/s", "rays/cpu-s", "misses", "build ms");
+  std::printf("%-7s %6s %-18s %-10s %-6s %-4s %7s %10s %12s %7s %8s\n", "mesh", "faces", "backend",
+    "mode", "order", "work", "threads", "rays/s", "rays/cpu-s", "misses", "build ms");
   for (const std::string& path : paths)
   {
     const TriangleMesh mesh = ReadOff(path);
@@ -376,7 +377,9 @@ int main(int argc, char** argv)
         partaware::internal::EmbreeOptions p;
         p.packetWidth = width;
         p.deviceConfig = deviceConfig;
-        const std::string mode = width == 0 ? "measured" : width == 1 ? "single" : "packet" + std::to_string(width);
+        const std::string mode = width == 0 ? "measured"
+          : width == 1                      ? "single"
+                                            : "packet" + std::to_string(width);
         backends.push_back({ width == 0 ? "embree (default)" : "embree", mode,
           [&mesh, p] { return partaware::internal::CreateEmbreeRayCaster(mesh, p); } });
       }
@@ -402,12 +405,11 @@ int main(int argc, char** argv)
     std::iota(points.begin(), points.end(), 0);
     using partaware::internal::OriginOrder;
     using partaware::internal::VisitOrder;
-    const Workload workloads[2][2] = {
-      { Coherent("sdf", sdfRays, faces, totalRays), Coherent("vsi", vsiRays, points, totalRays) },
-      { Coherent("sdf", sdfRays, VisitOrder(geometry.centroids, faces, OriginOrder::Morton),
-          totalRays),
-        Coherent("vsi", vsiRays, VisitOrder(interior, points, OriginOrder::Morton), totalRays) }
-    };
+    const Workload workloads[2][2] = { { Coherent("sdf", sdfRays, faces, totalRays),
+                                         Coherent("vsi", vsiRays, points, totalRays) },
+      { Coherent(
+          "sdf", sdfRays, VisitOrder(geometry.centroids, faces, OriginOrder::Morton), totalRays),
+        Coherent("vsi", vsiRays, VisitOrder(interior, points, OriginOrder::Morton), totalRays) } };
 
     for (const Backend& backend : backends)
     {

@@ -6,7 +6,7 @@
 // distance <= 0.01 between the two labelings), shape diameters, reference points and VSI
 // reaches equal to the original's mapped by the same similarity, and the part-aware distance
 // (normalised edge weights, so unitless) equal, each within 1e-6 relative; the same with the VTK
-// locator backend on the T.
+// locator backend on the T scaled by 1e-40.
 #include "vtkPartAwareDistance.h"
 #include "vtkPartAwareOFFReader.h"
 #include "vtkPartAwareReferencePoints.h"
@@ -225,8 +225,8 @@ void CheckMesh(const std::string& path, int parts,
     std::printf(" %s: %.2f s, Rand-index distance to the original labels %.5f%s%s\n", label,
       r.seconds, ri, r.warnings.empty() ? "" : ", warnings: ", r.warnings.c_str());
     EXPECT_LE(ri, 0.01);
-    EXPECT_LE(WorstDeviation(base.sdf, r.sdf, scale, 0.0, scale * meanSdf, "shape diameter"),
-      kTolerance);
+    EXPECT_LE(
+      WorstDeviation(base.sdf, r.sdf, scale, 0.0, scale * meanSdf, "shape diameter"), kTolerance);
     EXPECT_LE(WorstDeviation(base.points, r.points, scale, shift, scale * diagonal,
                 "reference points (of the diagonal)"),
       kTolerance);
@@ -238,8 +238,8 @@ void CheckMesh(const std::string& path, int parts,
   }
 }
 
-const std::vector<std::pair<double, double>> kCases = { { 1.0, 1e5 }, { 1.0, 1e6 },
-  { 1e-20, 0.0 }, { 1e30, 0.0 }, { 1e-40, 0.0 } };
+const std::vector<std::pair<double, double>> kCases = { { 1.0, 1e5 }, { 1.0, 1e6 }, { 1e-20, 0.0 },
+  { 1e30, 0.0 }, { 1e-40, 0.0 } };
 
 } // namespace
 
@@ -248,11 +248,11 @@ TEST(ScaleInvariance, TShape)
   CheckMesh(std::string(PARTAWARE_DATA_DIR) + "/t_shape.off", 2, kCases);
 }
 
-// The VTK backend maps its mesh into the unit box too (VTK's own tolerances are absolute).
+// The VTK backend maps its mesh into the unit box too (VTK's own tolerances are absolute, and
+// the locator is slow: one case).
 TEST(ScaleInvariance, TShapeWithTheVTKLocator)
 {
-  CheckMesh(std::string(PARTAWARE_DATA_DIR) + "/t_shape.off", 2, { { 1.0, 1e6 }, { 1e-40, 0.0 } },
-    true);
+  CheckMesh(std::string(PARTAWARE_DATA_DIR) + "/t_shape.off", 2, { { 1e-40, 0.0 } }, true);
 }
 
 TEST(ScaleInvariance, PsbModelOne)

@@ -52,8 +52,8 @@ std::vector<std::pair<std::string, TriangleMesh>> Meshes()
   }
   catch (const std::exception&)
   {
-    std::printf("PSB model 1 not found at '%s': compared on the T and the sphere only\n",
-      path.c_str());
+    std::printf(
+      "PSB model 1 not found at '%s': compared on the T and the sphere only\n", path.c_str());
   }
   return meshes;
 }
@@ -74,8 +74,7 @@ Stages RunStages(const TriangleMesh& mesh, const RayCaster& caster, OriginOrder 
   vp.numberOfThreads = threads;
   Stages s;
   s.refs = internal::ComputeReferencePoints(mesh, geometry, graph, caster, rp, nullptr, order);
-  s.vsi =
-    internal::ComputeVolumetricShapeImages(mesh, s.refs.points, caster, vp, nullptr, order);
+  s.vsi = internal::ComputeVolumetricShapeImages(mesh, s.refs.points, caster, vp, nullptr, order);
   return s;
 }
 
@@ -107,8 +106,8 @@ TEST(VisitOrder, MortonOrderOfAGridAndInputOrder)
   EXPECT_EQ(internal::VisitOrder(grid, all, OriginOrder::Input), all);
   // A subset keeps only its rows; equal points keep their index order.
   Points same = Points::Zero(5, 3);
-  EXPECT_EQ(internal::VisitOrder(same, { 4, 1, 3 }, OriginOrder::Morton),
-    (std::vector<int>{ 1, 3, 4 }));
+  EXPECT_EQ(
+    internal::VisitOrder(same, { 4, 1, 3 }, OriginOrder::Morton), (std::vector<int>{ 1, 3, 4 }));
 }
 
 TEST(CoherentRays, PacketsAgreeWithSingleRaysRayByRay)
@@ -191,14 +190,15 @@ TEST(CoherentRays, ResultsDoNotDependOnPacketWidthOrVisitOrder)
           continue; // input order with single rays is the reference; with packets, one width
         }
         const Stages s = RunStages(mesh, *Embree(mesh, width), order, 2);
-        const std::string what =
-          name + " width " + std::to_string(width) + (order == OriginOrder::Input ? " input" : " morton");
+        const std::string what = name + " width " + std::to_string(width) +
+          (order == OriginOrder::Input ? " input" : " morton");
         EXPECT_EQ(s.refs.diameters, reference.refs.diameters) << what;
         EXPECT_EQ(s.refs.points, reference.refs.points) << what;
         EXPECT_EQ(s.refs.missedRays, reference.refs.missedRays) << what;
         EXPECT_EQ(s.refs.numberOfClampedPoints, reference.refs.numberOfClampedPoints) << what;
         // NaN != NaN: compare the missing entries apart
-        EXPECT_EQ(s.vsi.reaches.array().isNaN().matrix(), reference.vsi.reaches.array().isNaN().matrix())
+        EXPECT_EQ(
+          s.vsi.reaches.array().isNaN().matrix(), reference.vsi.reaches.array().isNaN().matrix())
           << what;
         EXPECT_EQ(s.vsi.reaches.array().isNaN().select(0.0, s.vsi.reaches).matrix(),
           reference.vsi.reaches.array().isNaN().select(0.0, reference.vsi.reaches).matrix())

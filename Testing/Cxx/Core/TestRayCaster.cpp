@@ -97,8 +97,8 @@ TEST(RayCaster, InvalidMeshesThrowInvalidArgument)
   TriangleMesh nan = MakeUnitCube();
   nan.vertices(2, 0) = std::nan("");
   EXPECT_THROW(partaware::CreateRayCaster("embree", nan), std::invalid_argument);
-  EXPECT_THROW(partaware::internal::CreateEmbreeRayCaster(MakeUnitCube(), Width(3)),
-    std::invalid_argument);
+  EXPECT_THROW(
+    partaware::internal::CreateEmbreeRayCaster(MakeUnitCube(), Width(3)), std::invalid_argument);
 }
 
 TEST(RayCaster, EmbreeErrorsBecomeExceptions)
@@ -305,8 +305,8 @@ TEST_P(EmbreeRayCasterTest, MissesReportNoFaceAndInfiniteDistance)
   const TriangleMesh cube = MakeUnitCube();
   const auto caster = Make(cube);
   const std::vector<Ray> rays = {
-    MakeRay(Vec(0.5, 0.5, -1.0), Vec(0, 0, -1)),            // pointing away
-    MakeRay(Vec(2.0, 2.0, 2.0), Vec(1, 0, 0)),              // passes beside
+    MakeRay(Vec(0.5, 0.5, -1.0), Vec(0, 0, -1)),             // pointing away
+    MakeRay(Vec(2.0, 2.0, 2.0), Vec(1, 0, 0)),               // passes beside
     MakeRay(Vec(0.5, 0.5, -1.0), Vec(0, 0, 1), -1, 0, 0.9f), // tFar before the cube
     MakeRay(Vec(0.5, 0.5, -1.0), Vec(0, 0, 1), -1, 2.1f),    // tNear past the far side
     MakeRay(Vec(0.5, 0.5, 0.5), Vec(1, 0, 0), -1, 0, 0.49f), // inside, tFar short of the wall

@@ -365,8 +365,7 @@ TEST(ReferencePoints, VisibilityClampKeepsHeavilySmoothedPointsInside)
   const double looseInside = InsideFraction(p.mesh, *p.caster, loose);
   const double keptInside = InsideFraction(p.mesh, *p.caster, kept.points);
   std::printf("thin L, %d passes: %.2f %% inside without the clamp, %.2f %% with (%d clamped)\n",
-    heavy.smoothingIterations, 100.0 * looseInside, 100.0 * keptInside,
-    kept.numberOfClampedPoints);
+    heavy.smoothingIterations, 100.0 * looseInside, 100.0 * keptInside, kept.numberOfClampedPoints);
   EXPECT_LT(looseInside, 0.99);
   EXPECT_GT(kept.numberOfClampedPoints, 0);
   EXPECT_GE(keptInside, 0.999);
