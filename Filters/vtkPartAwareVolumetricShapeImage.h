@@ -14,7 +14,7 @@
  * InterpolationNeighbours nearest ray-cast ones (the paper's speed-up).
  *
  * Output port 0: the input (shallow copy) plus cell arrays
- * - VolumetricShapeImageArrayName (default "VolumetricShapeImage", float, m/2 components);
+ * - VolumetricShapeImageArrayName (default "VolumetricShapeImage", double, m/2 components);
  * - "VolumetricShapeImageRayCast" (unsigned char: 1 ray-cast, 0 interpolated);
  * - "ReferencePointOutside" (unsigned char: 1 when the reference point was found outside).
  * Output port 1: the rays of face ProbeFace (if >= 0) as line segments from its reference point
