@@ -7,6 +7,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <limits>
 #include <memory>
 #include <mutex>
@@ -636,7 +637,9 @@ std::vector<Ray> CalibrationRays(const TriangleMesh& mesh, RayOrigins origins, i
   std::sort(keyed.begin(), keyed.end());
   constexpr int kRun = 64;
   runLength = kRun;
-  for (std::size_t begin = 0; begin + kRun <= keyed.size(); begin += kRun)
+  // 16 runs (1024 faces, 8192 rays) spread over the sphere: every fourth run of the order.
+  for (std::size_t begin = 0; begin + kRun <= keyed.size() && rays.size() < 8192;
+       begin += 4 * kRun)
   {
     for (int j = 0; j < 8; ++j)
     {
@@ -664,6 +667,19 @@ std::vector<Ray> CalibrationRays(const TriangleMesh& mesh, RayOrigins origins, i
   return rays;
 }
 
+/// CPU time of the calling thread (wall time where the platform has no thread clock).
+double ThreadSeconds()
+{
+#ifdef CLOCK_THREAD_CPUTIME_ID
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+#else
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+    .count();
+#endif
+}
+
 /// MeasuredPacketWidth() of both kinds of origin: {Interior, Surface}.
 std::array<int, 2> MeasurePacketWidths()
 {
@@ -684,18 +700,17 @@ std::array<int, 2> MeasurePacketWidths()
     int runLength = 0;
     const std::vector<Ray> rays = CalibrationRays(mesh, origins, runLength);
     std::vector<RayHit> hits(rays.size());
-    // Best of 5 per candidate, the candidates interleaved so that a burst of load hits them
-    // alike.
+    // Best of 3 per candidate in thread CPU time, the candidates interleaved so that a burst
+    // of load hits them alike.
     std::vector<double> best(candidates.size(), std::numeric_limits<double>::infinity());
-    for (int repeat = 0; repeat < 5; ++repeat)
+    for (int repeat = 0; repeat < 3; ++repeat)
     {
       for (std::size_t c = 0; c < candidates.size(); ++c)
       {
-        const auto start = std::chrono::steady_clock::now();
+        const double start = ThreadSeconds();
         casters[c]->IntersectCoherent(
           rays.data(), hits.data(), rays.size(), static_cast<std::size_t>(runLength), origins);
-        best[c] = std::min(
-          best[c], std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+        best[c] = std::min(best[c], ThreadSeconds() - start);
       }
     }
     chosen[origins == RayOrigins::Interior ? 0 : 1] =

@@ -60,7 +60,7 @@ std::unique_ptr<RayCaster> CreateEmbreeRayCaster(
 std::vector<int> NativePacketWidths();
 
 /// The packet width that traced coherent batches from `origins` fastest on this CPU, measured
-/// once per process (on the first call, both kinds together, a few tens of milliseconds) by
+/// once per process (on the first call, both kinds together, some tens of milliseconds) by
 /// timing each candidate on a built-in scene: a bumpy sphere, with rays from interior points
 /// (Interior: packets traced with RTC_INTERSECT_CONTEXT_FLAG_COHERENT) or from face centroids
 /// into cones around -n (Surface: packets traced without the coherent flag, which measured
