@@ -155,7 +155,7 @@ int vtkPartAwareRegistration::RequestData(
                                                "or set gamma to 0.");
         return 0;
       }
-      reaches[side] = values.cast<float>();
+      reaches[side] = values;
     }
   }
   if (weights.vsi > 0.0 && reaches[0].cols() != reaches[1].cols())

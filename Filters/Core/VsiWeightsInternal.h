@@ -55,7 +55,7 @@ Eigen::VectorXd VsiWeights(
 /// (sum_k w_k = 0) the plain mean of the d_k is returned. K = 0 returns NaN; sigma = 0 returns
 /// the mean. With `clipOutliers` the result is the plain mean of min(d_k, mu + c sigma) (with
 /// `clipSlope` above the limit).
-double VsiDifference(const float* reachesI, const float* reachesJ, int pairs,
+double VsiDifference(const double* reachesI, const double* reachesJ, int pairs,
   double outlierDeviations = 2.0, double mu = -1.0, double sigma = -1.0,
   bool clipOutliers = false, double clipSlope = 0.0);
 
