@@ -19,3 +19,18 @@ add_test(NAME Install.DownstreamProject
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/Install/run_install_test.sh ${CMAKE_BINARY_DIR}
     ${PROJECT_SOURCE_DIR})
 set_tests_properties(Install.DownstreamProject PROPERTIES TIMEOUT 600 RUN_SERIAL ON)
+
+# The README's quick start (its C++ and Python blocks, as a downstream project against an
+# install in a temporary prefix) runs from another folder and prints what the README says.
+if(PARTAWARE_WRAP_PYTHON)
+  add_test(NAME Install.ReadmeQuickStart
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/Install/run_readme_quickstart.sh ${CMAKE_BINARY_DIR}
+      ${PROJECT_SOURCE_DIR})
+  set_tests_properties(Install.ReadmeQuickStart PROPERTIES TIMEOUT 900)
+endif()
+
+# docs/cli.md names every flag of every command's --help, with its default and range, and no
+# flag the tool lacks.
+add_test(NAME Docs.CliReference
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/Docs/check_cli_reference.py
+    $<TARGET_FILE:partaware> ${PROJECT_SOURCE_DIR}/docs/cli.md)
