@@ -7,8 +7,8 @@
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
-#include <vtkFloatArray.h>
 #include <vtkDataObject.h>
+#include <vtkDoubleArray.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkObjectFactory.h>
@@ -94,7 +94,7 @@ int vtkPartAwareVolumetricShapeImage::RequestData(
           {
             for (int c = 0; c < 3; ++c)
             {
-              rays[k].origin[c] = static_cast<float>(refs(this->ProbeFace, c));
+              rays[k].origin[c] = refs(this->ProbeFace, c);
               rays[k].direction[c] = static_cast<float>(vsi.directions(k, c));
             }
           }
@@ -118,7 +118,7 @@ int vtkPartAwareVolumetricShapeImage::RequestData(
     return 0;
   }
   const int pairs = static_cast<int>(vsi.reaches.cols());
-  vtkNew<vtkFloatArray> reaches;
+  vtkNew<vtkDoubleArray> reaches;
   reaches->SetName("VolumetricShapeImage");
   reaches->SetNumberOfComponents(pairs);
   reaches->SetNumberOfTuples(nf);
