@@ -185,8 +185,19 @@ TEST(FuzzySegmentation, RejectsBadInputAndHonoursAbort)
     Aborted);
 }
 
-// Quick check on the benchmark's first model (skipped without the data): geodesic-angular
-// weights, k from nseg-by-model.txt; prints timing, the fuzzy region and the Rand Index error.
+// The quality bound on the benchmark's first model: geodesic-angular weights, k = 15 from
+// nseg-by-model.txt, Rand Index error against the 16 humans. Measured 0.0795 (15 slabs along the
+// main axis: 0.0988, 15 random labels: 0.1134); the bound allows 0.005 above that. Re-measure
+// after a change of the algorithm with
+//   ctest -R FuzzySegmentation.PsbModelOne -V
+// (the test prints the three errors) and update the value, keeping the margin.
+// Seen to fail: with each next representative the landmark nearest (not farthest from) those
+// chosen, the error is 0.5298.
+constexpr double kPsbOneRandIndexError = 0.0795;
+constexpr double kPsbOneRandIndexMargin = 0.005;
+
+// Benchmark check on PSB model 1 (skipped without the data); prints timing, the fuzzy region
+// and the errors.
 TEST(FuzzySegmentation, PsbModelOne)
 {
   if (test::PsbDirWithModelOne().empty())
@@ -208,6 +219,7 @@ TEST(FuzzySegmentation, PsbModelOne)
   std::printf("  fuzzy segmentation %.0f ms, Rand Index error %.4f (vs %zu humans)\n",
     std::chrono::duration<double, std::milli>(t1 - t0).count(), scores.randIndexError,
     model.humans.size());
-  EXPECT_GE(r.numberOfParts, 2);
-  EXPECT_LT(scores.randIndexError, 0.5);
+  EXPECT_EQ(r.numberOfParts, model.k);
+  test::ExpectBeatsTrivialLabellings(
+    model, r.labels, kPsbOneRandIndexError + kPsbOneRandIndexMargin, test::kBeatTrivialBy);
 }

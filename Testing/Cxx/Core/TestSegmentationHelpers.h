@@ -1,6 +1,7 @@
 // Helpers shared by the segmentation tests (TestSpectralSegmentation, TestFuzzySegmentation):
 // a mesh with its dual graph, geometry and geodesic-angular weights, two disjoint spheres, the
-// dumbbell's split check, and PSB model 1 with its human segmentations.
+// dumbbell's split check, PSB model 1 with its human segmentations, and the quality check
+// against trivial labellings (slabs along the main axis, random labels).
 #pragma once
 
 #include "DualGraph.h"
@@ -8,13 +9,18 @@
 #include "OffIO.h"
 #include "PartAwareMetric.h"
 #include "SegIO.h"
+#include "SegmentationEvaluation.h"
 #include "TestMeshes.h"
 
+#include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <set>
 #include <string>
 #include <utility>
@@ -154,6 +160,60 @@ inline void LoadPsbModelOne(PsbModelOne& model)
     model.humans.push_back(ReadSegFile(path.string(), model.tri.mesh.NumberOfFaces()));
   }
   ASSERT_FALSE(model.humans.empty());
+}
+
+/// `k` slabs of equal width along the main axis of the mesh (the principal axis of the
+/// area-weighted face centroids): a labelling that knows nothing of parts.
+inline std::vector<int> SlabLabels(const TriangleMesh& mesh, int k)
+{
+  const FaceGeometry g = ComputeFaceGeometry(mesh);
+  const Eigen::RowVector3d mean =
+    (g.areas.asDiagonal() * g.centroids).colwise().sum() / g.areas.sum();
+  const Eigen::MatrixXd centred = g.centroids.rowwise() - mean;
+  const Eigen::Matrix3d covariance = centred.transpose() * g.areas.asDiagonal() * centred;
+  const Eigen::Vector3d axis = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(covariance)
+                                 .eigenvectors()
+                                 .col(2); // the largest eigenvalue comes last
+  const Eigen::VectorXd t = centred * axis;
+  const double lo = t.minCoeff(), width = (t.maxCoeff() - lo) / k;
+  std::vector<int> labels(mesh.NumberOfFaces());
+  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
+    labels[f] = std::min(k - 1, static_cast<int>((t(f) - lo) / width));
+  return labels;
+}
+
+/// Uniformly random labels in [0, k), from a fixed seed.
+inline std::vector<int> RandomLabels(int faces, int k, unsigned seed = 1)
+{
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<int> label(0, k - 1);
+  std::vector<int> labels(faces);
+  for (int& l : labels)
+    l = label(rng);
+  return labels;
+}
+
+/// How much better than slabs or random labels a method must be on PSB model 1.
+constexpr double kBeatTrivialBy = 0.01;
+
+/// The quality check of a method on PSB model 1: its Rand Index error against the humans is at
+/// most `bound`, and below that of k slabs along the main axis and of k random labels by at
+/// least `margin` each. Prints the three errors (re-measure a bound from this line).
+inline void ExpectBeatsTrivialLabellings(
+  const PsbModelOne& model, const std::vector<int>& labels, double bound, double margin)
+{
+  const TriangleMesh& mesh = model.tri.mesh;
+  const auto error = [&](const std::vector<int>& l) {
+    return EvaluateAgainstReferences(mesh, l, model.humans).randIndexError;
+  };
+  const double method = error(labels);
+  const double slabs = error(SlabLabels(mesh, model.k));
+  const double random = error(RandomLabels(mesh.NumberOfFaces(), model.k));
+  std::printf("  Rand Index error: method %.4f, %d slabs %.4f, %d random labels %.4f\n", method,
+    model.k, slabs, model.k, random);
+  EXPECT_LE(method, bound) << "worse than the measured quality allows";
+  EXPECT_LE(method, slabs - margin) << "does not beat slabs along the main axis";
+  EXPECT_LE(method, random - margin) << "does not beat random labels";
 }
 
 } // namespace test

@@ -403,8 +403,18 @@ TEST(SpectralSegmentation, RejectsBadInputAndHonoursAbort)
     Aborted);
 }
 
-// Quick check on the benchmark's first model (skipped without the data): geodesic-angular
-// weights, k from nseg-by-model.txt; prints timing and the Rand Index error vs the humans.
+// The quality bound on the benchmark's first model: geodesic-angular weights, k = 15 from
+// nseg-by-model.txt, Rand Index error against the 16 humans. Measured 0.0652 (15 slabs along the
+// main axis: 0.0988, 15 random labels: 0.1134); the bound allows 0.005 above that. Re-measure
+// after a change of the algorithm with
+//   ctest -R SpectralSegmentation.PsbModelOne -V
+// (the test prints the three errors) and update the value, keeping the margin.
+// Seen to fail: without the minimum-cut refinement of the boundaries
+// (SpectralSegmentationTuning::refineBoundaries false) the error is 0.0734 > 0.0702.
+constexpr double kPsbOneRandIndexError = 0.0652;
+constexpr double kPsbOneRandIndexMargin = 0.005;
+
+// Benchmark check on PSB model 1 (skipped without the data); prints timing and the errors.
 TEST(SpectralSegmentation, PsbModelOne)
 {
   if (test::PsbDirWithModelOne().empty())
@@ -429,6 +439,7 @@ TEST(SpectralSegmentation, PsbModelOne)
   std::printf("  weights %.0f ms, spectral segmentation %.0f ms, Rand Index error %.4f "
               "(vs %zu humans)\n",
     ms(t0, t1), ms(t1, t2), scores.randIndexError, model.humans.size());
-  EXPECT_GE(r.numberOfParts, 2);
-  EXPECT_LT(scores.randIndexError, 0.5);
+  EXPECT_EQ(r.numberOfParts, model.k);
+  test::ExpectBeatsTrivialLabellings(
+    model, r.labels, kPsbOneRandIndexError + kPsbOneRandIndexMargin, test::kBeatTrivialBy);
 }
