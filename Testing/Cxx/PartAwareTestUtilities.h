@@ -125,11 +125,12 @@ inline std::string WriteTemp(const std::string& name, const std::string& text)
   return p.string();
 }
 
-/// The benchmark folder from the environment (set by ctest), or "" when absent.
+/// The benchmark folder named by PARTAWARE_PSB_DIR (set by ctest) when that folder exists, else
+/// "". Where it exists, a test that needs one of its meshes fails when the mesh is missing.
 inline std::string PsbDir()
 {
   const char* d = std::getenv("PARTAWARE_PSB_DIR");
-  return d ? std::string(d) : std::string();
+  return d && std::filesystem::is_directory(d) ? std::string(d) : std::string();
 }
 
 } // namespace test

@@ -146,13 +146,16 @@ void CheckMesh(const std::string& path, int parts)
   EXPECT_EQ(one.parts, parts);
 }
 
+/// The path of benchmark mesh `id`, in the benchmark folder that must be present. A missing
+/// mesh is a failure (and gives an empty path), not a skip.
 std::string PsbMesh(const std::string& id)
 {
   const std::string dir = partaware::test::PsbDir();
-  if (dir.empty())
-    return std::string();
   const fs::path p = fs::path(dir) / "off" / (id + ".off");
-  return fs::exists(p) ? p.string() : std::string();
+  if (fs::exists(p))
+    return p.string();
+  ADD_FAILURE() << "the benchmark folder " << dir << " has no mesh " << p;
+  return std::string();
 }
 
 } // namespace
@@ -183,16 +186,12 @@ TEST(Determinism, OpenMPDefaultThreadCount)
 TEST(Determinism, BenchmarkMeshes)
 {
   const std::pair<const char*, int> meshes[] = { { "341", 5 }, { "124", 9 }, { "1", 15 } };
-  int found = 0;
+  if (partaware::test::PsbDir().empty())
+    GTEST_SKIP() << "the Princeton Segmentation Benchmark folder (PARTAWARE_PSB_DIR) is absent";
   for (const auto& m : meshes)
   {
     const std::string path = PsbMesh(m.first);
-    if (path.empty())
-      continue;
-    ++found;
-    CheckMesh(path, m.second);
+    if (!path.empty())
+      CheckMesh(path, m.second);
   }
-  if (found == 0)
-    GTEST_SKIP() << "the Princeton Segmentation Benchmark folder (PARTAWARE_PSB_DIR='"
-                 << partaware::test::PsbDir() << "') is absent";
 }

@@ -85,6 +85,11 @@ TEST(PartAwareDistance, MultipleSourcesGiveTheMinimum)
   f->SetSourceFace(10);
   f->AddSourceFace(900);
   const std::vector<double> both = Distances(f);
+  const size_t faces = static_cast<size_t>(f->GetOutput()->GetNumberOfCells());
+  ASSERT_GT(faces, 0u);
+  ASSERT_EQ(a.size(), faces);
+  ASSERT_EQ(b.size(), faces);
+  ASSERT_EQ(both.size(), faces);
   for (size_t i = 0; i < a.size(); ++i)
     EXPECT_DOUBLE_EQ(both[i], std::min(a[i], b[i]));
 }

@@ -275,7 +275,9 @@ TEST(PartAwareSampling, SameResultOnOneAndTwoThreads)
   ASSERT_EQ(one.faceId.size(), 440u); // 10 % of 4400 faces
   EXPECT_EQ(one.faceId, two.faceId);
   EXPECT_EQ(one.region, two.region);
-  ASSERT_EQ(one.distance.size(), two.distance.size());
+  ASSERT_EQ(one.region.size(), 4400u);
+  ASSERT_EQ(one.distance.size(), 4400u);
+  ASSERT_EQ(two.distance.size(), 4400u);
   for (size_t f = 0; f < one.distance.size(); ++f)
     EXPECT_NEAR(one.distance[f], two.distance[f], 1e-12);
 
@@ -313,8 +315,9 @@ TEST(PartAwareSampling, SameResultOnOneAndTwoThreads)
 TEST(PartAwareSampleTessellation, FewDefectsOnAPsbMesh)
 {
   const std::string psb = partaware::test::PsbDir();
-  if (psb.empty() || !std::ifstream(psb + "/off/1.off"))
-    GTEST_SKIP() << "PSB not found (PARTAWARE_PSB_DIR='" << psb << "')";
+  if (psb.empty())
+    GTEST_SKIP() << "the Princeton Segmentation Benchmark folder (PARTAWARE_PSB_DIR) is absent";
+  ASSERT_TRUE(std::ifstream(psb + "/off/1.off")) << psb << " has no off/1.off";
   Pipeline p(psb + "/off/1.off");
   vtkPartAwareSampleTessellation* tessellation = p.tessellation;
   tessellation->Update();

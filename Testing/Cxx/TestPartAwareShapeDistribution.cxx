@@ -286,14 +286,13 @@ TEST(PartAwareShapeDistribution, BadInputIsAnError)
     ExpectUpdateError(sd, "VolumetricShapeImage");
     EXPECT_EQ(sd->GetOutputTable()->GetNumberOfRows(), 0);
   }
-  // weights that do not sum to 1
+  // weights that do not sum to 1, with no VSI or SDF term (so no missing array is an error too)
   {
     vtkNew<vtkPartAwareShapeDistribution> sd;
     sd->SetInputData(t);
-    sd->SetWeights(0.5, 0.5, 0.5, 0.0);
-    EventCatcher events(sd);
-    sd->Update();
-    EXPECT_TRUE(events.HasError());
+    sd->SetWeights(0.5, 0.4, 0.0, 0.0);
+    ExpectUpdateError(sd, "Weights (0.5, 0.4, 0, 0) must each lie in [0, 1] and sum to 1");
+    EXPECT_EQ(sd->GetOutputTable()->GetNumberOfRows(), 0);
   }
   // empty mesh, both descriptors
   for (int descriptor : { 0, 1 })

@@ -7,6 +7,8 @@ import math
 import os
 import sys
 
+from vtkmodules.util.misc import calldata_type
+from vtkmodules.util.vtkConstants import VTK_STRING
 from vtkmodules.vtkCommonCore import vtkCommand
 from vtkmodules.vtkCommonTransforms import vtkTransform
 from vtkmodules.vtkFiltersGeneral import vtkTransformPolyDataFilter
@@ -69,20 +71,34 @@ emb = reg.GetOutput(1).GetPointData().GetArray("Embedding")
 check(emb is not None and emb.GetNumberOfComponents() == 6, "embedding array of dimension 6")
 check(len(progress) > 2 and progress[-1] == 1.0, "progress events")
 
-# bad input: a quad plane (not a triangle mesh), a missing VSI array, mismatched VSIs
+# bad input: a quad plane (not a triangle mesh), a missing VSI array, mismatched VSIs; each
+# error is recognised by its message, so that another error cannot stand in for it
 errors = []
+
+
+@calldata_type(VTK_STRING)
+def on_error(obj, event, message):
+    errors.append(message)
+
+
+def said(text):
+    return any(text in m for m in errors)
+
+
 bad = vtkPartAwareRegistration()
-bad.AddObserver(vtkCommand.ErrorEvent, lambda o, e: errors.append(e))
+bad.AddObserver(vtkCommand.ErrorEvent, on_error)
 bad.GetExecutive().AddObserver(vtkCommand.ErrorEvent, lambda o, e: None)
 plane = vtkPlaneSource()
 bad.SetSourceConnection(plane.GetOutputPort())
 bad.SetTargetConnection(reader.GetOutputPort())
+bad.SetWeights(1.0, 0.0)  # geodesic only: no VSI array is needed
 bad.Update()
-check(len(errors) >= 1, "quad input is an error")
+check(said("source mesh is not a triangle mesh"), "quad input is an error: %s" % errors)
 errors.clear()
-bad.SetSourceConnection(reader.GetOutputPort())  # no VSI array, Gamma 0.9
+bad.SetSourceConnection(reader.GetOutputPort())
+bad.SetWeights(0.1, 0.9)
 bad.Update()
-check(len(errors) >= 1, "missing VSI array is an error")
+check(said("has no cell array 'VolumetricShapeImage'"), "missing VSI array is an error: %s" % errors)
 errors.clear()
 few = vtkPartAwareVolumetricShapeImage()  # 50 directions against the source's 100
 few.SetInputConnection(target_stage[0].GetOutputPort(0))
@@ -90,7 +106,8 @@ few.SetNumberOfDirections(50)
 bad.SetSourceConnection(source_stage[1].GetOutputPort(0))
 bad.SetTargetConnection(few.GetOutputPort(0))
 bad.Update()
-check(len(errors) >= 1, "VSIs with different numbers of directions are an error")
+check(said("The VSIs of the two meshes do not match"),
+      "VSIs with different numbers of directions are an error: %s" % errors)
 errors.clear()
 bad.SetSourceConnection(reader.GetOutputPort())
 bad.SetTargetConnection(reader.GetOutputPort())
