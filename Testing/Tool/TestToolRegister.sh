@@ -46,7 +46,7 @@ expect_text "metric: custom (alpha 1 gamma 0)" "prints the metric"
 check_identity "$tmp/tt.vtp"
 expect 0 "T with itself, part-aware" -- "$tool" register "$t" "$t" --out "$tmp/tv.vtp" --png "$tmp/tv.png" --size 200x200
 expect_text "metric: registration (alpha 0.1 gamma 0.9)" "the default metric is the registration preset"
-expect_text "registration" "progress line names the stage"
+says "^partaware: registration [0-9]+%$" "progress line names the stage"
 check_identity "$tmp/tv.vtp"
 [ -s "$tmp/tv.png" ]
 ok $? "no picture"
@@ -55,23 +55,20 @@ expect 0 "T to snake" -- "$tool" register "$t" "$s" --metric geodesic --landmark
 expect_text "target vertices: 2258" "target vertex count"
 expect_text "candidates: " "candidates printed"
 
-# usage errors: exit 2, nothing written
-expect 2 "one mesh" -- "$tool" register "$t" --out "$tmp/u1.vtp"
-expect_absent "$tmp/u1.vtp" "one mesh"
-expect 2 "no output" -- "$tool" register "$t" "$t"
-expect 2 "beta" -- "$tool" register "$t" "$t" --weights 0.5,0.5,0,0 --out "$tmp/u2.vtp"
-expect_text "no angular or SDF term" "beta message"
-expect 2 "segmentation preset" -- "$tool" register "$t" "$t" --metric segmentation --out "$tmp/u2.vtp"
-expect 2 "weights not summing to 1" -- "$tool" register "$t" "$t" --weights 0.5,0,0.6,0 --out "$tmp/u2.vtp"
-expect_text "sum to 1" "sum message"
-expect 2 "vsi weighting" -- "$tool" register "$t" "$t" --vsi-weighting global --out "$tmp/u2.vtp"
-expect 2 "landmarks out of range" -- "$tool" register "$t" "$t" --landmarks 0 --out "$tmp/u2.vtp"
-expect_absent "$tmp/u2.vtp" "usage errors"
+# usage errors: exit 2, a message naming the problem, nothing written
+fails 2 "exactly two meshes" "one mesh" "$tmp/u1.vtp" -- "$tool" register "$t" --out "$tmp/u1.vtp"
+want 2 "give at least one of --out, --png" "no output" -- "$tool" register "$t" "$t"
+fails 2 "no angular or SDF term" "beta" "$tmp/u2.vtp" -- "$tool" register "$t" "$t" --weights 0.5,0.5,0,0 --out "$tmp/u2.vtp"
+fails 2 "--metric must be one of registration, geodesic, not 'segmentation'" "segmentation preset" "$tmp/u2.vtp" -- \
+  "$tool" register "$t" "$t" --metric segmentation --out "$tmp/u2.vtp"
+fails 2 "sum to 1" "weights not summing to 1" "$tmp/u2.vtp" -- "$tool" register "$t" "$t" --weights 0.5,0,0.6,0 --out "$tmp/u2.vtp"
+fails 2 "unknown option --vsi-weighting" "vsi weighting" "$tmp/u2.vtp" -- "$tool" register "$t" "$t" --vsi-weighting global --out "$tmp/u2.vtp"
+fails 2 "--landmarks = 0 is outside \\[1, 100000\\]" "landmarks out of range" "$tmp/u2.vtp" -- \
+  "$tool" register "$t" "$t" --landmarks 0 --out "$tmp/u2.vtp"
 
-# failures: exit 1, nothing written
-expect 1 "missing mesh" -- "$tool" register "$t" "$tmp/none.off" --out "$tmp/f1.vtp"
-expect_absent "$tmp/f1.vtp" "missing mesh"
-expect 1 "missing output folder" -- "$tool" register "$t" "$t" --out "$tmp/no/dir/f.vtp"
+# failures: exit 1, a message, nothing written
+fails 1 "none.off: no such file" "missing mesh" "$tmp/f1.vtp" -- "$tool" register "$t" "$tmp/none.off" --out "$tmp/f1.vtp"
+want 1 "the folder '$tmp/no/dir' does not exist" "missing output folder" -- "$tool" register "$t" "$t" --out "$tmp/no/dir/f.vtp"
 # two disjoint tetrahedra: two connected components
 cat >"$tmp/two.off" <<'EOM'
 OFF
@@ -93,9 +90,8 @@ OFF
 3 4 7 6
 3 5 6 7
 EOM
-expect 1 "disconnected target" -- "$tool" register "$t" "$tmp/two.off" --weights 1,0,0,0 --out "$tmp/f2.vtp"
-expect_text "connected components" "disconnected message"
-expect_absent "$tmp/f2.vtp" "disconnected target"
+fails 1 "connected components" "disconnected target" "$tmp/f2.vtp" -- \
+  "$tool" register "$t" "$tmp/two.off" --weights 1,0,0,0 --out "$tmp/f2.vtp"
 # a cube of quads
 cat >"$tmp/quads.off" <<'EOM'
 OFF
@@ -115,11 +111,13 @@ OFF
 4 2 3 7 6
 4 3 0 4 7
 EOM
-expect 1 "quad mesh" -- "$tool" register "$tmp/quads.off" "$t" --weights 1,0,0,0 --out "$tmp/f3.vtp"
-expect_text "not a triangle mesh" "quad message"
-expect_absent "$tmp/f3.vtp" "quad mesh"
+fails 1 "not a triangle mesh" "quad mesh" "$tmp/f3.vtp" -- \
+  "$tool" register "$tmp/quads.off" "$t" --weights 1,0,0,0 --out "$tmp/f3.vtp"
 # the input is never overwritten
 cp "$t" "$tmp/copy.off"
-expect 1 "output over the input" -- "$tool" register "$tmp/copy.off" "$t" --weights 1,0,0,0 --out "$tmp/copy.off"
+want 1 "refusing to overwrite the input file" "output over the input" -- \
+  "$tool" register "$tmp/copy.off" "$t" --weights 1,0,0,0 --out "$tmp/copy.off"
+cmp -s "$t" "$tmp/copy.off"
+ok $? "the input was changed"
 
 finish

@@ -47,6 +47,15 @@ says() {
   grep -qE -- "$1" "$tmp/err" "$tmp/out"
   ok $? "$2: no '$1' in the output"
 }
+# fails CODE PATTERN DESCRIPTION FILE -- COMMAND...: exit CODE, PATTERN (grep -E) in the output,
+# and FILE (the run's output) not written
+fails() {
+  local code=$1 pattern=$2 what=$3 file=$4
+  shift 5
+  want "$code" "$pattern" "$what" -- "$@"
+  [ ! -e "$file" ]
+  ok $? "$what: $file was written"
+}
 # expect_absent FILE DESCRIPTION: FILE was not written
 expect_absent() {
   [ ! -e "$1" ]
