@@ -41,6 +41,7 @@ bool GraphCache::Update(vtkPolyData* input, const MetricWeights& weights,
       this->Components = ConnectedComponents(this->Dual, nullptr);
       this->InputPointer = input;
       this->InputTime = input->GetMTime();
+      ++this->Counts.mesh;
     }
     warning = this->Mesh.warning;
     if (!this->Mesh.qualityWarning.empty())
@@ -77,6 +78,7 @@ bool GraphCache::Update(vtkPolyData* input, const MetricWeights& weights,
       this->HasVsi = true;
       this->VsiName = vsiArrayName;
       this->HasBlend = false;
+      ++this->Counts.vsi;
     }
     if (weights.sdf > 0 && (!this->HasSdf || this->SdfName != sdfArrayName))
     {
@@ -93,6 +95,7 @@ bool GraphCache::Update(vtkPolyData* input, const MetricWeights& weights,
       this->HasSdf = true;
       this->SdfName = sdfArrayName;
       this->HasBlend = false;
+      ++this->Counts.sdf;
     }
     const bool sameBlend = this->HasBlend && this->BlendKey.geodesic == weights.geodesic &&
       this->BlendKey.angular == weights.angular && this->BlendKey.vsi == weights.vsi &&
@@ -103,6 +106,7 @@ bool GraphCache::Update(vtkPolyData* input, const MetricWeights& weights,
       this->Solver.reset(new ShortestPaths(this->Dual, this->Blended));
       this->BlendKey = weights;
       this->HasBlend = true;
+      ++this->Counts.blend;
     }
   }
   catch (const std::exception& e)

@@ -42,6 +42,17 @@ public:
   const ShortestPaths& Paths() const { return *this->Solver; }
   int NumberOfComponents() const { return this->Components; }
 
+  /// How often each stage was computed since construction: the tests count these to check that
+  /// a parameter change rebuilds only what depends on it.
+  struct BuildCounts
+  {
+    int mesh = 0;  // triangle mesh, face geometry, dual graph, geodesic/angular weights
+    int vsi = 0;   // VSI edge weights
+    int sdf = 0;   // SDF edge weights
+    int blend = 0; // blended weights and shortest-path solver
+  };
+  const BuildCounts& Builds() const { return this->Counts; }
+
 private:
   vtkMTimeType InputTime = 0;
   const void* InputPointer = nullptr;
@@ -57,6 +68,7 @@ private:
   bool HasBlend = false;
   Eigen::VectorXd Blended;
   std::unique_ptr<ShortestPaths> Solver;
+  BuildCounts Counts;
 };
 
 } // namespace vtk

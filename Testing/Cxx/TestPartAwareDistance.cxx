@@ -3,6 +3,7 @@
 #include "vtkPartAwareReferencePoints.h"
 #include "vtkPartAwareVolumetricShapeImage.h"
 
+#include "PartAwareCacheWatcher.h"
 #include "PartAwareTestUtilities.h"
 
 #include <vtkAppendPolyData.h>
@@ -17,6 +18,7 @@
 
 #include <cmath>
 
+using partaware::test::CacheWatcher;
 using partaware::test::EventCatcher;
 using partaware::test::ExpectUpdateError;
 
@@ -183,9 +185,8 @@ struct SphereVsiPipeline
 TEST(PartAwareDistance, FullPartAwarePipelineOnSphere)
 {
   SphereVsiPipeline p;
-  vtkPartAwareReferencePoints* refs = p.refs;
   vtkSphereSource* sphere = p.sphere;
-  vtkNew<vtkPartAwareDistance> f;
+  vtkNew<CacheWatcher<vtkPartAwareDistance>> f;
   f->SetInputConnection(p.vsi->GetOutputPort());
   f->SetMetricToSegmentation();
   EventCatcher events(f);
@@ -195,16 +196,39 @@ TEST(PartAwareDistance, FullPartAwarePipelineOnSphere)
   EXPECT_EQ(d[0], 0.0);
   for (double v : d)
     EXPECT_TRUE(std::isfinite(v) && v >= 0);
-  // changing only the source must not re-run the ray casting upstream
-  const vtkMTimeType refsTime = refs->GetOutput()->GetMTime();
+  // the cached graph: built once; a new source reuses all of it, new weights rebuild only the
+  // blend, a modified input rebuilds everything
+  const auto first = f->Builds();
+  ASSERT_EQ(first.mesh, 1);
+  EXPECT_EQ(first.vsi, 1);
+  EXPECT_EQ(first.blend, 1);
   f->SetSourceFace(7);
+  const std::vector<double> moved = Distances(f);
+  ASSERT_EQ(moved.size(), d.size());
+  EXPECT_EQ(moved[7], 0.0);
+  EXPECT_NE(moved, d);
+  EXPECT_EQ(f->Builds().mesh, 1);
+  EXPECT_EQ(f->Builds().vsi, 1);
+  EXPECT_EQ(f->Builds().sdf, first.sdf);
+  EXPECT_EQ(f->Builds().blend, 1);
+  f->SetWeights(0.5, 0.0, 0.5, 0.0);
   Distances(f);
-  EXPECT_EQ(refs->GetOutput()->GetMTime(), refsTime);
+  EXPECT_EQ(f->Builds().mesh, 1);
+  EXPECT_EQ(f->Builds().vsi, 1);
+  EXPECT_EQ(f->Builds().blend, 2);
+  sphere->SetRadius(2.0);
+  const std::vector<double> larger = Distances(f);
+  EXPECT_EQ(f->Builds().mesh, 2);
+  EXPECT_EQ(f->Builds().vsi, 2);
+  EXPECT_EQ(f->Builds().blend, 3);
+  ASSERT_EQ(larger.size(), d.size());
+  EXPECT_GT(larger[0], moved[0]); // face 0 is farther from face 7 on the larger sphere
+  EXPECT_FALSE(events.HasError()) << events.errors;
 }
 
 TEST(PartAwareDistance, VsiWeightingRules)
 {
-  vtkNew<vtkPartAwareDistance> f;
+  vtkNew<CacheWatcher<vtkPartAwareDistance>> f;
   EXPECT_EQ(f->GetVsiWeighting(), vtkPartAwareMetricFilter::CLIPPED);
   f->SetVsiWeighting(9);
   EXPECT_EQ(f->GetVsiWeighting(), vtkPartAwareMetricFilter::MEDIAN) << "clamped";
@@ -215,14 +239,13 @@ TEST(PartAwareDistance, VsiWeightingRules)
   f->SetVsiWeightingToClipped();
 
   SphereVsiPipeline p;
-  vtkPartAwareReferencePoints* refs = p.refs;
   f->SetInputConnection(p.vsi->GetOutputPort());
   f->SetWeights(0.0, 0.0, 1.0, 0.0);
   f->SetSourceFace(3);
   EventCatcher events(f);
   const std::vector<double> base = Distances(f);
   ASSERT_FALSE(events.HasError()) << events.errors;
-  const vtkMTimeType refsTime = refs->GetOutput()->GetMTime();
+  ASSERT_EQ(f->Builds().vsi, 1);
 
   // each rule reaches the VSI weights (the cached graph is rebuilt), and going back restores
   // the result exactly
@@ -235,7 +258,9 @@ TEST(PartAwareDistance, VsiWeightingRules)
   EXPECT_NE(median, global);
   f->SetVsiWeightingToClipped();
   EXPECT_EQ(Distances(f), base);
-  // none of this re-ran the ray casting upstream
-  EXPECT_EQ(refs->GetOutput()->GetMTime(), refsTime);
+  // each rule rebuilt the VSI weights and the blend, never the mesh and its dual graph
+  EXPECT_EQ(f->Builds().vsi, 4);
+  EXPECT_EQ(f->Builds().blend, 4);
+  EXPECT_EQ(f->Builds().mesh, 1);
   EXPECT_FALSE(events.HasError()) << events.errors;
 }

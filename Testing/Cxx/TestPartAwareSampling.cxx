@@ -8,6 +8,7 @@
 #include "vtkPartAwareSampling.h"
 #include "vtkPartAwareVolumetricShapeImage.h"
 
+#include "PartAwareCacheWatcher.h"
 #include "PartAwareTestUtilities.h"
 
 #include <vtkAppendPolyData.h>
@@ -26,6 +27,7 @@
 #include <set>
 #include <vector>
 
+using partaware::test::CacheWatcher;
 using partaware::test::EventCatcher;
 using partaware::test::ExpectUpdateError;
 using partaware::test::ExpectUpdateWithoutError;
@@ -370,18 +372,23 @@ TEST(PartAwareSampling, ProgressEventsAndAbort)
   EXPECT_EQ(sampling->GetOutput(1)->GetNumberOfPoints(), 0);
 }
 
-TEST(PartAwareSampling, ChangingTheCountDoesNotRecomputeTheVsi)
+TEST(PartAwareSampling, ChangingTheCountDoesNotRebuildTheGraph)
 {
   Pipeline p(PARTAWARE_DATA_DIR "/t_shape.off");
-  vtkPartAwareSampling* sampling = p.sampling;
-  vtkPartAwareVolumetricShapeImage* vsi = p.vsi;
+  vtkNew<CacheWatcher<vtkPartAwareSampling>> sampling;
+  sampling->SetInputConnection(p.vsi->GetOutputPort(0));
   sampling->SetNumberOfSamples(30);
   sampling->Update();
   const std::vector<double> first30 = CellValues(sampling->GetOutput(1), "FaceId");
-  const vtkMTimeType vsiTime = vsi->GetOutput(0)->GetMTime();
+  ASSERT_EQ(first30.size(), 30u);
+  ASSERT_EQ(sampling->Builds().mesh, 1);
+  ASSERT_EQ(sampling->Builds().blend, 1);
   sampling->SetNumberOfSamples(60);
   sampling->Update();
-  EXPECT_EQ(vsi->GetOutput(0)->GetMTime(), vsiTime); // the ray casting did not run again
+  // the cached graph (mesh, VSI weights, blend) is reused
+  EXPECT_EQ(sampling->Builds().mesh, 1);
+  EXPECT_EQ(sampling->Builds().vsi, 1);
+  EXPECT_EQ(sampling->Builds().blend, 1);
   const std::vector<double> first60 = CellValues(sampling->GetOutput(1), "FaceId");
   ASSERT_EQ(first60.size(), 60u);
   // max-min is greedy: the first 30 of 60 samples are the 30 samples
