@@ -11,17 +11,23 @@ endfunction()
 
 partaware_add_python_test(TestPythonDistancePipeline)
 
-# The examples run as tests (in a scratch folder) and their outputs are checked.
-function(partaware_add_example_test name script)
-  add_test(NAME Python.Example.${name}
-    COMMAND ${PARTAWARE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/RunExample.py
-      ${PROJECT_SOURCE_DIR}/Examples/Python/${script} ${ARGN})
-  set_tests_properties(Python.Example.${name} PROPERTIES
+# The examples run as tests (in a scratch folder): their exit codes and outputs are checked.
+function(partaware_add_example_test test program)
+  add_test(NAME ${test}
+    COMMAND ${PARTAWARE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/RunExample.py ${program})
+  set_tests_properties(${test} PROPERTIES
     ENVIRONMENT "PYTHONPATH=${_pythonpath};PARTAWARE_DATA_DIR=${PARTAWARE_DATA_DIR}")
 endfunction()
-partaware_add_example_test(Distance part_aware_distance.py)
-partaware_add_example_test(Segmentation part_aware_segmentation.py)
-partaware_add_example_test(Sampling part_aware_sampling.py)
+partaware_add_example_test(Python.Example.Distance
+  ${PROJECT_SOURCE_DIR}/Examples/Python/part_aware_distance.py)
+partaware_add_example_test(Python.Example.Segmentation
+  ${PROJECT_SOURCE_DIR}/Examples/Python/part_aware_segmentation.py)
+partaware_add_example_test(Python.Example.Sampling
+  ${PROJECT_SOURCE_DIR}/Examples/Python/part_aware_sampling.py)
+partaware_add_example_test(Examples.FilterPipeline $<TARGET_FILE:FilterPipeline>)
+if(embree_FOUND)
+  partaware_add_example_test(Examples.CoreOnlyDistance $<TARGET_FILE:CoreOnlyDistance>)
+endif()
 partaware_add_python_test(TestPythonRendering)
 
 # The paper's figures (Examples/Cxx/PaperFigures, `./dev.sh figures`): a quick run into a scratch
