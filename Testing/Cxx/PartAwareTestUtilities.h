@@ -10,10 +10,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include <unistd.h>
 
@@ -93,11 +95,13 @@ public:
   void Reset(double abortAtProgress)
   {
     this->events = 0;
+    this->values.clear();
     this->last = -1.0;
     this->increasing = true;
     this->abortAt = abortAtProgress;
   }
   int events = 0;
+  std::vector<double> values; // every progress value, in order
   double last = -1.0, abortAt = 2.0;
   bool increasing = true;
 
@@ -108,12 +112,24 @@ private:
     const double p = *static_cast<double*>(callData);
     self->increasing = self->increasing && p >= self->last;
     self->last = p;
+    self->values.push_back(p);
     ++self->events;
     if (p > self->abortAt)
       static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
   }
   vtkNew<vtkCallbackCommand> Command;
 };
+
+/// The progress of a completed update: increasing, ending at 1, with at least one report of the
+/// filter's own strictly between 0 and 1 (VTK's executive adds only 0 and 1).
+inline void ExpectProgressToTheEnd(const ProgressWatch& watch)
+{
+  EXPECT_GE(watch.events, 2);
+  EXPECT_TRUE(watch.increasing);
+  EXPECT_DOUBLE_EQ(watch.last, 1.0);
+  EXPECT_TRUE(std::any_of(
+    watch.values.begin(), watch.values.end(), [](double p) { return p > 0.0 && p < 1.0; }));
+}
 
 /// Writes text (binary, as given) to a file of the temporary folder named after the process and
 /// name, and returns its path.

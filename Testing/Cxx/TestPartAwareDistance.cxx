@@ -16,11 +16,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 using partaware::test::CacheWatcher;
 using partaware::test::EventCatcher;
 using partaware::test::ExpectUpdateError;
+using partaware::test::ProgressWatch;
 
 namespace
 {
@@ -263,4 +265,16 @@ TEST(PartAwareDistance, VsiWeightingRules)
   EXPECT_EQ(f->Builds().blend, 4);
   EXPECT_EQ(f->Builds().mesh, 1);
   EXPECT_FALSE(events.HasError()) << events.errors;
+}
+
+// The distance is one Dijkstra run with no abort point inside: progress is reported before and
+// after it.
+TEST(PartAwareDistance, ProgressEvents)
+{
+  vtkNew<vtkPartAwareDistance> f;
+  f->SetInputData(Sphere());
+  f->SetMetricToGeodesic();
+  ProgressWatch watch(f);
+  f->Update();
+  partaware::test::ExpectProgressToTheEnd(watch);
 }

@@ -21,6 +21,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -393,4 +394,20 @@ TEST(PartAwareSampling, ChangingTheCountDoesNotRebuildTheGraph)
   ASSERT_EQ(first60.size(), 60u);
   // max-min is greedy: the first 30 of 60 samples are the 30 samples
   EXPECT_EQ(std::vector<double>(first60.begin(), first60.begin() + 30), first30);
+}
+
+// The tessellation is one core call with no abort point inside: progress is reported after it
+// and at the end.
+TEST(PartAwareSampleTessellation, ProgressEvents)
+{
+  vtkNew<vtkPartAwareSampling> sampling;
+  sampling->SetInputData(Sphere());
+  sampling->SetMetricToGeodesic();
+  sampling->SetNumberOfSamples(40);
+  vtkNew<vtkPartAwareSampleTessellation> tessellation;
+  tessellation->SetInputConnection(sampling->GetOutputPort(0));
+  ProgressWatch watch(tessellation);
+  tessellation->Update();
+  partaware::test::ExpectProgressToTheEnd(watch);
+  EXPECT_EQ(tessellation->GetOutput()->GetNumberOfPoints(), 40);
 }

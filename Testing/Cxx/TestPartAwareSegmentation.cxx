@@ -1,0 +1,202 @@
+// vtkPartAwareSegmentation: both methods cut the T shape into its post and bar through the full
+// pipeline, the fuzzy method's arrays, the same result on 1 and 2 threads, and progress events
+// and abort for both methods.
+#include "vtkPartAwareOFFReader.h"
+#include "vtkPartAwareReferencePoints.h"
+#include "vtkPartAwareSegmentation.h"
+#include "vtkPartAwareVolumetricShapeImage.h"
+
+#include "PartAwareTestUtilities.h"
+
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkPolyData.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <set>
+#include <string>
+#include <vector>
+
+using partaware::test::EventCatcher;
+using partaware::test::ProgressWatch;
+
+namespace
+{
+/// The T shape (post along z from 0 to 2, bar on top from 2 to 3) -> reference points -> VSI.
+struct TShapeVsi
+{
+  TShapeVsi()
+  {
+    reader->SetFileName(PARTAWARE_DATA_DIR "/t_shape.off");
+    refs->SetInputConnection(reader->GetOutputPort());
+    vsi->SetInputConnection(refs->GetOutputPort(0));
+  }
+  vtkNew<vtkPartAwareOFFReader> reader;
+  vtkNew<vtkPartAwareReferencePoints> refs;
+  vtkNew<vtkPartAwareVolumetricShapeImage> vsi;
+};
+
+std::vector<int> Labels(vtkPolyData* mesh, const char* name = "PartId")
+{
+  std::vector<int> labels;
+  vtkDataArray* a = mesh->GetCellData()->GetArray(name);
+  for (vtkIdType i = 0; a && i < a->GetNumberOfTuples(); ++i)
+    labels.push_back(static_cast<int>(a->GetTuple1(i)));
+  return labels;
+}
+
+/// Whether face `f` of the T lies on the post (|x|, |y| <= 0.5, z <= 2), else on the bar.
+bool OnPost(vtkPolyData* mesh, vtkIdType f)
+{
+  double b[6];
+  mesh->GetCellBounds(f, b);
+  const double e = 1e-9;
+  return b[5] <= 2.0 + e && std::abs(b[0]) <= 0.5 + e && std::abs(b[1]) <= 0.5 + e &&
+    std::abs(b[2]) <= 0.5 + e && std::abs(b[3]) <= 0.5 + e;
+}
+
+/// Labels 0 and 1 on the T's 4400 faces; returns the share of faces whose part is the post's or
+/// the bar's, for the better of the two ways to name the parts (1 = exactly post and bar).
+double PostAndBarAgreement(vtkPolyData* mesh, const std::vector<int>& labels)
+{
+  EXPECT_EQ(labels.size(), 4400u);
+  EXPECT_EQ(std::set<int>(labels.begin(), labels.end()), (std::set<int>{ 0, 1 }));
+  if (labels.size() != static_cast<size_t>(mesh->GetNumberOfCells()))
+    return 0.0;
+  vtkIdType same = 0;
+  for (vtkIdType f = 0; f < mesh->GetNumberOfCells(); ++f)
+    same += (labels[f] == 1) == OnPost(mesh, f);
+  const double n = static_cast<double>(labels.size());
+  return std::max(same / n, 1.0 - same / n);
+}
+} // namespace
+
+// Measured agreement with the post/bar split (PostAndBarAgreement): spectral with the default
+// (segmentation) metric 0.9927, bound 0.98; fuzzy with geodesic-angular weights (0.1, 0.9)
+// 0.8605, bound 0.85: it keeps 95 % of the post in one part but puts 20 % of the bar with it
+// (with the segmentation metric it agrees on only about 0.7). Re-measure with
+//   ctest -R Filters.PartAwareSegmentation.BothMethods -V
+TEST(PartAwareSegmentation, BothMethodsSplitTheTIntoPostAndBar)
+{
+  TShapeVsi p;
+  for (const int method : { vtkPartAwareSegmentation::SPECTRAL, vtkPartAwareSegmentation::FUZZY })
+  {
+    const bool fuzzy = method == vtkPartAwareSegmentation::FUZZY;
+    SCOPED_TRACE(fuzzy ? "fuzzy" : "spectral");
+    vtkNew<vtkPartAwareSegmentation> seg;
+    seg->SetInputConnection(p.vsi->GetOutputPort(0));
+    seg->SetMethod(method);
+    seg->SetNumberOfParts(2);
+    if (fuzzy)
+      seg->SetWeights(0.1, 0.9, 0.0, 0.0);
+    EventCatcher events(seg);
+    seg->Update();
+    EXPECT_FALSE(events.HasError()) << events.errors;
+    EXPECT_EQ(seg->GetNumberOfPartsFound(), 2);
+    vtkPolyData* out = seg->GetOutput();
+    const double agreement = PostAndBarAgreement(out, Labels(out));
+    std::printf("  %s: %.4f of the faces agree with the post/bar split\n",
+      fuzzy ? "fuzzy" : "spectral", agreement);
+    EXPECT_GE(agreement, fuzzy ? 0.85 : 0.98);
+    EXPECT_STREQ(out->GetCellData()->GetScalars()->GetName(), "PartId");
+    // the input's arrays pass through
+    EXPECT_NE(out->GetCellData()->GetArray("VolumetricShapeImage"), nullptr);
+    EXPECT_EQ(out->GetCellData()->GetArray("PartMembership") != nullptr, fuzzy);
+    EXPECT_EQ(out->GetCellData()->GetArray("FuzzyRegion") != nullptr, fuzzy);
+  }
+}
+
+TEST(PartAwareSegmentation, FuzzyMembershipsAndRegion)
+{
+  TShapeVsi p;
+  vtkNew<vtkPartAwareSegmentation> seg;
+  seg->SetInputConnection(p.vsi->GetOutputPort(0));
+  seg->SetMethodToFuzzy();
+  seg->SetNumberOfParts(2);
+  seg->Update();
+  vtkPolyData* out = seg->GetOutput();
+  const std::vector<int> labels = Labels(out);
+  vtkDataArray* membership = out->GetCellData()->GetArray("PartMembership");
+  vtkDataArray* region = out->GetCellData()->GetArray("FuzzyRegion");
+  ASSERT_NE(membership, nullptr);
+  ASSERT_NE(region, nullptr);
+  ASSERT_EQ(membership->GetNumberOfComponents(), 2);
+  ASSERT_EQ(membership->GetNumberOfTuples(), 4400);
+  ASSERT_EQ(region->GetNumberOfTuples(), 4400);
+  vtkIdType inRegion = 0, crispAgree = 0, crisp = 0;
+  for (vtkIdType f = 0; f < 4400; ++f)
+  {
+    const double p0 = membership->GetComponent(f, 0), p1 = membership->GetComponent(f, 1);
+    EXPECT_NEAR(p0 + p1, 1.0, 1e-9) << f;
+    EXPECT_TRUE(p0 >= 0 && p1 >= 0) << f;
+    const double r = region->GetTuple1(f);
+    EXPECT_TRUE(r == 0 || r == 1) << f;
+    inRegion += r == 1;
+    if (r == 0)
+    {
+      ++crisp;
+      crispAgree += (p0 > p1 ? 0 : 1) == labels[f];
+    }
+  }
+  EXPECT_EQ(inRegion, seg->GetNumberOfFuzzyFaces());
+  EXPECT_GT(inRegion, 0);
+  EXPECT_LT(inRegion, 4400 / 2);
+  EXPECT_GT(seg->GetFuzzyAreaFraction(), 0.0);
+  EXPECT_LT(seg->GetFuzzyAreaFraction(), 0.5);
+  // outside the fuzzy region a face lies in its most probable part (small islands merged into a
+  // neighbour aside)
+  EXPECT_GT(crispAgree, crisp * 99 / 100) << crispAgree << " of " << crisp;
+}
+
+TEST(PartAwareSegmentation, SameResultOnOneAndTwoThreads)
+{
+  TShapeVsi p;
+  for (const int method : { vtkPartAwareSegmentation::SPECTRAL, vtkPartAwareSegmentation::FUZZY })
+  {
+    SCOPED_TRACE(method);
+    std::vector<int> result[2];
+    for (const int threads : { 1, 2 })
+    {
+      vtkNew<vtkPartAwareSegmentation> seg;
+      seg->SetInputConnection(p.vsi->GetOutputPort(0));
+      seg->SetMethod(method);
+      seg->SetNumberOfParts(3);
+      seg->SetNumberOfThreads(threads);
+      seg->Update();
+      result[threads - 1] = Labels(seg->GetOutput());
+    }
+    ASSERT_EQ(result[0].size(), 4400u);
+    EXPECT_EQ(result[0], result[1]);
+  }
+}
+
+TEST(PartAwareSegmentation, ProgressEventsAndAbort)
+{
+  TShapeVsi p;
+  p.vsi->Update();
+  for (const int method : { vtkPartAwareSegmentation::SPECTRAL, vtkPartAwareSegmentation::FUZZY })
+  {
+    SCOPED_TRACE(method);
+    vtkNew<vtkPartAwareSegmentation> seg;
+    seg->SetInputConnection(p.vsi->GetOutputPort(0));
+    seg->SetMethod(method);
+    seg->SetNumberOfParts(2);
+    ProgressWatch watch(seg);
+    seg->Update();
+    EXPECT_GT(watch.events, 4);
+    EXPECT_TRUE(watch.increasing);
+    EXPECT_DOUBLE_EQ(watch.last, 1.0);
+    // stopping early: a warning, no output
+    watch.Reset(0.3);
+    seg->SetNumberOfParts(3);
+    EventCatcher events(seg);
+    seg->Update();
+    EXPECT_NE(events.warnings.find("Aborted"), std::string::npos) << events.warnings;
+    EXPECT_LT(watch.last, 0.9);
+    EXPECT_EQ(seg->GetOutput()->GetNumberOfCells(), 0);
+  }
+}
