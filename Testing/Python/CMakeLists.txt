@@ -38,6 +38,7 @@ add_test(NAME Examples.PaperFigures
 set_tests_properties(Examples.PaperFigures PROPERTIES TIMEOUT 900)
 partaware_add_python_test(TestPythonShapeDistribution)
 partaware_add_python_test(TestPythonRegistration)
+partaware_add_python_test(TestPythonSegmentationSampling)
 
 # partaware.batch (Dask): TestBatchReference writes the 8-mesh set and the tool's segmentations
 # of it (the fixture); the others compare the batch with them. PARTAWARE_TOOL_EXE is the tool the
