@@ -17,9 +17,11 @@
 #include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkPNGWriter.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkRenderWindow.h>
 #include <vtkTesting.h>
+#include <vtkVersion.h>
 #include <vtkWindowToImageFilter.h>
 
 #include <gtest/gtest.h>
@@ -51,8 +53,23 @@ RenderOptions Options()
   return o;
 }
 
+/// The largest image difference vtkTesting accepts. VTK up to 9.3 sums per-pixel colour
+/// differences (a reversed colour map scores 4745, 9 contours instead of 10 score 575, a 2 %
+/// field change 200), so 10 rejects them; VTK 9.4 compares with another metric whose default
+/// threshold is 0.05, under which 10 would accept any picture. The negative tests below use the
+/// same threshold as the positive ones, so a wrong threshold shows as their failure.
+#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 4, 0)
+constexpr double kImageThreshold = 0.05;
+#else
+constexpr double kImageThreshold = 10.0;
+#endif
+/// The reference points are small dots in a translucent surface: moving all of them by half a
+/// mesh edge scores only 3.3 (a whole edge 7.4), the same points re-rendered 0.44. Their
+/// picture is compared with a fifth of the threshold.
+constexpr double kReferencePointsThreshold = kImageThreshold / 5;
+
 /// vtkTesting's verdict for the window against Baseline/<name>.png.
-int Compare(vtkRenderWindow* window, const std::string& name, double threshold = 10.0)
+int Compare(vtkRenderWindow* window, const std::string& name, double threshold = kImageThreshold)
 {
   const std::string baseline = kBaselines + "/" + name + ".png";
   if (!fs::exists(baseline))
@@ -85,12 +102,14 @@ int Compare(vtkRenderWindow* window, const std::string& name, double threshold =
   return testing->RegressionTest(threshold);
 }
 
-RenderPanel DistancePanel()
+/// The geodesic-angular distance from `source` (the baseline's: 48, low on the post's front, see
+/// dev.sh demo).
+RenderPanel DistancePanel(vtkIdType source = 48)
 {
   vtkNew<vtkPartAwareDistance> distance;
   distance->SetInputData(TShape());
   distance->SetMetricToGeodesicAngular();
-  distance->SetSourceFace(48); // low on the post's front (see dev.sh demo)
+  distance->SetSourceFace(source);
   distance->Update();
   RenderPanel p;
   p.mesh = distance->GetOutput();
@@ -117,10 +136,21 @@ TEST(PartAwareRendering, AWrongColourMapFails)
   EXPECT_EQ(Compare(window, "TestPartAwareRendering_Distance"), vtkTesting::FAILED);
 }
 
-TEST(PartAwareRendering, SegmentationWithBoundaries)
+TEST(PartAwareRendering, AShiftedSourceFails)
 {
-  // labels fixed by geometry (post: centroid below z = 2, bar left / right of x = 0), so the
-  // picture tests the drawing of parts and boundaries, not the clustering
+  // face 50: two faces along from the baseline's source, on the same side of the post
+  auto window = BuildRenderWindow({ DistancePanel(50) }, Options());
+  ASSERT_TRUE(fs::exists(kBaselines + "/TestPartAwareRendering_Distance.png"));
+  EXPECT_EQ(Compare(window, "TestPartAwareRendering_Distance"), vtkTesting::FAILED);
+}
+
+namespace
+{
+/// Labels fixed by geometry (post: centroid below z = 2, bar left / right of x = `split`; the
+/// baseline's split is 0), so the picture tests the drawing of parts and boundaries, not the
+/// clustering.
+RenderPanel SegmentationPanel(double split = 0.0)
+{
   vtkSmartPointer<vtkPolyData> mesh = TShape();
   vtkNew<vtkIntArray> labels;
   labels->SetName("PartId");
@@ -130,29 +160,70 @@ TEST(PartAwareRendering, SegmentationWithBoundaries)
     double b[6];
     mesh->GetCellBounds(c, b);
     const double z = 0.5 * (b[4] + b[5]), x = 0.5 * (b[0] + b[1]);
-    labels->SetValue(c, z < 2.0 ? 0 : (x < 0 ? 1 : 2));
+    labels->SetValue(c, z < 2.0 ? 0 : (x < split ? 1 : 2));
   }
   mesh->GetCellData()->AddArray(labels);
   RenderPanel p;
   p.mesh = mesh;
   p.mode = RenderPanel::Mode::Labels;
   p.arrayName = "PartId";
-  auto window = BuildRenderWindow({ p }, Options());
+  return p;
+}
+} // namespace
+
+TEST(PartAwareRendering, SegmentationWithBoundaries)
+{
+  auto window = BuildRenderWindow({ SegmentationPanel() }, Options());
   EXPECT_EQ(Compare(window, "TestPartAwareRendering_Segmentation"), vtkTesting::PASSED);
 }
 
-TEST(PartAwareRendering, ReferencePoints)
+TEST(PartAwareRendering, AMovedBoundaryFails)
+{
+  // the bar's boundary moved by two mesh edges (0.2 of the bar's 3)
+  auto window = BuildRenderWindow({ SegmentationPanel(0.2) }, Options());
+  ASSERT_TRUE(fs::exists(kBaselines + "/TestPartAwareRendering_Segmentation.png"));
+  EXPECT_EQ(Compare(window, "TestPartAwareRendering_Segmentation"), vtkTesting::FAILED);
+}
+
+namespace
+{
+/// The T's reference points inside its translucent surface, the points moved by `shift` along x
+/// (the baseline's: 0).
+vtkSmartPointer<vtkRenderWindow> ReferencePointsWindow(double shift = 0.0)
 {
   vtkNew<vtkPartAwareReferencePoints> refs;
   refs->SetInputData(TShape());
   refs->Update();
+  vtkNew<vtkPolyData> points;
+  points->DeepCopy(refs->GetOutput(1));
+  for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
+  {
+    double x[3];
+    points->GetPoint(i, x);
+    x[0] += shift;
+    points->GetPoints()->SetPoint(i, x);
+  }
   RenderPanel p;
   p.mesh = refs->GetOutput(0);
-  p.points = refs->GetOutput(1);
+  p.points = points;
   RenderOptions o = Options();
   o.surfaceOpacityForPoints = true;
-  auto window = BuildRenderWindow({ p }, o);
-  EXPECT_EQ(Compare(window, "TestPartAwareRendering_ReferencePoints"), vtkTesting::PASSED);
+  return BuildRenderWindow({ p }, o);
+}
+} // namespace
+
+TEST(PartAwareRendering, ReferencePoints)
+{
+  auto window = ReferencePointsWindow();
+  EXPECT_EQ(Compare(window, "TestPartAwareRendering_ReferencePoints", kReferencePointsThreshold), vtkTesting::PASSED);
+}
+
+TEST(PartAwareRendering, ShiftedReferencePointsFail)
+{
+  // every point moved by half a mesh edge (0.05)
+  auto window = ReferencePointsWindow(0.05);
+  ASSERT_TRUE(fs::exists(kBaselines + "/TestPartAwareRendering_ReferencePoints.png"));
+  EXPECT_EQ(Compare(window, "TestPartAwareRendering_ReferencePoints", kReferencePointsThreshold), vtkTesting::FAILED);
 }
 
 namespace
