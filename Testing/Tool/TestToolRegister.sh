@@ -54,6 +54,13 @@ ok $? "no picture"
 expect 0 "T to snake" -- "$tool" register "$t" "$s" --metric geodesic --landmarks 100 --quiet --out "$tmp/ts.vtp"
 expect_text "target vertices: 2258" "target vertex count"
 expect_text "candidates: " "candidates printed"
+# the output mesh does not depend on the thread count (part-aware metric, outputs compared)
+for n in 1 2; do
+  expect 0 "T to snake, $n threads" -- "$tool" register "$t" "$s" --landmarks 100 --rays 5 \
+    --directions 20 --threads $n --quiet --out "$tmp/th$n.vtp"
+done
+cmp -s "$tmp/th1.vtp" "$tmp/th2.vtp"
+ok $? "the registration output differs between 1 and 2 threads"
 
 # usage errors: exit 2, a message naming the problem, nothing written
 fails 2 "exactly two meshes" "one mesh" "$tmp/u1.vtp" -- "$tool" register "$t" --out "$tmp/u1.vtp"
