@@ -8,6 +8,7 @@
 #include "vtkPartAwareSampling.h"
 #include "vtkPartAwareVolumetricShapeImage.h"
 
+#include "PartAwareCacheWatcher.h"
 #include "PartAwareTestUtilities.h"
 
 #include <vtkAppendPolyData.h>
@@ -20,12 +21,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
 #include <set>
 #include <vector>
 
+using partaware::test::CacheWatcher;
 using partaware::test::EventCatcher;
 using partaware::test::ExpectUpdateError;
 using partaware::test::ExpectUpdateWithoutError;
@@ -275,7 +278,9 @@ TEST(PartAwareSampling, SameResultOnOneAndTwoThreads)
   ASSERT_EQ(one.faceId.size(), 440u); // 10 % of 4400 faces
   EXPECT_EQ(one.faceId, two.faceId);
   EXPECT_EQ(one.region, two.region);
-  ASSERT_EQ(one.distance.size(), two.distance.size());
+  ASSERT_EQ(one.region.size(), 4400u);
+  ASSERT_EQ(one.distance.size(), 4400u);
+  ASSERT_EQ(two.distance.size(), 4400u);
   for (size_t f = 0; f < one.distance.size(); ++f)
     EXPECT_NEAR(one.distance[f], two.distance[f], 1e-12);
 
@@ -313,8 +318,9 @@ TEST(PartAwareSampling, SameResultOnOneAndTwoThreads)
 TEST(PartAwareSampleTessellation, FewDefectsOnAPsbMesh)
 {
   const std::string psb = partaware::test::PsbDir();
-  if (psb.empty() || !std::ifstream(psb + "/off/1.off"))
-    GTEST_SKIP() << "PSB not found (PARTAWARE_PSB_DIR='" << psb << "')";
+  if (psb.empty())
+    GTEST_SKIP() << "the Princeton Segmentation Benchmark folder (PARTAWARE_PSB_DIR) is absent";
+  ASSERT_TRUE(std::ifstream(psb + "/off/1.off")) << psb << " has no off/1.off";
   Pipeline p(psb + "/off/1.off");
   vtkPartAwareSampleTessellation* tessellation = p.tessellation;
   tessellation->Update();
@@ -367,20 +373,41 @@ TEST(PartAwareSampling, ProgressEventsAndAbort)
   EXPECT_EQ(sampling->GetOutput(1)->GetNumberOfPoints(), 0);
 }
 
-TEST(PartAwareSampling, ChangingTheCountDoesNotRecomputeTheVsi)
+TEST(PartAwareSampling, ChangingTheCountDoesNotRebuildTheGraph)
 {
   Pipeline p(PARTAWARE_DATA_DIR "/t_shape.off");
-  vtkPartAwareSampling* sampling = p.sampling;
-  vtkPartAwareVolumetricShapeImage* vsi = p.vsi;
+  vtkNew<CacheWatcher<vtkPartAwareSampling>> sampling;
+  sampling->SetInputConnection(p.vsi->GetOutputPort(0));
   sampling->SetNumberOfSamples(30);
   sampling->Update();
   const std::vector<double> first30 = CellValues(sampling->GetOutput(1), "FaceId");
-  const vtkMTimeType vsiTime = vsi->GetOutput(0)->GetMTime();
+  ASSERT_EQ(first30.size(), 30u);
+  ASSERT_EQ(sampling->Builds().mesh, 1);
+  ASSERT_EQ(sampling->Builds().blend, 1);
   sampling->SetNumberOfSamples(60);
   sampling->Update();
-  EXPECT_EQ(vsi->GetOutput(0)->GetMTime(), vsiTime); // the ray casting did not run again
+  // the cached graph (mesh, VSI weights, blend) is reused
+  EXPECT_EQ(sampling->Builds().mesh, 1);
+  EXPECT_EQ(sampling->Builds().vsi, 1);
+  EXPECT_EQ(sampling->Builds().blend, 1);
   const std::vector<double> first60 = CellValues(sampling->GetOutput(1), "FaceId");
   ASSERT_EQ(first60.size(), 60u);
   // max-min is greedy: the first 30 of 60 samples are the 30 samples
   EXPECT_EQ(std::vector<double>(first60.begin(), first60.begin() + 30), first30);
+}
+
+// The tessellation is one core call with no abort point inside: progress is reported after it
+// and at the end.
+TEST(PartAwareSampleTessellation, ProgressEvents)
+{
+  vtkNew<vtkPartAwareSampling> sampling;
+  sampling->SetInputData(Sphere());
+  sampling->SetMetricToGeodesic();
+  sampling->SetNumberOfSamples(40);
+  vtkNew<vtkPartAwareSampleTessellation> tessellation;
+  tessellation->SetInputConnection(sampling->GetOutputPort(0));
+  ProgressWatch watch(tessellation);
+  tessellation->Update();
+  partaware::test::ExpectProgressToTheEnd(watch);
+  EXPECT_EQ(tessellation->GetOutput()->GetNumberOfPoints(), 40);
 }
