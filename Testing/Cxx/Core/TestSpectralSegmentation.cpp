@@ -407,15 +407,15 @@ TEST(SpectralSegmentation, RejectsBadInputAndHonoursAbort)
 }
 
 // The quality bound on the benchmark's first model: geodesic-angular weights, k = 15 from
-// nseg-by-model.txt, Rand Index error against the 16 humans. Measured 0.0652 (15 slabs along the
-// main axis: 0.0988, 15 random labels: 0.1134); the bound allows 0.005 above that. Re-measure
+// nseg-by-model.txt, Rand Index error against the 16 humans. Measured 0.0684 (15 slabs along the
+// main axis: 0.0988, 15 random labels: 0.1134); the bound allows 0.003 above that. Re-measure
 // after a change of the algorithm with
 //   ctest -R SpectralSegmentation.PsbModelOne -V
 // (the test prints the three errors) and update the value, keeping the margin.
-// Seen to fail: without the minimum-cut refinement of the boundaries
-// (SpectralSegmentationTuning::refineBoundaries false) the error is 0.0734 > 0.0702.
-constexpr double kPsbOneRandIndexError = 0.0652;
-constexpr double kPsbOneRandIndexMargin = 0.005;
+// Seen to fail: without the swap moves of the boundary-score stage
+// (SpectralSegmentationTuning::maxSwaps 0) the error is 0.0727 > 0.0714.
+constexpr double kPsbOneRandIndexError = 0.0684;
+constexpr double kPsbOneRandIndexMargin = 0.003;
 
 // Benchmark check on PSB model 1 (skipped without the data); prints timing and the errors.
 TEST(SpectralSegmentation, PsbModelOne)
