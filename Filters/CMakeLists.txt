@@ -2,6 +2,7 @@
 set(classes
   vtkPartAwareAlgorithm
   vtkPartAwareOFFReader
+  vtkPartAwareMeshReader
   vtkPartAwareMetricFilter
   vtkPartAwareReferencePoints
   vtkPartAwareVolumetricShapeImage

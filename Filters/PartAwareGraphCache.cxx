@@ -12,7 +12,7 @@ namespace partaware
 namespace vtk
 {
 
-bool GraphCache::Update(vtkPolyData* input, const MetricWeights& weights,
+bool GraphCache::Update(vtkPolyData* input, bool autoOrient, const MetricWeights& weights,
   const std::string& vsiArrayName, const std::string& sdfArrayName,
   const VsiWeightParameters& vsiWeighting, std::string& error, std::string& warning)
 {
@@ -26,15 +26,17 @@ bool GraphCache::Update(vtkPolyData* input, const MetricWeights& weights,
   }
   try
   {
-    const bool inputChanged = input != this->InputPointer || input->GetMTime() != this->InputTime;
+    const bool inputChanged = input != this->InputPointer ||
+      input->GetMTime() != this->InputTime || autoOrient != this->AutoOrient;
     if (inputChanged)
     {
       this->InputPointer = nullptr;
       this->HasBlend = this->HasVsi = this->HasSdf = false;
-      if (!ToTriangleMesh(input, this->Mesh, error))
+      if (!ToTriangleMesh(input, this->Mesh, error, autoOrient))
       {
         return false;
       }
+      this->AutoOrient = autoOrient;
       this->Faces = ComputeFaceGeometry(this->Mesh.mesh);
       this->Dual = BuildDualGraph(this->Mesh.mesh);
       this->Weights = SurfaceEdgeWeights(this->Mesh.mesh, this->Faces, this->Dual);

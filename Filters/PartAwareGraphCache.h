@@ -2,7 +2,8 @@
 //
 // Every filter that measures distances (vtkPartAwareDistance, vtkPartAwareSegmentation,
 // vtkPartAwareSampling) holds one. Rebuilds are keyed on what they depend on:
-// - the triangle mesh, face geometry, dual graph, geodesic/angular weights: the input's MTime;
+// - the triangle mesh, face geometry, dual graph, geodesic/angular weights: the input's MTime
+//   and the orientation rule (AutoOrient);
 // - the VSI / SDF edge weights: the input's MTime, the array names and the VSI outlier rule;
 // - the blended graph (Boost CSR + Dijkstra): additionally the four metric weights.
 #pragma once
@@ -30,9 +31,9 @@ public:
   /// Brings the cache up to date for `input` and `weights`. On failure returns false with
   /// `error` set (invalid mesh, invalid weights, a missing VSI/SDF array); `warning` receives a
   /// note for the caller to emit (triangulation, several components), possibly empty.
-  bool Update(vtkPolyData* input, const MetricWeights& weights, const std::string& vsiArrayName,
-    const std::string& sdfArrayName, const VsiWeightParameters& vsiWeighting, std::string& error,
-    std::string& warning);
+  bool Update(vtkPolyData* input, bool autoOrient, const MetricWeights& weights,
+    const std::string& vsiArrayName, const std::string& sdfArrayName,
+    const VsiWeightParameters& vsiWeighting, std::string& error, std::string& warning);
 
   const TriangulatedInput& Input() const { return this->Mesh; }
   const FaceGeometry& Geometry() const { return this->Faces; }
@@ -45,6 +46,7 @@ public:
 private:
   vtkMTimeType InputTime = 0;
   const void* InputPointer = nullptr;
+  bool AutoOrient = true;
   TriangulatedInput Mesh;
   FaceGeometry Faces;
   DualGraph Dual;

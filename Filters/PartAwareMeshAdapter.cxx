@@ -51,6 +51,7 @@ bool ConvertToTriangleMesh(vtkPolyData* input, TriangulatedInput& result, std::s
   vtkSmartPointer<vtkPolyData> pd = input;
   result.warning.clear();
   result.qualityWarning.clear();
+  result.flippedComponents = 0;
   // every cell's point ids must exist before anything (vtkTriangleFilter included) reads them
   {
     const vtkIdType np = input->GetNumberOfPoints();
@@ -122,7 +123,8 @@ bool ConvertToTriangleMesh(vtkPolyData* input, TriangulatedInput& result, std::s
   return true;
 }
 
-bool ToTriangleMesh(vtkPolyData* input, TriangulatedInput& result, std::string& error)
+bool ToTriangleMesh(
+  vtkPolyData* input, TriangulatedInput& result, std::string& error, bool orientOutward)
 {
   if (!ConvertToTriangleMesh(input, result, error))
   {
@@ -143,9 +145,35 @@ bool ToTriangleMesh(vtkPolyData* input, TriangulatedInput& result, std::string& 
   {
     return false;
   }
+  result.flippedComponents = orientOutward ? OrientOutward(result.mesh) : 0;
+  if (result.flippedComponents > 0)
+  {
+    // the mesh downstream filters see, and the one written out, is the outward one
+    auto oriented = vtkSmartPointer<vtkPolyData>::New();
+    oriented->ShallowCopy(result.polyData);
+    vtkNew<vtkCellArray> polys;
+    polys->AllocateExact(result.mesh.NumberOfFaces(), 3 * result.mesh.NumberOfFaces());
+    for (int f = 0; f < result.mesh.NumberOfFaces(); ++f)
+    {
+      const vtkIdType ids[3] = { result.mesh.faces(f, 0), result.mesh.faces(f, 1),
+        result.mesh.faces(f, 2) };
+      polys->InsertNextCell(3, ids);
+    }
+    oriented->SetPolys(polys);
+    result.polyData = oriented;
+  }
   const MeshReport report = CheckMesh(result.mesh);
   std::ostringstream q;
   auto add = [&q](const std::string& text) { q << (q.tellp() > 0 ? "; " : "") << text; };
+  if (result.flippedComponents > 0)
+    add(std::to_string(result.flippedComponents) +
+      (result.flippedComponents == 1 ? " closed component was" : " closed components were") +
+      " inside out (faces pointing inwards) and is turned outward (AutoOrient; turn it off to "
+      "keep the input's orientation)");
+  if (report.inwardComponents > 0)
+    add(std::to_string(report.inwardComponents) +
+      " closed components point inwards (AutoOrient is off): the shape diameter and the "
+      "volumetric shape images look outside the shape there");
   if (report.boundaryEdges > 0)
     add("the mesh is open (" + std::to_string(report.boundaryEdges) +
       " boundary edges): rays that leave through the holes are ignored");
@@ -161,6 +189,53 @@ bool ToTriangleMesh(vtkPolyData* input, TriangulatedInput& result, std::string& 
       " inconsistently oriented edges (normals must point outwards consistently)");
   result.qualityWarning = q.str();
   return true;
+}
+
+std::string MessageText(const char* message)
+{
+  constexpr std::size_t kLongest = 400;
+  std::string text = message ? message : "";
+  // "ERROR: In /path/file.cxx, line 12" on a line of its own
+  const std::size_t in = text.find(": In ");
+  const std::size_t eol = text.find('\n');
+  if (in != std::string::npos && eol != std::string::npos && in < eol &&
+    text.rfind(", line ", eol) != std::string::npos && text.rfind(", line ", eol) > in)
+  {
+    text.erase(0, eol + 1);
+  }
+  // "vtkClass (0x55d0c0a8f900): "
+  const std::size_t open = text.find(" (0x");
+  const std::size_t close = text.find("): ");
+  if (open != std::string::npos && close != std::string::npos && open < close &&
+    text.compare(0, 3, "vtk") == 0 && text.find(' ') == open)
+  {
+    text.erase(0, close + 3);
+  }
+  std::string out;
+  bool pendingBreak = false;
+  for (const char c : text)
+  {
+    if (c == '\n' || c == '\r')
+    {
+      pendingBreak = !out.empty();
+      continue;
+    }
+    if (pendingBreak)
+    {
+      out += "; ";
+      pendingBreak = false;
+    }
+    const unsigned char u = static_cast<unsigned char>(c);
+    out += (u == '\t' || (u >= 0x20 && u < 0x7f)) ? c : '?';
+    if (out.size() > kLongest)
+    {
+      out += "...";
+      break;
+    }
+  }
+  while (!out.empty() && (out.back() == ' ' || out.back() == ';'))
+    out.pop_back();
+  return out;
 }
 
 vtkSmartPointer<vtkPolyData> ToPolyData(const TriangleMesh& mesh)

@@ -30,6 +30,7 @@ struct PARTAWAREFILTERS_EXPORT TriangulatedInput
   TriangleMesh mesh;
   std::string warning;        ///< set when the input had to be triangulated
   std::string qualityWarning; ///< open, non-manifold, degenerate, duplicate or mis-oriented faces
+  int flippedComponents = 0;  ///< inside-out components ToTriangleMesh turned outward
 };
 
 /// The conversion alone, without checking the mesh (for reports of broken meshes, `partaware
@@ -44,8 +45,18 @@ PARTAWAREFILTERS_EXPORT bool ConvertToTriangleMesh(
 /// the algorithms tolerate but the user should know (partaware::CheckMesh: boundary edges, rays
 /// through the holes are ignored; non-manifold edges; zero-area, collapsed or duplicate faces;
 /// inconsistent orientation; several components are reported by the metric filters).
-PARTAWAREFILTERS_EXPORT bool ToTriangleMesh(
-  vtkPolyData* input, TriangulatedInput& result, std::string& error);
+/// With `orientOutward` every closed component that points inwards is turned outward
+/// (partaware::OrientOutward): `mesh` and `polyData` (then a copy of the input with the
+/// reversed polys; cell order and data unchanged) are the outward mesh, `flippedComponents`
+/// counts them and `qualityWarning` says so. Without it an inside-out component is only
+/// warned about.
+PARTAWAREFILTERS_EXPORT bool ToTriangleMesh(vtkPolyData* input, TriangulatedInput& result,
+  std::string& error, bool orientOutward = true);
+
+/// The text of a VTK error or warning message on one line: without VTK's "ERROR: In
+/// /path/file.cxx, line N\nvtkClass (0x...): " prefix, line breaks joined by "; ", control
+/// and non-ASCII bytes shown as '?' (a parser quoting a binary file cannot garble a terminal).
+PARTAWAREFILTERS_EXPORT std::string MessageText(const char* message);
 
 /// The inverse of ToTriangleMesh: a vtkPolyData with the mesh's vertices (double precision) as
 /// points and its faces, in order, as triangle polys.

@@ -47,7 +47,7 @@ bool vtkPartAwareAlgorithm::InputMesh(
 {
   std::string error = "The input mesh is empty.";
   if (!input || input->GetNumberOfCells() == 0 ||
-    !partaware::vtk::ToTriangleMesh(input, mesh, error))
+    !partaware::vtk::ToTriangleMesh(input, mesh, error, this->AutoOrient))
   {
     vtkErrorMacro(<< error);
     return false;
@@ -74,4 +74,5 @@ void vtkPartAwareAlgorithm::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
+  os << indent << "AutoOrient: " << (this->AutoOrient ? "On" : "Off") << "\n";
 }

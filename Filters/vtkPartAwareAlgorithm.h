@@ -9,7 +9,10 @@
  *   callback forwards to UpdateProgress() and asks the core to stop when the pipeline aborts,
  *   and exceptions thrown by the core become VTK errors instead of crossing the pipeline;
  * - the ray-casting backends of the filters that cast rays (vtkPartAwareReferencePoints,
- *   vtkPartAwareVolumetricShapeImage).
+ *   vtkPartAwareVolumetricShapeImage);
+ * - AutoOrient: the orientation of the input. The shape diameter and the volumetric shape
+ *   images cast rays against the face normals, so an inside-out mesh would measure the
+ *   outside of the shape; every closed component that points inwards is turned outward first.
  *
  * @sa vtkPartAwareMetricFilter vtkPartAwareReferencePoints vtkPartAwareVolumetricShapeImage
  */
@@ -55,6 +58,20 @@ public:
   vtkGetMacro(NumberOfThreads, int);
   ///@}
 
+  ///@{
+  /**
+   * Turn every closed component of the input whose faces point inwards (negative enclosed
+   * volume) outward before computing, with a warning saying how many; the output mesh is then
+   * the outward one (same cells in the same order, with reversed corners). Turn it off for a
+   * mesh whose inward orientation is intended (the inside of a cavity); inside-out components
+   * are then only warned about. Open, non-manifold or inconsistently oriented components are
+   * never changed. Default on.
+   */
+  vtkSetMacro(AutoOrient, bool);
+  vtkGetMacro(AutoOrient, bool);
+  vtkBooleanMacro(AutoOrient, bool);
+  ///@}
+
 protected:
   vtkPartAwareAlgorithm();
   ~vtkPartAwareAlgorithm() override;
@@ -69,7 +86,8 @@ protected:
   /// (RequestData then returns 0).
   bool RunCore(const std::function<void()>& work);
 
-  /// The input as the core's triangle mesh (partaware::vtk::ToTriangleMesh). An empty input, or
+  /// The input as the core's triangle mesh (partaware::vtk::ToTriangleMesh, oriented outward
+  /// when AutoOrient is on). An empty input, or
   /// one the conversion rejects, is an error. With `trianglesOnly` (the reason, for the
   /// message) an input that had to be triangulated is an error too; without it the
   /// triangulation and the mesh's defects are warnings. False after vtkErrorMacro.
@@ -81,6 +99,7 @@ protected:
   bool AbortRequested();
 
   int NumberOfThreads = 0;
+  bool AutoOrient = true;
 
 private:
   // deleted here for every PartAware filter: their copy constructors and assignments are

@@ -145,7 +145,8 @@ partaware::vtk::GraphCache* vtkPartAwareMetricFilter::UpdateMetricGraph(
   vsiWeighting.weighting = rules[this->VsiWeighting];
   vsiWeighting.numberOfThreads = this->NumberOfThreads;
   if (!error.empty() ||
-    !this->Cache->Update(input, weights, vsiName, sdfName, vsiWeighting, error, warning))
+    !this->Cache->Update(
+      input, this->AutoOrient, weights, vsiName, sdfName, vsiWeighting, error, warning))
   {
     vtkErrorMacro(<< error);
     return nullptr;

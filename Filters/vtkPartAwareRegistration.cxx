@@ -1,5 +1,7 @@
 #include "vtkPartAwareRegistration.h"
 
+#include "Landmarks.h"
+
 #include "PartAwareMeshAdapter.h"
 #include "PartAwareMetric.h"
 #include "SpectralRegistration.h"
@@ -118,10 +120,14 @@ int vtkPartAwareRegistration::RequestData(
       return 0;
     }
     std::string error;
-    if (!partaware::vtk::ToTriangleMesh(input, meshes[side], error))
+    if (!partaware::vtk::ToTriangleMesh(input, meshes[side], error, this->AutoOrient))
     {
       vtkErrorMacro("The " << names[side] << " mesh: " << error);
       return 0;
+    }
+    if (meshes[side].flippedComponents > 0)
+    {
+      vtkWarningMacro("The " << names[side] << " mesh: " << meshes[side].qualityWarning);
     }
     if (!meshes[side].warning.empty())
     {
@@ -169,6 +175,18 @@ int vtkPartAwareRegistration::RequestData(
 
   partaware::SpectralRegistrationParameters p;
   p.numberOfLandmarks = this->NumberOfLandmarks;
+  for (int side = 0; side < 2; ++side)
+  {
+    const int nv = meshes[side].mesh.NumberOfVertices();
+    const int used = partaware::EffectiveLandmarkCount(this->NumberOfLandmarks, nv);
+    if (used < std::min(this->NumberOfLandmarks, nv))
+    {
+      vtkWarningMacro("NumberOfLandmarks " << this->NumberOfLandmarks << ": using " << used
+                                           << " on the " << names[side] << " mesh (at most "
+                                           << partaware::kMaxLandmarks
+                                           << ", and few enough for 512 MB of distances).");
+    }
+  }
   p.numberOfThreads = this->NumberOfThreads;
   partaware::ShapeRegistration r;
   if (!this->RunCore([&] {

@@ -1,6 +1,7 @@
 #include "vtkPartAwareSegmentation.h"
 
 #include "FuzzySegmentation.h"
+#include "Landmarks.h"
 #include "PartAwareGraphCache.h"
 #include "SpectralSegmentation.h"
 
@@ -47,6 +48,13 @@ int vtkPartAwareSegmentation::RequestData(
     vtkErrorMacro("NumberOfParts " << this->NumberOfParts << " is larger than the number of faces ("
                                    << nf << ").");
     return 0;
+  }
+  const int landmarks = partaware::EffectiveLandmarkCount(this->NumberOfLandmarks, nf);
+  if (landmarks < std::min(this->NumberOfLandmarks, nf))
+  {
+    vtkWarningMacro("NumberOfLandmarks " << this->NumberOfLandmarks << ": using " << landmarks
+                                         << " (at most " << partaware::kMaxLandmarks
+                                         << ", and few enough for 512 MB of distances).");
   }
   this->UpdateProgress(0.02);
   std::vector<int> labels;

@@ -79,8 +79,10 @@ public:
   ///@{
   /**
    * Landmark faces (Nyström samples / fuzzy representative candidates): more follow small
-   * parts better, fewer are faster. Memory is O(landmarks x faces); a mesh with fewer faces
-   * than landmarks is decomposed exactly. Range [1, 100000]; default 200.
+   * parts better, fewer are faster. Memory is O(landmarks x faces): at most
+   * partaware::kMaxLandmarks (1000) are used, fewer on meshes beyond 64K faces (512 MB of
+   * distances), with a warning; a mesh with no more faces than landmarks is decomposed
+   * exactly. Range [1, 100000]; default 200.
    */
   vtkSetClampMacro(NumberOfLandmarks, int, 1, 100000);
   vtkGetMacro(NumberOfLandmarks, int);

@@ -72,11 +72,11 @@ void OnEvent(vtkObject*, unsigned long event, void* clientData, void* callData)
   {
     if (!s->errors.empty())
       s->errors += "\n";
-    s->errors += w->stage + ": " + VtkMessageText(static_cast<const char*>(callData));
+    s->errors += w->stage + ": " + vtk::MessageText(static_cast<const char*>(callData));
   }
   else if (event == vtkCommand::WarningEvent)
   {
-    const std::string text = VtkMessageText(static_cast<const char*>(callData));
+    const std::string text = vtk::MessageText(static_cast<const char*>(callData));
     if (s->lineOpen)
     {
       std::cerr << "\n";
@@ -205,31 +205,40 @@ Exit status: 0 success, 1 failure (bad or unreadable input, computation error), 
 
 namespace
 {
-/// VTK messages of objects the tool does not observe go to stderr, prefixed; the executive's
-/// generic "returned failure for request" (the filter's own error was already reported) is
-/// dropped.
+/// VTK messages of objects the tool does not observe go to stderr as the tool's own lines, one
+/// clean line each (vtk::MessageText: no source path, line number or object address, no raw
+/// bytes); the executive's generic "returned failure for request" (the filter's own error was
+/// already reported) is dropped.
 class ToolOutputWindow : public vtkOutputWindow
 {
 public:
   static ToolOutputWindow* New();
   vtkTypeMacro(ToolOutputWindow, vtkOutputWindow);
-  void DisplayText(const char* text) override
-  {
-    const std::string t = text ? text : "";
-    if (t.find("returned failure for request") != std::string::npos)
-      return;
-    std::cerr << "partaware: vtk: " << t << (t.empty() || t.back() != '\n' ? "\n" : "");
-  }
-  void DisplayErrorText(const char* text) override { this->DisplayText(text); }
-  void DisplayWarningText(const char* text) override { this->DisplayText(text); }
-  void DisplayGenericWarningText(const char* text) override { this->DisplayText(text); }
+  void DisplayText(const char* text) override { this->Show("", text); }
+  void DisplayErrorText(const char* text) override { this->Show("error: ", text); }
+  void DisplayWarningText(const char* text) override { this->Show("warning: ", text); }
+  void DisplayGenericWarningText(const char* text) override { this->Show("warning: ", text); }
   void DisplayDebugText(const char*) override {}
+
+private:
+  void Show(const char* kind, const char* text)
+  {
+    const std::string raw = text ? text : "";
+    if (raw.find("returned failure for request") != std::string::npos)
+      return;
+    const std::string clean = vtk::MessageText(text);
+    if (!clean.empty())
+      std::cerr << "partaware: " << kind << "vtk: " << clean << "\n";
+  }
 };
 vtkStandardNewMacro(ToolOutputWindow);
 } // namespace
 
 int Main(int argc, char** argv)
 {
+  // SIGINT/SIGTERM remove the temporary files of the outputs being written; a write past the
+  // file-size limit or into a closed pipe is an error, not the end of the process
+  OutputFiles::InstallSignalHandlers();
   vtkNew<ToolOutputWindow> window;
   vtkOutputWindow::SetInstance(window);
   vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
@@ -292,12 +301,14 @@ Euler characteristic, bounding-box diagonal, area and signed volume. Polygons wi
 corners are triangulated first (with a warning). The PartAware algorithms want a closed, manifold,
 consistently oriented mesh with one component; the last line says whether MESH is one.)");
   options.Add(Flag("quiet", "no warnings about triangulated cells"))
+    .Add(NoMergePointsOption())
     .Epilogue("Exit status: 0 when MESH was read (whatever the checks say), 1 when it cannot be "
               "read, 2 usage error.\n");
   if (!options.Parse(argc, argv, 1, 1, "info takes exactly one MESH"))
     return 0;
   const std::string path = options.Positional()[0];
-  vtkSmartPointer<vtkPolyData> pd = ReadMesh(path);
+  vtkIdType merged = 0;
+  vtkSmartPointer<vtkPolyData> pd = ReadMesh(path, !options.Has("no-merge-points"), &merged);
   vtk::TriangulatedInput mesh;
   std::string error;
   if (!vtk::ConvertToTriangleMesh(pd, mesh, error))
@@ -305,7 +316,10 @@ consistently oriented mesh with one component; the last line says whether MESH i
   if (!mesh.warning.empty() && !options.Has("quiet"))
     std::cerr << "partaware info: warning: " << mesh.warning << "\n";
   const MeshReport report = CheckMesh(mesh.mesh);
-  std::cout << "mesh: " << path << "\n" << FormatReport(report);
+  std::cout << "mesh: " << path << "\n"
+            << "merged points:          " << merged
+            << (options.Has("no-merge-points") ? " (--no-merge-points)" : "") << "\n"
+            << FormatReport(report);
   return 0;
 }
 
@@ -337,13 +351,15 @@ images are computed first (ray casting); with delta > 0 the shape diameter.)");
   if (options.Has("source") == options.Has("source-near"))
     throw UsageError("give one of --source and --source-near");
   const std::string meshPath = options.Positional()[0];
-  const std::string outPath = options.Text("out");
+  options.Text("out"); // required
   std::vector<int> sources = options.Has("source") ? options.IntegerList("source") : std::vector<int>();
   const MetricSettings metric = ParseMetricOptions(options);
   const RenderOptions render = ParseRenderOptions(options);
-  CheckOutputs(options, { "out", "png" }, { meshPath });
+  CommandOutputs outputs(options, { meshPath });
+  outputs.Declare("out", OutputType::Mesh);
+  outputs.Declare("png", OutputType::Picture);
 
-  vtkSmartPointer<vtkPolyData> input = ReadMesh(meshPath);
+  vtkSmartPointer<vtkPolyData> input = ReadInputMesh(options, meshPath);
   if (options.Has("source-near"))
     sources = { NearestFace(input, options.Point("source-near").data()) };
   PipelineMonitor monitor(options.Has("quiet"));
@@ -357,15 +373,16 @@ images are computed first (ray casting); with delta > 0 the shape diameter.)");
   vtkPolyData* out = distance->GetOutput();
   double range[2];
   out->GetCellData()->GetArray(distance->GetDistanceArrayName())->GetRange(range);
-  std::cout << "faces: " << out->GetNumberOfCells() << "\nsources:";
+  std::ostream& report = outputs.Report();
+  report << "faces: " << out->GetNumberOfCells() << "\nsources:";
   for (int s : sources)
-    std::cout << " " << s;
-  std::cout << "\nmetric: " << metric.name << " (alpha " << metric.weights.geodesic << " beta "
+    report << " " << s;
+  report << "\nmetric: " << metric.name << " (alpha " << metric.weights.geodesic << " beta "
             << metric.weights.angular << " gamma " << metric.weights.vsi << " delta "
             << metric.weights.sdf << ")\nmaximum distance: " << range[1]
             << "\nunreachable faces: " << distance->GetNumberOfUnreachableFaces() << "\n";
-  WriteOutput(out, outPath, meshPath);
-  if (options.Has("png"))
+  outputs.SetMesh("out", out, { distance->GetDistanceArrayName() });
+  if (outputs.Has("png"))
   {
     RenderPanel panel;
     panel.mesh = out;
@@ -375,8 +392,9 @@ images are computed first (ray casting); with delta > 0 the shape diameter.)");
     panel.pointColor[0] = 1;
     panel.pointColor[1] = 0;
     panel.pointColor[2] = 0;
-    WritePicture({ panel }, render, options.Text("png"));
+    outputs.SetPicture("png", { panel }, render);
   }
+  outputs.Commit();
   return 0;
 }
 
@@ -398,7 +416,8 @@ surface (Fig. 6).)");
       "Output")
     .Add(Flag("points", "also write the reference points as a point set (.vtp)"))
     .Add(Flag("quiet", "no progress line"))
-    .Add(ThreadsOption());
+    .Add(ThreadsOption())
+    .Add(NoMergePointsOption());
   AddPictureOptions(options);
   AddRayCastingOptions(options, false);
   options.Epilogue("Exit status: 0 success, 1 failure (unreadable mesh, missing folder...), 2 "
@@ -406,10 +425,13 @@ surface (Fig. 6).)");
   if (!options.Parse(argc, argv, 1, 1, "reference-points takes exactly one MESH"))
     return 0;
   const std::string meshPath = options.Positional()[0];
-  const std::string outPath = options.Text("out");
-  CheckOutputs(options, { "out", "points", "png" }, { meshPath });
+  options.Text("out"); // required
   RenderOptions render = ParseRenderOptions(options);
-  vtkSmartPointer<vtkPolyData> input = ReadMesh(meshPath);
+  CommandOutputs outputs(options, { meshPath });
+  outputs.Declare("out", OutputType::Mesh);
+  outputs.Declare("points", OutputType::Mesh);
+  outputs.Declare("png", OutputType::Picture);
+  vtkSmartPointer<vtkPolyData> input = ReadInputMesh(options, meshPath);
   PipelineMonitor monitor(options.Has("quiet"));
   vtkNew<vtkPartAwareReferencePoints> refs;
   refs->SetInputData(input);
@@ -418,19 +440,19 @@ surface (Fig. 6).)");
   refs->SetRayCastingBackend(options.Text("backend") == "vtk" ? vtkPartAwareAlgorithm::VTK_LOCATOR
                                                               : vtkPartAwareAlgorithm::EMBREE);
   monitor.Run(refs, "reference points");
-  std::cout << "faces: " << refs->GetOutput(0)->GetNumberOfCells()
-            << "\nfaces without a hit: " << refs->GetNumberOfFacesWithoutHit() << "\n";
-  WriteOutput(refs->GetOutput(0), outPath, meshPath);
-  if (options.Has("points"))
-    WriteOutput(refs->GetOutput(1), options.Text("points"), meshPath);
-  if (options.Has("png"))
+  outputs.Report() << "faces: " << refs->GetOutput(0)->GetNumberOfCells()
+                   << "\nfaces without a hit: " << refs->GetNumberOfFacesWithoutHit() << "\n";
+  outputs.SetMesh("out", refs->GetOutput(0));
+  outputs.SetMesh("points", refs->GetOutput(1));
+  if (outputs.Has("png"))
   {
     RenderPanel panel;
     panel.mesh = refs->GetOutput(0);
     panel.points = refs->GetOutput(1);
     render.surfaceOpacityForPoints = true;
-    WritePicture({ panel }, render, options.Text("png"));
+    outputs.SetPicture("png", { panel }, render);
   }
+  outputs.Commit();
   return 0;
 }
 

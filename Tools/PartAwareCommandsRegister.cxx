@@ -83,7 +83,9 @@ connected component. The vertex metric has only the geodesic and VSI terms: --we
       "normalised position in its bounding box, each source vertex in the colour of its "
       "corresponding target vertex"))
     .Add(Flag("quiet", "no progress line"))
-    .Add(ThreadsOption());
+    .Add(ThreadsOption())
+    .Add(AllArraysOption())
+    .Add(NoMergePointsOption());
   AddPictureOptions(options, false);
   AddMetricOptions(options, { "registration", "geodesic" }, "registration", nullptr);
   options.Epilogue(R"(Printed: vertex counts, metric, kernel width used, candidates, ICP iterations, trimmed RMS
@@ -101,10 +103,12 @@ components, missing output folder...), 2 usage error. Nothing is written on fail
     throw UsageError("the vertex metric has no angular or SDF term: --weights A,0,C,0");
   const RenderOptions render = ParseRenderOptions(options);
   const std::string sourcePath = options.Positional()[0], targetPath = options.Positional()[1];
-  CheckOutputs(options, { "out", "png" }, { sourcePath, targetPath });
+  CommandOutputs outputs(options, { sourcePath, targetPath });
+  outputs.Declare("out", OutputType::Mesh);
+  outputs.Declare("png", OutputType::Picture);
 
-  vtkSmartPointer<vtkPolyData> source = ReadMesh(sourcePath);
-  vtkSmartPointer<vtkPolyData> target = ReadMesh(targetPath);
+  vtkSmartPointer<vtkPolyData> source = ReadInputMesh(options, sourcePath);
+  vtkSmartPointer<vtkPolyData> target = ReadInputMesh(options, targetPath);
   PipelineMonitor monitor(options.Has("quiet"));
   MetricPipeline sourcePipeline(source, metric, monitor);
   MetricPipeline targetPipeline(target, metric, monitor);
@@ -141,7 +145,7 @@ components, missing output folder...), 2 usage error. Nothing is written on fail
   vtkNew<vtkPolyData> result;
   result->ShallowCopy(out);
   result->GetPointData()->AddArray(sourceColours);
-  std::cout << "source vertices: " << out->GetNumberOfPoints()
+  outputs.Report() << "source vertices: " << out->GetNumberOfPoints()
             << "\ntarget vertices: " << targetMesh->GetNumberOfPoints() << "\nmetric: "
             << metric.name << " (alpha " << metric.weights.geodesic << " gamma "
             << metric.weights.vsi << ")\nkernel width: " << reg->GetSigmaScaleUsed()
@@ -150,11 +154,9 @@ components, missing output folder...), 2 usage error. Nothing is written on fail
             << "\ntrimmed rms residual: " << reg->GetTrimmedResidual()
             << "\nmean correspondence distance: " << meanDistance
             << "\ntarget vertices used: " << std::count(used.begin(), used.end(), 1) << "\n";
-  if (options.Has("out"))
-  {
-    WriteOutput(result, options.Text("out"), sourcePath);
-  }
-  if (options.Has("png"))
+  outputs.SetMesh("out", result,
+    { "CorrespondingVertex", "CorrespondenceDistance", "CorrespondenceColour" });
+  if (outputs.Has("png"))
   {
     vtkNew<vtkPolyData> coloredTarget;
     coloredTarget->ShallowCopy(targetMesh);
@@ -166,8 +168,9 @@ components, missing output folder...), 2 usage error. Nothing is written on fail
     left.title = "source";
     right.mesh = coloredTarget.GetPointer();
     right.title = "target";
-    WritePicture({ left, right }, render, options.Text("png"));
+    outputs.SetPicture("png", { left, right }, render);
   }
+  outputs.Commit();
   return 0;
 }
 

@@ -9,10 +9,12 @@
 #include <vtkCellData.h>
 #include <vtkType.h>
 #include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
 #include <vtkIntArray.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 
+#include <cmath>
 #include <iostream>
 
 namespace partaware
@@ -44,6 +46,30 @@ bool IsLabelArray(vtkDataArray* array)
       return false;
   }
 }
+/// A shallow copy of `mesh` with a cell (or point) array `name` holding the Euclidean length
+/// of each tuple of `field`.
+vtkSmartPointer<vtkPolyData> WithMagnitude(
+  vtkPolyData* mesh, vtkDataArray* field, bool cellData, const std::string& name)
+{
+  auto copy = vtkSmartPointer<vtkPolyData>::New();
+  copy->ShallowCopy(mesh);
+  vtkNew<vtkDoubleArray> magnitude;
+  magnitude->SetName(name.c_str());
+  magnitude->SetNumberOfTuples(field->GetNumberOfTuples());
+  const int k = field->GetNumberOfComponents();
+  for (vtkIdType t = 0; t < field->GetNumberOfTuples(); ++t)
+  {
+    double sum = 0.0;
+    for (int c = 0; c < k; ++c)
+      sum += field->GetComponent(t, c) * field->GetComponent(t, c);
+    magnitude->SetValue(t, std::sqrt(sum));
+  }
+  if (cellData)
+    copy->GetCellData()->AddArray(magnitude);
+  else
+    copy->GetPointData()->AddArray(magnitude);
+  return copy;
+}
 } // namespace
 
 int CommandRender(int argc, char** argv)
@@ -58,16 +84,17 @@ Rendering is off-screen but needs an X display: run under `xvfb-run -a` where th
 Without DISPLAY, or when no X server accepts connections there, the command fails (exit 1)
 before any work and writes nothing; the same holds for --png of the other commands.)");
   options.Add(Flag("out", "the picture (.png)"), "Output")
-    .Add(Flag("array", "colour by this cell or point array"), "Colouring")
+    .Add(NoMergePointsOption())
+    .Add(Flag("array",
+           "colour by this cell or point array (of vectors: by their length)"),
+      "Colouring")
     .Add(Flag("seg", "colour by segment ids from .seg files, one per MESH, in order"));
   AddPictureOptions(options, false);
   options.Epilogue("Exit status: 0 success, 1 failure (unreadable mesh, unknown array, no X "
                    "display...), 2 usage error.\n");
   if (!options.Parse(argc, argv, 1, SIZE_MAX, "render needs at least one MESH"))
     return 0;
-  const std::string outPath = options.Text("out");
-  if (Extension(outPath) != "png")
-    throw UsageError("--out must name a .png file");
+  options.Text("out"); // required
   std::vector<std::string> segs;
   if (options.Has("seg"))
   {
@@ -75,14 +102,16 @@ before any work and writes nothing; the same holds for --png of the other comman
     if (segs.size() != options.Positional().size())
       throw UsageError("--seg needs one .seg file per MESH");
   }
-  CheckOutputPath(outPath);
   const RenderOptions render = ParseRenderOptions(options);
-  RequireXDisplay();
+  std::vector<std::string> inputs = options.Positional();
+  inputs.insert(inputs.end(), segs.begin(), segs.end());
+  CommandOutputs outputs(options, inputs);
+  outputs.Declare("out", OutputType::Picture);
   std::vector<RenderPanel> panels;
   for (size_t i = 0; i < options.Positional().size(); ++i)
   {
     RenderPanel p;
-    p.mesh = ReadMesh(options.Positional()[i]);
+    p.mesh = ReadInputMesh(options, options.Positional()[i]);
     if (!segs.empty())
     {
       const std::vector<int> labels =
@@ -102,12 +131,25 @@ before any work and writes nothing; the same holds for --png of the other comman
       vtkDataArray* points = p.mesh->GetPointData()->GetArray(p.arrayName.c_str());
       if (!cells && !points)
         throw std::runtime_error(options.Positional()[i] + ": no array '" + p.arrayName + "'");
-      p.mode = cells && IsLabelArray(cells) ? RenderPanel::Mode::Labels
-                                            : RenderPanel::Mode::ScalarField;
+      vtkDataArray* field = cells ? cells : points;
+      if (field->GetNumberOfComponents() > 1)
+      {
+        // a vector field: drawn by the length of each tuple, with the same ramp and contours
+        std::cerr << "partaware render: note: " << p.arrayName << " has "
+                  << field->GetNumberOfComponents()
+                  << " components: colouring by the magnitude of each tuple\n";
+        p.mesh = WithMagnitude(p.mesh, field, cells != nullptr, p.arrayName + " magnitude");
+        p.arrayName += " magnitude";
+        p.mode = RenderPanel::Mode::ScalarField;
+      }
+      else
+        p.mode = cells && IsLabelArray(cells) ? RenderPanel::Mode::Labels
+                                              : RenderPanel::Mode::ScalarField;
     }
     panels.push_back(p);
   }
-  WritePicture(panels, render, outPath);
+  outputs.SetPicture("out", panels, render);
+  outputs.Commit();
   return 0;
 }
 

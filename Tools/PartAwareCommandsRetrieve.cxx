@@ -70,6 +70,7 @@ struct DescriptorSettings
   MetricSettings metric;
   bool d2 = false; ///< Osada's D2 instead of the metric
   int samples = 0;
+  bool mergePoints = true; ///< vtkPartAwareMeshReader::MergePoints
 
   /// Everything that changes the descriptor (not the thread count).
   std::string Key() const
@@ -86,6 +87,8 @@ struct DescriptorSettings
         k << " rays=" << this->metric.rays << " directions=" << this->metric.directions
           << " vsi-subset=" << this->metric.subset << " backend=" << this->metric.backend;
     }
+    if (!this->mergePoints)
+      k << " merge-points=off"; // absent by default, so the keys of earlier entries still match
     return k.str();
   }
 };
@@ -284,7 +287,8 @@ int CommandRetrieve(int argc, char** argv)
       sd->GetNumberOfSamplesMaxValue()))
     .Add(Flag("no-cache", "neither read nor write the descriptor cache"))
     .Add(Flag("quiet", "no progress lines"))
-    .Add(ThreadsOption());
+    .Add(ThreadsOption())
+    .Add(NoMergePointsOption());
   AddMetricOptions(options, metrics, MetricNameOf(sd), sd);
   options.Epilogue(kRetrieveEpilogue);
   if (!options.Parse(argc, argv, 1, 1, "retrieve takes exactly one QUERY mesh"))
@@ -301,6 +305,7 @@ int CommandRetrieve(int argc, char** argv)
   else
     settings.metric = ParseMetricOptions(options);
   settings.samples = options.Integer("samples");
+  settings.mergePoints = !options.Has("no-merge-points");
   const int top = options.Integer("top");
   const std::string databaseName = options.Text("database");
   const bool quiet = options.Has("quiet");
@@ -327,7 +332,7 @@ int CommandRetrieve(int argc, char** argv)
     throw std::runtime_error("the database " + database.string() +
       " holds no mesh (.off .ply .obj .stl .vtp .vtk) other than the query");
 
-  vtkSmartPointer<vtkPolyData> query = ReadMesh(queryPath.string());
+  vtkSmartPointer<vtkPolyData> query = ReadInputMesh(options, queryPath.string());
   const Descriptor q = ComputeDescriptor(query, settings, quiet, "query: ");
 
   DescriptorCache cache(database, !options.Has("no-cache"));
@@ -352,7 +357,8 @@ int CommandRetrieve(int argc, char** argv)
         ++cached;
       else
       {
-        d = ComputeDescriptor(ReadMesh(file.string()), settings, true, name + ": ");
+        d = ComputeDescriptor(
+          ReadMesh(file.string(), settings.mergePoints), settings, true, name + ": ");
         cache.Write(file, key, d);
       }
     }

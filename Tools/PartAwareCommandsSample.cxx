@@ -64,14 +64,16 @@ cannot be read or the sampling fails.
   if (options.Has("count") && options.Has("rate"))
     throw UsageError("give either --count or --rate");
   const std::string meshPath = options.Positional()[0];
-  const std::string outPath = options.Text("out");
+  options.Text("out"); // required
   const MetricSettings metric = ParseMetricOptions(options);
   const RenderOptions render = ParseRenderOptions(options);
-  if (options.Has("png") && Extension(options.Text("png")) != "png")
-    throw UsageError("--png must name a .png file");
-  CheckOutputs(options, { "out", "points", "tessellation", "png" }, { meshPath });
+  CommandOutputs outputs(options, { meshPath });
+  outputs.Declare("out", OutputType::Mesh);
+  outputs.Declare("points", OutputType::Mesh);
+  outputs.Declare("tessellation", OutputType::Mesh);
+  outputs.Declare("png", OutputType::Picture);
 
-  vtkSmartPointer<vtkPolyData> input = ReadMesh(meshPath);
+  vtkSmartPointer<vtkPolyData> input = ReadInputMesh(options, meshPath);
   PipelineMonitor monitor(options.Has("quiet"));
   MetricPipeline pipeline(input, metric, monitor);
   sampling->SetInputConnection(pipeline.Output());
@@ -89,27 +91,28 @@ cannot be read or the sampling fails.
   vtkPolyData* samples = sampling->GetOutput(1);
   double radius[2];
   sampling->GetOutput(0)->GetCellData()->GetArray("PartAwareSampleDistance")->GetRange(radius);
-  std::cout << "faces: " << sampling->GetOutput(0)->GetNumberOfCells()
+  std::ostream& report = outputs.Report();
+  report << "faces: " << sampling->GetOutput(0)->GetNumberOfCells()
             << "\nsamples: " << sampling->GetNumberOfSamplesTaken()
             << "\ncomponents: " << sampling->GetNumberOfComponents() << "\nfirst sample: "
             << static_cast<int>(samples->GetPointData()->GetArray("FaceId")->GetTuple1(0))
             << "\ncovering radius: " << radius[1] << "\nmetric: " << metric.name << " (alpha "
             << metric.weights.geodesic << " beta " << metric.weights.angular << " gamma "
             << metric.weights.vsi << " delta " << metric.weights.sdf << ")\n";
-  WriteOutput(sampling->GetOutput(0), outPath, meshPath);
-  if (options.Has("points"))
-    WriteOutput(samples, options.Text("points"), meshPath);
+  outputs.SetMesh("out", sampling->GetOutput(0),
+    { "PartAwareSample", "PartAwareSampleRegion", "PartAwareSampleDistance" });
+  outputs.SetMesh("points", samples);
   if (options.Has("tessellation"))
   {
-    std::cout << "tessellation: " << tessellation->GetOutput()->GetNumberOfPoints()
+    report << "tessellation: " << tessellation->GetOutput()->GetNumberOfPoints()
               << " vertices, " << tessellation->GetOutput()->GetNumberOfCells()
               << " triangles (" << tessellation->GetNumberOfTripleVertices()
               << " triple points, " << tessellation->GetNumberOfPolygonVertices()
               << " polygons, " << tessellation->GetNumberOfSkippedVertices() << " skipped, "
               << tessellation->GetNumberOfDuplicateTriangles() << " duplicates)\n";
-    WriteOutput(tessellation->GetOutput(), options.Text("tessellation"), meshPath);
+    outputs.SetMesh("tessellation", tessellation->GetOutput());
   }
-  if (options.Has("png"))
+  if (outputs.Has("png"))
   {
     RenderPanel panel;
     panel.mesh = sampling->GetOutput(0);
@@ -117,8 +120,9 @@ cannot be read or the sampling fails.
     panel.arrayName = "PartAwareSampleRegion";
     panel.points = samples;
     panel.pointColor[0] = panel.pointColor[1] = panel.pointColor[2] = 0.0;
-    WritePicture({ panel }, render, options.Text("png"));
+    outputs.SetPicture("png", { panel }, render);
   }
+  outputs.Commit();
   return 0;
 }
 

@@ -28,7 +28,7 @@ namespace tool
 int CommandSegment(int argc, char** argv)
 {
   vtkNew<vtkPartAwareSegmentation> seg;
-  Options options("partaware segment MESH --seg OUT.seg [options]",
+  Options options("partaware segment MESH (--seg OUT.seg | --out OUT | --png OUT.png)... [options]",
     R"(Cuts MESH into parts (paper §5.1) and writes one part id per line, in the mesh's face order (the
 Princeton Segmentation Benchmark's .seg format). Methods: spectral (Liu & Zhang 2004: Nyström
 embedding, k-means, minimum-cut refinement of the boundaries) or fuzzy (Katz & Tal 2003: fuzzy
@@ -49,7 +49,8 @@ memberships, minimum cut inside the fuzzy region).)");
       seg->GetNumberOfLandmarksMaxValue()))
     .Add(Ranged("epsilon", "fuzzy: width of the fuzzy region between parts",
       seg->GetFuzzyEpsilon(), seg->GetFuzzyEpsilonMinValue(), seg->GetFuzzyEpsilonMaxValue()))
-    .Add(Flag("seg", "the part ids, one per line (.seg)"), "Output (at least one)")
+    .Add(Flag("seg", "the part ids, one per line (.seg); - for standard output"),
+      "Output (at least one)")
     .Add(Flag("out",
       "the mesh with the cell array PartId (and PartMembership, FuzzyRegion for the fuzzy "
       "method)"))
@@ -67,9 +68,12 @@ memberships, minimum cut inside the fuzzy region).)");
   const MetricSettings metric = ParseMetricOptions(options);
   const RenderOptions render = ParseRenderOptions(options);
   const std::string method = options.Text("method");
-  CheckOutputs(options, { "seg", "out", "png" }, { meshPath });
+  CommandOutputs outputs(options, { meshPath });
+  outputs.Declare("seg", OutputType::Labels);
+  outputs.Declare("out", OutputType::Mesh);
+  outputs.Declare("png", OutputType::Picture);
 
-  vtkSmartPointer<vtkPolyData> input = ReadMesh(meshPath);
+  vtkSmartPointer<vtkPolyData> input = ReadInputMesh(options, meshPath);
   PipelineMonitor monitor(options.Has("quiet"));
   MetricPipeline pipeline(input, metric, monitor);
   seg->SetInputConnection(pipeline.Output());
@@ -92,30 +96,25 @@ memberships, minimum cut inside the fuzzy region).)");
   std::vector<int> labels(ids->GetNumberOfTuples());
   for (vtkIdType i = 0; i < ids->GetNumberOfTuples(); ++i)
     labels[i] = static_cast<int>(ids->GetTuple1(i));
-  std::cout << "faces: " << labels.size() << "\nparts: " << seg->GetNumberOfPartsFound()
-            << "\nmethod: " << method << "\nmetric: " << metric.name << " (alpha "
-            << metric.weights.geodesic << " beta " << metric.weights.angular << " gamma "
-            << metric.weights.vsi << " delta " << metric.weights.sdf << ")\n";
+  std::ostream& report = outputs.Report();
+  report << "faces: " << labels.size() << "\nparts: " << seg->GetNumberOfPartsFound()
+         << "\nmethod: " << method << "\nmetric: " << metric.name << " (alpha "
+         << metric.weights.geodesic << " beta " << metric.weights.angular << " gamma "
+         << metric.weights.vsi << " delta " << metric.weights.sdf << ")\n";
   if (method == "fuzzy")
-    std::cout << "fuzzy region: " << seg->GetNumberOfFuzzyFaces() << " faces, "
-              << 100.0 * seg->GetFuzzyAreaFraction() << "% of the area\n";
-  if (options.Has("seg"))
-  {
-    WriteSegFile(options.Text("seg"), labels);
-    std::cout << "wrote: " << options.Text("seg") << "\n";
-  }
-  if (options.Has("out"))
-  {
-    WriteOutput(out, options.Text("out"), meshPath);
-  }
-  if (options.Has("png"))
+    report << "fuzzy region: " << seg->GetNumberOfFuzzyFaces() << " faces, "
+           << 100.0 * seg->GetFuzzyAreaFraction() << "% of the area\n";
+  outputs.SetLabels("seg", labels);
+  outputs.SetMesh("out", out, { seg->GetSegmentArrayName(), "PartMembership", "FuzzyRegion" });
+  if (outputs.Has("png"))
   {
     RenderPanel panel;
     panel.mesh = out;
     panel.mode = RenderPanel::Mode::Labels;
     panel.arrayName = seg->GetSegmentArrayName();
-    WritePicture({ panel }, render, options.Text("png"));
+    outputs.SetPicture("png", { panel }, render);
   }
+  outputs.Commit();
   return 0;
 }
 
@@ -136,13 +135,13 @@ against each reference:
                        one segment or one segment per face)
 The candidate is first split into edge-connected segments, as the benchmark does.
 .seg files: one integer label per line, line i for face i of MESH (0-based face order).)");
-  options.Add(ThreadsOption());
+  options.Add(ThreadsOption()).Add(NoMergePointsOption());
   options.Epilogue("Exit status: 0 success, 1 unreadable files or a .seg whose line count is not "
                    "the face count, 2 usage error.\n");
   if (!options.Parse(argc, argv, 3, SIZE_MAX,
         "evaluate needs MESH, CANDIDATE.seg and at least one REFERENCE.seg"))
     return 0;
-  vtkSmartPointer<vtkPolyData> pd = ReadMesh(options.Positional()[0]);
+  vtkSmartPointer<vtkPolyData> pd = ReadInputMesh(options, options.Positional()[0]);
   vtk::TriangulatedInput mesh;
   std::string error;
   if (!vtk::ToTriangleMesh(pd, mesh, error))

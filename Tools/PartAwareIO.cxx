@@ -1,36 +1,34 @@
 #include "PartAwareIO.h"
 
-#include "vtkPartAwareOFFReader.h"
+#include "PartAwareOptions.h"
+#include "PartAwareRender.h"
 
-#include "AtomicFile.h"
+#include "vtkPartAwareMeshReader.h"
+
 #include "Mesh.h"
+#include "ObjIO.h"
 #include "OffIO.h"
 #include "PartAwareMeshAdapter.h"
+#include "SegIO.h"
+#include "StlIO.h"
 
-#include <vtkAlgorithm.h>
 #include <vtkCallbackCommand.h>
-#include <vtkCellArray.h>
+#include <vtkCellData.h>
 #include <vtkCommand.h>
-#include <vtkDataSetReader.h>
+#include <vtkFieldData.h>
+#include <vtkImageData.h>
 #include <vtkNew.h>
-#include <vtkOBJReader.h>
-#include <vtkPLYReader.h>
 #include <vtkPLYWriter.h>
+#include <vtkPointData.h>
 #include <vtkPolyData.h>
-#include <vtkPolyDataReader.h>
 #include <vtkPolyDataWriter.h>
-#include <vtkSTLReader.h>
-#include <vtkSTLWriter.h>
-#include <vtkXMLPolyDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
 
 #include <algorithm>
-#include <cstdio>
+#include <cctype>
 #include <filesystem>
-#include <functional>
+#include <iostream>
 #include <stdexcept>
-
-namespace fs = std::filesystem;
 
 namespace partaware
 {
@@ -46,14 +44,70 @@ struct ErrorCollector
   static void Callback(vtkObject*, unsigned long, void* clientData, void* callData)
   {
     auto* self = static_cast<ErrorCollector*>(clientData);
-    if (!self->messages.empty())
-      self->messages += "; ";
-    self->messages += VtkMessageText(static_cast<const char*>(callData));
+    self->messages += (self->messages.empty() ? "" : "; ") +
+      vtk::MessageText(static_cast<const char*>(callData));
   }
 };
 
-vtkSmartPointer<vtkPolyData> RunReader(vtkAlgorithm* reader, const std::string& path)
+/// Runs a writer that writes to memory; throws with its errors.
+template <typename Writer>
+void RunWriter(Writer* writer, vtkPolyData* mesh, const std::string& path)
 {
+  ErrorCollector errors;
+  vtkNew<vtkCallbackCommand> cb;
+  cb->SetCallback(&ErrorCollector::Callback);
+  cb->SetClientData(&errors);
+  writer->AddObserver(vtkCommand::ErrorEvent, cb);
+  writer->SetInputData(mesh);
+  if (!writer->Write() || !errors.messages.empty())
+    throw std::runtime_error(path + ": writing failed" +
+      (errors.messages.empty() ? std::string() : " (" + errors.messages + ")"));
+}
+
+/// The triangles of `mesh` for the formats that hold only triangles.
+TriangleMesh Triangles(vtkPolyData* mesh, const std::string& path, const char* format)
+{
+  vtk::TriangulatedInput triangles;
+  std::string error;
+  if (!vtk::ConvertToTriangleMesh(mesh, triangles, error) || !triangles.warning.empty())
+    throw std::runtime_error(path + ": " + format + " output needs a triangle mesh");
+  return triangles.mesh;
+}
+
+/// `mesh` with only the named arrays (cell, point and field data); the geometry is shared.
+vtkSmartPointer<vtkPolyData> WithArrays(vtkPolyData* mesh, const std::vector<std::string>& keep)
+{
+  auto lean = vtkSmartPointer<vtkPolyData>::New();
+  lean->ShallowCopy(mesh);
+  vtkFieldData* data[] = { lean->GetCellData(), lean->GetPointData(), lean->GetFieldData() };
+  for (vtkFieldData* d : data)
+  {
+    for (int i = d->GetNumberOfArrays() - 1; i >= 0; --i)
+    {
+      const char* name = d->GetAbstractArray(i)->GetName();
+      if (!name || std::find(keep.begin(), keep.end(), name) == keep.end())
+        d->RemoveArray(i);
+    }
+  }
+  return lean;
+}
+} // namespace
+
+std::string Extension(const std::string& path)
+{
+  std::string ext = std::filesystem::path(path).extension().string();
+  if (!ext.empty())
+    ext.erase(0, 1);
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext;
+}
+
+vtkSmartPointer<vtkPolyData> ReadMesh(
+  const std::string& path, bool mergePoints, vtkIdType* mergedPoints)
+{
+  vtkNew<vtkPartAwareMeshReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->SetMergePoints(mergePoints);
   ErrorCollector errors;
   vtkNew<vtkCallbackCommand> cb;
   cb->SetCallback(&ErrorCollector::Callback);
@@ -61,149 +115,147 @@ vtkSmartPointer<vtkPolyData> RunReader(vtkAlgorithm* reader, const std::string& 
   reader->AddObserver(vtkCommand::ErrorEvent, cb);
   reader->Update();
   if (!errors.messages.empty())
-  {
     throw std::runtime_error(errors.messages);
-  }
-  auto* out = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
-  if (!out || out->GetNumberOfCells() == 0)
-  {
-    throw std::runtime_error(path + ": the file holds no mesh cells (empty or not a mesh)");
-  }
+  if (mergedPoints)
+    *mergedPoints = reader->GetNumberOfMergedPoints();
   auto copy = vtkSmartPointer<vtkPolyData>::New();
-  copy->ShallowCopy(out);
+  copy->ShallowCopy(reader->GetOutput());
   return copy;
 }
-/// Runs a reader of type Reader on `path` (after `configure`, when given).
-template <typename Reader>
-vtkSmartPointer<vtkPolyData> Read(
-  const std::string& path, const std::function<void(Reader*)>& configure = nullptr)
-{
-  vtkNew<Reader> reader;
-  reader->SetFileName(path.c_str());
-  if (configure)
-    configure(reader);
-  return RunReader(reader, path);
-}
-} // namespace
 
-std::string VtkMessageText(const char* message)
+vtkSmartPointer<vtkPolyData> ReadInputMesh(const Options& options, const std::string& path)
 {
-  std::string text = message ? message : "";
-  const size_t p = text.find("): ");
-  if (p != std::string::npos)
-    text = text.substr(p + 3);
-  while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
-    text.pop_back();
-  return text;
+  vtkIdType merged = 0;
+  vtkSmartPointer<vtkPolyData> mesh = ReadMesh(path, !options.Has("no-merge-points"), &merged);
+  if (merged > 0 && !(options.Accepts("quiet") && options.Has("quiet")))
+    std::cerr << "partaware: note: " << path << ": merged " << merged
+              << " coincident points (--no-merge-points keeps them)\n";
+  return mesh;
 }
 
-std::string Extension(const std::string& path)
+const std::vector<std::string>& MeshOutputFormats()
 {
-  std::string ext = fs::path(path).extension().string();
-  if (!ext.empty())
-    ext.erase(0, 1);
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  return ext;
+  static const std::vector<std::string> formats = { "vtp", "vtk", "ply", "stl", "obj", "off" };
+  return formats;
 }
 
-vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path)
+std::string MeshFileBytes(vtkPolyData* mesh, const std::string& ext, const std::string& path)
 {
-  std::error_code ec;
-  if (!fs::exists(path, ec))
-  {
-    throw std::runtime_error(path + ": no such file");
-  }
-  if (fs::is_directory(path, ec))
-  {
-    throw std::runtime_error(path + ": is a folder, not a mesh file");
-  }
-  const std::string ext = Extension(path);
-  if (ext == "off")
-    return Read<vtkPartAwareOFFReader>(path);
-  if (ext == "ply")
-    return Read<vtkPLYReader>(path);
-  if (ext == "obj")
-    return Read<vtkOBJReader>(path);
-  if (ext == "stl") // STL repeats vertices per triangle: merge them, or no face has a neighbour
-    return Read<vtkSTLReader>(path, [](vtkSTLReader* r) { r->MergingOn(); });
   if (ext == "vtp")
-    return Read<vtkXMLPolyDataReader>(path);
+  {
+    vtkNew<vtkXMLPolyDataWriter> w;
+    w->WriteToOutputStringOn();
+    // inline binary: ParaView 5.11 cannot read appended .vtp files on an up-to-date Debian 12
+    w->SetDataModeToBinary();
+    // LZ4: about as small as zlib's default on these meshes at a fraction of the time
+    // (docs/results-speed.md, "Writing")
+    w->SetCompressorTypeToLZ4();
+    RunWriter(w.GetPointer(), mesh, path);
+    return w->GetOutputString();
+  }
   if (ext == "vtk")
-    return Read<vtkPolyDataReader>(path, [&path](vtkPolyDataReader* r) {
-      if (!r->IsFilePolyData())
-        throw std::runtime_error(path + ": not a legacy VTK polydata file");
-    });
-  throw std::runtime_error(path + ": unknown mesh format '." + ext +
-    "' (known: .off .ply .obj .stl .vtp .vtk)");
-}
-
-void CheckOutputPath(const std::string& path, const std::string& protectedPath)
-{
-  if (path.empty())
   {
-    throw std::runtime_error("empty output path");
+    vtkNew<vtkPolyDataWriter> w;
+    w->WriteToOutputStringOn();
+    w->SetFileTypeToBinary();
+    RunWriter(w.GetPointer(), mesh, path);
+    return std::string(w->GetOutputString(), static_cast<std::size_t>(w->GetOutputStringLength()));
   }
-  const fs::path p(path);
-  const fs::path dir = p.has_parent_path() ? p.parent_path() : fs::path(".");
-  std::error_code ec;
-  if (!fs::is_directory(dir, ec))
+  if (ext == "ply")
   {
-    throw std::runtime_error(path + ": cannot write, the folder '" + dir.string() +
-      "' does not exist");
+    vtkNew<vtkPLYWriter> w;
+    w->WriteToOutputStringOn();
+    RunWriter(w.GetPointer(), mesh, path);
+    return w->GetOutputString();
   }
-  if (!protectedPath.empty() && fs::exists(p, ec) && fs::equivalent(p, protectedPath, ec))
-  {
-    throw std::runtime_error(path + ": refusing to overwrite the input file");
-  }
-}
-
-namespace
-{
-/// Runs a VTK writer into `file`; throws when it reports a failure.
-template <typename Writer>
-void RunWriter(vtkPolyData* mesh, const std::string& file, const std::string& path,
-  const std::function<void(Writer*)>& configure = nullptr)
-{
-  vtkNew<Writer> writer;
-  writer->SetInputData(mesh);
-  writer->SetFileName(file.c_str());
-  if (configure)
-    configure(writer);
-  if (!writer->Write())
-    throw std::runtime_error(path + ": writing failed");
-}
-} // namespace
-
-void WriteMesh(vtkPolyData* mesh, const std::string& path, const std::string& protectedPath)
-{
-  CheckOutputPath(path, protectedPath);
-  const std::string ext = Extension(path);
+  if (ext == "stl")
+    return FormatStl(Triangles(mesh, path, "STL"));
+  if (ext == "obj")
+    return FormatObj(Triangles(mesh, path, "OBJ"));
   if (ext == "off")
-  {
-    vtk::TriangulatedInput triangles;
-    std::string error;
-    if (!vtk::ConvertToTriangleMesh(mesh, triangles, error) || !triangles.warning.empty())
-      throw std::runtime_error(path + ": OFF output needs a triangle mesh");
-    WriteOffFile(path, triangles.mesh);
+    return FormatOff(Triangles(mesh, path, "OFF"), path);
+  throw std::runtime_error(path + ": unknown output format '." + ext +
+    "' (known: .vtp .vtk .ply .stl .obj .off)");
+}
+
+// ---------------------------------------------------------------------------------------------
+// CommandOutputs
+// ---------------------------------------------------------------------------------------------
+
+CommandOutputs::CommandOutputs(const Options& options, std::vector<std::string> inputs)
+  : Given(options)
+  , Files(std::move(inputs))
+  , AllArrays(options.Accepts("all-arrays") && options.Has("all-arrays"))
+{
+}
+
+void CommandOutputs::Declare(const std::string& flag, OutputType type)
+{
+  if (!this->Given.Has(flag))
     return;
-  }
-  if (ext != "vtp" && ext != "vtk" && ext != "ply" && ext != "stl")
-  {
+  const std::string path = this->Given.Text(flag);
+  const std::string ext = Extension(path);
+  if (type == OutputType::Picture && ext != "png")
+    throw UsageError("--" + flag + " must name a .png file");
+  const std::vector<std::string>& formats = MeshOutputFormats();
+  if (type == OutputType::Mesh && path != "-" &&
+    std::find(formats.begin(), formats.end(), ext) == formats.end())
     throw std::runtime_error(path + ": unknown output format '." + ext +
-      "' (known: .vtp .vtk .ply .stl .off)");
-  }
-  WriteFileAtomically(path, [&](const std::string& file) {
-    if (ext == "vtp")
-      RunWriter<vtkXMLPolyDataWriter>(
-        mesh, file, path, [](vtkXMLPolyDataWriter* w) { w->SetDataModeToBinary(); });
-    else if (ext == "vtk")
-      RunWriter<vtkPolyDataWriter>(
-        mesh, file, path, [](vtkPolyDataWriter* w) { w->SetFileTypeToBinary(); });
-    else if (ext == "ply")
-      RunWriter<vtkPLYWriter>(mesh, file, path);
-    else
-      RunWriter<vtkSTLWriter>(mesh, file, path);
-  });
+      "' (known: .vtp .vtk .ply .stl .obj .off)");
+  this->Files.Declare(path, type == OutputType::Labels);
+  if (type == OutputType::Picture)
+    RequireXDisplay();
+  this->Outputs.push_back({ flag, path, type });
+}
+
+const CommandOutputs::Declared* CommandOutputs::Find(const std::string& flag) const
+{
+  for (const Declared& d : this->Outputs)
+    if (d.flag == flag)
+      return &d;
+  return nullptr;
+}
+
+bool CommandOutputs::Has(const std::string& flag) const
+{
+  return this->Find(flag) != nullptr;
+}
+
+void CommandOutputs::SetMesh(
+  const std::string& flag, vtkPolyData* mesh, const std::vector<std::string>& resultArrays)
+{
+  const Declared* d = this->Find(flag);
+  if (!d)
+    return;
+  vtkSmartPointer<vtkPolyData> written = mesh;
+  if (!this->AllArrays && !resultArrays.empty())
+    written = WithArrays(mesh, resultArrays);
+  this->Files.Stage(d->path, MeshFileBytes(written, Extension(d->path), d->path));
+}
+
+void CommandOutputs::SetLabels(const std::string& flag, const std::vector<int>& labels)
+{
+  if (const Declared* d = this->Find(flag))
+    this->Files.Stage(d->path, FormatSeg(labels));
+}
+
+void CommandOutputs::SetPicture(
+  const std::string& flag, const std::vector<RenderPanel>& panels, const RenderOptions& render)
+{
+  if (const Declared* d = this->Find(flag))
+    this->Files.Stage(d->path, PngBytes(RenderToImage(panels, render)));
+}
+
+void CommandOutputs::Commit()
+{
+  this->Files.Commit();
+  for (const Declared& d : this->Outputs)
+    this->Report() << "wrote: " << d.path << "\n";
+}
+
+std::ostream& CommandOutputs::Report() const
+{
+  return this->Files.WritesStandardOutput() ? std::cerr : std::cout;
 }
 
 } // namespace tool

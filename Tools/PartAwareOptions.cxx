@@ -1,6 +1,8 @@
 #include "PartAwareOptions.h"
 
 #include <algorithm>
+#include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -36,6 +38,8 @@ const std::map<std::string, FlagType>& Flags()
     { "view", { ValueType::Choice, "V" } },
     { "up", { ValueType::Choice, "A" } },
     { "threads", { ValueType::Integer, "N" } },
+    { "all-arrays", { ValueType::None, "" } },
+    { "no-merge-points", { ValueType::None, "" } },
     // the metric and its ray casting
     { "metric", { ValueType::Choice, "NAME" } },
     { "weights", { ValueType::Weights, "A,B,C,D" } },
@@ -116,11 +120,19 @@ bool ParseNumber(const std::string& text, double& value)
   return !text.empty() && *end == '\0' && std::isfinite(value);
 }
 
-bool ParseWhole(const std::string& text, long& value)
+/// A base-10 integer; `tooLarge` tells a number outside the range of int (which strtol would
+/// otherwise saturate or a cast wrap into another number).
+bool ParseWhole(const std::string& text, long& value, bool* tooLarge = nullptr)
 {
   char* end = nullptr;
+  errno = 0;
   value = std::strtol(text.c_str(), &end, 10);
-  return !text.empty() && *end == '\0';
+  const bool whole = !text.empty() && *end == '\0' && !std::isspace(static_cast<unsigned char>(text[0]));
+  const bool large = whole && (errno == ERANGE || value < std::numeric_limits<int>::min() ||
+    value > std::numeric_limits<int>::max());
+  if (tooLarge)
+    *tooLarge = large;
+  return whole && !large;
 }
 
 std::string Shortest(double v)
@@ -341,9 +353,12 @@ void Options::Check(const Option& row, const std::string& value) const
     case ValueType::Integer:
     {
       long v = 0;
-      if (!ParseWhole(value, v))
+      bool tooLarge = false;
+      if (!ParseWhole(value, v, &tooLarge))
       {
-        throw UsageError(flag + " needs a whole number, not '" + value + "'");
+        throw UsageError(tooLarge ? flag + " = " + value + " is too large (outside [" +
+              Shortest(row.low) + ", " + Shortest(row.high) + "])"
+                                  : flag + " needs a whole number, not '" + value + "'");
       }
       outside(static_cast<double>(v));
       break;
@@ -373,10 +388,12 @@ void Options::Check(const Option& row, const std::string& value) const
       for (const std::string& item : Split(value, ','))
       {
         long v = 0;
-        if (!ParseWhole(item, v))
+        bool tooLarge = false;
+        if (!ParseWhole(item, v, &tooLarge))
         {
-          throw UsageError(
-            flag + " needs whole numbers separated by commas, not '" + value + "'");
+          throw UsageError(tooLarge
+              ? flag + ": " + item + " is too large (a face id is at most 2147483647)"
+              : flag + " needs whole numbers separated by commas, not '" + value + "'");
         }
       }
       break;
@@ -388,13 +405,17 @@ void Options::Check(const Option& row, const std::string& value) const
       break;
     case ValueType::Size:
     {
-      int w = 0, h = 0;
-      char x = 0, extra = 0;
-      if (std::sscanf(value.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X'))
+      const std::size_t x = value.find_first_of("xX");
+      long w = 0, h = 0;
+      bool wLarge = false, hLarge = false;
+      const bool parsed = x != std::string::npos &&
+        (ParseWhole(value.substr(0, x), w, &wLarge) || wLarge) &&
+        (ParseWhole(value.substr(x + 1), h, &hLarge) || hLarge);
+      if (!parsed)
       {
         throw UsageError(flag + " needs WIDTHxHEIGHT, e.g. 800x800, not '" + value + "'");
       }
-      if (w < row.low || h < row.low || w > row.high || h > row.high)
+      if (wLarge || hLarge || w < row.low || h < row.low || w > row.high || h > row.high)
       {
         throw UsageError(flag + " must be within " + Shortest(row.low) + ".." +
           Shortest(row.high) + " pixels per side");
@@ -534,10 +555,10 @@ std::array<double, 3> Options::Point(const std::string& name) const
 
 std::array<int, 2> Options::Size(const std::string& name) const
 {
-  std::array<int, 2> size = { 0, 0 };
-  char x = 0;
-  std::sscanf(this->Text(name).c_str(), "%d%c%d", &size[0], &x, &size[1]);
-  return size;
+  const std::string text = this->Text(name);
+  const std::size_t x = text.find_first_of("xX");
+  return { static_cast<int>(std::strtol(text.substr(0, x).c_str(), nullptr, 10)),
+    static_cast<int>(std::strtol(text.substr(x + 1).c_str(), nullptr, 10)) };
 }
 
 std::array<double, 4> Options::Weights(const std::string& name) const

@@ -37,6 +37,20 @@ Option ThreadsOption()
     filter->GetNumberOfThreadsMaxValue());
 }
 
+Option NoMergePointsOption()
+{
+  return Flag("no-merge-points",
+    "keep points with equal coordinates apart on reading (they are merged by default, which "
+    "connects the triangles of STL files and OBJ texture seams)");
+}
+
+Option AllArraysOption()
+{
+  return Flag("all-arrays",
+    "mesh outputs also keep the intermediate arrays (ShapeDiameter, ReferencePoint, "
+    "VolumetricShapeImage, ...), not only the result");
+}
+
 void AddRayCastingOptions(Options& options, bool vsiOptions)
 {
   vtkNew<vtkPartAwareReferencePoints> refs;
@@ -99,7 +113,10 @@ void AddMetricOptions(Options& options, const std::vector<std::string>& metrics,
 
 void AddCommonOptions(Options& options, vtkPartAwareMetricFilter* filter, bool png)
 {
-  options.Add(Flag("quiet", "no progress line")).Add(ThreadsOption());
+  options.Add(Flag("quiet", "no progress line"))
+    .Add(ThreadsOption())
+    .Add(AllArraysOption())
+    .Add(NoMergePointsOption());
   AddPictureOptions(options, png);
   AddMetricOptions(options, FaceMetricNames(), MetricNameOf(filter), filter);
 }
@@ -220,33 +237,6 @@ vtkAlgorithmOutput* MetricPipeline::Output()
   if (this->Refs)
     return this->Refs->GetOutputPort(0);
   return this->Producer->GetOutputPort();
-}
-
-void CheckOutputs(const Options& options, const std::vector<std::string>& names,
-  const std::vector<std::string>& inputs)
-{
-  for (const std::string& name : names)
-  {
-    if (!options.Has(name))
-      continue;
-    for (const std::string& input : inputs)
-      CheckOutputPath(options.Text(name), input);
-    if (name == "png")
-      RequireXDisplay();
-  }
-}
-
-void WriteOutput(vtkPolyData* mesh, const std::string& path, const std::string& input)
-{
-  WriteMesh(mesh, path, input);
-  std::cout << "wrote: " << path << "\n";
-}
-
-void WritePicture(
-  const std::vector<RenderPanel>& panels, const RenderOptions& options, const std::string& path)
-{
-  RenderToPng(panels, options, path);
-  std::cout << "wrote: " << path << "\n";
 }
 
 namespace

@@ -41,6 +41,14 @@ struct MetricSettings
 /// --threads, with the filters' default.
 Option ThreadsOption();
 
+/// --no-merge-points (vtkPartAwareMeshReader::MergePoints off), for every command that reads
+/// meshes.
+Option NoMergePointsOption();
+
+/// --all-arrays: the mesh outputs keep the intermediate arrays (reference points, shape
+/// diameters, volumetric shape images) besides the result.
+Option AllArraysOption();
+
 /// The ray-casting options (--backend --rays, and with `vsiOptions` --directions --vsi-subset),
 /// defaults from the filters.
 void AddRayCastingOptions(Options& options, bool vsiOptions = true);
@@ -50,8 +58,9 @@ void AddRayCastingOptions(Options& options, bool vsiOptions = true);
 void AddMetricOptions(Options& options, const std::vector<std::string>& metrics,
   const std::string& defaultMetric, vtkPartAwareMetricFilter* filter);
 
-/// What distance, segment and sample share: --quiet and --threads (under "Output"), the
-/// picture options (with --png when `png`) and the metric options with `filter`'s defaults.
+/// What distance, segment and sample share: --quiet, --threads, --all-arrays and
+/// --no-merge-points (under "Output"), the picture options (with --png when `png`) and the
+/// metric options with `filter`'s defaults.
 void AddCommonOptions(Options& options, vtkPartAwareMetricFilter* filter, bool png);
 
 /// The metrics of the face metric filters' --metric, and the one `filter` uses by default.
@@ -83,18 +92,6 @@ private:
   vtkSmartPointer<vtkPartAwareReferencePoints> Refs;
   vtkSmartPointer<vtkPartAwareVolumetricShapeImage> Vsi;
 };
-
-/// Checks the outputs among `names` that the command line gives before any work: each path
-/// with CheckOutputPath against every one of `inputs`, and the X display when --png is given.
-void CheckOutputs(const Options& options, const std::vector<std::string>& names,
-  const std::vector<std::string>& inputs);
-
-/// WriteMesh, then "wrote: PATH" on stdout.
-void WriteOutput(vtkPolyData* mesh, const std::string& path, const std::string& input);
-
-/// RenderToPng, then "wrote: PATH" on stdout.
-void WritePicture(
-  const std::vector<RenderPanel>& panels, const RenderOptions& options, const std::string& path);
 
 /// Points at the centroids of the given faces (for source dots in pictures).
 vtkSmartPointer<vtkPolyData> FaceCentroids(vtkPolyData* mesh, const std::vector<int>& faces);

@@ -14,6 +14,7 @@
 #include <vtkMath.h>
 #include <vtkNew.h>
 #include <vtkPNGWriter.h>
+#include <vtkUnsignedCharArray.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
@@ -477,18 +478,24 @@ vtkSmartPointer<vtkImageData> RenderToImage(
   return image;
 }
 
+std::string PngBytes(vtkImageData* image)
+{
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetInputData(image);
+  writer->WriteToMemoryOn();
+  writer->Write();
+  vtkUnsignedCharArray* png = writer->GetResult();
+  if (writer->GetErrorCode() != 0 || !png || png->GetNumberOfValues() == 0)
+  {
+    throw std::runtime_error("cannot encode the picture as PNG");
+  }
+  return std::string(reinterpret_cast<const char*>(png->GetPointer(0)),
+    static_cast<std::size_t>(png->GetNumberOfValues()));
+}
+
 void WritePng(vtkImageData* image, const std::string& path)
 {
-  WriteFileAtomically(path, [&](const std::string& file) {
-    vtkNew<vtkPNGWriter> writer;
-    writer->SetInputData(image);
-    writer->SetFileName(file.c_str());
-    writer->Write();
-    if (writer->GetErrorCode() != 0)
-    {
-      throw std::runtime_error(path + ": cannot write the picture");
-    }
-  });
+  WriteFileAtomically(path, PngBytes(image));
 }
 
 void RenderToPng(

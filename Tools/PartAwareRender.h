@@ -89,6 +89,9 @@ void RenderToPng(const std::vector<RenderPanel>& panels, const RenderOptions& op
 vtkSmartPointer<vtkImageData> RenderToImage(
   const std::vector<RenderPanel>& panels, const RenderOptions& options);
 
+/// `image` encoded as a PNG file.
+std::string PngBytes(vtkImageData* image);
+
 /// Writes `image` as a PNG at `path`, completely or not at all (WriteFileAtomically).
 /// Throws std::runtime_error when it cannot be written.
 void WritePng(vtkImageData* image, const std::string& path);

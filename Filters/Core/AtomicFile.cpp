@@ -1,120 +1,563 @@
 #include "AtomicFile.h"
 
 #include <fcntl.h>
+#include <limits.h>
+#include <signal.h>
+#include <stdlib.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <cerrno>
-#include <cstdio>
+#include <csignal>
 #include <cstring>
-#include <filesystem>
+#include <mutex>
 #include <stdexcept>
 
 namespace partaware
 {
+
+struct OutputFiles::Output
+{
+  std::string path;   ///< as declared
+  OutputKind kind = OutputKind::File;
+  std::string target; ///< File: the name renamed over (links followed); Stream: what is opened
+  std::string key;    ///< File: realpath of the folder + "/" + name, to find duplicates
+  bool existed = false;
+  mode_t mode = 0;
+  bool hasIdentity = false;
+  dev_t device = 0;
+  ino_t inode = 0;
+  bool standardOutput = false;
+  bool staged = false;
+  std::string temporary; ///< File, once staged
+  int slot = -1;         ///< the temporary's entry in the signal handler's list
+  std::string bytes;     ///< Stream, once staged
+};
+
 namespace
 {
+
+// ---------------------------------------------------------------------------------------------
+// The temporaries a termination signal removes. Fixed storage: the handler may only read it.
+// ---------------------------------------------------------------------------------------------
+
+constexpr int kSlots = 64;
+constexpr std::size_t kPathBytes = PATH_MAX;
+char gTemporaries[kSlots][kPathBytes];
+volatile std::sig_atomic_t gInUse[kSlots];
+std::mutex gSlotsMutex;
+/// Set while Commit() renames: a termination signal then waits until the renames are done.
+volatile std::sig_atomic_t gCommitting = 0;
+volatile std::sig_atomic_t gDeferredSignal = 0;
+const int kTerminationSignals[] = { SIGINT, SIGTERM, SIGHUP };
+
+int Register(const std::string& name)
+{
+  if (name.size() >= kPathBytes)
+  {
+    throw std::runtime_error(name + ": the name is too long");
+  }
+  const std::lock_guard<std::mutex> lock(gSlotsMutex);
+  for (int i = 0; i < kSlots; ++i)
+  {
+    if (!gInUse[i])
+    {
+      std::memcpy(gTemporaries[i], name.c_str(), name.size() + 1);
+      gInUse[i] = 1;
+      return i;
+    }
+  }
+  throw std::runtime_error(name + ": more than 64 output files at once");
+}
+
+void Release(int& slot)
+{
+  if (slot >= 0)
+  {
+    gInUse[slot] = 0;
+    slot = -1;
+  }
+}
+
+extern "C" void OnTerminationSignal(int signal)
+{
+  if (gCommitting)
+  {
+    gDeferredSignal = signal;
+    return;
+  }
+  const int saved = errno;
+  for (int i = 0; i < kSlots; ++i)
+  {
+    if (gInUse[i])
+    {
+      ::unlink(gTemporaries[i]);
+    }
+  }
+  struct sigaction action;
+  std::memset(&action, 0, sizeof action);
+  action.sa_handler = SIG_DFL;
+  ::sigaction(signal, &action, nullptr);
+  ::raise(signal); // delivered when the handler returns: the default action ends the process
+  errno = saved;
+}
+
+/// Re-raises a termination signal that arrived while Commit() renamed.
+void EndCommitting()
+{
+  gCommitting = 0;
+  const int signal = gDeferredSignal;
+  if (signal != 0)
+  {
+    gDeferredSignal = 0;
+    ::raise(signal);
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Paths and system calls
+// ---------------------------------------------------------------------------------------------
 
 std::runtime_error Failure(const std::string& path, const std::string& what, int error)
 {
   return std::runtime_error(path + ": " + what + " (" + std::strerror(error) + ")");
 }
 
-/// Creates a new file next to `path` with a name no other writer uses; returns its name.
-std::string CreateTemporary(const std::string& path)
+std::string Folder(const std::string& path)
+{
+  const std::size_t slash = path.find_last_of('/');
+  if (slash == std::string::npos)
+  {
+    return ".";
+  }
+  return slash == 0 ? "/" : path.substr(0, slash);
+}
+
+std::string Name(const std::string& path)
+{
+  const std::size_t slash = path.find_last_of('/');
+  return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+/// Follows `path` through symbolic links to the name that is to be written: the first one
+/// that is not a link (the last link's target when that does not exist yet).
+std::string FollowLinks(const std::string& declared)
+{
+  std::string path = declared;
+  for (int hops = 0; hops < 40; ++hops)
+  {
+    struct stat info;
+    if (::lstat(path.c_str(), &info) != 0 || !S_ISLNK(info.st_mode))
+    {
+      return path;
+    }
+    char buffer[PATH_MAX];
+    const ssize_t n = ::readlink(path.c_str(), buffer, sizeof buffer);
+    if (n < 0)
+    {
+      throw Failure(declared, "cannot read the symbolic link", errno);
+    }
+    const std::string link(buffer, static_cast<std::size_t>(n));
+    path = link.empty() || link[0] == '/' ? link : Folder(path) + "/" + link;
+  }
+  throw Failure(declared, "cannot write", ELOOP);
+}
+
+/// Writes all of `bytes` to `fd`; 0 or the errno of the failure.
+int WriteAll(int fd, const std::string& bytes)
+{
+  std::size_t done = 0;
+  while (done < bytes.size())
+  {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR)
+    {
+      continue;
+    }
+    if (n <= 0)
+    {
+      return n < 0 ? errno : EIO;
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  return 0;
+}
+
+/// Creates a new, empty file next to `target` under a name no other writer uses, registered
+/// for the signal handler before it exists. Returns its descriptor.
+int CreateTemporary(const std::string& target, const std::string& declared, std::string& name,
+  int& slot)
 {
   static std::atomic<unsigned> counter{ 0 };
-  const std::filesystem::path target(path);
-  const std::string base = target.filename().string();
+  std::string base = Name(target);
+  if (base.size() > 200)
+  {
+    base.resize(200); // the suffix must fit in NAME_MAX
+  }
   for (int attempt = 0; attempt < 100; ++attempt)
   {
-    const std::string name = (target.parent_path() /
-      ("." + base + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++)))
-                               .string();
+    name = Folder(target) + "/." + base + ".tmp-" + std::to_string(::getpid()) + "-" +
+      std::to_string(counter++);
+    slot = Register(name);
     const int fd = ::open(name.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
     if (fd >= 0)
     {
-      ::close(fd);
-      return name;
+      return fd;
     }
-    if (errno != EEXIST)
+    const int error = errno;
+    Release(slot);
+    if (error != EEXIST)
     {
-      break;
+      throw Failure(declared, "cannot create a temporary file in its folder", error);
     }
   }
-  throw Failure(path, "cannot create a temporary file in its folder", errno);
+  throw Failure(declared, "cannot create a temporary file in its folder", EEXIST);
 }
 
-/// Flushes the file's data to disk.
-bool Sync(const std::string& name)
+void SyncFolder(const std::string& folder)
 {
-  const int fd = ::open(name.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0)
+  const int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd >= 0)
   {
-    return false;
+    ::fsync(fd);
+    ::close(fd);
   }
-  const bool synced = ::fsync(fd) == 0;
-  const int error = errno;
-  ::close(fd);
-  errno = error;
-  return synced;
 }
 
 } // namespace
 
-void WriteFileAtomically(
-  const std::string& path, const std::function<void(const std::string& temporaryPath)>& write)
+// ---------------------------------------------------------------------------------------------
+// OutputFiles
+// ---------------------------------------------------------------------------------------------
+
+OutputFiles::OutputFiles(std::vector<std::string> inputs)
+  : Inputs(std::move(inputs))
 {
-  const std::string temporary = CreateTemporary(path);
-  try
+}
+
+OutputFiles::~OutputFiles()
+{
+  this->Discard();
+}
+
+OutputKind OutputFiles::Declare(const std::string& path, bool allowStandardOutput)
+{
+  if (path.empty())
   {
-    write(temporary);
-    if (!Sync(temporary))
+    throw std::runtime_error("an output file name is empty");
+  }
+  auto out = std::make_unique<Output>();
+  out->path = path;
+  struct stat info;
+  bool exists = false;
+  if (path == "-")
+  {
+    if (!allowStandardOutput)
     {
-      throw Failure(path, "cannot write", errno);
+      throw std::runtime_error("-: standard output cannot take this output (its format is "
+                               "chosen by the file name's extension): give a file name");
     }
-    if (std::rename(temporary.c_str(), path.c_str()) != 0)
+    out->kind = OutputKind::Stream;
+    out->target = "-";
+    out->standardOutput = true;
+    exists = ::fstat(1, &info) == 0;
+  }
+  else if (::stat(path.c_str(), &info) == 0)
+  {
+    exists = true;
+    if (S_ISDIR(info.st_mode))
     {
-      throw Failure(path, "cannot replace the file", errno);
+      throw std::runtime_error(path + ": is a folder, not a file name");
+    }
+    if (S_ISFIFO(info.st_mode) || S_ISCHR(info.st_mode))
+    {
+      out->kind = OutputKind::Stream;
+      out->target = path;
+      if (::access(path.c_str(), W_OK) != 0)
+      {
+        throw Failure(path, "cannot write", errno);
+      }
+    }
+    else if (S_ISREG(info.st_mode))
+    {
+      out->kind = OutputKind::File;
+      out->target = FollowLinks(path);
+      out->existed = true;
+      out->mode = info.st_mode;
+    }
+    else
+    {
+      throw std::runtime_error(path + ": is a " +
+        (S_ISBLK(info.st_mode) ? std::string("block device")
+                               : S_ISSOCK(info.st_mode) ? "socket" : "special file") +
+        ", which is neither written nor replaced");
     }
   }
-  catch (...)
+  else if (errno == ENOENT)
   {
-    ::unlink(temporary.c_str());
-    throw;
+    out->kind = OutputKind::File;
+    out->target = FollowLinks(path); // a dangling link: its target is created
   }
+  else
+  {
+    throw Failure(path, "cannot write", errno);
+  }
+
+  if (exists)
+  {
+    out->hasIdentity = true;
+    out->device = info.st_dev;
+    out->inode = info.st_ino;
+    for (const std::string& input : this->Inputs)
+    {
+      struct stat in;
+      if (::stat(input.c_str(), &in) == 0 && in.st_dev == info.st_dev && in.st_ino == info.st_ino)
+      {
+        throw std::runtime_error(path + ": refusing to overwrite the input file");
+      }
+    }
+    struct stat console;
+    out->standardOutput = out->standardOutput ||
+      (::fstat(1, &console) == 0 && console.st_dev == info.st_dev && console.st_ino == info.st_ino);
+  }
+  if (out->kind == OutputKind::File)
+  {
+    const std::string folder = Folder(out->target);
+    char resolved[PATH_MAX];
+    struct stat folderInfo;
+    if (::stat(folder.c_str(), &folderInfo) != 0 || !S_ISDIR(folderInfo.st_mode) ||
+      !::realpath(folder.c_str(), resolved))
+    {
+      throw std::runtime_error(
+        path + ": cannot write, the folder '" + folder + "' does not exist");
+    }
+    if (::access(folder.c_str(), W_OK | X_OK) != 0)
+    {
+      throw Failure(path, "cannot write in the folder '" + folder + "'", errno);
+    }
+    out->key = std::string(resolved) + "/" + Name(out->target);
+  }
+  for (const auto& other : this->Outputs)
+  {
+    // two renames onto one file would lose one of the outputs; a stream may take several
+    const bool same = (out->target == "-" && other->target == "-") ||
+      (out->kind == OutputKind::File && other->kind == OutputKind::File &&
+        ((out->hasIdentity && other->hasIdentity && out->device == other->device &&
+           out->inode == other->inode) ||
+          out->key == other->key));
+    if (same)
+    {
+      throw std::runtime_error(path + ": the same file as the output " + other->path +
+        " (each output needs its own file)");
+    }
+  }
+  const OutputKind kind = out->kind;
+  this->Outputs.push_back(std::move(out));
+  return kind;
+}
+
+bool OutputFiles::WritesStandardOutput() const
+{
+  for (const auto& out : this->Outputs)
+  {
+    if (out->standardOutput)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+OutputFiles::Output& OutputFiles::Find(const std::string& path)
+{
+  for (auto& out : this->Outputs)
+  {
+    if (out->path == path)
+    {
+      return *out;
+    }
+  }
+  throw std::logic_error("OutputFiles: " + path + " was not declared");
+}
+
+void OutputFiles::Stage(const std::string& path, std::string bytes)
+{
+  Output& out = this->Find(path);
+  if (out.staged)
+  {
+    throw std::logic_error("OutputFiles: " + path + " is staged twice");
+  }
+  if (out.kind == OutputKind::Stream)
+  {
+    out.bytes = std::move(bytes);
+    out.staged = true;
+    return;
+  }
+  const int fd = CreateTemporary(out.target, out.path, out.temporary, out.slot);
+  int error = 0;
+  if (out.existed && ::fchmod(fd, out.mode & 07777) != 0)
+  {
+    error = errno;
+  }
+  if (error == 0)
+  {
+    error = WriteAll(fd, bytes);
+  }
+  if (error == 0 && ::fsync(fd) != 0)
+  {
+    error = errno;
+  }
+  if (::close(fd) != 0 && error == 0)
+  {
+    error = errno;
+  }
+  if (error != 0)
+  {
+    ::unlink(out.temporary.c_str());
+    Release(out.slot);
+    out.temporary.clear();
+    throw Failure(out.path, "cannot write", error);
+  }
+  out.staged = true;
+}
+
+void OutputFiles::Commit()
+{
+  for (const auto& out : this->Outputs)
+  {
+    if (!out->staged)
+    {
+      throw std::logic_error("OutputFiles: " + out->path + " was declared but not staged");
+    }
+  }
+  // streams first: they cannot be taken back, and an interrupted one leaves the files as they were
+  for (const auto& out : this->Outputs)
+  {
+    if (out->kind != OutputKind::Stream)
+    {
+      continue;
+    }
+    const bool console = out->target == "-";
+    const int fd = console ? 1 : ::open(out->target.c_str(), O_WRONLY | O_CLOEXEC | O_NOCTTY);
+    int error = fd < 0 ? errno : WriteAll(fd, out->bytes);
+    if (!console && fd >= 0 && ::close(fd) != 0 && error == 0)
+    {
+      error = errno;
+    }
+    if (error != 0)
+    {
+      this->Discard();
+      throw Failure(out->path, "cannot write", error);
+    }
+    out->bytes.clear();
+  }
+
+  gCommitting = 1;
+  std::vector<std::string> backups(this->Outputs.size());
+  for (std::size_t i = 0; i < this->Outputs.size(); ++i)
+  {
+    const Output& out = *this->Outputs[i];
+    if (out.kind == OutputKind::File && out.existed)
+    {
+      // a second name for the old file, to put it back should a later rename fail
+      backups[i] = Folder(out.target) + "/." + Name(out.target).substr(0, 200) + ".tmp-" +
+        std::to_string(::getpid()) + "-old" + std::to_string(i);
+      if (::link(out.target.c_str(), backups[i].c_str()) != 0)
+      {
+        backups[i].clear(); // no hard links here: no way back, but the renames rarely fail
+      }
+    }
+  }
+  std::size_t renamed = 0;
+  int error = 0;
+  for (; renamed < this->Outputs.size(); ++renamed)
+  {
+    Output& out = *this->Outputs[renamed];
+    if (out.kind == OutputKind::File &&
+      std::rename(out.temporary.c_str(), out.target.c_str()) != 0)
+    {
+      error = errno;
+      break;
+    }
+  }
+  if (error != 0)
+  {
+    const std::string failed = this->Outputs[renamed]->path;
+    for (std::size_t i = 0; i < renamed; ++i)
+    {
+      Output& out = *this->Outputs[i];
+      if (out.kind != OutputKind::File)
+        continue;
+      if (!backups[i].empty())
+        std::rename(backups[i].c_str(), out.target.c_str());
+      else if (!out.existed)
+        ::unlink(out.target.c_str());
+      Release(out.slot);
+      out.temporary.clear();
+    }
+    for (const std::string& backup : backups)
+      if (!backup.empty())
+        ::unlink(backup.c_str());
+    this->Discard();
+    EndCommitting();
+    throw Failure(failed, "cannot replace the file", error);
+  }
+  for (std::size_t i = 0; i < this->Outputs.size(); ++i)
+  {
+    Output& out = *this->Outputs[i];
+    if (out.kind != OutputKind::File)
+      continue;
+    Release(out.slot);
+    out.temporary.clear();
+    SyncFolder(Folder(out.target));
+    if (!backups[i].empty())
+      ::unlink(backups[i].c_str());
+  }
+  EndCommitting();
+}
+
+void OutputFiles::Discard()
+{
+  for (auto& out : this->Outputs)
+  {
+    if (!out->temporary.empty())
+    {
+      ::unlink(out->temporary.c_str());
+      out->temporary.clear();
+    }
+    Release(out->slot);
+    out->bytes.clear();
+    out->staged = false;
+  }
+}
+
+void OutputFiles::InstallSignalHandlers()
+{
+  for (const int signal : kTerminationSignals)
+  {
+    struct sigaction current;
+    if (::sigaction(signal, nullptr, &current) != 0 || current.sa_handler == SIG_IGN ||
+      current.sa_handler == &OnTerminationSignal)
+    {
+      continue; // ignored by the parent (nohup, a background job): stays ignored
+    }
+    struct sigaction action;
+    std::memset(&action, 0, sizeof action);
+    action.sa_handler = &OnTerminationSignal;
+    sigfillset(&action.sa_mask);
+    ::sigaction(signal, &action, nullptr);
+  }
+  std::signal(SIGPIPE, SIG_IGN);
+  std::signal(SIGXFSZ, SIG_IGN);
 }
 
 void WriteFileAtomically(const std::string& path, std::string_view contents)
 {
-  WriteFileAtomically(path, [&](const std::string& temporary) {
-    const int fd = ::open(temporary.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC);
-    if (fd < 0)
-    {
-      throw Failure(path, "cannot write", errno);
-    }
-    std::size_t done = 0;
-    while (done < contents.size())
-    {
-      const ssize_t n = ::write(fd, contents.data() + done, contents.size() - done);
-      if (n < 0 && errno == EINTR)
-      {
-        continue;
-      }
-      if (n <= 0)
-      {
-        const int error = n < 0 ? errno : EIO;
-        ::close(fd);
-        throw Failure(path, "cannot write", error);
-      }
-      done += static_cast<std::size_t>(n);
-    }
-    if (::close(fd) != 0)
-    {
-      throw Failure(path, "cannot write", errno);
-    }
-  });
+  OutputFiles files;
+  files.Declare(path);
+  files.Stage(path, std::string(contents));
+  files.Commit();
 }
 
 } // namespace partaware

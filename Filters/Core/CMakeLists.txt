@@ -35,6 +35,9 @@ set(PARTAWARE_CORE_SOURCES
   SpectralSegmentation.cpp
   FuzzySegmentation.cpp
   OffIO.cpp
+  PlyCheck.cpp
+  StlIO.cpp
+  ObjIO.cpp
   MeshCheck.cpp
   PartAwareMetric.cpp
   ReferencePoints.cpp
@@ -69,6 +72,9 @@ set(PARTAWARE_CORE_HEADERS
   SpectralSegmentation.h
   FuzzySegmentation.h
   OffIO.h
+  PlyCheck.h
+  StlIO.h
+  ObjIO.h
   MeshCheck.h
   PartAwareMetric.h
   ReferencePoints.h

@@ -63,13 +63,21 @@ std::vector<int> FarthestPointLandmarks(
   return FarthestPoints(ShortestPaths(graph, weights), count);
 }
 
+int EffectiveLandmarkCount(int requested, int nodes)
+{
+  const long long budget = std::max(1LL, kLandmarkDistanceBudget / std::max(1, nodes));
+  return static_cast<int>(
+    std::min<long long>({ static_cast<long long>(requested), static_cast<long long>(nodes),
+      static_cast<long long>(kMaxLandmarks), budget }));
+}
+
 LandmarkDistances ComputeLandmarkDistances(const DualGraph& graph, const Eigen::VectorXd& weights,
   int count, int numberOfThreads, const ProgressCallback& progress)
 {
   CheckRequest(graph, weights, count, "ComputeLandmarkDistances");
   const ShortestPaths paths(graph, weights);
   LandmarkDistances result;
-  result.landmarks = FarthestPoints(paths, count);
+  result.landmarks = FarthestPoints(paths, EffectiveLandmarkCount(count, paths.NumberOfNodes()));
   ReportProgress(progress, 0.1);
   const int s = static_cast<int>(result.landmarks.size());
   const int nf = graph.numberOfFaces;

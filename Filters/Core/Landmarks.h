@@ -39,9 +39,22 @@ struct LandmarkDistances
 std::vector<int> FarthestPointLandmarks(
   const DualGraph& graph, const Eigen::VectorXd& weights, int count);
 
+/// At most this many landmarks: the spectral embedding costs O(s² #F + s³) time and s × #F
+/// memory, and on graphs with more nodes than this it stays a Nyström approximation instead of
+/// the dense O(#F³) decomposition.
+constexpr int kMaxLandmarks = 1000;
+/// The distance rows of the landmarks may hold at most this many doubles (512 MB).
+constexpr long long kLandmarkDistanceBudget = 64LL * 1024 * 1024;
+
+/// The number of landmarks ComputeLandmarkDistances() uses when `requested` are asked for on a
+/// graph of `nodes` nodes: at most `nodes`, at most kMaxLandmarks, and at most
+/// kLandmarkDistanceBudget / nodes (at least 1).
+int EffectiveLandmarkCount(int requested, int nodes);
+
 /// Landmarks by FarthestPointLandmarks() and one full Dijkstra row per landmark, computed with
 /// ShortestPaths in an OpenMP loop (one row per iteration, so the result does not depend on the
-/// thread count). Memory: count × #F doubles. Progress is reported between chunks of rows.
+/// thread count). EffectiveLandmarkCount(count, #F) of them; memory: that many × #F doubles.
+/// Progress is reported between chunks of rows.
 /// @param numberOfThreads 0 = OpenMP default
 LandmarkDistances ComputeLandmarkDistances(const DualGraph& graph, const Eigen::VectorXd& weights,
   int count, int numberOfThreads = 0, const ProgressCallback& progress = nullptr);

@@ -92,9 +92,9 @@ void SortSmallRange(T* begin, T* end, Less less)
   }
 }
 
-} // namespace
-
-MeshReport CheckMesh(const TriangleMesh& mesh, const MeshCheckParameters& parameters)
+/// CheckMesh(); with `inwardFaces`, also the faces of the components it counts as inward.
+MeshReport Analyse(
+  const TriangleMesh& mesh, const MeshCheckParameters& parameters, std::vector<int>* inwardFaces)
 {
   const int nv = mesh.NumberOfVertices();
   const int nf = mesh.NumberOfFaces();
@@ -134,6 +134,14 @@ MeshReport CheckMesh(const TriangleMesh& mesh, const MeshCheckParameters& parame
     hi = hi.cwiseMax(p);
   }
   r.boundingBoxDiagonal = r.nonFiniteVertices < nv ? (hi - lo).norm() : 0.0;
+  // the components' volumes are taken about the box's centre: exact for closed surfaces
+  // wherever the reference is, and no cancellation for meshes far from the origin
+  const Eigen::Vector3d centre =
+    r.nonFiniteVertices < nv ? Eigen::Vector3d(0.5 * (lo + hi).transpose()) : Eigen::Vector3d::Zero();
+  std::vector<double> faceVolume(static_cast<std::size_t>(nf), 0.0);
+  // faces on a boundary, non-manifold or inconsistently oriented edge: their component has no
+  // inside to point to
+  std::vector<char> onBadEdge(static_cast<std::size_t>(nf), 0);
   const double areaTolerance =
     parameters.degenerateAreaTolerance * r.boundingBoxDiagonal * r.boundingBoxDiagonal;
 
@@ -160,6 +168,7 @@ MeshReport CheckMesh(const TriangleMesh& mesh, const MeshCheckParameters& parame
     const double area = 0.5 * n.norm();
     r.surfaceArea += area;
     r.signedVolume += pa.dot(pb.cross(pc)) / 6.0;
+    faceVolume[f] = (pa - centre).dot((pb - centre).cross(pc - centre)) / 6.0;
     r.minimumFaceArea = std::min(r.minimumFaceArea, area);
     if (!(area > areaTolerance)) // NaN areas (non-finite corners) count as degenerate too
     {
@@ -227,6 +236,7 @@ MeshReport CheckMesh(const TriangleMesh& mesh, const MeshCheckParameters& parame
       }
       const int uses = static_cast<int>(groupEnd - group);
       ++r.numberOfEdges;
+      bool bad = true;
       if (uses == 1)
       {
         ++r.boundaryEdges;
@@ -238,6 +248,17 @@ MeshReport CheckMesh(const TriangleMesh& mesh, const MeshCheckParameters& parame
       else if (group[0].forward == group[1].forward)
       {
         ++r.inconsistentEdges;
+      }
+      else
+      {
+        bad = false;
+      }
+      if (bad)
+      {
+        for (HalfEdge* h = group; h < groupEnd; ++h)
+        {
+          onBadEdge[h->cornerLo / 3] = 1;
+        }
       }
       // join the faces of the edge, and their corners at each end of it. A face repeating the
       // vertex set of the previous one is a duplicate; it is counted at the edge made of its
@@ -271,6 +292,33 @@ MeshReport CheckMesh(const TriangleMesh& mesh, const MeshCheckParameters& parame
       }
     }
   }
+  // --- closed, consistently oriented components with a negative volume: inside out
+  std::vector<double> componentVolume(static_cast<std::size_t>(nf), 0.0);
+  std::vector<char> componentBad(static_cast<std::size_t>(nf), 0);
+  for (int f = 0; f < nf; ++f)
+  {
+    if (!collapsed[f])
+    {
+      const int root = faceSets.Find(f);
+      componentVolume[root] += faceVolume[f];
+      componentBad[root] = componentBad[root] || onBadEdge[f];
+    }
+  }
+  for (int f = 0; f < nf; ++f)
+  {
+    if (collapsed[f])
+    {
+      continue;
+    }
+    const int root = faceSets.Find(f);
+    const bool inward = !componentBad[root] && componentVolume[root] < 0.0;
+    r.inwardComponents += (inward && root == f) ? 1 : 0;
+    if (inward && inwardFaces)
+    {
+      inwardFaces->push_back(f);
+    }
+  }
+
   int referencedByProperFaces = 0;
   for (int v = 0; v < nv; ++v)
   {
@@ -281,6 +329,24 @@ MeshReport CheckMesh(const TriangleMesh& mesh, const MeshCheckParameters& parame
     (nf - r.collapsedFaces);
 
   return r;
+}
+
+} // namespace
+
+MeshReport CheckMesh(const TriangleMesh& mesh, const MeshCheckParameters& parameters)
+{
+  return Analyse(mesh, parameters, nullptr);
+}
+
+int OrientOutward(TriangleMesh& mesh)
+{
+  std::vector<int> inwardFaces;
+  const MeshReport report = Analyse(mesh, MeshCheckParameters(), &inwardFaces);
+  for (const int f : inwardFaces)
+  {
+    std::swap(mesh.faces(f, 1), mesh.faces(f, 2));
+  }
+  return report.inwardComponents;
 }
 
 std::string FormatReport(const MeshReport& r)
@@ -316,10 +382,39 @@ std::string FormatReport(const MeshReport& r)
   line("surface area:", number(r.surfaceArea));
   line("signed volume:", number(r.signedVolume) +
       (r.IsClosed() && r.signedVolume < 0 ? " (faces point inwards)" : ""));
+  line("inside-out components:", std::to_string(r.inwardComponents));
   line("smallest face area:", number(r.minimumFaceArea));
-  out << (r.IsCleanClosedManifold()
-      ? "verdict: clean closed manifold mesh, as the part-aware metric assumes\n"
-      : "verdict: NOT a clean closed manifold mesh (see the counts above)\n");
+  if (r.IsCleanClosedManifold())
+  {
+    out << "verdict: clean closed manifold mesh, as the part-aware metric assumes\n";
+    return out.str();
+  }
+  // what keeps the mesh from being clean, worst first
+  std::vector<std::string> found;
+  const auto count = [&found](int n, const std::string& what) {
+    if (n > 0)
+      found.push_back(std::to_string(n) + " " + what);
+  };
+  if (r.numberOfFaces == 0)
+    found.push_back("no faces");
+  count(r.nonFiniteVertices, "non-finite vertices");
+  if (r.boundaryEdges > 0)
+    found.push_back("open (" + std::to_string(r.boundaryEdges) + " boundary edges)");
+  count(r.nonManifoldEdges, "non-manifold edges");
+  count(r.nonManifoldVertices, "non-manifold vertices");
+  count(r.inconsistentEdges, "inconsistently oriented edges");
+  if (r.inwardComponents > 0)
+    found.push_back("inside out (" + std::to_string(r.inwardComponents) +
+      (r.inwardComponents == 1 ? " component points" : " components point") +
+      " inwards; the filters flip it unless AutoOrient is off)");
+  count(r.degenerateFaces, "degenerate faces");
+  count(r.duplicateFaces, "duplicate faces");
+  if (r.connectedComponents > 1)
+    found.push_back(std::to_string(r.connectedComponents) + " connected components");
+  std::string list;
+  for (const std::string& f : found)
+    list += (list.empty() ? "" : ", ") + f;
+  out << "verdict: NOT a clean closed manifold mesh: " << list << "\n";
   return out.str();
 }
 

@@ -62,17 +62,22 @@ struct MeshReport
   /// positive when the faces are oriented outwards, negative when inwards.
   double signedVolume = 0.0;
   double minimumFaceArea = 0.0;     ///< smallest area of a non-collapsed face (0 without faces)
+  /// Components that are inside out: closed (no boundary edge), with no non-manifold or
+  /// inconsistently oriented edge, and a negative enclosed volume, i.e. faces pointing inwards.
+  int inwardComponents = 0;
 
   /// no boundary edges (and at least one face)
   bool IsClosed() const { return numberOfFaces > 0 && boundaryEdges == 0; }
   /// every edge has at most two faces and every vertex a single fan
   bool IsManifold() const { return nonManifoldEdges == 0 && nonManifoldVertices == 0; }
-  /// what the part-aware metric assumes (paper §3): a closed, manifold, consistently oriented,
-  /// connected mesh of non-degenerate, distinct triangles with finite coordinates
+  /// what the part-aware metric assumes (paper §3): a closed, manifold, consistently and
+  /// outward oriented, connected mesh of non-degenerate, distinct triangles with finite
+  /// coordinates
   bool IsCleanClosedManifold() const
   {
-    return IsClosed() && IsManifold() && inconsistentEdges == 0 && degenerateFaces == 0 &&
-      duplicateFaces == 0 && nonFiniteVertices == 0 && connectedComponents == 1;
+    return IsClosed() && IsManifold() && inconsistentEdges == 0 && inwardComponents == 0 &&
+      degenerateFaces == 0 && duplicateFaces == 0 && nonFiniteVertices == 0 &&
+      connectedComponents == 1;
   }
 };
 
@@ -82,8 +87,17 @@ struct MeshReport
 ///   empty meshes, NaN coordinates, any defect — is reported, not rejected.
 MeshReport CheckMesh(const TriangleMesh& mesh, const MeshCheckParameters& parameters = {});
 
+/// Turns every inside-out component (MeshReport::inwardComponents) the right way out by
+/// reversing its faces (swapping their second and third corners, so flipping a flipped mesh
+/// back gives the original faces exactly). Open, non-manifold or inconsistently oriented
+/// components have no inside to point to and are left as they are. Returns the number of
+/// components flipped.
+/// @pre every vertex index in [0, #V) (std::invalid_argument otherwise).
+int OrientOutward(TriangleMesh& mesh);
+
 /// Multi-line human-readable summary of a report (what `partaware info` prints): one
-/// "label: value" per line, then a verdict line.
+/// "label: value" per line, then a verdict line that names what keeps the mesh from being
+/// clean.
 std::string FormatReport(const MeshReport& report);
 
 } // namespace partaware

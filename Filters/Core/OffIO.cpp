@@ -334,9 +334,10 @@ OffMesh ParseOff(std::string_view text, const std::string& sourceName)
   {
     ParseCount(scan, countTokens[2], "edge"); // validated, otherwise unused
   }
-  // Each vertex line needs at least 6 bytes ("0 0 0\n"), each face line 8 ("3 0 1 2\n"), the
-  // last newline may be missing: this bounds the memory a corrupt header can make us reserve.
-  const double minimumBytes = 6.0 * nv + 8.0 * nf - 1.0;
+  // Each vertex line needs at least 6 bytes ("0 0 0\n"), each face line 2 (its vertex count,
+  // "0\n", which the face loop then rejects with the reason), the last newline may be
+  // missing: this bounds the memory a corrupt header can make us reserve.
+  const double minimumBytes = 6.0 * nv + 2.0 * nf - 1.0;
   if (minimumBytes > static_cast<double>(scan.RemainingBytes()))
   {
     scan.Fail("the header declares " + std::to_string(nv) + " vertices and " +
@@ -520,7 +521,17 @@ void AppendInt(std::string& out, long long x)
 
 } // namespace
 
-void WriteOffFile(const std::string& path, const TriangleMesh& mesh)
+void AppendVertexCoordinates(std::string& out, const TriangleMesh& mesh, int v)
+{
+  AppendDouble(out, mesh.vertices(v, 0));
+  out += ' ';
+  AppendDouble(out, mesh.vertices(v, 1));
+  out += ' ';
+  AppendDouble(out, mesh.vertices(v, 2));
+  out += '\n';
+}
+
+std::string FormatOff(const TriangleMesh& mesh, const std::string& path)
 {
   const int nv = mesh.NumberOfVertices();
   const int nf = mesh.NumberOfFaces();
@@ -544,12 +555,7 @@ void WriteOffFile(const std::string& path, const TriangleMesh& mesh)
   text += " 0\n";
   for (int v = 0; v < nv; ++v)
   {
-    AppendDouble(text, mesh.vertices(v, 0));
-    text += ' ';
-    AppendDouble(text, mesh.vertices(v, 1));
-    text += ' ';
-    AppendDouble(text, mesh.vertices(v, 2));
-    text += '\n';
+    AppendVertexCoordinates(text, mesh, v);
   }
   for (int f = 0; f < nf; ++f)
   {
@@ -561,8 +567,12 @@ void WriteOffFile(const std::string& path, const TriangleMesh& mesh)
     AppendInt(text, mesh.faces(f, 2));
     text += '\n';
   }
+  return text;
+}
 
-  WriteFileAtomically(path, text);
+void WriteOffFile(const std::string& path, const TriangleMesh& mesh)
+{
+  WriteFileAtomically(path, FormatOff(mesh, path));
 }
 
 Triangulation TriangulatePolygons(const OffMesh& off)

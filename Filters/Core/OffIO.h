@@ -61,8 +61,18 @@ OffMesh ReadOff(std::istream& in, const std::string& sourceName = "<stream>");
 /// cannot be opened or read throws std::runtime_error "path: cannot open (reason)".
 OffMesh ReadOffFile(const std::string& path);
 
-/// Writes an ASCII OFF file (`OFF`, counts, vertices with the shortest decimal form that reads
-/// back to the same double, faces `3 a b c`).
+/// The text of an ASCII OFF file of `mesh` (`OFF`, counts, vertices with the shortest decimal
+/// form that reads back to the same double, faces `3 a b c`).
+/// @pre vertex indices in range and coordinates finite (std::invalid_argument naming `path`
+///   otherwise: the reader would reject the file).
+std::string FormatOff(const TriangleMesh& mesh, const std::string& path = "<mesh>");
+
+/// Appends `x y z` of vertex `v` of `mesh` and a newline to `out`, each coordinate in the
+/// shortest decimal form that reads back to the same double (the vertex lines of FormatOff and
+/// FormatObj).
+void AppendVertexCoordinates(std::string& out, const TriangleMesh& mesh, int v);
+
+/// Writes FormatOff(mesh) to `path`.
 ///
 /// The file is written under a temporary name in the same folder, flushed to disk, then renamed
 /// over `path`, so a reader never sees a half-written file and a failed write leaves any

@@ -117,7 +117,7 @@ std::vector<int> ReadSegFile(const std::string& path, int expectedFaces)
   return labels;
 }
 
-void WriteSegFile(const std::string& path, const std::vector<int>& labels)
+std::string FormatSeg(const std::vector<int>& labels)
 {
   std::string buffer;
   buffer.reserve(labels.size() * 4);
@@ -129,7 +129,12 @@ void WriteSegFile(const std::string& path, const std::vector<int>& labels)
     buffer.append(digits, ptr);
     buffer.push_back('\n');
   }
-  WriteFileAtomically(path, buffer);
+  return buffer;
+}
+
+void WriteSegFile(const std::string& path, const std::vector<int>& labels)
+{
+  WriteFileAtomically(path, FormatSeg(labels));
 }
 
 } // namespace partaware

@@ -24,7 +24,10 @@ namespace partaware
 /// @throws std::invalid_argument when expectedFaces < -1.
 std::vector<int> ReadSegFile(const std::string& path, int expectedFaces = -1);
 
-/// Writes one label per line ("\n" line ends). Writes a temporary file in the same folder and
+/// The text of a .seg file: one label per line, "\n" line ends.
+std::string FormatSeg(const std::vector<int>& labels);
+
+/// Writes FormatSeg(labels). Writes a temporary file in the same folder and
 /// renames it over `path`, so readers never see a half-written file and a failed write leaves
 /// any existing file untouched (the temporary file is removed).
 /// @throws std::runtime_error with the path and the system's reason on failure.

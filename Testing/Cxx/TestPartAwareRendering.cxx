@@ -41,7 +41,7 @@ vtkSmartPointer<vtkPolyData> TShape()
   return ReadMesh(std::string(PARTAWARE_DATA_DIR) + "/t_shape.off");
 }
 
-RenderOptions Options()
+RenderOptions DefaultOptions()
 {
   RenderOptions o;
   o.width = 300;
@@ -102,7 +102,7 @@ RenderPanel DistancePanel()
 
 TEST(PartAwareRendering, DistanceFieldWithIsoContours)
 {
-  auto window = BuildRenderWindow({ DistancePanel() }, Options());
+  auto window = BuildRenderWindow({ DistancePanel() }, DefaultOptions());
   EXPECT_EQ(Compare(window, "TestPartAwareRendering_Distance"), vtkTesting::PASSED);
 }
 
@@ -111,7 +111,7 @@ TEST(PartAwareRendering, AWrongColourMapFails)
   LookupOverride reversed;
   reversed.hueStart = 0.0; // red for small values: the paper's convention reversed
   reversed.hueEnd = 0.6667;
-  auto window = BuildRenderWindow({ DistancePanel() }, Options(), reversed);
+  auto window = BuildRenderWindow({ DistancePanel() }, DefaultOptions(), reversed);
   // (the baseline must exist: Compare() would otherwise write this wrong picture as one)
   ASSERT_TRUE(fs::exists(kBaselines + "/TestPartAwareRendering_Distance.png"));
   EXPECT_EQ(Compare(window, "TestPartAwareRendering_Distance"), vtkTesting::FAILED);
@@ -137,7 +137,7 @@ TEST(PartAwareRendering, SegmentationWithBoundaries)
   p.mesh = mesh;
   p.mode = RenderPanel::Mode::Labels;
   p.arrayName = "PartId";
-  auto window = BuildRenderWindow({ p }, Options());
+  auto window = BuildRenderWindow({ p }, DefaultOptions());
   EXPECT_EQ(Compare(window, "TestPartAwareRendering_Segmentation"), vtkTesting::PASSED);
 }
 
@@ -149,7 +149,7 @@ TEST(PartAwareRendering, ReferencePoints)
   RenderPanel p;
   p.mesh = refs->GetOutput(0);
   p.points = refs->GetOutput(1);
-  RenderOptions o = Options();
+  RenderOptions o = DefaultOptions();
   o.surfaceOpacityForPoints = true;
   auto window = BuildRenderWindow({ p }, o);
   EXPECT_EQ(Compare(window, "TestPartAwareRendering_ReferencePoints"), vtkTesting::PASSED);
@@ -181,7 +181,7 @@ TEST(PartAwareRendering, GridOfPanelsWithTheirOwnCameras)
   RenderPanel above = front;
   above.view = "z";
   above.up = "y";
-  RenderOptions o = Options();
+  RenderOptions o = DefaultOptions();
   o.width = o.height = side;
   o.columns = 2;
   vtkSmartPointer<vtkImageData> image = RenderToImage({ front, above, front }, o);

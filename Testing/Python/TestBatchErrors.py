@@ -35,7 +35,7 @@ def main():
         unknown = os.path.join(tmp, "notes.xyz")
         with open(unknown, "w") as f:
             f.write("1 2 3\n")
-        expected = {"bad": "bad.off:2: the header declares 4 vertices", "missing": "no such file",
+        expected = {"bad": "bad.off:6: unexpected end of file", "missing": "no such file",
                     "dangling": "no such file", "pipe": "not a regular file",
                     "notes": "unknown mesh format"}
         inputs = good + [bad, missing, dangling, pipe, unknown]
@@ -44,7 +44,7 @@ def main():
             shutil.copy(source["t_shape"], locked)
             os.chmod(locked, 0)
             inputs.append(locked)
-            expected["locked"] = "permission denied"
+            expected["locked"] = "Permission denied"
         else:
             print("running as root: the unreadable-file case is left out (root reads every file)")
 

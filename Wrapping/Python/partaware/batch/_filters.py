@@ -1,4 +1,4 @@
-"""The PartAware filters as a batch task runs them: the mesh reader chosen by extension, the
+"""The PartAware filters as a batch task runs them: the tool's mesh reader, the
 filter chain of `partaware segment` and of `partaware retrieve`'s descriptors, and the key of the
 descriptor cache that `partaware retrieve --database` reads.
 
@@ -98,50 +98,20 @@ def take_vtk_messages():
 
 
 def read_mesh(path):
-    """The mesh of `path`, read as the tool reads it (Tools/PartAwareIO.cxx ReadMesh): .off by
-    vtkPartAwareOFFReader, .ply .obj .stl (points merged) .vtp .vtk (legacy polydata) by VTK's
-    readers. Raises TaskError with a readable message."""
-    if not os.path.exists(path):
-        raise TaskError(path + ": no such file")
-    if os.path.isdir(path):
-        raise TaskError(path + ": is a folder, not a mesh file")
-    if not os.path.isfile(path):
-        raise TaskError(path + ": not a regular file (a FIFO or device is not read)")
-    if not os.access(path, os.R_OK):
-        raise TaskError(path + ": cannot be read (permission denied)")
-    ext = extension(path)
-    if ext == "off":
-        from partaware import vtkPartAwareOFFReader as reader_class
-    elif ext == "ply":
-        from vtkmodules.vtkIOPLY import vtkPLYReader as reader_class
-    elif ext == "obj":
-        from vtkmodules.vtkIOGeometry import vtkOBJReader as reader_class
-    elif ext == "stl":
-        from vtkmodules.vtkIOGeometry import vtkSTLReader as reader_class
-    elif ext == "vtp":
-        from vtkmodules.vtkIOXML import vtkXMLPolyDataReader as reader_class
-    elif ext == "vtk":
-        from vtkmodules.vtkIOLegacy import vtkPolyDataReader as reader_class
-    else:
-        raise TaskError("%s: unknown mesh format '.%s' (known: %s)"
-                        % (path, ext, " ".join("." + e for e in MESH_EXTENSIONS)))
-    reader = reader_class()
+    """The mesh of `path`, read as the tool reads it: by vtkPartAwareMeshReader (the same class
+    the tool's ReadMesh runs, so labels match the tool's face for face: files checked before
+    parsing, coincident points merged). Raises TaskError with the reader's message."""
+    import partaware as pa
+    reader = pa.vtkPartAwareMeshReader()
     reader.SetFileName(path)
-    if ext == "stl":
-        reader.MergingOn()  # STL repeats vertices per triangle: merge them, as the tool does
-    if ext == "vtk" and not reader.IsFilePolyData():
-        raise TaskError(path + ": not a legacy VTK polydata file")
     monitor = Monitor()
     monitor.watch(reader, "read")
     reader.Update()
     if monitor.errors:
         raise TaskError("; ".join(e[len("read: "):] for e in monitor.errors))
     from vtkmodules.vtkCommonDataModel import vtkPolyData
-    out = reader.GetOutputDataObject(0)
-    if not isinstance(out, vtkPolyData) or out.GetNumberOfCells() == 0:
-        raise TaskError(path + ": the file holds no mesh cells (empty or not a mesh)")
     mesh = vtkPolyData()
-    mesh.ShallowCopy(out)
+    mesh.ShallowCopy(reader.GetOutput())
     return mesh
 
 
