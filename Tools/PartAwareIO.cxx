@@ -8,6 +8,7 @@
 #include "Mesh.h"
 #include "ObjIO.h"
 #include "OffIO.h"
+#include "PlyCheck.h"
 #include "PartAwareMeshAdapter.h"
 #include "SegIO.h"
 #include "StlIO.h"
@@ -18,7 +19,6 @@
 #include <vtkFieldData.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
-#include <vtkPLYWriter.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataWriter.h>
@@ -72,6 +72,20 @@ TriangleMesh Triangles(vtkPolyData* mesh, const std::string& path, const char* f
   if (!vtk::ConvertToTriangleMesh(mesh, triangles, error) || !triangles.warning.empty())
     throw std::runtime_error(path + ": " + format + " output needs a triangle mesh");
   return triangles.mesh;
+}
+
+/// The points of `mesh`, without faces.
+TriangleMesh PointsOnly(vtkPolyData* mesh)
+{
+  TriangleMesh points;
+  points.vertices.resize(mesh->GetNumberOfPoints(), 3);
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    mesh->GetPoint(i, p);
+    points.vertices.row(i) << p[0], p[1], p[2];
+  }
+  return points;
 }
 
 /// `mesh` with only the named arrays (cell, point and field data); the geometry is shared.
@@ -161,13 +175,10 @@ std::string MeshFileBytes(vtkPolyData* mesh, const std::string& ext, const std::
     RunWriter(w.GetPointer(), mesh, path);
     return std::string(w->GetOutputString(), static_cast<std::size_t>(w->GetOutputStringLength()));
   }
+  // VTK 9.1's vtkPLYWriter leaves its output string empty: PLY is written by the core; a
+  // point set (reference points, samples) is a PLY file of vertices alone
   if (ext == "ply")
-  {
-    vtkNew<vtkPLYWriter> w;
-    w->WriteToOutputStringOn();
-    RunWriter(w.GetPointer(), mesh, path);
-    return w->GetOutputString();
-  }
+    return FormatPly(mesh->GetNumberOfPolys() == 0 ? PointsOnly(mesh) : Triangles(mesh, path, "PLY"));
   if (ext == "stl")
     return FormatStl(Triangles(mesh, path, "STL"));
   if (ext == "obj")

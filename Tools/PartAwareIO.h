@@ -42,8 +42,8 @@ const std::vector<std::string>& MeshOutputFormats();
 
 /// The bytes of a mesh file of the format `extension` (MeshOutputFormats()): .vtp (inline
 /// binary, so that ParaView 5.11 with Debian 12's current expat opens it; LZ4-compressed) and
-/// .vtk (legacy binary) keep every array; .ply .stl .obj .off hold the geometry (.off .stl
-/// .obj: triangles only). Throws std::runtime_error naming `path`.
+/// .vtk (legacy binary) keep every array; .ply .stl .obj .off hold the geometry as
+/// triangles. Throws std::runtime_error naming `path`.
 std::string MeshFileBytes(vtkPolyData* mesh, const std::string& extension, const std::string& path);
 
 /// What an output of a command holds; its file name's extension picks the format.

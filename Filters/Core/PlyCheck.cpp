@@ -1,5 +1,7 @@
 #include "PlyCheck.h"
 
+#include "OffIO.h"
+
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
@@ -505,6 +507,26 @@ private:
 PlySummary CheckPly(std::string_view bytes, const std::string& name)
 {
   return Checker(bytes, name).Run();
+}
+
+std::string FormatPly(const TriangleMesh& mesh)
+{
+  const int nv = mesh.NumberOfVertices();
+  const int nf = mesh.NumberOfFaces();
+  if (!mesh.vertices.allFinite())
+    throw std::invalid_argument("FormatPly: a coordinate is not finite");
+  if (nf > 0 && (mesh.faces.minCoeff() < 0 || mesh.faces.maxCoeff() >= nv))
+    throw std::invalid_argument("FormatPly: a vertex index is out of range");
+  std::string out = "ply\nformat ascii 1.0\ncomment written by PartAware\nelement vertex " +
+    std::to_string(nv) + "\nproperty double x\nproperty double y\nproperty double z\n" +
+    "element face " + std::to_string(nf) + "\nproperty list uchar int vertex_indices\nend_header\n";
+  out.reserve(out.size() + static_cast<std::size_t>(nv) * 40 + static_cast<std::size_t>(nf) * 24);
+  for (int v = 0; v < nv; ++v)
+    AppendVertexCoordinates(out, mesh, v);
+  for (int f = 0; f < nf; ++f)
+    out += "3 " + std::to_string(mesh.faces(f, 0)) + " " + std::to_string(mesh.faces(f, 1)) + " " +
+      std::to_string(mesh.faces(f, 2)) + "\n";
+  return out;
 }
 
 } // namespace partaware

@@ -3,6 +3,8 @@
 // pipeline.
 #pragma once
 
+#include "Mesh.h"
+
 #include <string>
 #include <string_view>
 
@@ -35,5 +37,10 @@ struct PlySummary
 /// @throws std::runtime_error "name: reason" (or "name:line: reason" in the header and in ASCII
 ///   bodies) for anything else, e.g. a truncated file or a header whose counts do not fit.
 PlySummary CheckPly(std::string_view bytes, const std::string& name);
+
+/// An ASCII PLY file of `mesh`: `vertex` with double x y z (the shortest decimals that read
+/// back to the same doubles) and `face` with `vertex_indices` (uchar count, int indices).
+/// @throws std::invalid_argument for non-finite coordinates or indices out of range.
+std::string FormatPly(const TriangleMesh& mesh);
 
 } // namespace partaware

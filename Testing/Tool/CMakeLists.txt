@@ -6,3 +6,5 @@ add_test(NAME Tool.BadInput COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/TestToolBad
 add_test(NAME Tool.Sample COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/TestToolSample.sh $<TARGET_FILE:partaware> ${PARTAWARE_DATA_DIR})
 add_test(NAME Tool.Retrieve COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/TestToolRetrieve.sh $<TARGET_FILE:partaware> ${PARTAWARE_DATA_DIR})
 add_test(NAME Tool.Register COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/TestToolRegister.sh $<TARGET_FILE:partaware> ${PARTAWARE_DATA_DIR} /usr/bin/python3)
+add_test(NAME Tool.Outputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/TestToolOutputs.sh $<TARGET_FILE:partaware> ${PARTAWARE_DATA_DIR})
+add_test(NAME Tool.MeshFiles COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/TestToolMeshFiles.sh $<TARGET_FILE:partaware> ${PARTAWARE_DATA_DIR} /usr/bin/python3)
