@@ -7,8 +7,11 @@
 // or infinite coordinates (in a file and in a vtkPolyData), polygons with more than 3 corners,
 // zero-area and duplicate faces, non-manifold edges, an open mesh, several connected components,
 // a single triangle, k larger than the number of faces, bad metric weights, a source face out of
-// range, missing or wrong-sized upstream arrays, a .seg file with the wrong number of lines.
+// range, missing or wrong-sized upstream arrays, a .seg file with the wrong number of lines;
+// truncated, oversized and random PLY/STL/OBJ files through vtkPartAwareMeshReader, points
+// repeated per face (merged on reading), inside-out meshes (AutoOrient).
 #include "vtkPartAwareDistance.h"
+#include "vtkPartAwareMeshReader.h"
 #include "vtkPartAwareOFFReader.h"
 #include "vtkPartAwareReferencePoints.h"
 #include "vtkPartAwareSegmentation.h"
@@ -788,4 +791,194 @@ TEST(BadInputMesh, BadVsiParameters)
   vsi->SetNumberOfDirections(20);
   vsi->SetProbeFace(100000);
   ExpectUpdateError(vsi, "ProbeFace 100000 is outside");
+}
+
+// ---------------------------------------------------------------------------------------------
+// vtkPartAwareMeshReader: every format checked before it is parsed; coincident points merged
+// ---------------------------------------------------------------------------------------------
+
+namespace
+{
+template <typename T>
+void Put(std::string& out, T value)
+{
+  out.append(reinterpret_cast<const char*>(&value), sizeof value); // little-endian machine
+}
+
+/// The octahedron as a binary little-endian PLY file, cut after `keep` body bytes (all: -1).
+std::string OctahedronPly(long keep = -1, long faceCount = 8)
+{
+  std::string body;
+  for (const auto& p : kOctahedronPoints)
+    for (double c : p)
+      Put(body, static_cast<float>(c));
+  for (const auto& f : kOctahedronFaces)
+  {
+    Put(body, static_cast<unsigned char>(3));
+    for (vtkIdType i : f)
+      Put(body, static_cast<int>(i));
+  }
+  if (keep >= 0)
+    body.resize(static_cast<std::size_t>(keep));
+  return "ply\nformat binary_little_endian 1.0\nelement vertex 6\nproperty float x\n"
+         "property float y\nproperty float z\nelement face " +
+    std::to_string(faceCount) + "\nproperty list uchar int vertex_indices\nend_header\n" + body;
+}
+
+/// The octahedron as a binary STL file (each triangle with its own three corners).
+std::string OctahedronStl()
+{
+  std::string out(80, '\0');
+  Put(out, static_cast<unsigned>(kOctahedronFaces.size()));
+  for (const auto& f : kOctahedronFaces)
+  {
+    for (int k = 0; k < 3; ++k)
+      Put(out, 0.0f); // normal: ignored
+    for (vtkIdType i : f)
+      for (double c : kOctahedronPoints[i])
+        Put(out, static_cast<float>(c));
+    Put(out, static_cast<unsigned short>(0));
+  }
+  return out;
+}
+
+/// The octahedron as an OBJ file with a texture seam at every edge: each corner has its own
+/// texture coordinate, so VTK's OBJ parser gives every face three points of its own.
+std::string OctahedronObjWithSeams()
+{
+  std::string out;
+  for (const auto& p : kOctahedronPoints)
+    out += "v " + std::to_string(p[0]) + " " + std::to_string(p[1]) + " " + std::to_string(p[2]) + "\n";
+  for (int k = 0; k < 24; ++k)
+    out += "vt " + std::to_string(0.04 * k) + " " + std::to_string(0.02 * k) + "\n";
+  int corner = 1;
+  for (const auto& f : kOctahedronFaces)
+  {
+    out += "f";
+    for (vtkIdType i : f)
+      out += " " + std::to_string(i + 1) + "/" + std::to_string(corner++);
+    out += "\n";
+  }
+  return out;
+}
+
+/// Reads `text` as the file `name`; the reader (updated).
+vtkSmartPointer<vtkPartAwareMeshReader> ReadAs(
+  const std::string& name, const std::string& text, bool merge, std::string* errors = nullptr)
+{
+  auto reader = vtkSmartPointer<vtkPartAwareMeshReader>::New();
+  reader->SetFileName(WriteTemp(name, text).c_str());
+  reader->SetMergePoints(merge);
+  EventCatcher events(reader);
+  reader->Update();
+  if (errors)
+    *errors = events.errors;
+  else
+    EXPECT_EQ(events.errors, "") << name;
+  return reader;
+}
+
+void ExpectMeshFileRejected(const std::string& name, const std::string& text, const std::string& why)
+{
+  std::string errors;
+  vtkSmartPointer<vtkPartAwareMeshReader> reader = ReadAs(name, text, true, &errors);
+  EXPECT_TRUE(Contains(errors, name)) << name << ": the error names the file: " << errors;
+  EXPECT_TRUE(Contains(errors, why)) << name << ": no '" << why << "' in: " << errors;
+  for (const char c : errors)
+    EXPECT_TRUE(c == '\n' || (static_cast<unsigned char>(c) >= 0x20 && c != 0x7f))
+      << name << ": raw bytes in the error";
+  EXPECT_EQ(reader->GetOutput()->GetNumberOfCells(), 0) << name;
+}
+} // namespace
+
+TEST(BadInputFile, MeshReaderReadsEveryFormatIntoTheSameMesh)
+{
+  const std::pair<std::string, std::string> files[] = { { "octa.ply", OctahedronPly() },
+    { "octa.stl", OctahedronStl() }, { "seams.obj", OctahedronObjWithSeams() } };
+  for (const auto& [name, text] : files)
+  {
+    vtkSmartPointer<vtkPartAwareMeshReader> merged = ReadAs(name, text, true);
+    EXPECT_EQ(merged->GetOutput()->GetNumberOfCells(), 8) << name;
+    EXPECT_EQ(merged->GetOutput()->GetNumberOfPoints(), 6) << name;
+    // the PLY lists its 6 vertices once; STL and the OBJ with seams repeat them per face
+    const vtkIdType repeated = name == "octa.ply" ? 0 : 18;
+    EXPECT_EQ(merged->GetNumberOfMergedPoints(), repeated) << name;
+    vtkSmartPointer<vtkPartAwareMeshReader> kept = ReadAs(name, text, false);
+    EXPECT_EQ(kept->GetOutput()->GetNumberOfPoints(), 6 + repeated) << name;
+    EXPECT_EQ(kept->GetNumberOfMergedPoints(), 0) << name;
+    // merged, the faces share their edges: one part for the metric, as the OFF mesh
+    const PipelineResult r = RunPartAware(merged->GetOutput(), 2);
+    EXPECT_EQ(r.Errors(), "") << name;
+    EXPECT_FALSE(Contains(r.Warnings(), "components")) << name << ": " << r.Warnings();
+  }
+}
+
+TEST(BadInputFile, MeshReaderRejectsTruncatedGarbledAndRandomFiles)
+{
+  const std::string ply = OctahedronPly();
+  const long body = static_cast<long>(ply.size() - ply.find("end_header\n") - 11);
+  ExpectMeshFileRejected("cut.ply", OctahedronPly(body / 2), "cut.ply");
+  ExpectMeshFileRejected("cut_last.ply", OctahedronPly(body - 1), "cut_last.ply");
+  ExpectMeshFileRejected("huge.ply", OctahedronPly(-1, 2000000000), "2000000000");
+  ExpectMeshFileRejected("header.ply", "ply\nformat binary_little_endian 1.0\nelement vertex", "header");
+  std::string badIndex = ply;
+  badIndex.replace(badIndex.size() - 4, 4, std::string("\x58\x02\x00\x00", 4)); // 600
+  ExpectMeshFileRejected("index.ply", badIndex, "600");
+  const std::string stl = OctahedronStl();
+  ExpectMeshFileRejected("cut.stl", stl.substr(0, stl.size() - 30), "cut.stl");
+  std::string noise(84 + 50 * 80 + 7, '\0');
+  unsigned state = 12345;
+  for (char& c : noise)
+    c = static_cast<char>((state = state * 1103515245u + 12345u) >> 24);
+  ExpectMeshFileRejected("noise.stl", noise, "noise.stl");
+  ExpectMeshFileRejected("noise.obj", noise, "noise.obj");
+  ExpectMeshFileRejected("noise.ply", "ply\n" + noise, "noise.ply");
+  ExpectMeshFileRejected("index.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n", "9");
+  ExpectMeshFileRejected("octa.xyz", "whatever", "unknown mesh format");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Inside-out meshes: turned outward (AutoOrient), the same results as the outward mesh
+// ---------------------------------------------------------------------------------------------
+
+TEST(BadInputMesh, InsideOutMeshIsTurnedOutwardWithAWarning)
+{
+  vtkSmartPointer<vtkPolyData> outward = Sphere(0.0, 24, 16);
+  // the same sphere with every face's second and third corners swapped
+  auto inward = vtkSmartPointer<vtkPolyData>::New();
+  inward->DeepCopy(outward);
+  vtkNew<vtkCellArray> reversed;
+  vtkIdType n = 0;
+  const vtkIdType* ids = nullptr;
+  vtkCellArray* polys = outward->GetPolys();
+  for (polys->InitTraversal(); polys->GetNextCell(n, ids);)
+  {
+    ASSERT_EQ(n, 3);
+    const vtkIdType r[3] = { ids[0], ids[2], ids[1] };
+    reversed->InsertNextCell(3, r);
+  }
+  inward->SetPolys(reversed);
+  const PipelineResult a = RunPartAware(outward, 3), b = RunPartAware(inward, 3);
+  EXPECT_EQ(a.Errors() + b.Errors(), "");
+  EXPECT_TRUE(Contains(b.refs.warnings, "1 closed component was inside out")) << b.refs.warnings;
+  EXPECT_FALSE(Contains(a.Warnings(), "inside out")) << a.Warnings();
+  EXPECT_EQ(a.facesWithoutHit, b.facesWithoutHit);
+  vtkDataArray* la = a.segmentationOutput->GetCellData()->GetArray("PartId");
+  vtkDataArray* lb = b.segmentationOutput->GetCellData()->GetArray("PartId");
+  ASSERT_TRUE(la && lb);
+  for (vtkIdType c = 0; c < la->GetNumberOfTuples(); ++c)
+    ASSERT_EQ(la->GetTuple1(c), lb->GetTuple1(c)) << "face " << c;
+  vtkDataArray* da = a.distanceOutput->GetCellData()->GetArray("PartAwareDistance");
+  vtkDataArray* db = b.distanceOutput->GetCellData()->GetArray("PartAwareDistance");
+  ASSERT_TRUE(da && db);
+  for (vtkIdType c = 0; c < da->GetNumberOfTuples(); ++c)
+    ASSERT_NEAR(da->GetTuple1(c), db->GetTuple1(c), 1e-9 * (1 + da->GetTuple1(c))) << "face " << c;
+  // AutoOrient off: the input's orientation is kept, and the inward faces are warned about
+  vtkNew<vtkPartAwareReferencePoints> refs;
+  refs->SetInputData(inward);
+  refs->AutoOrientOff();
+  EventCatcher events(refs);
+  refs->Update();
+  EXPECT_TRUE(Contains(events.warnings, "point inwards (AutoOrient is off)")) << events.warnings;
+  EXPECT_GT(refs->GetNumberOfFacesWithoutHit(), a.facesWithoutHit);
 }
