@@ -1,5 +1,6 @@
 # libFuzzer targets for the file readers of the core: FuzzOffParser (partaware::ParseOff, then
-# TriangulatePolygons and CheckMesh) and FuzzSegReader (partaware::ReadSegFile).
+# TriangulatePolygons and CheckMesh), FuzzSegReader (partaware::ReadSegFile) and FuzzMeshFiles
+# (partaware::CheckPly, ParseStl, CheckObj: the checks before VTK parses a PLY, STL or OBJ file).
 #
 # A standalone project, built with clang because libFuzzer is clang's (the rest of PartAware is
 # built with g++): the few core sources the readers need are compiled in directly, with
@@ -42,13 +43,17 @@ add_library(partaware_fuzz_core STATIC
   ${PARTAWARE_CORE_DIR}/OffIO.cpp
   ${PARTAWARE_CORE_DIR}/SegIO.cpp
   ${PARTAWARE_CORE_DIR}/Mesh.cpp
-  ${PARTAWARE_CORE_DIR}/MeshCheck.cpp)
+  ${PARTAWARE_CORE_DIR}/MeshCheck.cpp
+  ${PARTAWARE_CORE_DIR}/AtomicFile.cpp
+  ${PARTAWARE_CORE_DIR}/PlyCheck.cpp
+  ${PARTAWARE_CORE_DIR}/StlIO.cpp
+  ${PARTAWARE_CORE_DIR}/ObjIO.cpp)
 target_include_directories(partaware_fuzz_core PUBLIC ${PARTAWARE_CORE_DIR})
 target_link_libraries(partaware_fuzz_core PUBLIC Eigen3::Eigen)
 # Mesh.cpp has an OpenMP pragma; without -fopenmp it runs serially, which is all the fuzzer needs
 target_compile_options(partaware_fuzz_core PRIVATE ${_core_flags} -Wno-unknown-pragmas)
 
-foreach(target FuzzOffParser FuzzSegReader)
+foreach(target FuzzOffParser FuzzSegReader FuzzMeshFiles)
   add_executable(${target} ${target}.cpp)
   target_link_libraries(${target} PRIVATE partaware_fuzz_core)
   target_compile_options(${target} PRIVATE ${_sanitizers})

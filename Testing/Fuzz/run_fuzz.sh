@@ -2,10 +2,10 @@
 # Usage: Testing/Fuzz/run_fuzz.sh SECONDS [TARGET...]     (SECONDS = 0 with COVERAGE=1: only
 #        the coverage report of the corpora grown so far)
 # Builds the libFuzzer targets with clang into build-fuzz (BUILD_DIR to change it) when needed,
-# then fuzzes each TARGET (default: FuzzOffParser FuzzSegReader) for SECONDS seconds, one after
-# the other (PARALLEL=1: at the same time, one core each).
+# then fuzzes each TARGET (default: FuzzOffParser FuzzSegReader FuzzMeshFiles) for SECONDS
+# seconds, one after the other (PARALLEL=1: at the same time, one core each).
 #
-# The seed corpus (Testing/Fuzz/corpus/<off|seg>) is copied into BUILD_DIR/corpus-TARGET, which
+# The seed corpus (Testing/Fuzz/corpus/<off|seg|mesh>) is copied into BUILD_DIR/corpus-TARGET, which
 # grows between runs; the repository's seeds are never modified. Crashes go to
 # BUILD_DIR/artifacts/; logs to BUILD_DIR/TARGET.log. Findings already reported to the lead are
 # suppressed (known_findings.supp, PARTAWARE_FUZZ_SKIP_KNOWN=1) unless KNOWN=report is set.
@@ -18,7 +18,7 @@ root=$(cd "$here/../.." && pwd)
 seconds=${1:?usage: run_fuzz.sh SECONDS [TARGET...]}
 shift
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(FuzzOffParser FuzzSegReader)
+[ ${#targets[@]} -gt 0 ] || targets=(FuzzOffParser FuzzSegReader FuzzMeshFiles)
 targets_to_fuzz=("${targets[@]}")
 build=${BUILD_DIR:-$root/build-fuzz}
 
@@ -38,6 +38,7 @@ run_one() {
   case $target in
     FuzzOffParser) seeds=$here/corpus/off; dict=(-dict="$here/off.dict") ;;
     FuzzSegReader) seeds=$here/corpus/seg ;;
+    FuzzMeshFiles) seeds=$here/corpus/mesh ;;
     *) echo "unknown target $target" >&2; return 2 ;;
   esac
   local corpus=$build/corpus-$target

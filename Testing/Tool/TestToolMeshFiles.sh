@@ -4,7 +4,7 @@
 # read into the same mesh as the .off; truncated, garbled and random files give one clean
 # error line (exit 1, no crash, no raw bytes); coincident points merged (OBJ texture seams,
 # STL corners) unless --no-merge-points; inside-out meshes turned outward with a warning and
-# the same segmentation as the outward mesh.
+# the same segmentation as the outward mesh; the fuzzers' findings replayed.
 tool=$1
 data=$2
 python=${3:-python3}
@@ -138,5 +138,23 @@ says "warning: .*1 closed component was inside out" "segment warns that it turne
 expect 0 "evaluate flipped against the original" -- "$tool" evaluate "$data/snake.off" \
   "$out/snake_flipped.seg" "$out/snake.seg"
 says "rand index error: 0.000000" "an inside-out mesh gets the segmentation of the outward one"
+
+# --- the fuzzers' findings (Testing/Fuzz/findings), replayed through the tool -----------------
+findings=$(dirname "$0")/../Fuzz/findings
+expect 0 "info on only collapsed faces (MeshCheck null-pointer offset)" -- "$tool" info \
+  "$findings/MeshCheck-null-pointer-offset.off"
+says "faces: +1 \(1 degenerate of which 1 with a repeated vertex" "collapsed face counted"
+expect 1 "an OFF coordinate '+-1'" -- "$tool" info "$findings/OffIO-plus-minus-coordinate.off"
+says "OffIO-plus-minus-coordinate.off:[0-9]+: .*not a number" "'+-1' is not a number"
+printf 'OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n' >"$in/one.off"
+expect 1 "a .seg label '+-4'" -- "$tool" evaluate "$in/one.off" "$findings/SegIO-plus-minus-label.seg" \
+  "$findings/SegIO-plus-minus-label.seg"
+says "SegIO-plus-minus-label.seg:[0-9]+: " "'+-4' is refused with its line"
+for f in "$findings"/*; do
+  "$tool" info "$f" >/dev/null 2>&1
+  code=$?
+  [ "$code" -le 1 ]
+  check $? "info $(basename "$f"): exit $code (no crash)"
+done
 
 finish
