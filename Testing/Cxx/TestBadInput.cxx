@@ -18,6 +18,7 @@
 #include "vtkPartAwareVolumetricShapeImage.h"
 
 #include "PartAwareTestUtilities.h"
+#include "Landmarks.h"
 #include "SegIO.h"
 
 #include <vtkAppendPolyData.h>
@@ -515,14 +516,16 @@ TEST(BadInputMesh, OnlyCollapsedFaces)
   // every face has a repeated vertex: no edge, no normal, no area
   vtkSmartPointer<vtkPolyData> mesh =
     MakePolyData({ { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 } }, { { 0, 0, 1 }, { 2, 2, 2 } });
-  const PipelineResult r = RunPartAware(mesh, 0);
-  // an error, or a result with the documented warning; no crash, no undefined behaviour
-  if (r.Errors().empty())
-  {
-    EXPECT_TRUE(Contains(r.refs.warnings, "degenerate")) << r.refs.warnings;
-    const std::vector<double> labels = CellValues(r.segmentationOutput, "PartId");
-    EXPECT_EQ(labels.size(), 2u);
-  }
+  const PipelineResult r = RunPartAware(mesh, 2);
+  // a result with the documented warnings, one label per face; no crash, no undefined behaviour
+  EXPECT_EQ(r.Errors(), "");
+  EXPECT_TRUE(Contains(r.refs.warnings, "2 degenerate (zero-area or collapsed) faces"))
+    << r.refs.warnings;
+  EXPECT_TRUE(Contains(r.refs.warnings, "2 of 2 faces got no valid ray hit")) << r.refs.warnings;
+  EXPECT_TRUE(Contains(r.segmentation.warnings, "2 degenerate (zero-area or collapsed) faces"))
+    << r.segmentation.warnings;
+  const std::vector<double> labels = CellValues(r.segmentationOutput, "PartId");
+  EXPECT_EQ(labels.size(), 2u);
 }
 
 TEST(BadInputMesh, NonManifoldEdgesWork)
@@ -981,4 +984,25 @@ TEST(BadInputMesh, InsideOutMeshIsTurnedOutwardWithAWarning)
   refs->Update();
   EXPECT_TRUE(Contains(events.warnings, "point inwards (AutoOrient is off)")) << events.warnings;
   EXPECT_GT(refs->GetNumberOfFacesWithoutHit(), a.facesWithoutHit);
+}
+
+TEST(BadInputMesh, LandmarksAreClampedToTheFacesAndTheMemoryBudget)
+{
+  // at most the face count, at most kMaxLandmarks, and rows within kLandmarkDistanceBudget
+  EXPECT_EQ(partaware::EffectiveLandmarkCount(5000, 8), 8);
+  EXPECT_EQ(partaware::EffectiveLandmarkCount(100000, 4512), partaware::kMaxLandmarks);
+  EXPECT_EQ(partaware::EffectiveLandmarkCount(100000, 1 << 20),
+    static_cast<int>(partaware::kLandmarkDistanceBudget / (1 << 20)));
+  EXPECT_EQ(partaware::EffectiveLandmarkCount(10, 1 << 30), 1);
+  EXPECT_EQ(partaware::EffectiveLandmarkCount(7, 100), 7);
+  // through the filter: more landmarks than faces is no error and gives the k parts
+  vtkNew<vtkPartAwareSegmentation> seg;
+  seg->SetInputData(MakePolyData(kOctahedronPoints, kOctahedronFaces));
+  seg->SetMetricToGeodesicAngular();
+  seg->SetNumberOfParts(2);
+  seg->SetNumberOfLandmarks(100000);
+  EventCatcher events(seg);
+  seg->Update();
+  EXPECT_EQ(events.errors, "");
+  EXPECT_EQ(seg->GetNumberOfPartsFound(), 2);
 }

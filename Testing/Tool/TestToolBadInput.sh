@@ -185,6 +185,71 @@ check $? "fewer parts than --parts K is warned about"
 expect 2 "k out of the option range" -- "$tool" segment "$in/octa.off" --parts 100000 --seg "$out/kx.seg"
 says "outside" "k range message"
 
+# --- odd option values: usage errors that say what is wrong, bounded work -----------------------
+expect 2 "--source-near with nan" -- "$tool" distance "$in/octa.off" --source-near nan,0,0 --out "$out/n.vtp" --quiet
+says "source-near" "--source-near nan names the option"
+no_output "$out/n.vtp"
+for v in "--parts 99999999999" "--threads 4294967297"; do
+  # shellcheck disable=SC2086
+  expect 2 "too large: $v" -- "$tool" segment "$in/octa.off" $v --seg "$out/big.seg" --quiet
+  says "${v#--* } is too large" "a number too large for its type is echoed as given ($v)"
+done
+expect 2 "--source beyond int" -- "$tool" distance "$in/octa.off" --source 4294967296 --out "$out/n.vtp" --quiet
+says "4294967296 is too large" "a face id too large for its type is echoed as given"
+# more landmarks than faces: clamped to the face count, not a 40 s / 1 GB run
+timeout 120 "$tool" segment "$in/octa.off" --parts 2 --landmarks 5000 --seg "$out/lm.seg" --quiet >"$tmp/out" 2>"$tmp/err"
+check $? "--landmarks 5000 on 8 faces runs (clamped)"
+[ "$(wc -l <"$out/lm.seg")" -eq 8 ]
+check $? "--landmarks 5000: 8 labels"
+# faces with fewer than 3 vertices: the message says so
+printf 'OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2 0 1\n' >"$in/two_corners.off"
+printf 'OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n0\n' >"$in/no_corners.off"
+for f in two_corners no_corners; do
+  expect 1 "info $f.off" -- "$tool" info "$in/$f.off"
+  says "$f.off:6: face 0 has [02] vertices \(a polygon needs at least 3\)" "$f.off message says a face needs 3 vertices"
+  ! grep -q "cannot fit" "$tmp/err"
+  check $? "$f.off: no byte-count message"
+done
+# segment's usage names its outputs as alternatives
+expect 2 "segment without outputs" -- "$tool" segment "$in/octa.off" --parts 2
+says "--seg.*--out.*--png" "segment's usage lists --seg, --out and --png"
+! grep -q "MESH --seg OUT.seg \[options\]" "$tmp/err"
+check $? "segment's usage does not call --seg required"
+
+# --- lean outputs: the result arrays by default, the intermediates with --all-arrays ---------
+arrays() { LC_ALL=C grep -ao 'DataArray type="[A-Za-z0-9]*" Name="[^"]*"' "$1" | sed 's/.*Name="//; s/"$//' | sort -u | tr '\n' ' '; }
+expect 0 "segment --out lean" -- "$tool" segment "$in/octa.off" --parts 2 --out "$out/lean.vtp" --quiet
+a=$(arrays "$out/lean.vtp")
+case " $a" in *" PartId "*) r=0 ;; *) r=1 ;; esac
+check $r "the lean .vtp has PartId ($a)"
+! echo "$a" | grep -qE "ShapeDiameter|VolumetricShapeImage|ReferencePoint"
+check $? "the lean .vtp has no intermediate arrays ($a)"
+expect 0 "segment --out --all-arrays" -- "$tool" segment "$in/octa.off" --parts 2 --out "$out/all.vtp" --all-arrays --quiet
+a=$(arrays "$out/all.vtp")
+echo "$a" | grep -q "VolumetricShapeImage" && echo "$a" | grep -q "PartId"
+check $? "--all-arrays keeps the intermediates ($a)"
+expect 0 "distance --out lean" -- "$tool" distance "$in/octa.off" --source 0 --out "$out/dlean.vtp" --quiet
+a=$(arrays "$out/dlean.vtp")
+! echo "$a" | grep -qE "ShapeDiameter|VolumetricShapeImage|ReferencePoint"
+check $? "distance's lean .vtp has no intermediate arrays ($a)"
+
+# --- render --array on a vector array: coloured by its length, no VTK error spam ---------------
+if [ -n "${DISPLAY:-}" ]; then
+  "$tool" reference-points "$in/octa.off" --out "$out/refs.vtp" --quiet >/dev/null 2>&1
+  vec=$(LC_ALL=C grep -ao 'DataArray type="[A-Za-z0-9]*" Name="[^"]*" NumberOfComponents="3"' "$out/refs.vtp" | sed 's/.*Name="//; s/".*//' | head -1)
+  if [ -n "$vec" ]; then
+    expect 0 "render --array $vec (3 components)" -- "$tool" render "$out/refs.vtp" --array "$vec" --out "$out/vec.png"
+    says "magnitude" "render says it colours a vector array by its magnitude"
+    ! grep -qi "error" "$tmp/err"
+    check $? "render --array on a vector array: no VTK errors"
+    [ -s "$out/vec.png" ]
+    check $? "render --array $vec wrote the picture"
+  else
+    echo "FAIL: reference-points' .vtp has no 3-component array to render"
+    fail=$((fail + 1))
+  fi
+fi
+
 # --- metric weights -----------------------------------------------------------------------------
 for w in "--weights -0.1,0.6,0.5,0:Weights \(-0.1, 0.6, 0.5, 0\) must each lie in \[0, 1\]" \
   "--weights 0.5,0.2,0,0:sum to 1" "--weights 0.5,0.5,0.5,0:sum to 1" \
@@ -270,6 +335,27 @@ if [ -n "$psb" ] && [ -f "$psb/off/341.off" ]; then
   expect 0 "segment PSB 341" -- "$tool" segment "$psb/off/341.off" --parts 5 --seg "$out/341.seg" --quiet
   [ "$(wc -l <"$out/341.seg")" -eq "$(sed -n 2p "$psb/off/341.off" | awk '{print $2}')" ]
   check $? "341.seg has one line per face"
+  # scored against the benchmark's human segmentations: near the measured Rand index error
+  # (0.052 on 2026-12-16), and far better than 5 equal slabs along the longest axis (0.218)
+  python3 - "$psb/off/341.off" 5 "$out/341_slabs.seg" <<'EOF_SLABS'
+import sys
+path, k, out = sys.argv[1], int(sys.argv[2]), sys.argv[3]
+lines = [l for l in open(path).read().split("\n") if l.strip() and not l.startswith("#")]
+nv, nf = map(int, lines[1].split()[:2])
+v = [tuple(map(float, l.split()[:3])) for l in lines[2:2 + nv]]
+c = [[sum(v[int(i)][a] for i in l.split()[1:4]) / 3 for a in range(3)]
+     for l in lines[2 + nv:2 + nv + nf]]
+axis = max(range(3), key=lambda a: max(p[a] for p in v) - min(p[a] for p in v))
+label = [0] * nf
+for rank, f in enumerate(sorted(range(nf), key=lambda f: c[f][axis])):
+    label[f] = rank * k // nf
+open(out, "w").write("".join("%d\n" % x for x in label))
+EOF_SLABS
+  ri() { "$tool" evaluate "$psb/off/341.off" "$1" "$psb"/seg/341/*.seg | sed -n 's/^rand index error: //p'; }
+  ours=$(ri "$out/341.seg")
+  slabs=$(ri "$out/341_slabs.seg")
+  awk -v o="${ours:-1}" -v s="${slabs:-0}" 'BEGIN { exit !(o <= 0.08 && o <= s - 0.1) }'
+  check $? "PSB 341: Rand index error $ours, at most 0.08 and 0.1 below 5 slabs ($slabs)"
   expect 1 "evaluate 341 against the wrong mesh" -- "$tool" evaluate "$in/octa.off" "$out/341.seg" "$in/octa.seg"
   says "more labels than the mesh's 8 faces" "seg of another mesh message"
 else
