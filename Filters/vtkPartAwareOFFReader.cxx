@@ -45,7 +45,7 @@ int vtkPartAwareOFFReader::RequestData(
   }
   for (const std::string& w : off.warnings)
   {
-    vtkWarningMacro(<< this->FileName << ": " << w);
+    vtkWarningMacro(<< w); // the core names the file and the line
   }
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
