@@ -35,10 +35,15 @@ def main():
         unknown = os.path.join(tmp, "notes.xyz")
         with open(unknown, "w") as f:
             f.write("1 2 3\n")
+        # a binary STL cut short: VTK's own STL reader takes it; vtkPartAwareMeshReader, which
+        # the batch reads with, checks the size against the triangle count
+        cut = os.path.join(tmp, "cut.stl")
+        with open(cut, "wb") as f:
+            f.write(b"\0" * 80 + (1000).to_bytes(4, "little") + b"\0" * 50 * 10)
         expected = {"bad": "bad.off:6: unexpected end of file", "missing": "no such file",
                     "dangling": "no such file", "pipe": "not a regular file",
-                    "notes": "unknown mesh format"}
-        inputs = good + [bad, missing, dangling, pipe, unknown]
+                    "notes": "unknown mesh format", "cut": "not a complete binary STL"}
+        inputs = good + [bad, missing, dangling, pipe, unknown, cut]
         if os.geteuid() != 0:
             locked = os.path.join(tmp, "locked.off")
             shutil.copy(source["t_shape"], locked)
