@@ -39,7 +39,7 @@ def extension(path):
 
 def vtk_message_text(message):
     """The text of a VTK error or warning event without VTK's "ERROR: In file, line N\\n
-    vtkClass (0x...): " prefix (the tool's VtkMessageText)."""
+    vtkClass (0x...): " prefix (what partaware::vtk::MessageText does in C++)."""
     text = message or ""
     p = text.find("): ")
     if p >= 0:
