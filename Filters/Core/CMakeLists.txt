@@ -39,6 +39,9 @@ set(PARTAWARE_CORE_SOURCES
   PartHierarchy.cpp
   FuzzySegmentation.cpp
   OffIO.cpp
+  PlyCheck.cpp
+  StlIO.cpp
+  ObjIO.cpp
   MeshCheck.cpp
   PartAwareMetric.cpp
   ReferencePoints.cpp
@@ -74,6 +77,9 @@ set(PARTAWARE_CORE_HEADERS
   SpectralSegmentation.h
   FuzzySegmentation.h
   OffIO.h
+  PlyCheck.h
+  StlIO.h
+  ObjIO.h
   MeshCheck.h
   PartAwareMetric.h
   ReferencePoints.h

@@ -43,7 +43,7 @@ vtkSmartPointer<vtkPolyData> TShape()
   return ReadMesh(std::string(PARTAWARE_DATA_DIR) + "/t_shape.off");
 }
 
-RenderOptions Options()
+RenderOptions DefaultOptions()
 {
   RenderOptions o;
   o.width = 300;
@@ -121,7 +121,7 @@ RenderPanel DistancePanel(vtkIdType source = 48)
 
 TEST(PartAwareRendering, DistanceFieldWithIsoContours)
 {
-  auto window = BuildRenderWindow({ DistancePanel() }, Options());
+  auto window = BuildRenderWindow({ DistancePanel() }, DefaultOptions());
   EXPECT_EQ(Compare(window, "TestPartAwareRendering_Distance"), vtkTesting::PASSED);
 }
 
@@ -130,7 +130,7 @@ TEST(PartAwareRendering, AWrongColourMapFails)
   LookupOverride reversed;
   reversed.hueStart = 0.0; // red for small values: the paper's convention reversed
   reversed.hueEnd = 0.6667;
-  auto window = BuildRenderWindow({ DistancePanel() }, Options(), reversed);
+  auto window = BuildRenderWindow({ DistancePanel() }, DefaultOptions(), reversed);
   // (the baseline must exist: Compare() would otherwise write this wrong picture as one)
   ASSERT_TRUE(fs::exists(kBaselines + "/TestPartAwareRendering_Distance.png"));
   EXPECT_EQ(Compare(window, "TestPartAwareRendering_Distance"), vtkTesting::FAILED);
@@ -139,7 +139,7 @@ TEST(PartAwareRendering, AWrongColourMapFails)
 TEST(PartAwareRendering, AShiftedSourceFails)
 {
   // face 50: two faces along from the baseline's source, on the same side of the post
-  auto window = BuildRenderWindow({ DistancePanel(50) }, Options());
+  auto window = BuildRenderWindow({ DistancePanel(50) }, DefaultOptions());
   ASSERT_TRUE(fs::exists(kBaselines + "/TestPartAwareRendering_Distance.png"));
   EXPECT_EQ(Compare(window, "TestPartAwareRendering_Distance"), vtkTesting::FAILED);
 }
@@ -173,14 +173,14 @@ RenderPanel SegmentationPanel(double split = 0.0)
 
 TEST(PartAwareRendering, SegmentationWithBoundaries)
 {
-  auto window = BuildRenderWindow({ SegmentationPanel() }, Options());
+  auto window = BuildRenderWindow({ SegmentationPanel() }, DefaultOptions());
   EXPECT_EQ(Compare(window, "TestPartAwareRendering_Segmentation"), vtkTesting::PASSED);
 }
 
 TEST(PartAwareRendering, AMovedBoundaryFails)
 {
   // the bar's boundary moved by two mesh edges (0.2 of the bar's 3)
-  auto window = BuildRenderWindow({ SegmentationPanel(0.2) }, Options());
+  auto window = BuildRenderWindow({ SegmentationPanel(0.2) }, DefaultOptions());
   ASSERT_TRUE(fs::exists(kBaselines + "/TestPartAwareRendering_Segmentation.png"));
   EXPECT_EQ(Compare(window, "TestPartAwareRendering_Segmentation"), vtkTesting::FAILED);
 }
@@ -206,7 +206,7 @@ vtkSmartPointer<vtkRenderWindow> ReferencePointsWindow(double shift = 0.0)
   RenderPanel p;
   p.mesh = refs->GetOutput(0);
   p.points = points;
-  RenderOptions o = Options();
+  RenderOptions o = DefaultOptions();
   o.surfaceOpacityForPoints = true;
   return BuildRenderWindow({ p }, o);
 }
@@ -252,7 +252,7 @@ TEST(PartAwareRendering, GridOfPanelsWithTheirOwnCameras)
   RenderPanel above = front;
   above.view = "z";
   above.up = "y";
-  RenderOptions o = Options();
+  RenderOptions o = DefaultOptions();
   o.width = o.height = side;
   o.columns = 2;
   vtkSmartPointer<vtkImageData> image = RenderToImage({ front, above, front }, o);
