@@ -13,8 +13,9 @@ add_subdirectory(Cxx)
 add_subdirectory(Python)
 add_subdirectory(Tool)
 
-# cmake --install gives a package that find_package(PartAware) and Python find.
+# cmake --install gives a package that find_package(PartAware) and Python find, and that brings
+# the VTK it was built against.
 add_test(NAME Install.DownstreamProject
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/Install/run_install_test.sh ${CMAKE_BINARY_DIR}
-    ${PROJECT_SOURCE_DIR})
+    ${PROJECT_SOURCE_DIR} ${VTK_DIR})
 set_tests_properties(Install.DownstreamProject PROPERTIES TIMEOUT 600 RUN_SERIAL ON)
