@@ -12,6 +12,7 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkTriangleFilter.h>
+#include <vtkVersionMacros.h>
 
 #include <cmath>
 #include <exception>
@@ -174,11 +175,25 @@ vtkSmartPointer<vtkPolyData> ToPolyData(const TriangleMesh& mesh)
   return pd;
 }
 
+// VTK's newer abort API (vtkAlgorithm::CheckAbort, AbortOutput) reached VTK's master on
+// 2022-08-17, after the 9.2 release branch: it is in VTK 9.3 and later, and in development
+// snapshots such as ParaView 5.11's VTK 9.2.20230111; VTK 9.1 and the 9.2.x releases only have
+// the AbortExecute flag.
+#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 2, 20220817)
+#define PARTAWARE_VTK_HAS_CHECK_ABORT 1
+#endif
+
 std::function<bool(double)> MakeProgressCallback(vtkAlgorithm* algorithm, double base, double span)
 {
   return [algorithm, base, span](double fraction) {
     algorithm->UpdateProgress(base + span * fraction);
+#ifdef PARTAWARE_VTK_HAS_CHECK_ABORT
+    // Also true when an upstream or container algorithm aborted; it sets AbortOutput, so the
+    // pipeline empties the outputs and marks them ABORTED for the filters downstream.
+    return !algorithm->CheckAbort();
+#else
     return algorithm->GetAbortExecute() == 0;
+#endif
   };
 }
 

@@ -42,7 +42,8 @@ bool ToTriangleMesh(vtkPolyData* input, TriangulatedInput& result, std::string& 
 vtkSmartPointer<vtkPolyData> ToPolyData(const TriangleMesh& mesh);
 
 /// Core progress callback that forwards to algorithm->UpdateProgress(base + span * fraction) and
-/// asks the core to stop when the algorithm's AbortExecute flag is set.
+/// asks the core to stop when the algorithm is to abort: its AbortExecute flag (VTK 9.1), or
+/// vtkAlgorithm::CheckAbort() where VTK has it (which also sees upstream aborts).
 std::function<bool(double)> MakeProgressCallback(vtkAlgorithm* algorithm, double base = 0.0,
   double span = 1.0);
 

@@ -19,9 +19,11 @@
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkSphereSource.h>
+#include <vtkVersionMacros.h>
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -358,7 +360,9 @@ namespace
 struct ProgressWatch
 {
   int events = 0;
-  double last = -1.0, abortAt = 2.0;
+  // highestBelowEnd: the filter's own progress; VTK 9.2+ pipelines report a final 1.0 even
+  // after an abort (VTK 9.1 does not).
+  double last = -1.0, highestBelowEnd = -1.0, abortAt = 2.0;
   bool increasing = true;
   static void Callback(vtkObject* caller, unsigned long, void* clientData, void* callData)
   {
@@ -366,6 +370,8 @@ struct ProgressWatch
     const double p = *static_cast<double*>(callData);
     self->increasing = self->increasing && p >= self->last;
     self->last = p;
+    if (p < 1.0)
+      self->highestBelowEnd = std::max(self->highestBelowEnd, p);
     ++self->events;
     if (p > self->abortAt)
       static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
@@ -395,8 +401,11 @@ TEST(PartAwareSampling, ProgressEventsAndAbort)
   EventCatcher events(sampling);
   sampling->Update();
   EXPECT_NE(events.warnings.find("Aborted"), std::string::npos) << events.warnings;
-  EXPECT_LT(watch.last, 0.6);
+  EXPECT_LT(watch.highestBelowEnd, 0.6);
   EXPECT_EQ(sampling->GetOutput(1)->GetNumberOfPoints(), 0);
+#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 2, 20220817)
+  EXPECT_TRUE(sampling->GetAbortOutput()); // the glue went through vtkAlgorithm::CheckAbort()
+#endif
 }
 
 TEST(PartAwareSampling, ChangingTheCountDoesNotRecomputeTheVsi)
