@@ -180,6 +180,8 @@ void WriteMesh(vtkPolyData* mesh, const std::string& path, const std::string& pr
     vtkNew<vtkXMLPolyDataWriter> w;
     w->SetInputData(mesh);
     w->SetFileName(tmp.c_str());
+    // Inline binary, not VTK's default appended mode: with Debian 12's current expat,
+    // ParaView 5.11 cannot read appended files (docs/results-paraview.md).
     w->SetDataModeToBinary();
     ok = w->Write();
   }

@@ -38,6 +38,8 @@ int main(int argc, char* argv[])
   vtkNew<vtkXMLPolyDataWriter> writer;
   writer->SetInputConnection(segmentation->GetOutputPort());
   writer->SetFileName(argv[2]);
+  // inline binary: ParaView 5.11 cannot read appended .vtp files on an up-to-date Debian 12
+  writer->SetDataModeToBinary();
   if (writer->Write() != 1 || segmentation->GetNumberOfPartsFound() < 1)
   {
     std::cerr << "the pipeline failed\n";

@@ -35,6 +35,7 @@ distance.SetSourceFace(source)
 writer = vtkXMLPolyDataWriter()
 writer.SetInputConnection(distance.GetOutputPort())
 writer.SetFileName(out)
+writer.SetDataModeToBinary()  # inline binary: ParaView 5.11 cannot read appended .vtp files on an up-to-date Debian 12
 if writer.Write() != 1:
     sys.exit("could not write " + out)
 

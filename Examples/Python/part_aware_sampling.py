@@ -43,6 +43,7 @@ for port, path in ((sampling.GetOutputPort(0), out), (sampling.GetOutputPort(1),
     writer = vtkXMLPolyDataWriter()
     writer.SetInputConnection(port)
     writer.SetFileName(path)
+    writer.SetDataModeToBinary()  # inline binary: ParaView 5.11 cannot read appended .vtp files on an up-to-date Debian 12
     if writer.Write() != 1:
         sys.exit("could not write " + path)
 

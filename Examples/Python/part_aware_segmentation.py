@@ -32,6 +32,7 @@ segmentation.Update()
 writer = vtkXMLPolyDataWriter()
 writer.SetInputConnection(segmentation.GetOutputPort())
 writer.SetFileName(out)
+writer.SetDataModeToBinary()  # inline binary: ParaView 5.11 cannot read appended .vtp files on an up-to-date Debian 12
 if writer.Write() != 1:
     sys.exit("could not write " + out)
 

@@ -71,6 +71,7 @@ with tempfile.TemporaryDirectory() as tmp:
     w = vtkXMLPolyDataWriter()
     w.SetInputData(out)
     w.SetFileName(path)
+    w.SetDataModeToBinary()  # the mode the tool and the examples write (docs/results-paraview.md)
     check(w.Write() == 1, "writing the .vtp")
     r = vtkXMLPolyDataReader()
     r.SetFileName(path)
