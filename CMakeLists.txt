@@ -34,6 +34,10 @@ if(PARTAWARE_BUILD_TESTING)
   enable_testing()
 endif()
 option(PARTAWARE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# The one switch between the two builds (TTK's way): OFF builds against VTK (Debian's 9.1); ON
+# builds the same sources against ParaView's own VTK and adds the ParaView plugin (Plugin/) and
+# its pvpython tests (Testing/ParaView). `./dev.sh paraview` builds that way in a separate root.
+option(PARTAWARE_BUILD_PARAVIEW_PLUGIN "Build the ParaView plugin, against ParaView's VTK" OFF)
 
 if(PARTAWARE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -52,6 +56,12 @@ set(PARTAWARE_VTK_COMPONENTS
   FiltersCore FiltersGeneral FiltersSources FiltersModeling FiltersExtraction
   IOCore IOLegacy IOXML IOPLY IOGeometry
   RenderingCore RenderingOpenGL2 RenderingAnnotation RenderingFreeType InteractionStyle IOImage TestingRendering)
+if(PARTAWARE_BUILD_PARAVIEW_PLUGIN)
+  # Debian's ParaView is built with MPI: its package configuration needs MPI found first.
+  find_package(MPI REQUIRED COMPONENTS C)
+  # It finds its own VTK and caches VTK_DIR, so the find_package(VTK) below gets that one.
+  find_package(ParaView 5.11 REQUIRED COMPONENTS RemotingServerManager VTKExtensionsCore)
+endif()
 find_package(VTK 9.1 REQUIRED
   COMPONENTS ${PARTAWARE_VTK_COMPONENTS}
   OPTIONAL_COMPONENTS Python WrappingPythonCore)
@@ -91,6 +101,9 @@ endif()
 
 add_subdirectory(Tools)
 add_subdirectory(Examples/Cxx)
+if(PARTAWARE_BUILD_PARAVIEW_PLUGIN)
+  add_subdirectory(Plugin)
+endif()
 
 if(PARTAWARE_BUILD_TESTING)
   add_subdirectory(Testing)
