@@ -2,8 +2,9 @@
 # VTK filters (Cxx), Python pipelines (Python), and the command-line tool's behaviour (Tool).
 include(GoogleTest)
 find_package(GTest REQUIRED)
-get_filename_component(PARTAWARE_PSB_DIR "${PROJECT_SOURCE_DIR}/../shared/psb" ABSOLUTE)
-set(PARTAWARE_PSB_DIR "${PARTAWARE_PSB_DIR}" CACHE PATH
+# (the default in its own variable: a normal PARTAWARE_PSB_DIR would hide a -D value)
+get_filename_component(_partaware_default_psb "${PROJECT_SOURCE_DIR}/../shared/psb" ABSOLUTE)
+set(PARTAWARE_PSB_DIR "${_partaware_default_psb}" CACHE PATH
   "Princeton Segmentation Benchmark subset (tests that need it skip when it is absent)")
 set(PARTAWARE_DATA_DIR "${PROJECT_SOURCE_DIR}/Data")
 set(PARTAWARE_BASELINE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/Data/Baseline")
