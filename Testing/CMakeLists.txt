@@ -1,5 +1,6 @@
 # All tests run through ctest: GoogleTest units of the core (Cxx/Core), GoogleTest tests of the
-# VTK filters (Cxx), Python pipelines (Python), and the command-line tool's behaviour (Tool).
+# VTK filters (Cxx), Python pipelines (Python), the command-line tool's behaviour (Tool), and the
+# ParaView plugin and the files ParaView opens (ParaView).
 include(GoogleTest)
 find_package(GTest REQUIRED)
 # (the default in its own variable: a normal PARTAWARE_PSB_DIR would hide a -D value)
@@ -13,6 +14,7 @@ add_subdirectory(Cxx/Core)
 add_subdirectory(Cxx)
 add_subdirectory(Python)
 add_subdirectory(Tool)
+add_subdirectory(ParaView)
 
 # cmake --install gives a package that find_package(PartAware) and Python find, and that brings
 # the VTK it was built against.

@@ -1,0 +1,187 @@
+"""The plugin's server-manager XML (Plugin/xmls/*.xml) cannot drift from the C++ classes. For
+every proxy: the class exists in the wrapped module; its short help is the header's @brief; every
+property's command (and clean command) is a method of the class; its default is what a new
+object's getter returns; a range domain is the setter's clamp range (vtkSetClampMacro's
+Get<Name>MinValue/MaxValue) and a clamped setter has one; an enumeration names every value of
+that range and entry "Some Text" is Set<Name>ToSomeText(), which sets that value. Filters are in
+the PartAware menu category; readers declare their extensions. A deliberately broken XML must
+fail the same checks. Runs with plain Python and the wrapped `partaware` package (both builds).
+Usage: python3 TestPluginXML.py [SOURCE_DIR]"""
+import glob
+import math
+import os
+import re
+import sys
+import xml.etree.ElementTree as ET
+
+import partaware
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+SOURCE = sys.argv[1] if len(sys.argv) > 1 else os.path.join(HERE, "..", "..")
+VECTOR_PROPERTIES = ("IntVectorProperty", "DoubleVectorProperty", "IdTypeVectorProperty",
+                     "StringVectorProperty")
+
+
+def header_brief(class_name):
+    path = os.path.join(SOURCE, "Filters", class_name + ".h")
+    with open(path, encoding="utf-8") as f:
+        match = re.search(r"@brief\s+(.*?)\n\s*\*\s*\n", f.read(), re.S)
+    return " ".join(match.group(1).replace("*", " ").split()) if match else None
+
+
+def normalised(text):
+    text = " ".join((text or "").split()).rstrip(".")
+    return text[:1].lower() + text[1:]
+
+
+def parse_values(text, kind):
+    words = (text or "").split()
+    if kind == "StringVectorProperty":
+        return words
+    if kind == "DoubleVectorProperty":
+        return [float(w) for w in words]
+    return [int(w) for w in words]
+
+
+def same(a, b):
+    if isinstance(a, float) or isinstance(b, float):
+        return math.isclose(float(a), float(b), rel_tol=1e-9, abs_tol=1e-12)
+    return a == b
+
+
+def check_property(cls, proxy_name, prop, report):
+    kind = prop.tag
+    name = prop.get("name")
+    command = prop.get("command")
+    where = "%s.%s" % (proxy_name, name)
+    if not report(command and hasattr(cls, command),
+                  "%s: the class has no method %s" % (where, command)):
+        return
+    if prop.get("clean_command"):
+        report(hasattr(cls, prop.get("clean_command")),
+               "%s: the class has no method %s" % (where, prop.get("clean_command")))
+    if kind == "InputProperty":
+        return
+    obj = cls()
+    # the value a new object holds, through the getter that matches the command
+    if prop.get("repeat_command") == "1" and command.startswith("Add"):
+        item = command[3:]
+        count, getter = "GetNumberOf%ss" % item, "Get" + item
+        if not report(hasattr(obj, count) and hasattr(obj, getter),
+                      "%s: no %s/%s to read the default" % (where, count, getter)):
+            return
+        current = [getattr(obj, getter)(i) for i in range(getattr(obj, count)())]
+        base = item + "s"
+    else:
+        base = command[3:]
+        getter = "Get" + base
+        if not report(command.startswith("Set") and hasattr(obj, getter),
+                      "%s: no getter %s for %s" % (where, getter, command)):
+            return
+        current = [getattr(obj, getter)()]
+        if current == [None]:  # an unset string: no default in the XML either
+            current = []
+    default = parse_values(prop.get("default_values"), kind)
+    report(len(default) == len(current) and all(same(a, b) for a, b in zip(default, current)),
+           "%s: XML default %s, the class's %s" % (where, default, current))
+    # ranges: the XML's against the setter's clamp
+    low_name, high_name = "Get%sMinValue" % base, "Get%sMaxValue" % base
+    clamped = hasattr(obj, low_name) and hasattr(obj, high_name)
+    low = getattr(obj, low_name)() if clamped else None
+    high = getattr(obj, high_name)() if clamped else None
+    ranges = [d for d in prop if d.tag in ("IntRangeDomain", "DoubleRangeDomain")]
+    enums = [d for d in prop if d.tag == "EnumerationDomain"]
+    if clamped:
+        report(ranges or enums, "%s: the setter clamps to [%s, %s], the XML has no domain"
+               % (where, low, high))
+    for domain in ranges:
+        xml_low = parse_values(domain.get("min"), kind)
+        xml_high = parse_values(domain.get("max"), kind)
+        report(clamped and xml_low and xml_high and same(xml_low[0], low) and
+               same(xml_high[0], high),
+               "%s: XML range [%s, %s], the setter's [%s, %s]"
+               % (where, domain.get("min"), domain.get("max"), low, high))
+    for domain in enums:
+        values = sorted(int(e.get("value")) for e in domain)
+        report(clamped and values == list(range(int(low), int(high) + 1)),
+               "%s: enumeration values %s, the setter's range [%s, %s]"
+               % (where, values, low, high))
+        for entry in domain:
+            helper = "Set%sTo%s" % (base, re.sub(r"[^A-Za-z0-9]", "", entry.get("text")))
+            if report(hasattr(obj, helper), "%s: no %s for entry '%s'"
+                      % (where, helper, entry.get("text"))):
+                getattr(obj, helper)()
+                report(getattr(obj, getter)() == int(entry.get("value")),
+                       "%s: %s() does not set %s" % (where, helper, entry.get("value")))
+
+
+def check_file(path, report):
+    root = ET.parse(path).getroot()
+    proxies = root.findall("./ProxyGroup/SourceProxy")
+    report(proxies, "%s declares no proxy" % path)
+    for proxy in proxies:
+        group = root.find("./ProxyGroup").get("name")
+        name, class_name = proxy.get("name"), proxy.get("class")
+        cls = getattr(partaware, class_name, None)
+        if not report(cls is not None, "%s: no class %s in partaware" % (name, class_name)):
+            continue
+        doc = proxy.find("Documentation")
+        brief = header_brief(class_name)
+        report(doc is not None and brief and
+               normalised(doc.get("short_help")) == normalised(brief),
+               "%s: short_help %r is not the header's @brief %r"
+               % (name, doc.get("short_help") if doc is not None else None, brief))
+        hints = proxy.find("Hints")
+        if group == "sources":
+            factory = hints.find("ReaderFactory") if hints is not None else None
+            report(factory is not None and factory.get("extensions"),
+                   "%s: a reader without ReaderFactory extensions" % name)
+        else:
+            menu = hints.find("ShowInMenu") if hints is not None else None
+            report(menu is not None and menu.get("category") == "PartAware",
+                   "%s: not in the PartAware menu category" % name)
+        for prop in proxy:
+            if prop.tag in VECTOR_PROPERTIES + ("InputProperty",):
+                check_property(cls, name, prop, report)
+
+
+class Report:
+    def __init__(self, quiet=False):
+        self.checks = 0
+        self.failures = []
+        self.quiet = quiet
+
+    def __call__(self, ok, message):
+        self.checks += 1
+        if not ok:
+            self.failures.append(message)
+            if not self.quiet:
+                print("FAIL:", message)
+        return bool(ok)
+
+
+files = sorted(glob.glob(os.path.join(SOURCE, "Plugin", "xmls", "*.xml")))
+report = Report()
+report(files, "no XML files in %s/Plugin/xmls" % SOURCE)
+for path in files:
+    check_file(path, report)
+
+# the checks can fail: a broken copy of the segmentation's XML must fail each of them
+broken = os.path.join(os.environ.get("TMPDIR", "/tmp"), "partaware-broken-%d.xml" % os.getpid())
+with open(os.path.join(SOURCE, "Plugin", "xmls", "Segmentation.xml"), encoding="utf-8") as f:
+    text = f.read()
+for old, new in (('command="SetMaxParts"', 'command="SetMaximumParts"'),
+                 ('default_values="200"', 'default_values="150"'),
+                 ('min="0" max="256"', 'min="1" max="256"'),
+                 ('text="Fuzzy"', 'text="Fuzzy Logic"'),
+                 ('short_help="Cut', 'short_help="Split')):
+    with open(broken, "w", encoding="utf-8") as f:
+        f.write(text.replace(old, new))
+    probe = Report(quiet=True)
+    check_file(broken, probe)
+    report(probe.failures, "a broken XML (%s -> %s) passed the checks" % (old, new))
+os.remove(broken)
+
+failed = len(report.failures)
+print("%d passed, %d failed (%d XML files)" % (report.checks - failed, failed, len(files)))
+sys.exit(1 if failed else 0)

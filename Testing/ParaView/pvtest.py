@@ -1,0 +1,95 @@
+"""Shared by the pvpython tests of the PartAware plugin: paths from the environment (set by
+Testing/ParaView/CMakeLists.txt), loading the plugin, running the command-line tool, and the
+check/report convention of the project's Python tests (exit 0 passed, 1 failed, 77 skipped)."""
+import os
+import subprocess
+import sys
+
+DATA = os.environ.get("PARTAWARE_DATA_DIR", "")
+PSB = os.environ.get("PARTAWARE_PSB_DIR", "")
+BASELINES = os.environ.get("PARTAWARE_BASELINE_DIR", "")
+PLUGIN = os.environ.get("PARTAWARE_PLUGIN", "")
+TOOL = os.environ.get("PARTAWARE_TOOL", "")
+SKIP = 77
+
+
+class Checks:
+    """Counts passed and failed checks and prints them as the other Python tests do."""
+
+    def __init__(self):
+        self.passed = 0
+        self.failed = 0
+
+    def check(self, ok, what):
+        if ok:
+            self.passed += 1
+        else:
+            self.failed += 1
+            print("FAIL:", what)
+        return ok
+
+    def finish(self):
+        print("%d passed, %d failed" % (self.passed, self.failed))
+        release_views()
+        sys.exit(1 if self.failed or not self.passed else 0)
+
+
+def release_views():
+    """Deletes paraview.simple's views. Left to ParaView's teardown after sys.exit, a rendered
+    view makes a GLX call on a destroyed context, and Xlib's error handler exits with 1."""
+    simple = sys.modules.get("paraview.simple")
+    if simple is not None:
+        for view in simple.GetViews():
+            simple.Delete(view)
+
+
+def skip(reason):
+    print("SKIP:", reason)
+    sys.exit(SKIP)
+
+
+def load_plugin(namespace):
+    """Loads the plugin into paraview.simple's namespace `namespace` (the caller's globals())."""
+    from paraview.simple import LoadPlugin
+    LoadPlugin(PLUGIN, ns=namespace)
+
+
+def psb_mesh(name):
+    """The path of the benchmark mesh `name` (e.g. "1"), or a clean skip when it is absent."""
+    path = os.path.join(PSB, "off", name + ".off")
+    if not PSB or not os.path.exists(path):
+        skip("the Princeton Segmentation Benchmark mesh %s is absent (PARTAWARE_PSB_DIR='%s')"
+             % (path, PSB))
+    return path
+
+
+def run_tool(*args):
+    """Runs the command-line tool; its output goes to the test log."""
+    subprocess.run([TOOL] + [str(a) for a in args], check=True)
+
+
+def read_seg(path):
+    with open(path) as f:
+        return [int(line) for line in f if line.strip()]
+
+
+def fetch_cell_array(proxy, name, port=0):
+    """servermanager.Fetch of `proxy`'s output `port`, and its cell array `name` as a list."""
+    from paraview import servermanager
+    data = servermanager.Fetch(proxy, None, port)
+    array = data.GetCellData().GetArray(name)
+    values = None
+    if array is not None:
+        values = [array.GetValue(i) for i in range(array.GetNumberOfTuples())]
+    return data, values
+
+
+def part_aware_pipeline(mesh, namespace):
+    """OFF reader -> reference points -> VSI as paraview.simple proxies, from the plugin loaded
+    into `namespace`; the reader comes from File > Open's logic (OpenDataFile), so the .off
+    extension must select the plugin's reader."""
+    from paraview.simple import OpenDataFile
+    reader = OpenDataFile(mesh)
+    refs = namespace["PartAwareReferencePoints"](Input=reader)
+    vsi = namespace["PartAwareVolumetricShapeImage"](Input=refs)
+    return reader, refs, vsi
