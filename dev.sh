@@ -7,8 +7,13 @@
 #                    Examples/Images)
 #   ./dev.sh build   install what is missing and build only
 #   ./dev.sh deps    install the Debian packages only
+#   ./dev.sh paraview build the ParaView plugin and run the whole suite plus the plugin's
+#                    pvpython tests against ParaView 5.11's own VTK, in a separate Debian 12
+#                    root (made on the first run, reused after; needs root or sudo)
+#   ./dev.sh paraview-shell [CMD...]  run CMD (default: a shell) in that root
 # Environment: BUILD_DIR (default build), JOBS (default nproc), BUILD_TYPE (default Release),
-#   CMAKE_ARGS (extra configure arguments).
+#   CMAKE_ARGS (extra configure arguments); for paraview: PARAVIEW_ROOT (default
+#   build-paraview/root), PARTAWARE_PSB_DIR (default ../shared/psb), CTEST_ARGS.
 set -euo pipefail
 cd "$(dirname "$0")"
 ROOT=$(pwd)
@@ -23,9 +28,11 @@ PACKAGES=(build-essential cmake g++ libvtk9-dev python3-vtk9 libeigen3-dev libbo
   libgtest-dev libembree-dev xvfb xauth libcgal-dev libgmp-dev libmpfr-dev clang
   libclang-rt-14-dev)
 
+# Installs the packages given (default: PACKAGES) that are missing.
 deps() {
-  local missing=()
-  for p in "${PACKAGES[@]}"; do
+  local wanted=("$@") missing=()
+  [ ${#wanted[@]} -gt 0 ] || wanted=("${PACKAGES[@]}")
+  for p in "${wanted[@]}"; do
     dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")
   done
   if [ ${#missing[@]} -eq 0 ]; then
@@ -50,7 +57,8 @@ with_display() {
   if [ -n "${DISPLAY:-}" ]; then
     "$@"
   else
-    xvfb-run -a -s "-screen 0 1920x1080x24" "$@"
+    # -noreset: the server stays up between clients (parallel tests connect and leave)
+    xvfb-run -a -s "-screen 0 1920x1080x24 -noreset" "$@"
   fi
 }
 
@@ -90,11 +98,134 @@ run_tests() {
   with_display ctest --output-on-failure -j "$JOBS" ${CTEST_ARGS:-}
 }
 
+# ---------------------------------------------------------------------------------------------
+# ./dev.sh paraview. Debian 12's ParaView 5.11 carries its own VTK 9.2, and python3-paraview
+# conflicts with python3-vtk9 (both ship `vtkmodules`), so the plugin is built and tested in a
+# separate Debian 12 root, made by debootstrap under PARAVIEW_ROOT (ignored by git) and reused by
+# later runs. Three stages run this script:
+#   paraview            (the user)  installs debootstrap, enters a private mount namespace as root
+#   _paraview-namespace (root)      makes the root, mounts the checkout read-only at /partaware
+#                                   and the benchmark read-only at /psb, chroots
+#   _paraview-root      (in root)   installs ParaView and the build packages, builds the project
+#                                   with -DPARTAWARE_BUILD_PARAVIEW_PLUGIN=ON in /build/partaware
+#                                   (inside the root), runs the whole ctest suite there
+# The mounts belong to the namespace, so they vanish when the command ends, Ctrl-C included.
+PARAVIEW_ROOT=${PARAVIEW_ROOT:-build-paraview/root}
+PARAVIEW_PACKAGES=(paraview paraview-dev python3-paraview libopenmpi-dev
+  build-essential cmake g++ python3-dev libeigen3-dev libboost-graph-dev libgtest-dev libembree-dev
+  xvfb xauth
+  libdouble-conversion-dev liblz4-dev liblzma-dev zlib1g-dev libexpat1-dev libxml2-dev libpng-dev
+  libjpeg-dev libtiff-dev libfreetype-dev libglew-dev libgl2ps-dev libx11-dev libgl-dev)
+
+# paraview [COMMAND...]: with no command, the ParaView pass; with one (./dev.sh paraview-shell),
+# that command runs in the root, with the mounts, e.g. to rerun one test in /build/partaware.
+paraview() {
+  local sudo=()
+  if [ "$(id -u)" -ne 0 ]; then
+    if ! command -v sudo >/dev/null; then
+      echo "dev.sh paraview: needs root or sudo (debootstrap, mount and chroot)" >&2
+      exit 1
+    fi
+    sudo=(sudo)
+  fi
+  deps debootstrap
+  local root psb
+  root=$(realpath -m "$PARAVIEW_ROOT")
+  psb=$(realpath -m "${PARTAWARE_PSB_DIR:-$ROOT/../shared/psb}")
+  "${sudo[@]}" env PARAVIEW_ROOT="$root" PARTAWARE_PSB_DIR="$psb" JOBS="$JOBS" \
+    BUILD_TYPE="$BUILD_TYPE" CTEST_ARGS="${CTEST_ARGS:-}" \
+    unshare --mount --propagation private -- "$ROOT/dev.sh" _paraview-namespace "$@"
+}
+
+# The Debian mirror matching `pattern` in the host's apt sources, else `fallback`.
+debian_mirror() {
+  local pattern=$1 fallback=$2 m
+  m=$(grep -hoE "https?://[^ ]+/${pattern}/?( |$)" /etc/apt/sources.list.d/debian.sources \
+    /etc/apt/sources.list 2>/dev/null | head -n 1 | tr -d ' ')
+  echo "${m:-$fallback}"
+}
+
+# Makes the Debian 12 root `r` unless it is complete (its stamp file exists); a half-made root
+# from an interrupted run is made again.
+make_paraview_root() {
+  local r=$1
+  [ -e "$r/etc/partaware-root" ] && return 0
+  local mirror security
+  mirror=$(debian_mirror debian http://deb.debian.org/debian)
+  security=$(debian_mirror debian-security http://deb.debian.org/debian-security)
+  echo "dev.sh paraview: making the Debian 12 root $r from $mirror"
+  rm -rf "$r.partial"
+  mkdir -p "$(dirname "$r")"
+  if ! debootstrap --variant=minbase bookworm "$r.partial" "$mirror" >"$r.log" 2>&1; then
+    tail -n 20 "$r.log" >&2
+    echo "dev.sh paraview: debootstrap failed (log: $r.log)" >&2
+    exit 1
+  fi
+  rm -f "$r.partial/etc/apt/sources.list"
+  printf '%s\n' "Types: deb" "URIs: $mirror" "Suites: bookworm bookworm-updates" \
+    "Components: main" "Signed-By: /usr/share/keyrings/debian-archive-keyring.gpg" "" \
+    "Types: deb" "URIs: $security" "Suites: bookworm-security" "Components: main" \
+    "Signed-By: /usr/share/keyrings/debian-archive-keyring.gpg" \
+    >"$r.partial/etc/apt/sources.list.d/debian.sources"
+  # the host's Acquire settings (proxy, snapshot validity) apply in the root too
+  local f
+  for f in $(grep -l '^Acquire::' /etc/apt/apt.conf.d/* 2>/dev/null); do
+    cp "$f" "$r.partial/etc/apt/apt.conf.d/"
+  done
+  echo "PartAware's ParaView root (./dev.sh paraview)" >"$r.partial/etc/partaware-root"
+  rm -rf "$r"
+  mv "$r.partial" "$r"
+  mv "$r.log" "$r/var/log/partaware-debootstrap.log"
+}
+
+paraview_namespace() {
+  local r=$PARAVIEW_ROOT command=("$@")
+  [ ${#command[@]} -gt 0 ] || command=(/partaware/dev.sh _paraview-root)
+  make_paraview_root "$r"
+  mount -t proc proc "$r/proc"
+  mount --rbind /dev "$r/dev"
+  mount --rbind /sys "$r/sys"
+  cp /etc/resolv.conf "$r/etc/resolv.conf" 2>/dev/null || true
+  mkdir -p "$r/partaware" "$r/psb"
+  mount --bind "$ROOT" "$r/partaware"
+  mount -o remount,bind,ro "$r/partaware"
+  if [ -d "$PARTAWARE_PSB_DIR" ]; then
+    mount --bind "$PARTAWARE_PSB_DIR" "$r/psb"
+    mount -o remount,bind,ro "$r/psb"
+  else
+    echo "dev.sh paraview: no benchmark at $PARTAWARE_PSB_DIR; the tests that need it skip"
+  fi
+  chroot "$r" /usr/bin/env -i HOME=/root LANG=C.UTF-8 TERM="${TERM:-dumb}" \
+    PATH=/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin \
+    JOBS="$JOBS" BUILD_TYPE="$BUILD_TYPE" CTEST_ARGS="$CTEST_ARGS" "${command[@]}"
+}
+
+paraview_root() {
+  local log=/var/log/partaware-packages.log
+  if ! deps "${PARAVIEW_PACKAGES[@]}" >"$log" 2>&1; then
+    tail -n 30 "$log" >&2
+    echo "dev.sh paraview: installing the packages in the root failed (log: $log in the root)" >&2
+    exit 1
+  fi
+  grep '^dev.sh: installing' "$log" || true
+  local build=/build/partaware
+  cmake -S /partaware -B "$build" -DCMAKE_BUILD_TYPE="$BUILD_TYPE" \
+    -DPython3_EXECUTABLE=/usr/bin/python3 -DPARTAWARE_BUILD_PARAVIEW_PLUGIN=ON \
+    -DPARTAWARE_BUILD_BENCHMARKS=OFF -DPARTAWARE_PSB_DIR=/psb
+  cmake --build "$build" -j "$JOBS"
+  cd "$build"
+  with_display ctest --output-on-failure -j "$JOBS" ${CTEST_ARGS:-}
+}
+
 case "${1:-}" in
   deps) deps ;;
   build) build ;;
   demo) demo ;;
   figures) build; write_figures "${2:-}" ;;
   test) run_tests ;;
-  *) echo "usage: ./dev.sh demo|test|figures [--readme]|build|deps" >&2; exit 2 ;;
+  paraview) paraview ;;
+  paraview-shell) shift; [ $# -gt 0 ] || set -- bash; paraview "$@" ;;
+  _paraview-namespace) shift; paraview_namespace "$@" ;;
+  _paraview-root) paraview_root ;;
+  *) echo "usage: ./dev.sh demo|test|figures [--readme]|build|deps|paraview|paraview-shell [CMD...]" >&2; exit 2 ;;
 esac
