@@ -2,8 +2,9 @@
 every proxy: the class exists in the wrapped module; its short help is the header's @brief; every
 property's command (and clean command) is a method of the class; its default is what a new
 object's getter returns; a range domain is the setter's clamp range (vtkSetClampMacro's
-Get<Name>MinValue/MaxValue) and a clamped setter has one; an enumeration names every value of
-that range and entry "Some Text" is Set<Name>ToSomeText(), which sets that value. Filters are in
+Get<Name>MinValue/MaxValue) and a clamped setter has one; an enumeration's entries are the
+class's Set<Name>To...() choices, entry "Some Text" being Set<Name>ToSomeText(), which sets
+its value. Filters are in
 the PartAware menu category; readers declare their extensions. A deliberately broken XML must
 fail the same checks. Runs with plain Python and the wrapped `partaware` package (both builds).
 Usage: python3 TestPluginXML.py [SOURCE_DIR]"""
@@ -62,6 +63,10 @@ def check_property(cls, proxy_name, prop, report):
                "%s: the class has no method %s" % (where, prop.get("clean_command")))
     if kind == "InputProperty":
         return
+    if command == "SetInputArrayToProcess":  # (idx, port, connection, association, name)
+        report(prop.get("number_of_elements") == "5",
+               "%s: SetInputArrayToProcess takes 5 elements" % where)
+        return
     obj = cls()
     # the value a new object holds, through the getter that matches the command
     if prop.get("repeat_command") == "1" and command.startswith("Add"):
@@ -78,9 +83,12 @@ def check_property(cls, proxy_name, prop, report):
         if not report(command.startswith("Set") and hasattr(obj, getter),
                       "%s: no getter %s for %s" % (where, getter, command)):
             return
-        current = [getattr(obj, getter)()]
-        if current == [None]:  # an unset string: no default in the XML either
+        current = getattr(obj, getter)()
+        if current is None:  # an unset string: no default in the XML either
             current = []
+        elif not isinstance(current, (tuple, list)):  # vectors (GetWeights) come as tuples
+            current = [current]
+        current = list(current)
     default = parse_values(prop.get("default_values"), kind)
     report(len(default) == len(current) and all(same(a, b) for a, b in zip(default, current)),
            "%s: XML default %s, the class's %s" % (where, default, current))
@@ -103,9 +111,16 @@ def check_property(cls, proxy_name, prop, report):
                % (where, domain.get("min"), domain.get("max"), low, high))
     for domain in enums:
         values = sorted(int(e.get("value")) for e in domain)
-        report(clamped and values == list(range(int(low), int(high) + 1)),
-               "%s: enumeration values %s, the setter's range [%s, %s]"
+        report(clamped and all(low <= v <= high for v in values),
+               "%s: enumeration values %s outside the setter's range [%s, %s]"
                % (where, values, low, high))
+        # every Set<Name>To...() choice of the class is an entry (and each entry one of them)
+        choices = set()
+        for helper in (m for m in dir(obj) if m.startswith("Set%sTo" % base)):
+            getattr(obj, helper)()
+            choices.add(getattr(obj, getter)())
+        report(choices == set(values), "%s: the class's choices %s, the XML's entries %s"
+               % (where, sorted(choices), values))
         for entry in domain:
             helper = "Set%sTo%s" % (base, re.sub(r"[^A-Za-z0-9]", "", entry.get("text")))
             if report(hasattr(obj, helper), "%s: no %s for entry '%s'"
@@ -174,6 +189,7 @@ for old, new in (('command="SetMaxParts"', 'command="SetMaximumParts"'),
                  ('default_values="200"', 'default_values="150"'),
                  ('min="0" max="256"', 'min="1" max="256"'),
                  ('text="Fuzzy"', 'text="Fuzzy Logic"'),
+                 ('<Entry value="1" text="Fuzzy"/>', ''),
                  ('short_help="Cut', 'short_help="Split')):
     with open(broken, "w", encoding="utf-8") as f:
         f.write(text.replace(old, new))
