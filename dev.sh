@@ -23,10 +23,12 @@ BUILD_TYPE=${BUILD_TYPE:-Release}
 
 # Debian 12 packages: compilers and build tools, VTK 9.1 with Python, Eigen, Boost.Graph,
 # GoogleTest, Embree (fast ray casting), Xvfb (rendering without a display), CGAL (benchmark
-# comparison only), clang + compiler-rt (fuzzing and sanitizers).
+# comparison only), clang + compiler-rt (fuzzing and sanitizers), Dask distributed (the
+# `dask scheduler` / `dask worker` commands and LocalCluster of `python3 -m partaware.batch`;
+# psutil, which it depends on, gives the batch rows their peak memory).
 PACKAGES=(build-essential cmake g++ libvtk9-dev python3-vtk9 libeigen3-dev libboost-graph-dev
   libgtest-dev libembree-dev xvfb xauth libcgal-dev libgmp-dev libmpfr-dev clang
-  libclang-rt-14-dev)
+  libclang-rt-14-dev python3-dask python3-distributed python3-psutil)
 
 # Installs the packages given (default: PACKAGES) that are missing.
 deps() {
@@ -68,15 +70,14 @@ demo() {
   local tool="$BUILD_DIR/bin/partaware" mesh=Data/t_shape.off
   local view=(--up z --view -y --size 600x600)
   "$tool" info "$mesh" | tee out/t_shape_info.txt
-  # Fig. 1: distance from a face low on the post's front, under four metrics
+  # Fig. 1: distance from a face low on the post's front, under three metrics
   for metric in geodesic geodesic-angular segmentation; do
     with_display "$tool" distance "$mesh" --source-near 0,-0.5,0.3 --metric "$metric" \
       --out "out/t_shape_distance_$metric.vtp" --png "out/t_shape_distance_$metric.png" "${view[@]}"
   done
   with_display "$tool" render out/t_shape_distance_geodesic.vtp \
     out/t_shape_distance_geodesic-angular.vtp out/t_shape_distance_segmentation.vtp \
-    --array PartAwareDistance --titles "geodesic,geodesic+angular,part-aware" \
-    --out out/t_shape_distances.png --up z --view -y --size 500x500
+    --array PartAwareDistance --out out/t_shape_distances.png --up z --view -y --size 500x500
   # the main job: segmentation with the part-aware metric
   with_display "$tool" segment "$mesh" --parts 2 --seg out/t_shape.seg --out out/t_shape_parts.vtp \
     --png out/t_shape_parts.png "${view[@]}"

@@ -1,6 +1,7 @@
 #include "PartAwareRayCasterFactory.h"
 
 #include "PartAwareLocatorRayCaster.h"
+#include "vtkPartAwareAlgorithm.h"
 
 #include <vtkAlgorithm.h>
 
@@ -13,14 +14,14 @@ std::unique_ptr<RayCaster> MakeRayCaster(
   int backend, const TriangleMesh& mesh, vtkPolyData* polyData, std::string& note)
 {
   note.clear();
-  if (backend == BACKEND_EMBREE)
+  if (backend == vtkPartAwareAlgorithm::EMBREE)
   {
     if (HasEmbree())
     {
       return CreateRayCaster("embree", mesh);
     }
     note = "PartAware was built without Embree: ray casting falls back to vtkStaticCellLocator "
-           "(about 20 times slower)";
+           "(much slower)";
   }
   return std::unique_ptr<RayCaster>(new LocatorRayCaster(polyData));
 }
@@ -39,7 +40,7 @@ std::unique_ptr<RayCaster> MakeRayCaster(
 
 const char* BackendName(int backend)
 {
-  return backend == BACKEND_EMBREE ? "Embree" : "VTKLocator";
+  return backend == vtkPartAwareAlgorithm::EMBREE ? "Embree" : "VTKLocator";
 }
 
 } // namespace vtk
