@@ -1,14 +1,13 @@
 <ServerManagerConfiguration>
   <ProxyGroup name="filters">
-    <SourceProxy name="PartAwareSegmentation" class="vtkPartAwareSegmentation"
-                 label="PartAware Segmentation">
+    <SourceProxy name="PartAwareSegmentation" class="vtkPartAwareSegmentation" label="PartAware Segmentation">
       <Documentation short_help="Cut a mesh into parts with the part-aware metric (paper §5.1)."
                      long_help="Cut a mesh into parts with the part-aware metric (paper §5.1).">
         Spectral clustering (Liu and Zhang 2004, as in the paper) or fuzzy clustering with
-        minimum-cut boundaries (Katz and Tal 2003) over the distances of the part-aware metric.
-        The input is the first output of PartAware Volumetric Shape Image; the output is the mesh
-        with the cell array PartId (0 to k-1), every part edge-connected. Changing only these
-        parameters does not re-run the ray casting upstream.
+        minimum-cut boundaries (Katz and Tal 2003) over the distances of the chosen metric. The
+        input is the first output of PartAware Volumetric Shape Image; the output is the mesh
+        with the cell array PartId (0 to k-1, every part edge-connected), coloured by it.
+        Changing only these parameters does not re-run the ray casting upstream.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -18,7 +17,7 @@
         <DataTypeDomain name="input_type">
           <DataType value="vtkPolyData"/>
         </DataTypeDomain>
-        <Documentation>A triangle mesh with the VolumetricShapeImage cell array.</Documentation>
+        <Documentation>A triangle mesh with the VolumetricShapeImage cell array (the first output of PartAware Volumetric Shape Image).</Documentation>
       </InputProperty>
       <IntVectorProperty name="Method" command="SetMethod" number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">
@@ -53,6 +52,68 @@
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" value="1"/>
         </Hints>
       </DoubleVectorProperty>
+      <IntVectorProperty name="Metric" command="SetMetric" number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Segmentation"/>
+          <Entry value="1" text="Sampling"/>
+          <Entry value="2" text="Retrieval"/>
+          <Entry value="3" text="Geodesic"/>
+          <Entry value="4" text="Geodesic Angular"/>
+          <Entry value="5" text="Shape Diameter"/>
+          <Entry value="6" text="Custom"/>
+        </EnumerationDomain>
+        <Documentation>The metric, as weights (geodesic, angular, VSI, SDF): the paper's
+        Segmentation (0.01, 0.195, 0.795, 0), Sampling (0.01, 0, 0.99, 0) and Retrieval
+        (0.02, 0, 0.98, 0) blends, the surface-only Geodesic (1, 0, 0, 0), Geodesic Angular
+        (0.2, 0.8, 0, 0) and Shape Diameter (0, 0, 0, 1), or Custom: the four Weights.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Weights" command="SetWeights" repeat_command="1"
+                            number_of_elements_per_command="4" number_of_elements="0">
+        <Documentation>Custom metric: the weights of the geodesic, angular, VSI and SDF terms, each
+        in [0, 1], summing to 1 (checked when the filter runs). Setting them selects Custom; they
+        are sent only when given, so a preset Metric is never overridden by them.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Metric" value="6"/>
+        </Hints>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="VsiWeighting" label="VSI Weighting" command="SetVsiWeighting"
+                         number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Clipped"/>
+          <Entry value="1" text="Global"/>
+          <Entry value="2" text="Median"/>
+        </EnumerationDomain>
+        <Documentation>The outlier rule of the VSI difference: Clipped clips the squared reach
+        differences at the pooled mean + 2 sigma; Global drops those above it (retrieval); Median
+        median-filters the reaches first (the paper's Fig. 1(d) picture).</Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="VolumetricShapeImageArray" label="Volumetric Shape Image Array" command="SetInputArrayToProcess"
+                            number_of_elements="5" element_types="0 0 0 0 2"
+                            default_values="0 0 0 1 VolumetricShapeImage" panel_visibility="advanced">
+        <ArrayListDomain name="array_list" attribute_type="Scalars">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>The cell array of VSIs (the VSI term, gamma).</Documentation>
+        <Hints>
+          <NoDefault/>
+        </Hints>
+      </StringVectorProperty>
+      <StringVectorProperty name="ShapeDiameterArray" label="Shape Diameter Array" command="SetInputArrayToProcess"
+                            number_of_elements="5" element_types="0 0 0 0 2"
+                            default_values="1 0 0 1 ShapeDiameter" panel_visibility="advanced">
+        <ArrayListDomain name="array_list" attribute_type="Scalars">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>The cell array of shape diameters (the SDF term, delta).</Documentation>
+        <Hints>
+          <NoDefault/>
+        </Hints>
+      </StringVectorProperty>
       <StringVectorProperty name="SegmentArrayName" label="Segment Array Name"
                             command="SetSegmentArrayName" number_of_elements="1"
                             default_values="PartId" panel_visibility="advanced">

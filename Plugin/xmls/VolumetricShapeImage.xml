@@ -44,6 +44,20 @@
                             number_of_elements="1" default_values="-1">
         <Documentation>The face whose VSI rays go to output 1; -1 for none.</Documentation>
       </IdTypeVectorProperty>
+      <StringVectorProperty name="ReferencePointArray" label="Reference Point Array"
+                            command="SetInputArrayToProcess" number_of_elements="5"
+                            element_types="0 0 0 0 2" default_values="0 0 0 1 ReferencePoint"
+                            panel_visibility="advanced">
+        <ArrayListDomain name="array_list" input_domain_name="reference_points">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>The cell array of reference points (3 components) the rays start from.</Documentation>
+        <Hints>
+          <NoDefault/>
+        </Hints>
+      </StringVectorProperty>
       <IntVectorProperty name="NumberOfThreads" label="Number Of Threads"
                          command="SetNumberOfThreads" number_of_elements="1" default_values="0"
                          panel_visibility="advanced">

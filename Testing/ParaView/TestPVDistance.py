@@ -3,7 +3,6 @@ filter's field on the same parameters: the command-line tool's `partaware distan
 .vtp, read back with ParaView's own XML reader, to float tolerance. With two source faces the
 field is the smaller of the two single-source fields (the repeatable SourceFaces property).
 Usage: pvpython TestPVDistance.py"""
-import math
 import os
 import sys
 import tempfile
@@ -23,11 +22,6 @@ distance.SourceFaces = [FACE]
 _, field = pvtest.fetch_cell_array(distance, "PartAwareDistance")
 
 
-def close(a, b):
-    return a == b or (math.isfinite(a) and math.isfinite(b) and
-                      abs(a - b) <= 1e-6 * max(1.0, abs(a), abs(b)))
-
-
 with tempfile.TemporaryDirectory() as tmp:
     vtp = os.path.join(tmp, "cli.vtp")
     pvtest.run_tool("distance", mesh, "--source", FACE, "--out", vtp, "--quiet")
@@ -40,7 +34,7 @@ checks.check(field is not None and cli is not None and len(field) == len(cli) ==
              % (field and len(field), cli and len(cli)))
 if field and cli:
     worst = max(abs(a - b) for a, b in zip(field, cli))
-    checks.check(all(close(a, b) for a, b in zip(field, cli)),
+    checks.check(all(pvtest.close(a, b) for a, b in zip(field, cli)),
                  "the plugin's distances equal the C++ filter's (max difference %g)" % worst)
     checks.check(field[FACE] == 0.0 and max(field) > 0, "zero at the source, positive elsewhere")
 
@@ -49,7 +43,7 @@ _, other = pvtest.fetch_cell_array(distance, "PartAwareDistance")
 distance.SourceFaces = [FACE, OTHER]
 _, both = pvtest.fetch_cell_array(distance, "PartAwareDistance")
 checks.check(both is not None and other is not None and field is not None and
-             all(close(b, min(f, o)) for b, f, o in zip(both, field, other)),
+             all(pvtest.close(b, min(f, o)) for b, f, o in zip(both, field, other)),
              "two sources give the smaller of the two single-source distances")
 
 Show(distance)

@@ -2,11 +2,16 @@
 every proxy: the class exists in the wrapped module; its short help is the header's @brief; every
 property's command (and clean command) is a method of the class; its default is what a new
 object's getter returns; a range domain is the setter's clamp range (vtkSetClampMacro's
-Get<Name>MinValue/MaxValue) and a clamped setter has one; an enumeration's entries are the
-class's Set<Name>To...() choices, entry "Some Text" being Set<Name>ToSomeText(), which sets
-its value. Filters are in
-the PartAware menu category; readers declare their extensions. A deliberately broken XML must
-fail the same checks. Runs with plain Python and the wrapped `partaware` package (both builds).
+Get<Name>MinValue/MaxValue) and a clamped setter has one (ParaView has no vtkIdType range domain,
+so a vtkIdType setter clamped to VTK_ID_MAX needs none); an enumeration's entries are the class's
+Set<Name>To...() choices, entry "Some Text" being Set<Name>ToSomeText(), which sets its value,
+plus "Custom" (the class's CUSTOM, which SetWeights selects) where the class has one; an input
+array's default is the array (index, association, name) the constructor chose with
+SetInputArrayToProcess; a weight list sent only when given has as many elements per command as
+GetWeights() returns. Every filter of the module (a concrete class with an input) has a proxy.
+Filters are in the PartAware menu category; readers declare their extensions. A deliberately
+broken XML must fail the same checks. Runs with plain Python and the wrapped `partaware` package
+(both builds).
 Usage: python3 TestPluginXML.py [SOURCE_DIR]"""
 import glob
 import math
@@ -16,6 +21,7 @@ import sys
 import xml.etree.ElementTree as ET
 
 import partaware
+from vtkmodules.vtkCommonDataModel import vtkDataObject
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 SOURCE = sys.argv[1] if len(sys.argv) > 1 else os.path.join(HERE, "..", "..")
@@ -63,11 +69,28 @@ def check_property(cls, proxy_name, prop, report):
                "%s: the class has no method %s" % (where, prop.get("clean_command")))
     if kind == "InputProperty":
         return
-    if command == "SetInputArrayToProcess":  # (idx, port, connection, association, name)
-        report(prop.get("number_of_elements") == "5",
-               "%s: SetInputArrayToProcess takes 5 elements" % where)
-        return
     obj = cls()
+    if command == "SetInputArrayToProcess":  # (idx, port, connection, association, name)
+        if not report(prop.get("number_of_elements") == "5",
+                      "%s: SetInputArrayToProcess takes 5 elements" % where):
+            return
+        words = (prop.get("default_values") or "").split()
+        if not report(len(words) == 5, "%s: the default is not (idx port conn assoc name)" % where):
+            return
+        info = obj.GetInputArrayInformation(int(words[0]))
+        chosen = [info.Get(vtkDataObject.FIELD_ASSOCIATION()), info.Get(vtkDataObject.FIELD_NAME())]
+        report([int(words[3]), words[4]] == chosen, "%s: XML default array %s, the class's %s"
+               % (where, words[3:], chosen))
+        return
+    if prop.get("repeat_command") == "1" and not command.startswith("Add"):
+        # sent only when given (no default), so that it cannot override another property
+        per = int(prop.get("number_of_elements_per_command") or 0)
+        report(prop.get("number_of_elements") == "0" and not prop.get("default_values"),
+               "%s: a list sent only when given has no default" % where)
+        getter = "Get" + command[3:]
+        report(hasattr(obj, getter) and len(getattr(obj, getter)()) == per,
+               "%s: %d elements per command, %s returns another count" % (where, per, getter))
+        return
     # the value a new object holds, through the getter that matches the command
     if prop.get("repeat_command") == "1" and command.startswith("Add"):
         item = command[3:]
@@ -99,7 +122,9 @@ def check_property(cls, proxy_name, prop, report):
     high = getattr(obj, high_name)() if clamped else None
     ranges = [d for d in prop if d.tag in ("IntRangeDomain", "DoubleRangeDomain")]
     enums = [d for d in prop if d.tag == "EnumerationDomain"]
-    if clamped:
+    id_type_unbounded = (kind == "IdTypeVectorProperty" and clamped and
+                         high == 9223372036854775807)
+    if clamped and not id_type_unbounded:
         report(ranges or enums, "%s: the setter clamps to [%s, %s], the XML has no domain"
                % (where, low, high))
     for domain in ranges:
@@ -119,9 +144,17 @@ def check_property(cls, proxy_name, prop, report):
         for helper in (m for m in dir(obj) if m.startswith("Set%sTo" % base)):
             getattr(obj, helper)()
             choices.add(getattr(obj, getter)())
-        report(choices == set(values), "%s: the class's choices %s, the XML's entries %s"
+        custom = getattr(cls, "CUSTOM", None) if hasattr(obj, "SetWeights") else None
+        custom_entries = [e for e in domain if e.get("text") == "Custom"]
+        for entry in custom_entries:
+            report(custom is not None and int(entry.get("value")) == custom,
+                   "%s: entry Custom is not the class's CUSTOM %s" % (where, custom))
+        report(choices | {int(e.get("value")) for e in custom_entries} == set(values),
+               "%s: the class's choices %s, the XML's entries %s"
                % (where, sorted(choices), values))
         for entry in domain:
+            if entry in custom_entries:
+                continue
             helper = "Set%sTo%s" % (base, re.sub(r"[^A-Za-z0-9]", "", entry.get("text")))
             if report(hasattr(obj, helper), "%s: no %s for entry '%s'"
                       % (where, helper, entry.get("text"))):
@@ -130,10 +163,12 @@ def check_property(cls, proxy_name, prop, report):
                        "%s: %s() does not set %s" % (where, helper, entry.get("value")))
 
 
-def check_file(path, report):
+def check_file(path, report, classes=None):
     root = ET.parse(path).getroot()
     proxies = root.findall("./ProxyGroup/SourceProxy")
     report(proxies, "%s declares no proxy" % path)
+    if classes is not None:
+        classes.update(p.get("class") for p in proxies)
     for proxy in proxies:
         group = root.find("./ProxyGroup").get("name")
         name, class_name = proxy.get("name"), proxy.get("class")
@@ -178,8 +213,19 @@ class Report:
 files = sorted(glob.glob(os.path.join(SOURCE, "Plugin", "xmls", "*.xml")))
 report = Report()
 report(files, "no XML files in %s/Plugin/xmls" % SOURCE)
+declared = set()
 for path in files:
-    check_file(path, report)
+    check_file(path, report, declared)
+
+# every filter of the module has a proxy
+for class_name in sorted(n for n in dir(partaware) if n.startswith("vtkPartAware")):
+    try:
+        obj = getattr(partaware, class_name)()
+    except TypeError:  # abstract
+        continue
+    if hasattr(obj, "GetNumberOfInputPorts") and obj.GetNumberOfInputPorts() > 0:
+        report(class_name in declared, "%s has no proxy in Plugin/xmls" % class_name)
+report("vtkPartAwareOFFReader" in declared, "the OFF reader has no proxy")
 
 # the checks can fail: a broken copy of the segmentation's XML must fail each of them
 broken = os.path.join(os.environ.get("TMPDIR", "/tmp"), "partaware-broken-%d.xml" % os.getpid())
@@ -190,7 +236,11 @@ for old, new in (('command="SetMaxParts"', 'command="SetMaximumParts"'),
                  ('min="0" max="256"', 'min="1" max="256"'),
                  ('text="Fuzzy"', 'text="Fuzzy Logic"'),
                  ('<Entry value="1" text="Fuzzy"/>', ''),
-                 ('short_help="Cut', 'short_help="Split')):
+                 ('short_help="Cut', 'short_help="Split'),
+                 ('0 0 0 1 VolumetricShapeImage', '0 0 0 1 VSI'),
+                 ('text="Custom"', 'text="Automatic"'),
+                 ('number_of_elements_per_command="4"', 'number_of_elements_per_command="3"'),
+                 ('<Entry value="3" text="Geodesic"/>', '')):
     with open(broken, "w", encoding="utf-8") as f:
         f.write(text.replace(old, new))
     probe = Report(quiet=True)

@@ -1,6 +1,7 @@
 """Shared by the pvpython tests of the PartAware plugin: paths from the environment (set by
 Testing/ParaView/CMakeLists.txt), loading the plugin, running the command-line tool, and the
 check/report convention of the project's Python tests (exit 0 passed, 1 failed, 77 skipped)."""
+import math
 import os
 import subprocess
 import sys
@@ -93,3 +94,24 @@ def part_aware_pipeline(mesh, namespace):
     refs = namespace["PartAwareReferencePoints"](Input=reader)
     vsi = namespace["PartAwareVolumetricShapeImage"](Input=refs)
     return reader, refs, vsi
+
+
+def start(namespace, mesh=None):
+    """The start of most plugin tests: loads the plugin into `namespace` and builds the
+    reader -> reference points -> VSI pipeline on `mesh` (default: the T). Returns
+    (Checks(), mesh, reader, refs, vsi)."""
+    mesh = mesh or os.path.join(DATA, "t_shape.off")
+    load_plugin(namespace)
+    return (Checks(), mesh) + part_aware_pipeline(mesh, namespace)
+
+
+def point_array(data, name):
+    """`data`'s point array `name` as a list, or None when it is absent."""
+    array = data.GetPointData().GetArray(name) if data is not None else None
+    return [array.GetValue(i) for i in range(array.GetNumberOfTuples())] if array else None
+
+
+def close(a, b):
+    """Equal to float tolerance (1e-6 relative), infinities equal only to themselves."""
+    return a == b or (math.isfinite(a) and math.isfinite(b) and
+                      abs(a - b) <= 1e-6 * max(1.0, abs(a), abs(b)))
