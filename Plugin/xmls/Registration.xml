@@ -49,7 +49,7 @@
       </IntVectorProperty>
       <StringVectorProperty name="VolumetricShapeImageArray" label="Volumetric Shape Image Array" command="SetInputArrayToProcess"
                             number_of_elements="5" element_types="0 0 0 0 2"
-                            default_values="0 0 0 1 VolumetricShapeImage" panel_visibility="advanced">
+                            default_values_delimiter=";" default_values="0;0;0;1;VolumetricShapeImage" panel_visibility="advanced">
         <ArrayListDomain name="array_list" attribute_type="Scalars">
           <RequiredProperties>
             <Property name="Source" function="Input"/>

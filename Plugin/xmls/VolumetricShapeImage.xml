@@ -46,7 +46,7 @@
       </IdTypeVectorProperty>
       <StringVectorProperty name="ReferencePointArray" label="Reference Point Array"
                             command="SetInputArrayToProcess" number_of_elements="5"
-                            element_types="0 0 0 0 2" default_values="0 0 0 1 ReferencePoint"
+                            element_types="0 0 0 0 2" default_values_delimiter=";" default_values="0;0;0;1;ReferencePoint"
                             panel_visibility="advanced">
         <ArrayListDomain name="array_list" input_domain_name="reference_points">
           <RequiredProperties>

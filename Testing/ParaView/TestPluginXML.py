@@ -6,7 +6,8 @@ Get<Name>MinValue/MaxValue) and a clamped setter has one (ParaView has no vtkIdT
 so a vtkIdType setter clamped to VTK_ID_MAX needs none); an enumeration's entries are the class's
 Set<Name>To...() choices, entry "Some Text" being Set<Name>ToSomeText(), which sets its value,
 plus "Custom" (the class's CUSTOM, which SetWeights selects) where the class has one; an input
-array's default is the array (index, association, name) the constructor chose with
+array's default (split at its default_values_delimiter, without which ParaView keeps it as one
+string) is the array (index, association, name) the constructor chose with
 SetInputArrayToProcess; a weight list sent only when given has as many elements per command as
 GetWeights() returns. Every filter of the module (a concrete class with an input) has a proxy.
 Filters are in the PartAware menu category; readers declare their extensions. A deliberately
@@ -74,8 +75,12 @@ def check_property(cls, proxy_name, prop, report):
         if not report(prop.get("number_of_elements") == "5",
                       "%s: SetInputArrayToProcess takes 5 elements" % where):
             return
-        words = (prop.get("default_values") or "").split()
-        if not report(len(words) == 5, "%s: the default is not (idx port conn assoc name)" % where):
+        # ParaView splits a string vector's default only at default_values_delimiter; without
+        # one the whole text becomes a single element
+        delimiter = prop.get("default_values_delimiter")
+        words = (prop.get("default_values") or "").split(delimiter) if delimiter else []
+        if not report(len(words) == 5, "%s: the default is not (idx;port;conn;assoc;name) with "
+                      "a default_values_delimiter" % where):
             return
         info = obj.GetInputArrayInformation(int(words[0]))
         chosen = [info.Get(vtkDataObject.FIELD_ASSOCIATION()), info.Get(vtkDataObject.FIELD_NAME())]
@@ -237,7 +242,8 @@ for old, new in (('command="SetMaxParts"', 'command="SetMaximumParts"'),
                  ('text="Fuzzy"', 'text="Fuzzy Logic"'),
                  ('<Entry value="1" text="Fuzzy"/>', ''),
                  ('short_help="Cut', 'short_help="Split'),
-                 ('0 0 0 1 VolumetricShapeImage', '0 0 0 1 VSI'),
+                 ('0;0;0;1;VolumetricShapeImage', '0;0;0;1;VSI'),
+                 ('default_values_delimiter=";" ', ''),
                  ('text="Custom"', 'text="Automatic"'),
                  ('number_of_elements_per_command="4"', 'number_of_elements_per_command="3"'),
                  ('<Entry value="3" text="Geodesic"/>', '')):
