@@ -26,7 +26,7 @@ parser.add_argument("out_dir")
 args = parser.parse_args()
 
 if args.plugin:
-    LoadPlugin(args.plugin, ns=globals())
+    LoadPlugin(args.plugin, ns=vars(paraview.simple))  # the filters become paraview.simple's
 if not hasattr(paraview.simple, "PartAwareSegmentation"):
     sys.exit("segment.py: the PartAware plugin is not loaded (give --plugin or set PV_PLUGIN_PATH)")
 simple = paraview.simple

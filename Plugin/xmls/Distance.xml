@@ -50,7 +50,7 @@
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Metric" value="6"/>
         </Hints>
       </DoubleVectorProperty>
-      <IntVectorProperty name="VsiWeighting" label="VSI Weighting" command="SetVsiWeighting"
+      <IntVectorProperty name="VsiWeighting" command="SetVsiWeighting"
                          number_of_elements="1" default_values="0" panel_visibility="advanced">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Clipped"/>

@@ -2,7 +2,8 @@
 --parts 2, the T), exits 0 and writes a screenshot (a PNG of the requested size that is not one
 colour) and a .vtp in inline binary (not appended: ParaView 5.11 on an up-to-date Debian 12
 cannot read appended files) whose PartId, read back with ParaView's reader, equals
-`partaware segment --parts 2 --seg` face for face.
+`partaware segment --parts 2 --seg` face for face; run again with PV_PLUGIN_PATH instead of
+--plugin, it works too.
 Usage: xvfb-run pvpython TestPVExampleSegment.py"""
 import os
 import subprocess
@@ -46,4 +47,13 @@ with tempfile.TemporaryDirectory() as tmp:
         checks.check(labels == cli and len(cli) == 4400,
                      "the .vtp's PartId equals the CLI's .seg (%d faces differ)"
                      % sum(a != b for a, b in zip(labels or [], cli)))
+    # the other way to load it: PV_PLUGIN_PATH, no --plugin
+    env = dict(os.environ, PV_PLUGIN_PATH=os.path.dirname(pvtest.PLUGIN))
+    auto = subprocess.run([os.environ["PARTAWARE_PVPYTHON"], example, "--plugin", "",
+                           "--parts", "2", mesh, os.path.join(tmp, "auto")],
+                          capture_output=True, text=True, env=env)
+    print(auto.stdout, auto.stderr)
+    checks.check(auto.returncode == 0 and
+                 os.path.exists(os.path.join(tmp, "auto", "t_shape_parts.vtp")),
+                 "with PV_PLUGIN_PATH and no --plugin it runs too (%d)" % auto.returncode)
 checks.finish()

@@ -31,7 +31,7 @@ checks.check(ours is not None and len(ours) == n > 0, "CorrespondingVertex on ev
 checks.check(ours == theirs, "the correspondence equals the CLI's (%d of %d vertices differ)"
              % (sum(a != b for a, b in zip(ours or [], theirs or [])), n))
 for port, what in ((1, "source embedding"), (2, "target embedding")):
-    embedding = servermanager.Fetch(registration, None, port)
+    embedding = servermanager.Fetch(registration, idx=port)
     checks.check(embedding.GetNumberOfPoints() == n and
                  embedding.GetPointData().GetArray("Embedding") is not None,
                  "output %d is the %s (%d points)" % (port, what, embedding.GetNumberOfPoints()))

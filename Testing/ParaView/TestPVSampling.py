@@ -28,7 +28,7 @@ def triangles(data):
 
 
 _, regions = pvtest.fetch_cell_array(sampling, "PartAwareSampleRegion")
-samples = servermanager.Fetch(sampling, None, 1)
+samples = servermanager.Fetch(sampling, idx=1)
 mesh_out = servermanager.Fetch(tessellation)
 
 with tempfile.TemporaryDirectory() as tmp:

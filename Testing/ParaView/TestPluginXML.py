@@ -9,7 +9,8 @@ plus "Custom" (the class's CUSTOM, which SetWeights selects) where the class has
 array's default (split at its default_values_delimiter, without which ParaView keeps it as one
 string) is the array (index, association, name) the constructor chose with
 SetInputArrayToProcess; a weight list sent only when given has as many elements per command as
-GetWeights() returns. Every filter of the module (a concrete class with an input) has a proxy.
+GetWeights() returns; a label is the name with spaces (paraview.simple's name for the property
+is the label without them). Every filter of the module (a concrete class with an input) has a proxy.
 Filters are in the PartAware menu category; readers declare their extensions. A deliberately
 broken XML must fail the same checks. Runs with plain Python and the wrapped `partaware` package
 (both builds).
@@ -62,6 +63,11 @@ def check_property(cls, proxy_name, prop, report):
     name = prop.get("name")
     command = prop.get("command")
     where = "%s.%s" % (proxy_name, name)
+    # paraview.simple names a property by its label without spaces: keep that the C++ name
+    label = prop.get("label")
+    report(label is None or label.replace(" ", "") == name,
+           "%s: the label %r makes paraview.simple call it %s" % (where, label,
+                                                                  (label or "").replace(" ", "")))
     if not report(command and hasattr(cls, command),
                   "%s: the class has no method %s" % (where, command)):
         return
@@ -246,7 +252,8 @@ for old, new in (('command="SetMaxParts"', 'command="SetMaximumParts"'),
                  ('default_values_delimiter=";" ', ''),
                  ('text="Custom"', 'text="Automatic"'),
                  ('number_of_elements_per_command="4"', 'number_of_elements_per_command="3"'),
-                 ('<Entry value="3" text="Geodesic"/>', '')):
+                 ('<Entry value="3" text="Geodesic"/>', ''),
+                 ('label="Max Parts"', 'label="Maximum Parts"')):
     with open(broken, "w", encoding="utf-8") as f:
         f.write(text.replace(old, new))
     probe = Report(quiet=True)

@@ -77,7 +77,7 @@ def read_seg(path):
 def fetch_cell_array(proxy, name, port=0):
     """servermanager.Fetch of `proxy`'s output `port`, and its cell array `name` as a list."""
     from paraview import servermanager
-    data = servermanager.Fetch(proxy, None, port)
+    data = servermanager.Fetch(proxy, idx=port)
     array = data.GetCellData().GetArray(name)
     values = None
     if array is not None:
