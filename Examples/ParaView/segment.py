@@ -38,9 +38,10 @@ references = simple.PartAwareReferencePoints(Input=mesh)
 vsi = simple.PartAwareVolumetricShapeImage(Input=references)
 parts = simple.PartAwareSegmentation(Input=vsi, NumberOfParts=args.parts)
 parts.UpdatePipeline()
-found = parts.GetClientSideObject().GetNumberOfPartsFound()
-if found < 1:
+part_ids = parts.CellData["PartId"]
+if part_ids is None:
     sys.exit("segment.py: the segmentation failed (see the errors above)")
+found = int(part_ids.GetRange()[1]) + 1
 
 view = CreateView("RenderView")
 view.ViewSize = [800, 600]
@@ -52,8 +53,10 @@ ColorBy(display, ("CELLS", "PartId"))
 lut = GetColorTransferFunction("PartId")
 lut.InterpretValuesAsCategories = 1
 lut.Annotations = [str(v) for k in range(found) for v in (k, "part %d" % k)]
-lut.ApplyPreset("KAAMS", True)
-display.SetScalarBarVisibility(view, True)
+palette = [[0.85, 0.33, 0.10], [0.00, 0.45, 0.74], [0.47, 0.67, 0.19], [0.93, 0.69, 0.13],
+           [0.49, 0.18, 0.56], [0.30, 0.75, 0.93], [0.64, 0.08, 0.18], [0.50, 0.50, 0.50]]
+lut.IndexedColors = [c for k in range(found) for c in palette[k % len(palette)]]
+display.SetScalarBarVisibility(view, False)
 view.CameraPosition = [1, -1.4, 0.8]
 view.CameraViewUp = [0, 0, 1]
 view.ResetCamera()

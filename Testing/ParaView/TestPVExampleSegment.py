@@ -49,8 +49,9 @@ with tempfile.TemporaryDirectory() as tmp:
                      % sum(a != b for a, b in zip(labels or [], cli)))
     # the other way to load it: PV_PLUGIN_PATH, no --plugin
     env = dict(os.environ, PV_PLUGIN_PATH=os.path.dirname(pvtest.PLUGIN))
-    auto = subprocess.run([os.environ["PARTAWARE_PVPYTHON"], example, "--plugin", "",
-                           "--parts", "2", mesh, os.path.join(tmp, "auto")],
+    del env["PARTAWARE_PLUGIN"]
+    auto = subprocess.run([os.environ["PARTAWARE_PVPYTHON"], example, "--parts", "2", mesh,
+                           os.path.join(tmp, "auto")],
                           capture_output=True, text=True, env=env)
     print(auto.stdout, auto.stderr)
     checks.check(auto.returncode == 0 and
