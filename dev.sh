@@ -114,7 +114,7 @@ run_tests() {
 PARAVIEW_ROOT=${PARAVIEW_ROOT:-build-paraview/root}
 PARAVIEW_PACKAGES=(paraview paraview-dev python3-paraview libopenmpi-dev
   build-essential cmake g++ python3-dev libeigen3-dev libboost-graph-dev libgtest-dev libembree-dev
-  xvfb xauth
+  xvfb xauth python3-dask python3-distributed python3-psutil
   libdouble-conversion-dev liblz4-dev liblzma-dev zlib1g-dev libexpat1-dev libxml2-dev libpng-dev
   libjpeg-dev libtiff-dev libfreetype-dev libglew-dev libgl2ps-dev libx11-dev libgl-dev)
 
