@@ -1,5 +1,6 @@
 # All tests run through ctest: GoogleTest units of the core (Cxx/Core), GoogleTest tests of the
-# VTK filters (Cxx), Python pipelines (Python), and the command-line tool's behaviour (Tool).
+# VTK filters (Cxx), Python pipelines (Python), the command-line tool's behaviour (Tool), and the
+# ParaView plugin and the files ParaView opens (ParaView).
 include(GoogleTest)
 find_package(GTest REQUIRED)
 # (the default in a variable of its own: a normal variable of the same name would hide -D)
@@ -13,11 +14,13 @@ add_subdirectory(Cxx/Core)
 add_subdirectory(Cxx)
 add_subdirectory(Python)
 add_subdirectory(Tool)
+add_subdirectory(ParaView)
 
-# cmake --install gives a package that find_package(PartAware) and Python find.
+# cmake --install gives a package that find_package(PartAware) and Python find, and that brings
+# the VTK it was built against.
 add_test(NAME Install.DownstreamProject
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/Install/run_install_test.sh ${CMAKE_BINARY_DIR}
-    ${PROJECT_SOURCE_DIR})
+    ${PROJECT_SOURCE_DIR} ${VTK_DIR})
 set_tests_properties(Install.DownstreamProject PROPERTIES TIMEOUT 600 RUN_SERIAL ON)
 
 # The README's quick start (its C++ and Python blocks, as a downstream project against an

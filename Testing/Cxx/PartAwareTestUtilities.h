@@ -97,12 +97,15 @@ public:
     this->events = 0;
     this->values.clear();
     this->last = -1.0;
+    this->highestBelowEnd = -1.0;
     this->increasing = true;
     this->abortAt = abortAtProgress;
   }
   int events = 0;
   std::vector<double> values; // every progress value, in order
-  double last = -1.0, abortAt = 2.0;
+  // highestBelowEnd: the filter's own progress; VTK 9.2+ pipelines report a final 1.0 even
+  // after an abort (VTK 9.1 does not).
+  double last = -1.0, highestBelowEnd = -1.0, abortAt = 2.0;
   bool increasing = true;
 
 private:
@@ -113,6 +116,8 @@ private:
     self->increasing = self->increasing && p >= self->last;
     self->last = p;
     self->values.push_back(p);
+    if (p < 1.0)
+      self->highestBelowEnd = std::max(self->highestBelowEnd, p);
     ++self->events;
     if (p > self->abortAt)
       static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);

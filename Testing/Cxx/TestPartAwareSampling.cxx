@@ -18,6 +18,7 @@
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkSphereSource.h>
+#include <vtkVersionMacros.h>
 
 #include <gtest/gtest.h>
 
@@ -369,8 +370,11 @@ TEST(PartAwareSampling, ProgressEventsAndAbort)
   EventCatcher events(sampling);
   sampling->Update();
   EXPECT_NE(events.warnings.find("Aborted"), std::string::npos) << events.warnings;
-  EXPECT_LT(watch.last, 0.6);
+  EXPECT_LT(watch.highestBelowEnd, 0.6);
   EXPECT_EQ(sampling->GetOutput(1)->GetNumberOfPoints(), 0);
+#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 2, 20220817)
+  EXPECT_TRUE(sampling->GetAbortOutput()); // the glue went through vtkAlgorithm::CheckAbort()
+#endif
 }
 
 TEST(PartAwareSampling, ChangingTheCountDoesNotRebuildTheGraph)
