@@ -1,4 +1,4 @@
-// Bad input through the VTK filters (issue 7, item 2): every case gives a specific, readable VTK
+// Bad input through the VTK filters: every case gives a specific, readable VTK
 // error (an ErrorEvent whose text names the problem) or the documented warning, and never a
 // crash. On an error the filter's output is empty; on a warning the output is checked for sane
 // values (finite distances, labels in range).

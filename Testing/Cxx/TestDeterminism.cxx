@@ -1,4 +1,4 @@
-// Determinism (issue 7, item 6): the whole part-aware pipeline gives the same result on 1 and on
+// Determinism: the whole part-aware pipeline gives the same result on 1 and on
 // 2 threads, and twice in a row: the per-face arrays ShapeDiameter, ReferencePoint,
 // VolumetricShapeImage and PartAwareDistance agree within 1e-12 (NaN where the other run has NaN,
 // the same infinities), and the segmentation labels PartId are identical.

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Usage: Testing/Reliability/run_large_mesh.sh [PSB_DIR] [MESH_ID] [LEVELS] [REPORT]
-# Issue 7, item 7: a benchmark mesh Loop-subdivided to >= 1M faces (default: mesh 382, 16,152
+# A benchmark mesh Loop-subdivided to >= 1M faces (default: mesh 382, 16,152
 # faces, 3 levels -> 1,033,728 faces) through the whole pipeline: `partaware info`,
 # `partaware reference-points`, `partaware distance` (part-aware metric) and `partaware segment`
 # (part-aware metric, K from nseg-by-model.txt). Reports wall time and peak resident memory of

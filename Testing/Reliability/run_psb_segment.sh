@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Usage: Testing/Reliability/run_psb_segment.sh [PSB_DIR] [TABLE]
-# Issue 7, item 1: every benchmark mesh through `partaware segment` with the part-aware metric
+# Every benchmark mesh through `partaware segment` with the part-aware metric
 # (the default: alpha 0.01, beta 0.195, gamma 0.795) and K parts, K from nseg-by-model.txt line N
 # for mesh N. Per mesh: ok/fail, wall seconds, peak resident memory (/usr/bin/time -v), faces,
 # parts found, and that the .seg has one line per face.

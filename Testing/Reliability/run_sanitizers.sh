@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Usage: Testing/Reliability/run_sanitizers.sh [REPORT]
-# Issue 7, item 4: builds PartAware with AddressSanitizer + UndefinedBehaviorSanitizer
+# Builds PartAware with AddressSanitizer + UndefinedBehaviorSanitizer
 # (-DPARTAWARE_SANITIZE=ON: -fsanitize=address,undefined -fno-sanitize-recover=undefined, so any
 # undefined behaviour aborts its test) into build-asan (BUILD_DIR to change it), RelWithDebInfo,
 # and runs the whole ctest suite except the Python tests, with leak detection on. Writes a
