@@ -608,29 +608,20 @@ TEST(BadInputMesh, SeveralConnectedComponents)
 
 TEST(BadInputMesh, NumberOfPartsDifferentFromKIsWarned)
 {
-  // a result with another number of parts than NumberOfParts asked for must say so
-  struct Case
-  {
-    const char* name;
-    vtkSmartPointer<vtkPolyData> mesh;
-    int parts;
-  };
-  const Case cases[] = {
-    { "two spheres, K=4", TwoSpheres(), 4 },
-    { "octahedron with a sliver and a duplicate face, K=2",
-      WithExtraCells(Octahedron(), { { 0.5, 0.5, 0.0 } }, { { 0, 2, 6 }, { 0, 2, 4 } }), 2 },
-  };
-  for (const Case& c : cases)
-  {
-    const PipelineResult r = RunPartAware(c.mesh, c.parts);
-    EXPECT_EQ(r.Errors(), "") << c.name;
-    if (r.partsFound != c.parts)
-    {
-      EXPECT_TRUE(Contains(r.segmentation.warnings, std::to_string(r.partsFound) + " part"))
-        << c.name << ": " << r.partsFound << " parts for NumberOfParts " << c.parts
-        << " and no warning saying so; warnings: " << r.segmentation.warnings;
-    }
-  }
+  // Parts are edge-connected, so two disjoint spheres cannot be one part: K = 1 gives 2 parts,
+  // and the warning says how many and why. Where K can be met (K = 4) it is, without a warning.
+  const PipelineResult one = RunPartAware(TwoSpheres(), 1);
+  EXPECT_EQ(one.Errors(), "");
+  ASSERT_EQ(one.partsFound, 2) << "two components must give two parts for K = 1";
+  EXPECT_TRUE(Contains(one.segmentation.warnings, "Found 2 parts instead of the 1 asked for"))
+    << one.segmentation.warnings;
+  EXPECT_TRUE(Contains(one.segmentation.warnings, "2 connected components"))
+    << one.segmentation.warnings;
+  const PipelineResult four = RunPartAware(TwoSpheres(), 4);
+  EXPECT_EQ(four.Errors(), "");
+  EXPECT_EQ(four.partsFound, 4);
+  EXPECT_FALSE(Contains(four.segmentation.warnings, "parts instead of"))
+    << four.segmentation.warnings;
 }
 
 TEST(BadInputMesh, SingleTriangle)
