@@ -39,7 +39,7 @@ void ExpectProgressAndAbort(Filter* filter, double abortAt, Change change)
   filter->Update();
   EXPECT_NE(events.warnings.find("Aborted"), std::string::npos) << events.warnings;
   EXPECT_FALSE(events.HasError()) << events.errors;
-  EXPECT_LT(watch.last, abortAt + 0.2);
+  EXPECT_LT(watch.highestBelowEnd, abortAt + 0.2);
   EXPECT_EQ(filter->GetOutput(0)->GetNumberOfCells(), 0);
 }
 

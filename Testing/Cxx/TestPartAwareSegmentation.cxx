@@ -196,7 +196,7 @@ TEST(PartAwareSegmentation, ProgressEventsAndAbort)
     EventCatcher events(seg);
     seg->Update();
     EXPECT_NE(events.warnings.find("Aborted"), std::string::npos) << events.warnings;
-    EXPECT_LT(watch.last, 0.9);
+    EXPECT_LT(watch.highestBelowEnd, 0.9);
     EXPECT_EQ(seg->GetOutput()->GetNumberOfCells(), 0);
   }
 }
