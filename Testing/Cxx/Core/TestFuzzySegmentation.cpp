@@ -14,7 +14,6 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -202,24 +201,13 @@ TEST(FuzzySegmentation, PsbModelOne)
 {
   if (test::PsbDirWithModelOne().empty())
     GTEST_SKIP() << "PARTAWARE_PSB_DIR not set or without off/1.off";
-  test::PsbModelOne model;
-  ASSERT_NO_FATAL_FAILURE(test::LoadPsbModelOne(model));
-  const Triangulation& tri = model.tri;
-  const Prepared p = Prepare(tri.mesh);
-  FuzzySegmentationParameters params;
-  params.numberOfParts = model.k;
-  const auto t0 = std::chrono::steady_clock::now();
-  const FuzzySegmentationResult r = FuzzySegmentation(p.graph, p.geometry, p.weights, params);
-  const auto t1 = std::chrono::steady_clock::now();
-  const SegmentationScores scores = EvaluateAgainstReferences(tri.mesh, r.labels, model.humans);
-  std::printf("PSB 1: %d faces, k = %d, parts = %d\n", tri.mesh.NumberOfFaces(), model.k,
-    r.numberOfParts);
-  std::printf("  fuzzy region %d faces (%.1f%% of the area), %d faces moved by the cut\n",
-    r.fuzzyFaces, 100.0 * r.fuzzyAreaFraction, r.refinedFaces);
-  std::printf("  fuzzy segmentation %.0f ms, Rand Index error %.4f (vs %zu humans)\n",
-    std::chrono::duration<double, std::milli>(t1 - t0).count(), scores.randIndexError,
-    model.humans.size());
-  EXPECT_EQ(r.numberOfParts, model.k);
-  test::ExpectBeatsTrivialLabellings(
-    model, r.labels, kPsbOneRandIndexError + kPsbOneRandIndexMargin, test::kBeatTrivialBy);
+  test::ExpectPsbModelOneQuality<FuzzySegmentationParameters>(
+    "fuzzy segmentation",
+    [](const Prepared& p, const FuzzySegmentationParameters& params) {
+      return FuzzySegmentation(p.graph, p.geometry, p.weights, params);
+    },
+    kPsbOneRandIndexError + kPsbOneRandIndexMargin,
+    [](const FuzzySegmentationResult& r) {
+      std::printf("  fuzzy region %.1f%% of the area\n", 100.0 * r.fuzzyAreaFraction);
+    });
 }

@@ -16,6 +16,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -214,6 +215,36 @@ inline void ExpectBeatsTrivialLabellings(
   EXPECT_LE(method, bound) << "worse than the measured quality allows";
   EXPECT_LE(method, slabs - margin) << "does not beat slabs along the main axis";
   EXPECT_LE(method, random - margin) << "does not beat random labels";
+}
+
+/// The benchmark check of a method on PSB model 1 (skip the test first when PsbDirWithModelOne()
+/// is empty): loads the model, runs `segment(prepared, parameters)` with k from
+/// nseg-by-model.txt, prints the sizes, the timing and the error, expects k parts and checks
+/// ExpectBeatsTrivialLabellings with `bound`. `report(result)` prints the method's own lines.
+template <typename Parameters, typename Segment, typename Report>
+void ExpectPsbModelOneQuality(const char* method, Segment segment, double bound, Report report)
+{
+  PsbModelOne model;
+  ASSERT_NO_FATAL_FAILURE(LoadPsbModelOne(model));
+  const TriangleMesh& mesh = model.tri.mesh;
+  const auto t0 = std::chrono::steady_clock::now();
+  const Prepared p = Prepare(mesh);
+  const auto t1 = std::chrono::steady_clock::now();
+  Parameters params;
+  params.numberOfParts = model.k;
+  const auto r = segment(p, params);
+  const auto t2 = std::chrono::steady_clock::now();
+  const SegmentationScores scores = EvaluateAgainstReferences(mesh, r.labels, model.humans);
+  const auto ms = [](auto a, auto b) {
+    return std::chrono::duration<double, std::milli>(b - a).count();
+  };
+  std::printf("PSB 1: %d faces, k = %d, parts = %d, fuzzy = %d, refined = %d\n",
+    mesh.NumberOfFaces(), model.k, r.numberOfParts, r.fuzzyFaces, r.refinedFaces);
+  std::printf("  weights %.0f ms, %s %.0f ms, Rand Index error %.4f (vs %zu humans)\n",
+    ms(t0, t1), method, ms(t1, t2), scores.randIndexError, model.humans.size());
+  report(r);
+  EXPECT_EQ(r.numberOfParts, model.k);
+  ExpectBeatsTrivialLabellings(model, r.labels, bound, kBeatTrivialBy);
 }
 
 } // namespace test

@@ -18,7 +18,6 @@
 #include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -422,27 +421,10 @@ TEST(SpectralSegmentation, PsbModelOne)
 {
   if (test::PsbDirWithModelOne().empty())
     GTEST_SKIP() << "PARTAWARE_PSB_DIR not set or without off/1.off";
-  test::PsbModelOne model;
-  ASSERT_NO_FATAL_FAILURE(test::LoadPsbModelOne(model));
-  const Triangulation& tri = model.tri;
-
-  const auto t0 = std::chrono::steady_clock::now();
-  const Prepared p = Prepare(tri.mesh);
-  const auto t1 = std::chrono::steady_clock::now();
-  SpectralSegmentationParameters params;
-  params.numberOfParts = model.k;
-  const SpectralSegmentationResult r = SpectralSegmentation(p.graph, p.geometry, p.weights, params);
-  const auto t2 = std::chrono::steady_clock::now();
-  const SegmentationScores scores = EvaluateAgainstReferences(tri.mesh, r.labels, model.humans);
-  const auto ms = [](auto a, auto b) {
-    return std::chrono::duration<double, std::milli>(b - a).count();
-  };
-  std::printf("PSB 1: %d faces, k = %d, parts = %d, fuzzy = %d, refined = %d\n",
-    tri.mesh.NumberOfFaces(), model.k, r.numberOfParts, r.fuzzyFaces, r.refinedFaces);
-  std::printf("  weights %.0f ms, spectral segmentation %.0f ms, Rand Index error %.4f "
-              "(vs %zu humans)\n",
-    ms(t0, t1), ms(t1, t2), scores.randIndexError, model.humans.size());
-  EXPECT_EQ(r.numberOfParts, model.k);
-  test::ExpectBeatsTrivialLabellings(
-    model, r.labels, kPsbOneRandIndexError + kPsbOneRandIndexMargin, test::kBeatTrivialBy);
+  test::ExpectPsbModelOneQuality<SpectralSegmentationParameters>(
+    "spectral segmentation",
+    [](const Prepared& p, const SpectralSegmentationParameters& params) {
+      return SpectralSegmentation(p.graph, p.geometry, p.weights, params);
+    },
+    kPsbOneRandIndexError + kPsbOneRandIndexMargin, [](const SpectralSegmentationResult&) {});
 }
