@@ -52,6 +52,20 @@ int CellOfFace(int f, int n, int* i)
   return c / n;
 }
 
+/// Labels of the faces of a MakeGrid(n) mesh: `label(i, j)` for both faces of cell (i, j).
+template <typename Label>
+std::vector<int> GridLabels(int n, Label label)
+{
+  std::vector<int> labels(2 * n * n);
+  for (int f = 0; f < 2 * n * n; ++f)
+  {
+    int i;
+    const int j = CellOfFace(f, n, &i);
+    labels[f] = label(i, j);
+  }
+  return labels;
+}
+
 /// Cost of a labelling: sum of the capacities of the dual edges between different labels.
 double CutCost(const DualGraph& g, const Eigen::VectorXd& cap, const std::vector<int>& labels)
 {
@@ -93,15 +107,8 @@ TEST(MergeSmallIslands, IslandsJoinTheSurroundingPart)
   const FaceGeometry geo = ComputeFaceGeometry(mesh);
   // Left half 0, right half 1; a 2x2-cell island of 1 inside the left half, a single stray
   // face of 0 inside the right half.
-  std::vector<int> labels(mesh.NumberOfFaces());
-  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
-  {
-    int i;
-    const int j = CellOfFace(f, n, &i);
-    labels[f] = i < n / 2 ? 0 : 1;
-    if (i >= 3 && i < 5 && j >= 8 && j < 10)
-      labels[f] = 1;
-  }
+  std::vector<int> labels = GridLabels(
+    n, [&](int i, int j) { return (i >= 3 && i < 5 && j >= 8 && j < 10) || i >= n / 2 ? 1 : 0; });
   const int stray = 2 * (10 * n + 15);
   labels[stray] = 0;
   ASSERT_EQ(ComponentsPerLabel(g, labels, 2), (std::vector<int>{ 2, 2 }));
@@ -110,12 +117,8 @@ TEST(MergeSmallIslands, IslandsJoinTheSurroundingPart)
   ASSERT_EQ(parts.numberOfParts, 2);
   EXPECT_EQ(parts.sourceLabel, (std::vector<int>{ 0, 1 }));
   EXPECT_EQ(ComponentsPerLabel(g, parts.labels, 2), (std::vector<int>{ 1, 1 }));
-  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
-  {
-    int i;
-    CellOfFace(f, n, &i);
-    EXPECT_EQ(parts.labels[f], i < n / 2 ? 0 : 1) << "face " << f; // islands absorbed
-  }
+  // islands absorbed
+  EXPECT_EQ(parts.labels, GridLabels(n, [&](int i, int) { return i < n / 2 ? 0 : 1; }));
 }
 
 TEST(MergeSmallIslands, LargePiecesOfOneLabelBecomeSeparateParts)
@@ -125,23 +128,13 @@ TEST(MergeSmallIslands, LargePiecesOfOneLabelBecomeSeparateParts)
   const DualGraph g = BuildDualGraph(mesh);
   const FaceGeometry geo = ComputeFaceGeometry(mesh);
   // Three vertical bands 0 | 1 | 0 of 3, 4 and 5 cell columns: label 0 has two large pieces.
-  std::vector<int> labels(mesh.NumberOfFaces());
-  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
-  {
-    int i;
-    CellOfFace(f, n, &i);
-    labels[f] = (i < 3 || i >= 7) ? 0 : 1;
-  }
+  const std::vector<int> labels =
+    GridLabels(n, [](int i, int) { return (i < 3 || i >= 7) ? 0 : 1; });
   const PartLabels parts = MergeSmallIslands(g, geo.areas, labels, 0.05);
   ASSERT_EQ(parts.numberOfParts, 3);
   // numbering: (source label, larger area first) -> right band 0, left band 1, middle 2
   EXPECT_EQ(parts.sourceLabel, (std::vector<int>{ 0, 0, 1 }));
-  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
-  {
-    int i;
-    CellOfFace(f, n, &i);
-    EXPECT_EQ(parts.labels[f], i >= 7 ? 0 : (i < 3 ? 1 : 2));
-  }
+  EXPECT_EQ(parts.labels, GridLabels(n, [](int i, int) { return i >= 7 ? 0 : (i < 3 ? 1 : 2); }));
   EXPECT_EQ(ComponentsPerLabel(g, parts.labels, 3), (std::vector<int>{ 1, 1, 1 }));
 }
 
@@ -152,34 +145,19 @@ TEST(MergeSmallIslands, SmallPartsAndUnassignedFacesAreMergedLabelsStayContiguou
   const DualGraph g = BuildDualGraph(mesh);
   const FaceGeometry geo = ComputeFaceGeometry(mesh);
   // Labels 0 (left), 5 (right), a tiny part 3 of one cell at the border, unassigned faces.
-  std::vector<int> labels(mesh.NumberOfFaces());
-  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
-  {
-    int i;
-    const int j = CellOfFace(f, n, &i);
-    labels[f] = i < 5 ? 0 : 5;
-    if (i == 9 && j == 0)
-      labels[f] = 3;
+  const std::vector<int> labels = GridLabels(n, [](int i, int j) {
     if (i == 2 && j == 7)
-      labels[f] = -1;
-  }
+      return -1;
+    if (i == 9 && j == 0)
+      return 3;
+    return i < 5 ? 0 : 5;
+  });
   const PartLabels parts = MergeSmallIslands(g, geo.areas, labels, 0.05);
   ASSERT_EQ(parts.numberOfParts, 2);
   EXPECT_EQ(parts.sourceLabel, (std::vector<int>{ 0, 5 }));
-  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
-  {
-    int i;
-    CellOfFace(f, n, &i);
-    EXPECT_EQ(parts.labels[f], i < 5 ? 0 : 1);
-  }
+  const std::vector<int> clean = GridLabels(n, [](int i, int) { return i < 5 ? 0 : 1; });
+  EXPECT_EQ(parts.labels, clean);
   // Nothing to do: labels kept as they are.
-  std::vector<int> clean(mesh.NumberOfFaces());
-  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
-  {
-    int i;
-    CellOfFace(f, n, &i);
-    clean[f] = i < 5 ? 0 : 1;
-  }
   EXPECT_EQ(MergeSmallIslands(g, geo.areas, clean, 0.05).labels, clean);
 }
 
