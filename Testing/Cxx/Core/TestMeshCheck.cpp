@@ -448,18 +448,12 @@ TEST(MeshCheck, FormatReportListsEveryCount)
 
 TEST(MeshCheck, PsbMeshes)
 {
-  const char* dir = std::getenv("PARTAWARE_PSB_DIR");
-  if (!dir || !fs::is_directory(fs::path(dir) / "off"))
+  const fs::path folder = test::PsbOffFolder();
+  if (folder.empty())
   {
     GTEST_SKIP() << "PARTAWARE_PSB_DIR not set or has no off/ folder: PSB test skipped";
   }
-  std::vector<fs::path> files;
-  for (const auto& entry : fs::directory_iterator(fs::path(dir) / "off"))
-    if (entry.path().extension() == ".off")
-      files.push_back(entry.path());
-  std::sort(files.begin(), files.end(), [](const fs::path& a, const fs::path& b) {
-    return std::stoi(a.stem().string()) < std::stoi(b.stem().string());
-  });
+  const std::vector<fs::path> files = test::OffFilesByNumber(folder);
   ASSERT_FALSE(files.empty());
   int clean = 0;
   double checkMs = 0.0, smallestRelativeArea = 1.0;

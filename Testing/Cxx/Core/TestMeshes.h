@@ -3,11 +3,15 @@
 
 #include "Mesh.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdlib>
+#include <filesystem>
 #include <functional>
 #include <map>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -32,6 +36,17 @@ inline TriangleMesh MakeUnitCube()
     2, 6, 7, 2, 7, 3,          // y = 1
     0, 4, 6, 0, 6, 2,          // x = 0
     1, 3, 7, 1, 7, 5;          // x = 1
+  return m;
+}
+
+/// Regular tetrahedron with vertices at alternate corners of the cube [-1,1]^3, outward faces.
+inline TriangleMesh MakeTetrahedron()
+{
+  TriangleMesh m;
+  m.vertices.resize(4, 3);
+  m.vertices << 1, 1, 1, 1, -1, -1, -1, 1, -1, -1, -1, 1;
+  m.faces.resize(4, 3);
+  m.faces << 0, 1, 2, 0, 3, 1, 0, 2, 3, 1, 3, 2;
   return m;
 }
 
@@ -323,6 +338,31 @@ inline TriangleMesh MakeTShape()
 {
   return MakeVoxelSurface([](int i, int, int k) { return k >= 20 || (i >= -5 && i < 5); },
     { -20, -5, 0 }, { 20, 5, 30 }, 0.1);
+}
+
+/// $PARTAWARE_PSB_DIR/off when the variable is set and names a folder with an off/ folder, else
+/// an empty path.
+inline std::filesystem::path PsbOffFolder()
+{
+  const char* dir = std::getenv("PARTAWARE_PSB_DIR");
+  if (!dir || !std::filesystem::is_directory(std::filesystem::path(dir) / "off"))
+  {
+    return {};
+  }
+  return std::filesystem::path(dir) / "off";
+}
+
+/// The .off files of `folder` in the order of their numeric names (1.off, 2.off, ..., 10.off).
+inline std::vector<std::filesystem::path> OffFilesByNumber(const std::filesystem::path& folder)
+{
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry : std::filesystem::directory_iterator(folder))
+    if (entry.path().extension() == ".off")
+      files.push_back(entry.path());
+  std::sort(files.begin(), files.end(),
+    [](const std::filesystem::path& a, const std::filesystem::path& b)
+    { return std::stoi(a.stem().string()) < std::stoi(b.stem().string()); });
+  return files;
 }
 
 } // namespace test

@@ -16,16 +16,6 @@ using namespace partaware;
 
 namespace
 {
-TriangleMesh Tetrahedron()
-{
-  TriangleMesh m;
-  m.vertices.resize(4, 3);
-  m.vertices << 1, 1, 1, 1, -1, -1, -1, 1, -1, -1, -1, 1;
-  m.faces.resize(4, 3);
-  m.faces << 0, 1, 2, 0, 3, 1, 0, 2, 3, 1, 3, 2;
-  return m;
-}
-
 TriangleMesh Octahedron()
 {
   TriangleMesh m;
@@ -71,7 +61,7 @@ int CheckClosedOutward(const SampleTessellation& t)
 TEST(SampleTessellation, TetrahedronIsSelfDual)
 {
   // every face its own region: the 4 vertices each see 3 regions -> 4 triangles
-  const TriangleMesh m = Tetrahedron();
+  const TriangleMesh m = test::MakeTetrahedron();
   const std::vector<int> samples = { 0, 1, 2, 3 }, region = { 0, 1, 2, 3 };
   const SampleTessellation t = TessellateSamples(m, ComputeFaceGeometry(m), samples, region);
   EXPECT_EQ(t.vertices.rows(), 4);
@@ -117,7 +107,7 @@ TEST(SampleTessellation, SphereSamplesGiveAClosedSurface)
 
 TEST(SampleTessellation, BadLabelsThrow)
 {
-  const TriangleMesh m = Tetrahedron();
+  const TriangleMesh m = test::MakeTetrahedron();
   const FaceGeometry g = ComputeFaceGeometry(m);
   EXPECT_THROW(TessellateSamples(m, g, { 0, 1 }, { 0, 1, 2, 0 }), std::invalid_argument);
   EXPECT_THROW(TessellateSamples(m, g, { 0, 1 }, { 0, 1 }), std::invalid_argument);

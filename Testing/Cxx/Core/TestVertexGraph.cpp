@@ -14,25 +14,9 @@
 
 using namespace partaware;
 
-namespace
-{
-
-/// Regular tetrahedron with outward faces.
-TriangleMesh Tetrahedron()
-{
-  TriangleMesh m;
-  m.vertices.resize(4, 3);
-  m.vertices << 1, 1, 1, 1, -1, -1, -1, 1, -1, -1, -1, 1;
-  m.faces.resize(4, 3);
-  m.faces << 0, 1, 2, 0, 3, 1, 0, 2, 3, 1, 3, 2;
-  return m;
-}
-
-} // namespace
-
 TEST(VertexGraph, TetrahedronHasSixEdgesOfEqualLength)
 {
-  const TriangleMesh m = Tetrahedron();
+  const TriangleMesh m = test::MakeTetrahedron();
   const DualGraph g = BuildVertexGraph(m);
   EXPECT_EQ(g.numberOfFaces, 4);
   ASSERT_EQ(g.NumberOfEdges(), 6);
@@ -65,7 +49,7 @@ TEST(VertexGraph, GridDistancesAreEdgePathLengths)
 
 TEST(VertexGraph, UnusedVertexIsItsOwnComponent)
 {
-  TriangleMesh m = Tetrahedron();
+  TriangleMesh m = test::MakeTetrahedron();
   m.vertices.conservativeResize(5, 3);
   m.vertices.row(4) << 5, 5, 5;
   EXPECT_EQ(ConnectedComponents(BuildVertexGraph(m), nullptr), 2);
