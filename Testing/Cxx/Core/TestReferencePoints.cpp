@@ -7,6 +7,7 @@
 #include "ReferencePoints.h"
 
 #include "TestMeshes.h"
+#include "TestProgress.h"
 #include "TestRayHelpers.h"
 
 #include <gtest/gtest.h>
@@ -498,21 +499,10 @@ TEST(ReferencePoints, ThreadIndependentAndDeterministic)
 TEST(ReferencePoints, ProgressAndAbort)
 {
   const Pipeline p(MakeClosedCylinder(1.0, 4.0, 32, 32));
-  std::vector<double> fractions;
-  ComputeReferencePoints(p.mesh, p.geometry, p.graph, *p.caster, {},
-    [&](double f)
-    {
-      fractions.push_back(f);
-      return true;
-    });
-  ASSERT_GE(fractions.size(), 3u);
-  EXPECT_EQ(fractions.front(), 0.0);
-  EXPECT_EQ(fractions.back(), 1.0);
-  EXPECT_TRUE(std::is_sorted(fractions.begin(), fractions.end()));
-  int calls = 0;
-  EXPECT_THROW(ComputeReferencePoints(
-                 p.mesh, p.geometry, p.graph, *p.caster, {}, [&](double) { return ++calls < 3; }),
-    Aborted);
+  ASSERT_NO_FATAL_FAILURE(test::ExpectProgressFromZeroToOneAndAbort(
+    [&](const ProgressCallback& progress)
+    { ComputeReferencePoints(p.mesh, p.geometry, p.graph, *p.caster, {}, progress); },
+    3));
 }
 
 TEST(ReferencePoints, InvalidInput)

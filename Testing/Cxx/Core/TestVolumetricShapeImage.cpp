@@ -6,6 +6,7 @@
 #include <array>
 
 #include "TestMeshes.h"
+#include "TestProgress.h"
 #include "TestRayHelpers.h"
 
 #include <gtest/gtest.h>
@@ -369,23 +370,12 @@ TEST(VolumetricShapeImages, ProgressAbortAndInvalidInput)
   const TriangleMesh mesh = test::MakeIcosphere(3, 1.0);
   const auto caster = MakeCaster(mesh);
   const Points points = Points::Zero(mesh.NumberOfFaces(), 3);
-  std::vector<double> fractions;
   const FailingCaster failing;
   EXPECT_THROW(ComputeVolumetricShapeImages(mesh, points, failing, {}), std::runtime_error);
-  ComputeVolumetricShapeImages(mesh, points, *caster, {},
-    [&](double f)
-    {
-      fractions.push_back(f);
-      return true;
-    });
-  ASSERT_GE(fractions.size(), 3u);
-  EXPECT_EQ(fractions.front(), 0.0);
-  EXPECT_EQ(fractions.back(), 1.0);
-  EXPECT_TRUE(std::is_sorted(fractions.begin(), fractions.end()));
-  int calls = 0;
-  EXPECT_THROW(
-    ComputeVolumetricShapeImages(mesh, points, *caster, {}, [&](double) { return ++calls < 2; }),
-    Aborted);
+  ASSERT_NO_FATAL_FAILURE(test::ExpectProgressFromZeroToOneAndAbort(
+    [&](const ProgressCallback& progress)
+    { ComputeVolumetricShapeImages(mesh, points, *caster, {}, progress); },
+    2));
 
   VolumetricShapeImageParameters bad;
   bad.numberOfDirections = 99;
