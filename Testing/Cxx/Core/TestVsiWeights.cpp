@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -24,16 +25,22 @@ using namespace partaware;
 
 const float kNaN = std::numeric_limits<float>::quiet_NaN();
 
-/// Two faces (0 and 1) joined by one dual edge, as VsiWeights() sees them.
-DualGraph TwoFaceGraph()
+/// A dual graph of `numberOfFaces` faces and the dual `edges`, as VsiWeights() sees it: each
+/// edge's shared mesh edge has the same two indices, the adjacency comes from BuildAdjacency().
+DualGraph GraphOfEdges(int numberOfFaces, const std::vector<std::array<int, 2>>& edges)
 {
   DualGraph g;
-  g.numberOfFaces = 2;
-  g.edges = { { 0, 1 } };
-  g.sharedEdges = { { 0, 1 } };
-  g.offsets = { 0, 1, 2 };
-  g.adjacentEdges = { 0, 0 };
+  g.numberOfFaces = numberOfFaces;
+  g.edges = edges;
+  g.sharedEdges = edges;
+  BuildAdjacency(g);
   return g;
+}
+
+/// Two faces (0 and 1) joined by one dual edge.
+DualGraph TwoFaceGraph()
+{
+  return GraphOfEdges(2, { { 0, 1 } });
 }
 
 ReachMatrix Rows(const std::vector<std::vector<double>>& rows)
@@ -112,12 +119,7 @@ TEST(VsiDifference, ConstantDifferencesAndMissingPairs)
 TEST(VsiWeights, EdgesWithoutCommonPairsGetTheMeanWeight)
 {
   // faces 0-1-2-3 in a path; face 3 has no reach in common with face 2.
-  DualGraph g;
-  g.numberOfFaces = 4;
-  g.edges = { { 0, 1 }, { 1, 2 }, { 2, 3 } };
-  g.sharedEdges = { { 0, 1 }, { 1, 2 }, { 2, 3 } };
-  g.offsets = { 0, 1, 3, 5, 6 };
-  g.adjacentEdges = { 0, 0, 1, 1, 2, 2 };
+  const DualGraph g = GraphOfEdges(4, { { 0, 1 }, { 1, 2 }, { 2, 3 } });
   const ReachMatrix m = Rows({ { 1, 1 }, { 3, 3 }, { 4, kNaN }, { kNaN, 2 } });
   const Eigen::VectorXd w = VsiWeights(m, g);
   EXPECT_DOUBLE_EQ(w[0], 4.0);
@@ -131,12 +133,7 @@ TEST(VsiWeights, EdgesWithoutCommonPairsGetTheMeanWeight)
 
 TEST(VsiWeights, GlobalFitUsesPooledStatistics)
 {
-  DualGraph g;
-  g.numberOfFaces = 3;
-  g.edges = { { 0, 1 }, { 1, 2 } };
-  g.sharedEdges = { { 0, 1 }, { 1, 2 } };
-  g.offsets = { 0, 1, 3, 4 };
-  g.adjacentEdges = { 0, 0, 1, 1 };
+  const DualGraph g = GraphOfEdges(3, { { 0, 1 }, { 1, 2 } });
   // edge 0: differences (1, 1, 1) -> d = (1, 1, 1); edge 1: (0, 0, 3) -> d = (0, 0, 9)
   const ReachMatrix m = Rows({ { 0, 0, 0 }, { 1, 1, 1 }, { 1, 1, 4 } });
   VsiWeightTuning global;
@@ -169,11 +166,7 @@ TEST(VsiWeights, GlobalFitUsesPooledStatistics)
 TEST(VsiWeights, PublicRulesAreTheirTunings)
 {
   // CLIPPED and GLOBAL are the pooled fits with c = 2; MEDIAN is no fit after one median pass
-  DualGraph g;
-  g.numberOfFaces = 3;
-  g.edges = { { 0, 1 }, { 1, 2 } };
-  g.sharedEdges = g.edges;
-  BuildAdjacency(g);
+  const DualGraph g = GraphOfEdges(3, { { 0, 1 }, { 1, 2 } });
   const ReachMatrix m = Rows({ { 0, 0, 0 }, { 1, 1, 1 }, { 1, 1, 4 } });
   EXPECT_EQ(VsiWeightParameters().weighting, VsiWeighting::Clipped);
   VsiWeightParameters p;
@@ -205,11 +198,7 @@ TEST(VsiWeights, ClipSlopeBetweenHardClipAndNoClip)
 {
   // The GlobalFitUsesPooledStatistics graph: pooled limit L = 2 + 2 sqrt(10), edge 1 has d =
   // (0, 0, 9) with 9 > L: it counts as L + s (9 - L).
-  DualGraph g;
-  g.numberOfFaces = 3;
-  g.edges = { { 0, 1 }, { 1, 2 } };
-  g.sharedEdges = { { 0, 1 }, { 1, 2 } };
-  BuildAdjacency(g);
+  const DualGraph g = GraphOfEdges(3, { { 0, 1 }, { 1, 2 } });
   const ReachMatrix m = Rows({ { 0, 0, 0 }, { 1, 1, 1 }, { 1, 1, 4 } });
   const double limit = 2.0 + 2.0 * std::sqrt(10.0);
   for (const double slope : { 0.0, 0.25, 1.0 })
@@ -234,11 +223,7 @@ TEST(MedianFilterReaches, RemovesSpikesKeepsSteps)
 {
   // A path of 6 faces 0-1-2-3-4-5. Pair 0: a step between faces 2 and 3 (1 | 3); pair 1: a
   // spike at face 1; pair 2: missing at faces 0 and 4.
-  DualGraph g;
-  g.numberOfFaces = 6;
-  g.edges = { { 0, 1 }, { 1, 2 }, { 2, 3 }, { 3, 4 }, { 4, 5 } };
-  g.sharedEdges = g.edges;
-  BuildAdjacency(g);
+  const DualGraph g = GraphOfEdges(6, { { 0, 1 }, { 1, 2 }, { 2, 3 }, { 3, 4 }, { 4, 5 } });
   const ReachMatrix m = Rows({ { 1, 2, kNaN }, { 1, 9, 4 }, { 1, 2, 6 }, { 3, 2, 8 },
     { 3, 2, kNaN }, { 3, 2, 5 } });
   const ReachMatrix f = MedianFilterReaches(m, g, 1, 1);
@@ -312,12 +297,7 @@ TEST(VsiWeights, ThreadIndependentAndDeterministic)
 
 TEST(SdfWeights, AbsoluteDiameterDifferences)
 {
-  DualGraph g;
-  g.numberOfFaces = 3;
-  g.edges = { { 0, 1 }, { 0, 2 } };
-  g.sharedEdges = { { 0, 1 }, { 0, 2 } };
-  g.offsets = { 0, 2, 3, 4 };
-  g.adjacentEdges = { 0, 1, 0, 1 };
+  const DualGraph g = GraphOfEdges(3, { { 0, 1 }, { 0, 2 } });
   Eigen::VectorXd d(3);
   d << 1.0, 3.5, 0.25;
   const Eigen::VectorXd w = SdfWeights(d, g);
