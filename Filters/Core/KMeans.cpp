@@ -116,25 +116,11 @@ KMeansResult Lloyd(const PointMatrix& x, PointMatrix centers, int maxIterations)
   a.assign(n, 0);
   std::vector<double> upper(n), lower(n);
   const auto fullScan = [&](int i) {
-    double b1 = std::numeric_limits<double>::infinity(), b2 = b1;
-    int arg = 0;
-    for (int c = 0; c < k; ++c)
-    {
-      const double dd = SquaredDistance(point(i), centre(c), dim);
-      if (dd < b1)
-      {
-        b2 = b1;
-        b1 = dd;
-        arg = c;
-      }
-      else if (dd < b2)
-      {
-        b2 = dd;
-      }
-    }
-    upper[i] = std::sqrt(b1);
-    lower[i] = std::sqrt(b2);
-    return arg;
+    const NearestTwoCentres two =
+      FindNearestTwoCentres(k, [&](int c) { return SquaredDistance(point(i), centre(c), dim); });
+    upper[i] = std::sqrt(two.first);
+    lower[i] = std::sqrt(two.second);
+    return two.nearest;
   };
   for (int i = 0; i < n; ++i)
   {

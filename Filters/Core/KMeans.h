@@ -4,6 +4,7 @@
 
 #include "Mesh.h"
 
+#include <limits>
 #include <vector>
 
 namespace partaware
@@ -27,5 +28,35 @@ struct KMeansResult
 /// @pre 1 <= k <= points.rows(), restarts >= 1 (std::invalid_argument otherwise).
 KMeansResult KMeans(const PointMatrix& points, int k, int restarts, unsigned seed,
   int maxIterations = 100, int numberOfThreads = 0);
+
+/// The nearest and the second-nearest of k centres.
+struct NearestTwoCentres
+{
+  int nearest = 0;                                         ///< the first on ties
+  double first = std::numeric_limits<double>::infinity();  ///< distance to the nearest
+  double second = std::numeric_limits<double>::infinity(); ///< to the second (inf for k = 1)
+};
+
+/// Scans the centres 0..k-1 in order with `distance(c)`.
+template <typename Distance>
+NearestTwoCentres FindNearestTwoCentres(int k, Distance distance)
+{
+  NearestTwoCentres r;
+  for (int c = 0; c < k; ++c)
+  {
+    const double d = distance(c);
+    if (d < r.first)
+    {
+      r.second = r.first;
+      r.first = d;
+      r.nearest = c;
+    }
+    else if (d < r.second)
+    {
+      r.second = d;
+    }
+  }
+  return r;
+}
 
 } // namespace partaware

@@ -157,24 +157,11 @@ EmbeddingClusters ClusterSpectralEmbedding(const Eigen::MatrixXd& vectors, int k
   for (size_t r = 0; r < faceOfRow.size(); ++r)
   {
     const int f = faceOfRow[r];
-    double d1 = std::numeric_limits<double>::infinity(), d2 = d1;
-    int nearest = 0;
-    for (int c = 0; c < km.centers.rows(); ++c)
-    {
-      const double d = (y.row(r) - km.centers.row(c)).norm();
-      if (d < d1)
-      {
-        d2 = d1;
-        d1 = d;
-        nearest = c;
-      }
-      else if (d < d2)
-      {
-        d2 = d;
-      }
-    }
+    const NearestTwoCentres two = FindNearestTwoCentres(static_cast<int>(km.centers.rows()),
+      [&](int c) { return (y.row(r) - km.centers.row(c)).norm(); });
+    const double d1 = two.first, d2 = two.second;
     // k-means' own label where it saw the face (the same unless Lloyd hit its iteration cap)
-    (*labels)[f] = activeIndex[r] >= 0 ? km.labels[activeIndex[r]] : nearest;
+    (*labels)[f] = activeIndex[r] >= 0 ? km.labels[activeIndex[r]] : two.nearest;
     if (km.centers.rows() >= 2)
     {
       (*ambiguous)[f] = d1 + d2 > 0.0 && d2 / (d1 + d2) < 0.5 + tuning.refineEpsilon;
