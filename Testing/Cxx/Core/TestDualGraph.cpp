@@ -31,12 +31,7 @@ TEST(DualGraph, ClosedSphereHasThreeNeighboursPerFace)
 
 TEST(DualGraph, NonManifoldFinJoinsAllPairs)
 {
-  // three triangles on the edge (0,1)
-  TriangleMesh m;
-  m.vertices.resize(5, 3);
-  m.vertices << 0, 0, 0, 1, 0, 0, 0.5, 1, 0, 0.5, -1, 0, 0.5, 0, 1;
-  m.faces.resize(3, 3);
-  m.faces << 0, 1, 2, 1, 0, 3, 0, 1, 4;
+  const TriangleMesh m = test::MakeNonManifoldFin();
   const DualGraph g = BuildDualGraph(m);
   EXPECT_EQ(g.NumberOfEdges(), 3);
 }

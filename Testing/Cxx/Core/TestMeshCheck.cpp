@@ -238,12 +238,7 @@ TEST(MeshCheck, OpenBox)
 
 TEST(MeshCheck, NonManifoldFin)
 {
-  // three triangles on the edge (0,1)
-  TriangleMesh m;
-  m.vertices.resize(5, 3);
-  m.vertices << 0, 0, 0, 1, 0, 0, 0.5, 1, 0, 0.5, -1, 0, 0.5, 0, 1;
-  m.faces.resize(3, 3);
-  m.faces << 0, 1, 2, 1, 0, 3, 0, 1, 4;
+  const TriangleMesh m = partaware::test::MakeNonManifoldFin();
   const MeshReport r = CheckMesh(m);
   EXPECT_EQ(r.numberOfEdges, 7);
   EXPECT_EQ(r.nonManifoldEdges, 1);

@@ -50,6 +50,17 @@ inline TriangleMesh MakeTetrahedron()
   return m;
 }
 
+/// Three triangles on the edge (0,1), a non-manifold fin: 5 vertices, 7 edges.
+inline TriangleMesh MakeNonManifoldFin()
+{
+  TriangleMesh m;
+  m.vertices.resize(5, 3);
+  m.vertices << 0, 0, 0, 1, 0, 0, 0.5, 1, 0, 0.5, -1, 0, 0.5, 0, 1;
+  m.faces.resize(3, 3);
+  m.faces << 0, 1, 2, 1, 0, 3, 0, 1, 4;
+  return m;
+}
+
 /// Square [0,size]^2 in the z = 0 plane, n x n cells, each cut along alternating diagonals
 /// ("union-jack" pattern, which keeps dual-graph paths close to straight in every direction).
 inline TriangleMesh MakeGrid(int n, double size = 1.0)
