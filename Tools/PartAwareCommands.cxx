@@ -355,9 +355,8 @@ images are computed first (ray casting); with delta > 0 the shape diameter.)");
   std::vector<int> sources = options.Has("source") ? options.IntegerList("source") : std::vector<int>();
   const MetricSettings metric = ParseMetricOptions(options);
   const RenderOptions render = ParseRenderOptions(options);
-  CommandOutputs outputs(options, { meshPath });
-  outputs.Declare("out", OutputType::Mesh);
-  outputs.Declare("png", OutputType::Picture);
+  CommandOutputs outputs(options, { meshPath },
+    { { "out", OutputType::Mesh }, { "png", OutputType::Picture } });
 
   vtkSmartPointer<vtkPolyData> input = ReadInputMesh(options, meshPath);
   if (options.Has("source-near"))
@@ -427,10 +426,9 @@ surface (Fig. 6).)");
   const std::string meshPath = options.Positional()[0];
   options.Text("out"); // required
   RenderOptions render = ParseRenderOptions(options);
-  CommandOutputs outputs(options, { meshPath });
-  outputs.Declare("out", OutputType::Mesh);
-  outputs.Declare("points", OutputType::Mesh);
-  outputs.Declare("png", OutputType::Picture);
+  CommandOutputs outputs(options, { meshPath },
+    { { "out", OutputType::Mesh }, { "points", OutputType::Mesh },
+      { "png", OutputType::Picture } });
   vtkSmartPointer<vtkPolyData> input = ReadInputMesh(options, meshPath);
   PipelineMonitor monitor(options.Has("quiet"));
   vtkNew<vtkPartAwareReferencePoints> refs;

@@ -103,9 +103,8 @@ components, missing output folder...), 2 usage error. Nothing is written on fail
     throw UsageError("the vertex metric has no angular or SDF term: --weights A,0,C,0");
   const RenderOptions render = ParseRenderOptions(options);
   const std::string sourcePath = options.Positional()[0], targetPath = options.Positional()[1];
-  CommandOutputs outputs(options, { sourcePath, targetPath });
-  outputs.Declare("out", OutputType::Mesh);
-  outputs.Declare("png", OutputType::Picture);
+  CommandOutputs outputs(options, { sourcePath, targetPath },
+    { { "out", OutputType::Mesh }, { "png", OutputType::Picture } });
 
   vtkSmartPointer<vtkPolyData> source = ReadInputMesh(options, sourcePath);
   vtkSmartPointer<vtkPolyData> target = ReadInputMesh(options, targetPath);

@@ -105,8 +105,7 @@ before any work and writes nothing; the same holds for --png of the other comman
   const RenderOptions render = ParseRenderOptions(options);
   std::vector<std::string> inputs = options.Positional();
   inputs.insert(inputs.end(), segs.begin(), segs.end());
-  CommandOutputs outputs(options, inputs);
-  outputs.Declare("out", OutputType::Picture);
+  CommandOutputs outputs(options, inputs, { { "out", OutputType::Picture } });
   std::vector<RenderPanel> panels;
   for (size_t i = 0; i < options.Positional().size(); ++i)
   {

@@ -67,11 +67,9 @@ cannot be read or the sampling fails.
   options.Text("out"); // required
   const MetricSettings metric = ParseMetricOptions(options);
   const RenderOptions render = ParseRenderOptions(options);
-  CommandOutputs outputs(options, { meshPath });
-  outputs.Declare("out", OutputType::Mesh);
-  outputs.Declare("points", OutputType::Mesh);
-  outputs.Declare("tessellation", OutputType::Mesh);
-  outputs.Declare("png", OutputType::Picture);
+  CommandOutputs outputs(options, { meshPath },
+    { { "out", OutputType::Mesh }, { "points", OutputType::Mesh },
+      { "tessellation", OutputType::Mesh }, { "png", OutputType::Picture } });
 
   vtkSmartPointer<vtkPolyData> input = ReadInputMesh(options, meshPath);
   PipelineMonitor monitor(options.Has("quiet"));

@@ -68,10 +68,9 @@ memberships, minimum cut inside the fuzzy region).)");
   const MetricSettings metric = ParseMetricOptions(options);
   const RenderOptions render = ParseRenderOptions(options);
   const std::string method = options.Text("method");
-  CommandOutputs outputs(options, { meshPath });
-  outputs.Declare("seg", OutputType::Labels);
-  outputs.Declare("out", OutputType::Mesh);
-  outputs.Declare("png", OutputType::Picture);
+  CommandOutputs outputs(options, { meshPath },
+    { { "seg", OutputType::Labels }, { "out", OutputType::Mesh },
+      { "png", OutputType::Picture } });
 
   vtkSmartPointer<vtkPolyData> input = ReadInputMesh(options, meshPath);
   PipelineMonitor monitor(options.Has("quiet"));

@@ -200,6 +200,14 @@ CommandOutputs::CommandOutputs(const Options& options, std::vector<std::string> 
 {
 }
 
+CommandOutputs::CommandOutputs(const Options& options, std::vector<std::string> inputs,
+  const std::vector<std::pair<std::string, OutputType>>& declared)
+  : CommandOutputs(options, std::move(inputs))
+{
+  for (const auto& [flag, type] : declared)
+    this->Declare(flag, type);
+}
+
 void CommandOutputs::Declare(const std::string& flag, OutputType type)
 {
   if (!this->Given.Has(flag))

@@ -9,6 +9,7 @@
 
 #include <iosfwd>
 #include <string>
+#include <utility>
 #include <vector>
 
 class vtkImageData;
@@ -63,6 +64,9 @@ class CommandOutputs
 public:
   /// `inputs`: the command's input files, which no output may overwrite.
   CommandOutputs(const Options& options, std::vector<std::string> inputs);
+  /// The same, then Declare(flag, type) for each of `declared` in order.
+  CommandOutputs(const Options& options, std::vector<std::string> inputs,
+    const std::vector<std::pair<std::string, OutputType>>& declared);
 
   /// Declares the file of option `flag` (e.g. "out") when the command line gives it: checks
   /// its extension against `type` (UsageError for a picture that is not .png,
