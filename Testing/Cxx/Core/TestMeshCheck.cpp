@@ -238,12 +238,7 @@ TEST(MeshCheck, OpenBox)
 
 TEST(MeshCheck, NonManifoldFin)
 {
-  // three triangles on the edge (0,1)
-  TriangleMesh m;
-  m.vertices.resize(5, 3);
-  m.vertices << 0, 0, 0, 1, 0, 0, 0.5, 1, 0, 0.5, -1, 0, 0.5, 0, 1;
-  m.faces.resize(3, 3);
-  m.faces << 0, 1, 2, 1, 0, 3, 0, 1, 4;
+  const TriangleMesh m = partaware::test::MakeNonManifoldFin();
   const MeshReport r = CheckMesh(m);
   EXPECT_EQ(r.numberOfEdges, 7);
   EXPECT_EQ(r.nonManifoldEdges, 1);
@@ -448,18 +443,12 @@ TEST(MeshCheck, FormatReportListsEveryCount)
 
 TEST(MeshCheck, PsbMeshes)
 {
-  const char* dir = std::getenv("PARTAWARE_PSB_DIR");
-  if (!dir || !fs::is_directory(fs::path(dir) / "off"))
+  const fs::path folder = test::PsbOffFolder();
+  if (folder.empty())
   {
     GTEST_SKIP() << "PARTAWARE_PSB_DIR not set or has no off/ folder: PSB test skipped";
   }
-  std::vector<fs::path> files;
-  for (const auto& entry : fs::directory_iterator(fs::path(dir) / "off"))
-    if (entry.path().extension() == ".off")
-      files.push_back(entry.path());
-  std::sort(files.begin(), files.end(), [](const fs::path& a, const fs::path& b) {
-    return std::stoi(a.stem().string()) < std::stoi(b.stem().string());
-  });
+  const std::vector<fs::path> files = test::OffFilesByNumber(folder);
   ASSERT_FALSE(files.empty());
   int clean = 0;
   double checkMs = 0.0, smallestRelativeArea = 1.0;
