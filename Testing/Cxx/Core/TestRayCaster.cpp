@@ -128,6 +128,18 @@ TEST(RayCaster, EmptyBatchIsANoOp)
   }
   const auto caster = partaware::CreateRayCaster("embree", MakeUnitCube());
   caster->Intersect(nullptr, nullptr, 0);
+  // a zero count reads no ray and writes no hit, also in the packet path
+  partaware::Ray ray{};
+  ray.direction[0] = 1.0f;
+  partaware::RayHit hit;
+  hit.distance = 42.0;
+  hit.face = 7;
+  caster->Intersect(&ray, &hit, 0);
+  EXPECT_EQ(hit.distance, 42.0);
+  EXPECT_EQ(hit.face, 7);
+  caster->IntersectCoherent(&ray, &hit, 0, 16, partaware::RayOrigins::Interior);
+  EXPECT_EQ(hit.distance, 42.0);
+  EXPECT_EQ(hit.face, 7);
 }
 
 TEST(RayCaster, MeasuredPacketWidthIsANativeWidth)

@@ -304,35 +304,25 @@ TEST(ReferencePoints, AtLeast99PercentInsideClosedMeshes)
 
 TEST(ReferencePoints, AtLeast99PercentInsidePsbMeshes)
 {
-  const char* dir = std::getenv("PARTAWARE_PSB_DIR");
-  if (!dir || !HasEmbree())
+  // Skipped only when the benchmark is absent; with it present, a missing or unreadable mesh
+  // is a failure.
+  const std::filesystem::path folder = test::PsbOffFolder();
+  if (folder.empty() || !HasEmbree())
   {
-    GTEST_SKIP() << "needs PARTAWARE_PSB_DIR and Embree";
+    GTEST_SKIP() << "needs the benchmark (PARTAWARE_PSB_DIR with an off/ folder) and Embree";
   }
-  int tested = 0;
   for (const char* name : { "1", "21", "121", "381" })
   {
-    const std::string path = std::string(dir) + "/off/" + name + ".off";
+    const std::string path = (folder / (std::string(name) + ".off")).string();
     TriangleMesh mesh;
-    try
-    {
-      mesh = TriangulatePolygons(ReadOffFile(path)).mesh;
-    }
-    catch (const std::exception&)
-    {
-      continue;
-    }
+    ASSERT_NO_THROW(mesh = TriangulatePolygons(ReadOffFile(path)).mesh) << path;
+    ASSERT_GT(mesh.NumberOfFaces(), 0) << path;
     const Pipeline p(mesh);
     const ReferencePoints result = p.Run();
     const double fraction = InsideFraction(p.mesh, *p.caster, result.points);
     std::printf("PSB %s: %.2f %% of %d reference points inside, %d clamped\n", name,
       100.0 * fraction, p.mesh.NumberOfFaces(), result.numberOfClampedPoints);
     EXPECT_GE(fraction, 0.99) << path;
-    ++tested;
-  }
-  if (tested == 0)
-  {
-    GTEST_SKIP() << "PSB meshes not found in " << dir;
   }
 }
 
