@@ -51,6 +51,7 @@ function(partaware_add_batch_test name)
     SKIP_RETURN_CODE 77 TIMEOUT 600 ${ARGN})
 endfunction()
 partaware_add_batch_test(TestBatchReference FIXTURES_SETUP PartAwareBatch)
+partaware_add_batch_test(TestBatchWorkerHeap)
 foreach(_t TestBatchLocalCluster TestBatchScheduler TestBatchErrors TestBatchResume
     TestBatchEvaluate TestBatchDescriptors)
   partaware_add_batch_test(${_t} FIXTURES_REQUIRED PartAwareBatch)

@@ -2,6 +2,8 @@
 retrieval descriptor. Each task takes a small dict of paths and options and returns a small
 row dict; it never raises for a bad mesh (the row says `error` and why)."""
 
+import ctypes
+import ctypes.util
 import os
 import re
 import resource
@@ -30,9 +32,38 @@ EVALUATE_SCORES = (
 )
 
 
+# glibc's mallopt parameter M_MMAP_THRESHOLD, and the largest value it takes on 64-bit Linux.
+M_MMAP_THRESHOLD = -3
+MMAP_THRESHOLD_BYTES = 32 * 1024 * 1024
+_heap_done = False
+
+
+def keep_large_blocks_on_heap():
+    """Dask's nanny starts its workers with MALLOC_TRIM_THRESHOLD_ set, which also pins glibc's
+    mmap threshold at 128 KiB: every larger block the filters allocate (Eigen matrices, VTK
+    arrays, ray batches) is then a fresh mmap whose pages fault in one by one, so a task runs
+    markedly slower than the same filters in a plain process (docs/results-batch.md). Raising
+    the mmap threshold to 32 MiB serves those blocks from the heap again; the trim threshold
+    stays, so the memory freed at the end of a task still goes back to the system. Only where
+    the environment pinned the trim threshold and left the mmap threshold to glibc (elsewhere
+    glibc adapts both itself); once per process; a no-op where the C library has no mallopt."""
+    global _heap_done
+    if _heap_done:
+        return
+    _heap_done = True
+    if "MALLOC_TRIM_THRESHOLD_" not in os.environ or "MALLOC_MMAP_THRESHOLD_" in os.environ:
+        return
+    try:
+        libc = ctypes.CDLL(ctypes.util.find_library("c"))
+        libc.mallopt(ctypes.c_int(M_MMAP_THRESHOLD), ctypes.c_int(MMAP_THRESHOLD_BYTES))
+    except (OSError, AttributeError, TypeError):
+        pass
+
+
 def run(job):
     """Entry point of every task (the function the client maps over the jobs)."""
     start = time.perf_counter()
+    keep_large_blocks_on_heap()
     _filters.start_vtk_messages()
     peak_reset = _reset_peak_memory()
     row = {"command": job["command"], "name": job["name"], "mesh": job["mesh"],
