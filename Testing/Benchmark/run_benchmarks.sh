@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Runs the benchmark programs and writes docs/results-<what>.md with the machine
-# noted. Usage:
+# noted; segmentation writes BUILD_DIR/results-segmentation.md instead, because
+# docs/results-segmentation.md gathers the tables of several programs, each with its command.
+# Usage:
 #   Testing/Benchmark/run_benchmarks.sh [BUILD_DIR] [metric|segmentation|sampling|retrieval|all]
 # (a build with ./dev.sh build first). Benchmarks are not tests: they print tables, nothing fails.
 set -euo pipefail
@@ -38,7 +40,7 @@ if [ "$what" = metric ] || [ "$what" = all ]; then
   echo "wrote $out"
 fi
 if [ "$what" = segmentation ] || [ "$what" = all ]; then
-  out=docs/results-segmentation.md
+  out=$build/results-segmentation.md
   {
     echo "# Segmentation on the Princeton Segmentation Benchmark subset (76 meshes)"
     echo
