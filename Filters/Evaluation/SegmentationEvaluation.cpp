@@ -212,7 +212,6 @@ SegmentationEvaluator::SegmentationEvaluator(const TriangleMesh& mesh)
   m.numberOfFaces = mesh.NumberOfFaces();
   m.numberOfVertices = mesh.NumberOfVertices();
   const int nf = m.numberOfFaces;
-  const int nv = m.numberOfVertices;
 
   // Areas, total area, area-weighted centroid and avgRadius, summed in face order
   // (GAPS R3Mesh::Centroid / AverageRadius).
