@@ -7,6 +7,7 @@ a fresh mmap (the environment bites, so the test can see a difference), after a 
 (`partaware.batch._tasks.run` on a mesh that does not exist: an error row, at once) it comes
 from the heap."""
 
+import json
 import os
 import subprocess
 import sys
@@ -49,7 +50,6 @@ def main():
     if r.returncode != 0:
         print("FAIL: the child process failed")
         return 1
-    import json
     seen = json.loads(r.stdout.strip().splitlines()[-1])
     failures = 0
     for ok, what in [
