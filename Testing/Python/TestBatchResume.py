@@ -77,7 +77,19 @@ def api_checks(c, tmp, client):
 
 
 def interrupted_run(c, tmp):
-    meshes = [m for m in mesh_set() if not m[0].isdigit()][:4]  # the Data/ shapes: quick
+    # The Data/ shapes (quick), each under four names, so that plenty of meshes are still to do
+    # when the SIGTERM arrives after the first result, however fast a mesh is.
+    quick = [m for m in mesh_set() if not m[0].isdigit()][:4]
+    copies = os.path.join(tmp, "copies")
+    os.mkdir(copies)
+    meshes, original = [], {}
+    for copy in range(4):
+        for n, path, k in quick:
+            name = "%s_%d" % (n, copy)
+            target = os.path.join(copies, name + os.path.splitext(path)[1])
+            shutil.copy(path, target)
+            meshes.append((name, target, k))
+            original[name] = n
     names = [n for n, _, _ in meshes]
     parts = os.path.join(tmp, "parts.txt")
     with open(parts, "w") as f:
@@ -105,7 +117,7 @@ def interrupted_run(c, tmp):
     c.check(0 < len(written) < len(names), "stopped mid-way (%d of %d written)"
             % (len(written), len(names)))
     for n in written:
-        c.check(read_bytes(os.path.join(out, n + ".seg")) == reference(n),
+        c.check(read_bytes(os.path.join(out, n + ".seg")) == reference(original[n]),
                 "%s.seg is whole and right after the stop" % n)
     rows = {r["name"]: r for r in results(out)}
     c.check(set(rows) <= set(names) and all(r["status"] == "ok" for r in rows.values()),
@@ -124,7 +136,7 @@ def interrupted_run(c, tmp):
         want = "skipped" if n in finished else "ok"
         c.check(rows.get(n, {}).get("status") == want, "resumed: %s %s (%s)"
                 % (n, want, rows.get(n, {}).get("status")))
-        c.check(read_bytes(os.path.join(out, n + ".seg")) == reference(n),
+        c.check(read_bytes(os.path.join(out, n + ".seg")) == reference(original[n]),
                 "resumed: %s.seg identical to `partaware segment`" % n)
 
 

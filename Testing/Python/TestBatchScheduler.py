@@ -1,9 +1,9 @@
 """`partaware.batch segment --scheduler ADDR` on a cluster the test starts by hand: `dask
 scheduler` on a free local port (port 0, address from its scheduler file) and two `dask worker`
 processes (no nanny, so one process each). While the batch runs, the worker that is computing a
-mesh is killed (SIGKILL) once the first result is in. The scheduler re-runs its mesh on the other
-worker: every mesh has its row ok and labels byte-identical to the serial `partaware segment`
-run, the killed mesh's row names the surviving worker. Every process the test started is
+mesh is frozen and then killed (SIGSTOP, SIGKILL) once the first result is in. The scheduler
+re-runs its mesh on the other worker: every mesh has its row ok and labels byte-identical to the
+serial `partaware segment` run, the killed meshes' rows name the surviving worker. Every process the test started is
 stopped at the end, also when a check fails or the test errs."""
 
 import json
@@ -95,7 +95,18 @@ def run(tmp, c):
                     return addr, list(keys)
             return None
 
-        victim, in_flight = wait_for(busy_worker_after_first_result, 300, "a first result")
+        # The busy worker is frozen (SIGSTOP) before it is killed: a result it sent before it
+        # stopped reaches the scheduler within the pause, so keys still listed as processing on
+        # it afterwards cannot finish there. When none is left (its mesh was done in the
+        # meantime), it is resumed and the next busy worker is taken.
+        while True:
+            victim, in_flight = wait_for(busy_worker_after_first_result, 300, "a first result")
+            os.kill(pids[victim], signal.SIGSTOP)
+            time.sleep(1.0)
+            in_flight = sorted(set(watcher.processing().get(victim, ())) & set(in_flight))
+            if in_flight:
+                break
+            os.kill(pids[victim], signal.SIGCONT)
         os.kill(pids[victim], signal.SIGKILL)
         killed = [names[int(k.rsplit("-", 1)[1])] for k in in_flight]
         print("killed worker %s (pid %d) while it ran %s" % (victim, pids[victim], killed))
@@ -114,10 +125,9 @@ def run(tmp, c):
             seg = os.path.join(out, name + ".seg")
             c.check(os.path.isfile(seg) and read_bytes(seg) == reference(name),
                     "%s: labels identical to the serial `partaware segment` run" % name)
-        # (one of them may have finished between the query and the kill)
         rerun = [n for n in killed if rows.get(n, {}).get("worker", "").endswith(":%d" % survivor)]
-        c.check(rerun, "a mesh in flight on the killed worker (%s) was re-run on the survivor"
-                % killed)
+        c.check(rerun == killed, "every mesh in flight on the killed worker (%s) was re-run on "
+                "the survivor (%s)" % (killed, rerun))
         c.check(workers[[p.pid for p in workers].index(pids[victim])].wait(10) == -signal.SIGKILL,
                 "the killed worker is gone")
     finally:
