@@ -64,7 +64,7 @@ bool GraphCache::Update(vtkPolyData* input, bool autoOrient, const MetricWeights
       (!this->HasVsi || this->VsiName != vsiArrayName ||
         this->VsiWeighting.weighting != vsiWeighting.weighting))
     {
-      Eigen::MatrixXd reaches;
+      CellMatrix reaches; // the layout of ReachMatrix
       if (!FromDataArray(mesh->GetCellData()->GetArray(vsiArrayName.c_str()), nf, reaches))
       {
         error = "the metric gives weight to the VSI graph (gamma > 0), but the input has no cell "
@@ -75,7 +75,7 @@ bool GraphCache::Update(vtkPolyData* input, bool autoOrient, const MetricWeights
         return false;
       }
       this->Weights.vsi =
-        NormalizeWeights(VsiWeights(ReachMatrix(reaches), this->Dual, vsiWeighting));
+        NormalizeWeights(VsiWeights(reaches, this->Dual, vsiWeighting));
       this->VsiWeighting = vsiWeighting;
       this->HasVsi = true;
       this->VsiName = vsiArrayName;
@@ -84,7 +84,7 @@ bool GraphCache::Update(vtkPolyData* input, bool autoOrient, const MetricWeights
     }
     if (weights.sdf > 0 && (!this->HasSdf || this->SdfName != sdfArrayName))
     {
-      Eigen::MatrixXd sdf;
+      CellMatrix sdf;
       if (!FromDataArray(mesh->GetCellData()->GetArray(sdfArrayName.c_str()), nf, sdf) ||
         sdf.cols() != 1)
       {

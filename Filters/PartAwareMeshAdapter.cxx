@@ -1,5 +1,6 @@
 #include "PartAwareMeshAdapter.h"
 
+#include "HugePages.h"
 #include "MeshCheck.h"
 
 #include <vtkCellArray.h>
@@ -145,7 +146,8 @@ bool ToTriangleMesh(
   {
     return false;
   }
-  result.flippedComponents = orientOutward ? OrientOutward(result.mesh) : 0;
+  MeshReport report;
+  result.flippedComponents = orientOutward ? OrientOutward(result.mesh, &report) : 0;
   if (result.flippedComponents > 0)
   {
     // the mesh downstream filters see, and the one written out, is the outward one
@@ -162,7 +164,10 @@ bool ToTriangleMesh(
     oriented->SetPolys(polys);
     result.polyData = oriented;
   }
-  const MeshReport report = CheckMesh(result.mesh);
+  if (!orientOutward || result.flippedComponents > 0)
+  {
+    report = CheckMesh(result.mesh); // of the mesh the filters work on
+  }
   std::ostringstream q;
   auto add = [&q](const std::string& text) { q << (q.tellp() > 0 ? "; " : "") << text; };
   if (result.flippedComponents > 0)
@@ -314,7 +319,7 @@ vtkSmartPointer<vtkDataArray> ToDataArray(const std::vector<int>& values, const 
   return VectorToArray<vtkIntArray>(values, name);
 }
 
-bool FromDataArray(vtkDataArray* array, Eigen::Index rows, Eigen::MatrixXd& values)
+bool FromDataArray(vtkDataArray* array, Eigen::Index rows, CellMatrix& values)
 {
   if (!array || array->GetNumberOfTuples() != rows)
   {
@@ -322,6 +327,12 @@ bool FromDataArray(vtkDataArray* array, Eigen::Index rows, Eigen::MatrixXd& valu
   }
   const int k = array->GetNumberOfComponents();
   values.resize(rows, k);
+  internal::AdviseHugePages(values.data(), sizeof(double) * static_cast<std::size_t>(values.size()));
+  if (auto* doubles = vtkDoubleArray::FastDownCast(array))
+  {
+    std::copy(doubles->GetPointer(0), doubles->GetPointer(0) + values.size(), values.data());
+    return true;
+  }
   for (Eigen::Index r = 0; r < rows; ++r)
     for (int c = 0; c < k; ++c)
       values(r, c) = array->GetComponent(r, c);

@@ -75,9 +75,13 @@ PARTAWAREFILTERS_EXPORT vtkSmartPointer<vtkDataArray> ToDataArray(
 PARTAWAREFILTERS_EXPORT vtkSmartPointer<vtkDataArray> ToDataArray(
   const std::vector<int>& values, const char* name);
 
+/// A cell array as a matrix: one row per cell, its components along the row (VTK's tuple
+/// layout, and the layout of the core's ReachMatrix and Points).
+using CellMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
 /// Reads a cell array as a #rows x #components matrix; false when absent or the wrong size.
-PARTAWAREFILTERS_EXPORT bool FromDataArray(
-  vtkDataArray* array, Eigen::Index rows, Eigen::MatrixXd& values);
+/// A vtkDoubleArray is copied as one block.
+PARTAWAREFILTERS_EXPORT bool FromDataArray(vtkDataArray* array, Eigen::Index rows, CellMatrix& values);
 
 /// Point values interpolated from cell values: the area-weighted mean of the finite values of
 /// the faces around each vertex (NaN where no incident face has a finite value).

@@ -23,6 +23,7 @@
 #include <cmath>
 #include <numeric>
 #include <exception>
+#include <utility>
 
 vtkStandardNewMacro(vtkPartAwareRegistration);
 
@@ -147,7 +148,7 @@ int vtkPartAwareRegistration::RequestData(
     {
       int association = vtkDataObject::FIELD_ASSOCIATION_CELLS;
       vtkDataArray* array = this->GetInputArrayToProcess(0, input, association);
-      Eigen::MatrixXd values;
+      partaware::vtk::CellMatrix values;
       if (association != vtkDataObject::FIELD_ASSOCIATION_CELLS ||
         !partaware::vtk::FromDataArray(array, meshes[side].mesh.NumberOfFaces(), values))
       {
@@ -161,7 +162,7 @@ int vtkPartAwareRegistration::RequestData(
                                                "or set gamma to 0.");
         return 0;
       }
-      reaches[side] = values;
+      reaches[side] = std::move(values);
     }
   }
   if (weights.vsi > 0.0 && reaches[0].cols() != reaches[1].cols())

@@ -1,5 +1,6 @@
 #include "vtkPartAwareVolumetricShapeImage.h"
 
+#include "HugePages.h"
 #include "PartAwareMeshAdapter.h"
 #include "PartAwareRayCasterFactory.h"
 #include "VolumetricShapeImage.h"
@@ -50,7 +51,7 @@ int vtkPartAwareVolumetricShapeImage::RequestData(
     return 0;
   }
   const int nf = mesh.mesh.NumberOfFaces();
-  Eigen::MatrixXd refs;
+  partaware::vtk::CellMatrix refs;
   int association = vtkDataObject::FIELD_ASSOCIATION_CELLS;
   vtkDataArray* refArray = this->GetInputArrayToProcess(0, mesh.polyData, association);
   if (association != vtkDataObject::FIELD_ASSOCIATION_CELLS ||
@@ -122,6 +123,8 @@ int vtkPartAwareVolumetricShapeImage::RequestData(
   reaches->SetName("VolumetricShapeImage");
   reaches->SetNumberOfComponents(pairs);
   reaches->SetNumberOfTuples(nf);
+  partaware::internal::AdviseHugePages(
+    reaches->GetPointer(0), sizeof(double) * static_cast<std::size_t>(vsi.reaches.size()));
   std::copy(vsi.reaches.data(), vsi.reaches.data() + vsi.reaches.size(), reaches->GetPointer(0));
   vtkNew<vtkUnsignedCharArray> rayCast, outside;
   rayCast->SetName("VolumetricShapeImageRayCast");

@@ -1,5 +1,7 @@
 #include "DualGraph.h"
 
+#include "SmallSort.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -12,36 +14,69 @@ namespace partaware
 DualGraph BuildDualGraph(const TriangleMesh& mesh)
 {
   const int nf = mesh.NumberOfFaces();
-  // (min vertex, max vertex, face) for each of the 3 edges of every face; sorting groups the faces
-  // around each mesh edge. Sort-based: O(F log F), no hash map, deterministic.
+  // (min vertex, max vertex, face) for each of the 3 edges of every face, in (a, b, face)
+  // order, groups the faces around each mesh edge: a counting sort by a, then a small sort of
+  // each vertex's bucket. O(F), no hash map, deterministic.
   struct HalfEdge
   {
     int a, b, face;
   };
-  std::vector<HalfEdge> half(static_cast<size_t>(nf) * 3);
+  int vertexBuckets = 0;
   for (int f = 0; f < nf; ++f)
   {
     for (int k = 0; k < 3; ++k)
     {
-      int a = mesh.faces(f, k);
-      int b = mesh.faces(f, (k + 1) % 3);
-      if (a > b)
+      if (mesh.faces(f, k) < 0)
       {
-        std::swap(a, b);
+        throw std::invalid_argument("BuildDualGraph: face " + std::to_string(f) +
+          " has a negative vertex index");
       }
-      half[3 * f + k] = { a, b, f };
+      vertexBuckets = std::max(vertexBuckets, mesh.faces(f, k) + 1);
     }
   }
-  std::sort(half.begin(), half.end(), [](const HalfEdge& x, const HalfEdge& y) {
-    return std::tie(x.a, x.b, x.face) < std::tie(y.a, y.b, y.face);
-  });
+  std::vector<int> start(static_cast<size_t>(vertexBuckets) + 1, 0);
+  for (int f = 0; f < nf; ++f)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      ++start[std::min(mesh.faces(f, k), mesh.faces(f, (k + 1) % 3)) + 1];
+    }
+  }
+  for (int v = 0; v < vertexBuckets; ++v)
+  {
+    start[v + 1] += start[v];
+  }
+  std::vector<HalfEdge> half(static_cast<size_t>(nf) * 3);
+  {
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    for (int f = 0; f < nf; ++f)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        int a = mesh.faces(f, k);
+        int b = mesh.faces(f, (k + 1) % 3);
+        if (a > b)
+        {
+          std::swap(a, b);
+        }
+        half[fill[a]++] = { a, b, f };
+      }
+    }
+  }
+  for (int v = 0; v < vertexBuckets; ++v)
+  {
+    internal::SortSmallRange(half.data() + start[v], half.data() + start[v + 1],
+      [](const HalfEdge& x, const HalfEdge& y) { return std::tie(x.b, x.face) < std::tie(y.b, y.face); });
+  }
 
+  // Dual edges (i < j: the faces of a group are in increasing order), in (i, j, a, b) order:
+  // a counting sort by i, then a small sort of each face's bucket.
   struct Edge
   {
     int i, j, a, b;
   };
-  std::vector<Edge> dual;
-  dual.reserve(half.size() / 2 + 1);
+  std::vector<Edge> unsorted;
+  unsorted.reserve(half.size() / 2 + 1);
   for (size_t s = 0; s < half.size();)
   {
     size_t e = s + 1;
@@ -57,16 +92,35 @@ DualGraph BuildDualGraph(const TriangleMesh& mesh)
         {
           if (half[p].face != half[q].face)
           {
-            dual.push_back({ half[p].face, half[q].face, half[s].a, half[s].b });
+            unsorted.push_back({ half[p].face, half[q].face, half[s].a, half[s].b });
           }
         }
       }
     }
     s = e;
   }
-  std::sort(dual.begin(), dual.end(), [](const Edge& x, const Edge& y) {
-    return std::tie(x.i, x.j, x.a, x.b) < std::tie(y.i, y.j, y.a, y.b);
-  });
+  std::vector<int> first(static_cast<size_t>(nf) + 1, 0);
+  for (const Edge& e : unsorted)
+  {
+    ++first[e.i + 1];
+  }
+  for (int f = 0; f < nf; ++f)
+  {
+    first[f + 1] += first[f];
+  }
+  std::vector<Edge> dual(unsorted.size());
+  {
+    std::vector<int> fill(first.begin(), first.end() - 1);
+    for (const Edge& e : unsorted)
+    {
+      dual[fill[e.i]++] = e;
+    }
+  }
+  for (int f = 0; f < nf; ++f)
+  {
+    internal::SortSmallRange(dual.data() + first[f], dual.data() + first[f + 1],
+      [](const Edge& x, const Edge& y) { return std::tie(x.j, x.a, x.b) < std::tie(y.j, y.a, y.b); });
+  }
   // Two faces sharing two mesh edges (a fold) are still one dual edge: keep the first.
   dual.erase(std::unique(dual.begin(), dual.end(),
                [](const Edge& x, const Edge& y) { return x.i == y.i && x.j == y.j; }),

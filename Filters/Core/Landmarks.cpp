@@ -1,5 +1,6 @@
 #include "Landmarks.h"
 
+#include "HugePages.h"
 #include "Parallel.h"
 #include "ShortestPaths.h"
 
@@ -82,6 +83,8 @@ LandmarkDistances ComputeLandmarkDistances(const DualGraph& graph, const Eigen::
   const int s = static_cast<int>(result.landmarks.size());
   const int nf = graph.numberOfFaces;
   result.distances.resize(s, nf);
+  internal::AdviseHugePages(
+    result.distances.data(), sizeof(double) * static_cast<std::size_t>(result.distances.size()));
   const int threads = ThreadCount(numberOfThreads);
   const int chunk = std::max(16, 8 * threads);
   for (int begin = 0; begin < s; begin += chunk)
@@ -90,8 +93,7 @@ LandmarkDistances ComputeLandmarkDistances(const DualGraph& graph, const Eigen::
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
     for (int l = begin; l < end; ++l)
     {
-      const std::vector<double> row = paths.Distances({ result.landmarks[l] });
-      std::copy(row.begin(), row.end(), result.distances.row(l).data());
+      paths.Distances(result.landmarks[l], result.distances.row(l).data());
     }
     ReportProgress(progress, 0.1 + 0.9 * end / s);
   }

@@ -1,5 +1,7 @@
 #include "MeshCheck.h"
 
+#include "SmallSort.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -64,33 +66,6 @@ struct HalfEdge
   int third;    ///< the face's third vertex
   int forward;  ///< 1 when the face goes from the smaller to the larger vertex
 };
-
-template <typename T, typename Less>
-void SortSmallRange(T* begin, T* end, Less less)
-{
-  if (end - begin < 2)
-  {
-    return; // also keeps `begin + 1` from being formed on a null begin (empty vector's data())
-  }
-  if (end - begin <= 16)
-  {
-    for (T* i = begin + 1; i < end; ++i)
-    {
-      const T x = *i;
-      T* j = i;
-      while (j > begin && less(x, *(j - 1)))
-      {
-        *j = *(j - 1);
-        --j;
-      }
-      *j = x;
-    }
-  }
-  else
-  {
-    std::sort(begin, end, less);
-  }
-}
 
 /// CheckMesh(); with `inwardFaces`, also the faces of the components it counts as inward.
 MeshReport Analyse(
@@ -226,7 +201,7 @@ MeshReport Analyse(
   {
     HalfEdge* const bucketBegin = halfEdges.data() + start[v];
     HalfEdge* const bucketEnd = halfEdges.data() + start[v + 1];
-    SortSmallRange(bucketBegin, bucketEnd, byHi);
+    internal::SortSmallRange(bucketBegin, bucketEnd, byHi);
     for (HalfEdge* group = bucketBegin; group < bucketEnd;)
     {
       HalfEdge* groupEnd = group + 1;
@@ -338,13 +313,17 @@ MeshReport CheckMesh(const TriangleMesh& mesh, const MeshCheckParameters& parame
   return Analyse(mesh, parameters, nullptr);
 }
 
-int OrientOutward(TriangleMesh& mesh)
+int OrientOutward(TriangleMesh& mesh, MeshReport* before)
 {
   std::vector<int> inwardFaces;
   const MeshReport report = Analyse(mesh, MeshCheckParameters(), &inwardFaces);
   for (const int f : inwardFaces)
   {
     std::swap(mesh.faces(f, 1), mesh.faces(f, 2));
+  }
+  if (before)
+  {
+    *before = report;
   }
   return report.inwardComponents;
 }

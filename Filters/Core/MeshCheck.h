@@ -91,9 +91,11 @@ MeshReport CheckMesh(const TriangleMesh& mesh, const MeshCheckParameters& parame
 /// reversing its faces (swapping their second and third corners, so flipping a flipped mesh
 /// back gives the original faces exactly). Open, non-manifold or inconsistently oriented
 /// components have no inside to point to and are left as they are. Returns the number of
-/// components flipped.
+/// components flipped. `before`, when given, receives CheckMesh() of the mesh as it came in
+/// (the analysis the flips are found with), so that a caller who also needs the report of an
+/// unchanged mesh does not analyse it twice.
 /// @pre every vertex index in [0, #V) (std::invalid_argument otherwise).
-int OrientOutward(TriangleMesh& mesh);
+int OrientOutward(TriangleMesh& mesh, MeshReport* before = nullptr);
 
 /// Multi-line human-readable summary of a report (what `partaware info` prints): one
 /// "label: value" per line, then a verdict line that names what keeps the mesh from being

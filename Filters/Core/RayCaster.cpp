@@ -579,9 +579,11 @@ std::array<int, 3> MortonCell(int code, int bits)
 }
 
 /// Calibration rays like the metric's, one run per direction. Interior: from 256 points of a
-/// grid inside the sphere, in Morton order, 32 directions. Surface: from the centroids of the
+/// grid inside the sphere, in Morton order, 16 directions. Surface: from the centroids of the
 /// faces, in Morton order of their grid cells, 8 directions in a 40° cone around -n
-/// (tNear 1e-5).
+/// (tNear 1e-5). 4096 and 2048 rays: every process that casts rays pays for the calibration
+/// once, before its first ray, so it is kept to a few milliseconds; widths whose times differ
+/// by more than the timing noise are told apart as well as with four times as many rays.
 std::vector<Ray> CalibrationRays(const TriangleMesh& mesh, RayOrigins origins, int& runLength)
 {
   const double golden = 3.14159265358979323846 * (3.0 - std::sqrt(5.0));
@@ -598,9 +600,9 @@ std::vector<Ray> CalibrationRays(const TriangleMesh& mesh, RayOrigins origins, i
       }
     }
     runLength = static_cast<int>(points.size());
-    for (int j = 0; j < 32; ++j)
+    for (int j = 0; j < 16; ++j)
     {
-      const double z = 1.0 - (j + 0.5) / 16.0, r = std::sqrt(1.0 - z * z);
+      const double z = 1.0 - (j + 0.5) / 8.0, r = std::sqrt(1.0 - z * z);
       for (const auto& p : points)
       {
         Ray ray;
@@ -637,9 +639,9 @@ std::vector<Ray> CalibrationRays(const TriangleMesh& mesh, RayOrigins origins, i
   std::sort(keyed.begin(), keyed.end());
   constexpr int kRun = 64;
   runLength = kRun;
-  // 16 runs (1024 faces, 8192 rays) spread over the sphere: every fourth run of the order.
-  for (std::size_t begin = 0; begin + kRun <= keyed.size() && rays.size() < 8192;
-       begin += 4 * kRun)
+  // 4 runs (256 faces, 2048 rays) spread over the sphere: every 16th run of the order.
+  for (std::size_t begin = 0; begin + kRun <= keyed.size() && rays.size() < 2048;
+       begin += 16 * kRun)
   {
     for (int j = 0; j < 8; ++j)
     {

@@ -7,6 +7,7 @@
 #include <boost/graph/dijkstra_shortest_paths_no_color_map.hpp>
 #include <boost/property_map/property_map.hpp>
 
+#include <algorithm>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -104,6 +105,54 @@ int ShortestPaths::NumberOfNodes() const
   return static_cast<int>(boost::num_vertices(Impl->graph));
 }
 
+namespace
+{
+void CheckSource(int s, int n)
+{
+  if (s < 0 || s >= n)
+  {
+    throw std::out_of_range("ShortestPaths: source face " + std::to_string(s) +
+      " is outside [0, " + std::to_string(n) + ")");
+  }
+}
+
+/// Dijkstra from `sources` on g into distance (num_vertices(g) doubles, overwritten).
+template <typename PredecessorMap>
+void RunDijkstra(const CsrGraph& g, const std::vector<int>& sources, double* distance,
+  PredecessorMap predecessorMap)
+{
+  auto index = boost::get(boost::vertex_index, g);
+  auto distanceMap = boost::make_iterator_property_map(distance, index);
+  const auto weightMap = boost::get(boost::edge_bundle, g);
+  if (sources.size() == 1)
+  {
+    // One source (the landmark and per-face queries): Boost's variant without a colour map,
+    // which tells unvisited faces by their infinite distance and needs no colour array.
+    std::fill(distance, distance + boost::num_vertices(g), kUnreachable);
+    const auto s = static_cast<Vertex>(sources.front());
+    boost::put(predecessorMap, s, s);
+    distance[s] = 0.0;
+    boost::dijkstra_shortest_paths_no_color_map_no_init(g, s, predecessorMap, distanceMap,
+      weightMap, index, std::less<double>(), boost::closed_plus<double>(kUnreachable),
+      kUnreachable, 0.0, boost::dijkstra_visitor<boost::null_visitor>());
+  }
+  else
+  {
+    boost::dijkstra_shortest_paths(g, sources.begin(), sources.end(), predecessorMap,
+      distanceMap, weightMap, index, std::less<double>(),
+      boost::closed_plus<double>(kUnreachable), kUnreachable, 0.0,
+      boost::dijkstra_visitor<boost::null_visitor>());
+  }
+}
+} // namespace
+
+void ShortestPaths::Distances(int source, double* distance) const
+{
+  CheckSource(source, NumberOfNodes());
+  // no predecessor writes when no one reads them
+  RunDijkstra(Impl->graph, { source }, distance, boost::dummy_property_map());
+}
+
 std::vector<double> ShortestPaths::Distances(
   const std::vector<int>& sources, std::vector<int>* nearestSource) const
 {
@@ -114,45 +163,19 @@ std::vector<double> ShortestPaths::Distances(
   }
   for (int s : sources)
   {
-    if (s < 0 || s >= n)
-    {
-      throw std::out_of_range("ShortestPaths: source face " + std::to_string(s) +
-        " is outside [0, " + std::to_string(n) + ")");
-    }
+    CheckSource(s, n);
   }
   const CsrGraph& g = Impl->graph;
-  std::vector<double> distance(n, kUnreachable);
-  std::vector<CsrGraph::vertex_descriptor> predecessor(nearestSource ? n : 0);
-  auto index = boost::get(boost::vertex_index, g);
-  auto distanceMap = boost::make_iterator_property_map(distance.begin(), index);
-  const auto weightMap = boost::get(boost::edge_bundle, g);
-  const auto run = [&](auto predecessorMap) {
-    if (sources.size() == 1)
-    {
-      // One source (the landmark and per-face queries): Boost's variant without a colour map,
-      // which tells unvisited faces by their infinite distance and needs no colour array.
-      const auto s = static_cast<CsrGraph::vertex_descriptor>(sources.front());
-      boost::put(predecessorMap, s, s);
-      distance[s] = 0.0;
-      boost::dijkstra_shortest_paths_no_color_map_no_init(g, s, predecessorMap, distanceMap,
-        weightMap, index, std::less<double>(), boost::closed_plus<double>(kUnreachable),
-        kUnreachable, 0.0, boost::dijkstra_visitor<boost::null_visitor>());
-    }
-    else
-    {
-      boost::dijkstra_shortest_paths(g, sources.begin(), sources.end(), predecessorMap,
-        distanceMap, weightMap, index, std::less<double>(),
-        boost::closed_plus<double>(kUnreachable), kUnreachable, 0.0,
-        boost::dijkstra_visitor<boost::null_visitor>());
-    }
-  };
+  std::vector<double> distance(n);
+  std::vector<Vertex> predecessor(nearestSource ? n : 0);
   if (nearestSource)
   {
-    run(boost::make_iterator_property_map(predecessor.begin(), index));
+    RunDijkstra(g, sources, distance.data(),
+      boost::make_iterator_property_map(predecessor.begin(), boost::get(boost::vertex_index, g)));
   }
   else
   {
-    run(boost::dummy_property_map()); // no predecessor writes when no one reads them
+    RunDijkstra(g, sources, distance.data(), boost::dummy_property_map());
   }
 
   if (nearestSource)

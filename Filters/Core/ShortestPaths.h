@@ -39,6 +39,12 @@ public:
   std::vector<double> Distances(
     const std::vector<int>& sources, std::vector<int>* nearestSource = nullptr) const;
 
+  /// Distances() from one source, written to `distance` (NumberOfNodes() doubles, every one
+  /// overwritten) instead of a new vector: for callers that keep many rows in one matrix, such
+  /// as the landmark rows, which then need no temporary row and no copy.
+  /// @pre source in [0, NumberOfNodes()) (std::out_of_range otherwise), distance not null.
+  void Distances(int source, double* distance) const;
+
   /// Pruned search, for distance fields kept up to date one source at a time (max-min
   /// sampling, farthest-point landmarks): `distance` (one entry per node; kUnreachable where no
   /// source reaches yet) becomes min(distance, distance from `source`). The search relaxes only

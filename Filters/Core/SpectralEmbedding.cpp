@@ -328,7 +328,7 @@ void OneShotEmbedding(LandmarkDistanceMatrix& c, const std::vector<int>& landmar
 
 } // namespace
 
-SpectralEmbedding ComputeSpectralEmbedding(const LandmarkDistances& landmarkDistances,
+SpectralEmbedding ComputeSpectralEmbedding(LandmarkDistances landmarkDistances,
   double sigmaScale, int m, int numberOfThreads)
 {
   const EigenSequentialScope sequentialEigen;
@@ -349,7 +349,7 @@ SpectralEmbedding ComputeSpectralEmbedding(const LandmarkDistances& landmarkDist
 
   const double mean = MeanFiniteDistance(landmarkDistances.distances, threads);
   out.sigma = sigmaScale * (mean > 0.0 ? mean : 1.0);
-  LandmarkDistanceMatrix c = landmarkDistances.distances; // becomes the affinity, s x #F
+  LandmarkDistanceMatrix& c = landmarkDistances.distances; // becomes the affinity, s x #F
   ApplyGaussianKernel(c, out.sigma, threads);
   if (s == nf)
   {

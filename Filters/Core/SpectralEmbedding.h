@@ -46,12 +46,13 @@ struct SpectralEmbedding
 /// clusters.
 ///
 /// Cost: O(s² #F) for the s × s Gram matrix (tiled, OpenMP), O(s³) for the eigensolvers,
-/// O(m s #F) for V; memory a second s × #F matrix. Results do not depend on the thread count
-/// (fixed tiles; Eigen's own threading is off inside).
+/// O(m s #F) for V. The distance rows become the affinity in place: pass them with std::move
+/// when they are not needed afterwards, and no second s × #F matrix is made. Results do not
+/// depend on the thread count (fixed tiles; Eigen's own threading is off inside).
 /// @param m number of eigenpairs wanted (capped by s; fewer come back when spurious ones
 ///        were skipped)
 /// @pre landmark distances non-empty, sigmaScale > 0 (std::invalid_argument otherwise)
-SpectralEmbedding ComputeSpectralEmbedding(const LandmarkDistances& landmarkDistances,
+SpectralEmbedding ComputeSpectralEmbedding(LandmarkDistances landmarkDistances,
   double sigmaScale, int m, int numberOfThreads = 0);
 
 } // namespace partaware

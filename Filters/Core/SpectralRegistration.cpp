@@ -13,6 +13,8 @@
 #include <numeric>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 namespace partaware
 {
@@ -225,10 +227,11 @@ ShapeEmbedding ComputeShapeEmbedding(const DualGraph& vertexGraph, const Eigen::
     "connected component)");
 
   const auto sub = [&](double begin, double end) { return SubProgress(progress, begin, end); };
-  const LandmarkDistances distances = ComputeLandmarkDistances(
+  LandmarkDistances distances = ComputeLandmarkDistances(
     vertexGraph, weights, params.numberOfLandmarks, params.numberOfThreads, sub(0.0, 0.8));
-  const SpectralEmbedding spectral =
-    ComputeSpectralEmbedding(distances, params.sigmaScale, k + 1, params.numberOfThreads);
+  const std::vector<int> landmarks = distances.landmarks;
+  const SpectralEmbedding spectral = ComputeSpectralEmbedding(
+    std::move(distances), params.sigmaScale, k + 1, params.numberOfThreads);
   ReportProgress(progress, 0.95);
   const int m = static_cast<int>(spectral.vectors.cols());
   Check(m >= k + 1,
@@ -256,7 +259,7 @@ ShapeEmbedding ComputeShapeEmbedding(const DualGraph& vertexGraph, const Eigen::
   const Eigen::VectorXd degreeWeight = v0.cwiseProduct(v0); // ∝ degree
 
   ShapeEmbedding out;
-  out.landmarks = distances.landmarks;
+  out.landmarks = landmarks;
   out.sigma = spectral.sigma;
   out.exact = spectral.exact;
   out.eigenvalues = spectral.eigenvalues.segment(1, k);

@@ -186,13 +186,13 @@ SpectralSegmentationResult SpectralSegmentation(const DualGraph& graph,
   };
 
   SpectralSegmentationResult result;
-  const LandmarkDistances ld = ComputeLandmarkDistances(
+  LandmarkDistances ld = ComputeLandmarkDistances(
     graph, weights, params.numberOfLandmarks, params.numberOfThreads, sub(0.0, 0.6));
   result.landmarks = ld.landmarks;
 
   const int m = PartHierarchyEmbeddingDimension(params.numberOfParts, params.maxParts, tuning);
   const SpectralEmbedding embedding =
-    ComputeSpectralEmbedding(ld, tuning.sigmaScale, m, params.numberOfThreads);
+    ComputeSpectralEmbedding(std::move(ld), tuning.sigmaScale, m, params.numberOfThreads);
   result.eigenvalues = embedding.eigenvalues.head(
     std::min(static_cast<int>(embedding.eigenvalues.size()), params.maxParts + 1));
   result.sigma = embedding.sigma;

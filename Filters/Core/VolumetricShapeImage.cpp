@@ -1,6 +1,7 @@
 // PartAware core: volumetric shape images (paper §4.3).
 #include "VolumetricShapeImage.h"
 
+#include "HugePages.h"
 #include "Parallel.h"
 #include "RayLoops.h"
 #include "ReferencePoints.h" // NearestNeighbours
@@ -187,7 +188,10 @@ VolumetricShapeImages ComputeVolumetricShapeImages(const TriangleMesh& mesh,
 
   VolumetricShapeImages result;
   result.directions = SphereDirections(m);
-  result.reaches = ReachMatrix::Constant(faces, pairs, nan);
+  result.reaches.resize(faces, pairs);
+  internal::AdviseHugePages(
+    result.reaches.data(), sizeof(double) * static_cast<std::size_t>(result.reaches.size()));
+  result.reaches.setConstant(nan);
   result.rayCast.assign(faces, 0);
   result.outside.assign(faces, 0);
 

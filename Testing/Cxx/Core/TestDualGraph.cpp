@@ -5,8 +5,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <map>
 #include <random>
+#include <set>
+#include <utility>
+#include <vector>
 
 using namespace partaware;
 using partaware::test::MakeGrid;
@@ -34,6 +40,85 @@ TEST(DualGraph, NonManifoldFinJoinsAllPairs)
   const TriangleMesh m = test::MakeNonManifoldFin();
   const DualGraph g = BuildDualGraph(m);
   EXPECT_EQ(g.NumberOfEdges(), 3);
+}
+
+// Brute force: every pair of distinct faces sharing an undirected mesh edge (a != b), keyed by
+// (i, j); the first shared edge in (a, b) order is kept, as BuildDualGraph documents for folds.
+std::map<std::pair<int, int>, std::array<int, 2>> ReferenceDualEdges(const TriangleMesh& m)
+{
+  std::map<std::array<int, 2>, std::set<int>> facesOfEdge;
+  for (int f = 0; f < m.NumberOfFaces(); ++f)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const int a = m.faces(f, k), b = m.faces(f, (k + 1) % 3);
+      if (a != b)
+      {
+        facesOfEdge[{ std::min(a, b), std::max(a, b) }].insert(f);
+      }
+    }
+  }
+  std::map<std::pair<int, int>, std::array<int, 2>> edges;
+  for (const auto& [edge, faces] : facesOfEdge) // (a, b) order: the first inserted stays
+  {
+    for (int i : faces)
+    {
+      for (int j : faces)
+      {
+        if (i < j)
+        {
+          edges.emplace(std::make_pair(i, j), edge);
+        }
+      }
+    }
+  }
+  return edges;
+}
+
+TEST(DualGraph, EdgesMatchABruteForceReferenceInFaceOrder)
+{
+  // A shuffled sphere with a fin (three faces on one edge), a fold (two faces sharing two
+  // edges) and a face with a repeated vertex: the cases of the counting sort's buckets.
+  TriangleMesh m = MakeIcosphere(2);
+  std::vector<std::array<int, 3>> faces;
+  for (int f = 0; f < m.NumberOfFaces(); ++f)
+  {
+    faces.push_back({ m.faces(f, 0), m.faces(f, 1), m.faces(f, 2) });
+  }
+  std::mt19937 rng(7);
+  std::shuffle(faces.begin(), faces.end(), rng);
+  const std::array<int, 3> first = faces[0];
+  int other = 0; // a vertex that is not on the first face
+  while (std::find(first.begin(), first.end(), other) != first.end())
+  {
+    ++other;
+  }
+  faces.push_back({ first[1], first[0], other });  // fin on edge (first[0], first[1])
+  faces.push_back({ first[0], first[1], first[2] }); // fold: the same three vertices
+  faces.push_back({ first[2], first[2], first[0] }); // repeated vertex
+  m.faces.resize(static_cast<Eigen::Index>(faces.size()), 3);
+  for (std::size_t f = 0; f < faces.size(); ++f)
+  {
+    m.faces.row(static_cast<Eigen::Index>(f)) << faces[f][0], faces[f][1], faces[f][2];
+  }
+  const DualGraph g = BuildDualGraph(m);
+  const auto reference = ReferenceDualEdges(m);
+  ASSERT_EQ(g.NumberOfEdges(), static_cast<int>(reference.size()));
+  int e = 0;
+  for (const auto& [faces, shared] : reference) // std::map: (i, j) order
+  {
+    EXPECT_EQ(g.edges[e][0], faces.first) << "edge " << e;
+    EXPECT_EQ(g.edges[e][1], faces.second) << "edge " << e;
+    EXPECT_EQ(g.sharedEdges[e], shared) << "edge " << e;
+    ++e;
+  }
+}
+
+TEST(DualGraph, NegativeVertexIndexIsRejected)
+{
+  TriangleMesh m = MakeIcosphere(1);
+  m.faces(3, 1) = -1;
+  EXPECT_THROW(BuildDualGraph(m), std::invalid_argument);
 }
 
 TEST(DualGraph, TwoComponents)

@@ -341,6 +341,42 @@ TEST(MeshCheck, DegenerateDuplicateAndFlippedFaces)
   EXPECT_NE(FormatReport(r).find("faces point inwards"), std::string::npos);
 }
 
+TEST(MeshCheck, OrientOutwardFlipsInsideOutComponentsAndReportsTheMeshAsItCameIn)
+{
+  // an outward cube and, beside it, an inside-out icosphere
+  TriangleMesh m = MakeCube();
+  const TriangleMesh sphere = test::MakeIcosphere(2);
+  const Eigen::Index nv = m.vertices.rows(), nf = m.faces.rows();
+  m.vertices.conservativeResize(nv + sphere.vertices.rows(), 3);
+  m.vertices.bottomRows(sphere.vertices.rows()) =
+    sphere.vertices.rowwise() + Eigen::RowVector3d(4, 0, 0);
+  m.faces.conservativeResize(nf + sphere.faces.rows(), 3);
+  m.faces.bottomRows(sphere.faces.rows()) =
+    sphere.faces.rowwise().reverse().array() + static_cast<int>(nv);
+  const TriangleMesh original = m;
+  const MeshReport expected = CheckMesh(original);
+  ASSERT_EQ(expected.inwardComponents, 1);
+
+  MeshReport before;
+  EXPECT_EQ(OrientOutward(m, &before), 1);
+  EXPECT_EQ(before.inwardComponents, expected.inwardComponents);
+  EXPECT_EQ(before.signedVolume, expected.signedVolume);
+  EXPECT_EQ(before.numberOfEdges, expected.numberOfEdges);
+  EXPECT_EQ(before.connectedComponents, 2);
+  EXPECT_EQ(m.faces.topRows(nf), original.faces.topRows(nf)); // the outward cube is kept
+  const MeshReport after = CheckMesh(m);
+  EXPECT_EQ(after.inwardComponents, 0);
+  EXPECT_GT(after.signedVolume, expected.signedVolume);
+
+  // an outward mesh is left alone, and its report is the one CheckMesh() gives
+  const TriangleMesh outward = m;
+  EXPECT_EQ(OrientOutward(m, &before), 0);
+  EXPECT_EQ(m.faces, outward.faces);
+  EXPECT_EQ(before.signedVolume, after.signedVolume);
+  EXPECT_EQ(before.inwardComponents, 0);
+  EXPECT_EQ(FormatReport(before), FormatReport(after));
+}
+
 TEST(MeshCheck, VerticesEmptyMeshAndInvalidIndices)
 {
   TriangleMesh m = MakeCube();

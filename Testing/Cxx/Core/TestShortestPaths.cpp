@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <cmath>
 #include <random>
 
 using namespace partaware;
@@ -137,6 +138,33 @@ TEST(ShortestPaths, ParallelQueriesMatchSerial)
     parallel[s] = sp.Distances({ s * 37 });
   for (int s = 0; s < q; ++s)
     EXPECT_EQ(serial[s], parallel[s]);
+}
+
+TEST(ShortestPaths, RowIntoABufferOverwritesItAndEqualsTheVector)
+{
+  // The landmark rows' form: written into a caller's buffer, which holds stale values from the
+  // previous row (here NaN and another source's distances), across two components.
+  TriangleMesh m = test::MakeIcosphere(2);
+  const TriangleMesh second = test::MakeIcosphere(1);
+  const Eigen::Index nf1 = m.faces.rows(), nv1 = m.vertices.rows();
+  m.vertices.conservativeResize(nv1 + second.vertices.rows(), 3);
+  m.vertices.bottomRows(second.vertices.rows()) = second.vertices.rowwise() + Eigen::RowVector3d(5, 0, 0);
+  m.faces.conservativeResize(nf1 + second.faces.rows(), 3);
+  m.faces.bottomRows(second.faces.rows()) = second.faces.array() + static_cast<int>(nv1);
+  const FaceGeometry geo = ComputeFaceGeometry(m);
+  const DualGraph g = BuildDualGraph(m);
+  const ShortestPaths sp(g, GeodesicWeights(m, geo, g));
+  const int n = sp.NumberOfNodes();
+  std::vector<double> buffer(n, std::nan(""));
+  for (int source : { 0, 17, static_cast<int>(nf1) + 3 })
+  {
+    sp.Distances(source, buffer.data());
+    EXPECT_EQ(buffer, sp.Distances(std::vector<int>{ source })) << "source " << source;
+    EXPECT_EQ(buffer[source], 0.0);
+    EXPECT_EQ(buffer[source < nf1 ? n - 1 : 0], kUnreachable);
+  }
+  EXPECT_THROW(sp.Distances(n, buffer.data()), std::out_of_range);
+  EXPECT_THROW(sp.Distances(-1, buffer.data()), std::out_of_range);
 }
 
 TEST(ShortestPaths, PrunedSearchKeepsTheNearestSourceField)

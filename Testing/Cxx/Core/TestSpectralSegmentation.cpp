@@ -18,11 +18,14 @@
 #include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <random>
 #include <set>
+#include <sstream>
+#include <string>
 
 using namespace partaware;
 
@@ -124,6 +127,62 @@ TEST(SpectralSegmentation, LandmarkDistanceRowsAreDijkstraRows)
     for (int f = 0; f < p.mesh.NumberOfFaces(); ++f)
       ASSERT_EQ(ld.distances(l, f), d[f]);
   }
+}
+
+// The kernel's transparent-huge-page policy: "always", "madvise" or "never" (empty when the
+// file is absent, as on systems without THP).
+std::string TransparentHugePagePolicy()
+{
+  std::ifstream in("/sys/kernel/mm/transparent_hugepage/enabled");
+  std::string line;
+  std::getline(in, line);
+  const std::size_t open = line.find('['), close = line.find(']');
+  return open == std::string::npos || close == std::string::npos
+    ? std::string()
+    : line.substr(open + 1, close - open - 1);
+}
+
+/// AnonHugePages (kB) of the mapping of this process that contains `address`, -1 if none.
+long long AnonHugePagesAt(const void* address)
+{
+  std::ifstream smaps("/proc/self/smaps");
+  const auto a = reinterpret_cast<std::uintptr_t>(address);
+  bool inside = false;
+  std::string line;
+  while (std::getline(smaps, line))
+  {
+    std::uintptr_t lo = 0, hi = 0;
+    char dash = 0;
+    std::istringstream range(line);
+    if (range >> std::hex >> lo >> dash >> hi && dash == '-' && line.find(' ') != std::string::npos &&
+      line.find(':') > line.find(' '))
+    {
+      inside = a >= lo && a < hi;
+      continue;
+    }
+    if (inside && line.rfind("AnonHugePages:", 0) == 0)
+    {
+      return std::stoll(line.substr(14));
+    }
+  }
+  return -1;
+}
+
+TEST(SpectralSegmentation, LandmarkDistanceRowsAreOnHugePagesWhereTheSystemAllows)
+{
+  const std::string policy = TransparentHugePagePolicy();
+  if (policy != "always" && policy != "madvise")
+  {
+    GTEST_SKIP() << "transparent huge pages are '" << policy << "' here";
+  }
+  // 100 rows × 20,480 faces: 16 MB, of which the whole 2 MiB pages are advised.
+  const TriangleMesh m = test::MakeIcosphere(5);
+  const FaceGeometry geo = ComputeFaceGeometry(m);
+  const DualGraph g = BuildDualGraph(m);
+  const LandmarkDistances ld = ComputeLandmarkDistances(g, GeodesicWeights(m, geo, g), 100, 2);
+  ASSERT_EQ(ld.distances.size(), 100 * 20480);
+  const long long huge = AnonHugePagesAt(ld.distances.data() + ld.distances.size() / 2);
+  EXPECT_GE(huge, 2048) << "the middle of the 16 MB matrix is not on a 2 MiB page";
 }
 
 TEST(SpectralSegmentation, ExactEmbeddingMatchesDenseEigenDecomposition)
