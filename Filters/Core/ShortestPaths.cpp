@@ -149,6 +149,10 @@ void RunDijkstra(const CsrGraph& g, const std::vector<int>& sources, double* dis
 void ShortestPaths::Distances(int source, double* distance) const
 {
   CheckSource(source, NumberOfNodes());
+  if (!distance)
+  {
+    throw std::invalid_argument("ShortestPaths::Distances: no buffer for the distances");
+  }
   // no predecessor writes when no one reads them
   RunDijkstra(Impl->graph, { source }, distance, boost::dummy_property_map());
 }

@@ -42,7 +42,8 @@ public:
   /// Distances() from one source, written to `distance` (NumberOfNodes() doubles, every one
   /// overwritten) instead of a new vector: for callers that keep many rows in one matrix, such
   /// as the landmark rows, which then need no temporary row and no copy.
-  /// @pre source in [0, NumberOfNodes()) (std::out_of_range otherwise), distance not null.
+  /// @pre source in [0, NumberOfNodes()) (std::out_of_range otherwise), distance not null
+  ///      (std::invalid_argument otherwise).
   void Distances(int source, double* distance) const;
 
   /// Pruned search, for distance fields kept up to date one source at a time (max-min

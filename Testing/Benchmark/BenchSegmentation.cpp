@@ -7,6 +7,7 @@
 //
 //   BenchSegmentation PSB_DIR [--configs C1;C2;...] [--models 1,2,...] [--csv FILE] [--split]
 //                     [--smoothing N]   (reference-point smoothing passes, default the library's)
+//                     [--rays N]        (reference-point cone rays per face, default the library's)
 //
 // A configuration is NAME=METHOD/ALPHA/BETA/GAMMA/SIGMA/LANDMARKS/REFINE[/FIT], METHOD
 // spectral|fuzzy, REFINE 0|1, FIT the VSI outlier weighting clipped|global|per-edge|none
@@ -170,6 +171,12 @@ int main(int argc, char* argv[])
     return 2;
   }
   const std::string psb = argv[1];
+  if (!fs::is_directory(psb + "/off") || !fs::is_directory(psb + "/seg"))
+  {
+    std::fprintf(stderr, "%s: %s is not a benchmark folder (no off/ and seg/ in it)\n", argv[0],
+      psb.c_str());
+    return 2;
+  }
   std::vector<Config> configs;
   std::vector<int> models;
   std::string csvPath;
@@ -181,6 +188,11 @@ int main(int argc, char* argv[])
     if (a == "--smoothing" && i + 1 < argc)
     {
       referenceParameters.smoothingIterations = std::stoi(argv[++i]);
+      continue;
+    }
+    if (a == "--rays" && i + 1 < argc)
+    {
+      referenceParameters.numberOfRays = std::stoi(argv[++i]);
       continue;
     }
     if (a == "--configs" && i + 1 < argc)

@@ -113,8 +113,21 @@ int main(int argc, char* argv[])
       tool = argv[++i];
     else if (a == "--repeat" && i + 1 < argc)
       repeat = std::max(1, std::atoi(argv[++i]));
+    else if (a.rfind("-", 0) == 0)
+    {
+      meshes.clear(); // an unknown option: the usage below
+      break;
+    }
     else
       meshes.push_back(a);
+  }
+  for (const std::string& path : meshes)
+  {
+    if (!std::filesystem::is_regular_file(path))
+    {
+      std::fprintf(stderr, "%s: no mesh file %s\n", argv[0], path.c_str());
+      return 2;
+    }
   }
   if (meshes.empty())
   {

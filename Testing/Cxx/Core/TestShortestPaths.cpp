@@ -165,6 +165,7 @@ TEST(ShortestPaths, RowIntoABufferOverwritesItAndEqualsTheVector)
   }
   EXPECT_THROW(sp.Distances(n, buffer.data()), std::out_of_range);
   EXPECT_THROW(sp.Distances(-1, buffer.data()), std::out_of_range);
+  EXPECT_THROW(sp.Distances(0, nullptr), std::invalid_argument);
 }
 
 TEST(ShortestPaths, PrunedSearchKeepsTheNearestSourceField)
