@@ -28,13 +28,17 @@ def start(command, log, **kwargs):
 
 
 def stop_all():
-    for p in STARTED:
-        if p.poll() is None:
-            os.killpg(p.pid, signal.SIGTERM)
-    deadline = time.monotonic() + 20
-    for p in STARTED:
+    # Last started first: the batch, then the workers, then the scheduler, each given 10 s to
+    # exit on SIGTERM (a worker whose scheduler is already gone waits for it to come back).
+    for p in reversed(STARTED):
+        if p.poll() is not None:
+            continue
         try:
-            p.wait(max(0.1, deadline - time.monotonic()))
+            os.killpg(p.pid, signal.SIGCONT)  # a worker frozen by the test must see the signal
+            os.killpg(p.pid, signal.SIGTERM)
+            p.wait(10)
+        except ProcessLookupError:  # it ended between the poll and the signal
+            p.wait()
         except subprocess.TimeoutExpired:
             os.killpg(p.pid, signal.SIGKILL)
             p.wait()
