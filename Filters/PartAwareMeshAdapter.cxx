@@ -327,7 +327,7 @@ bool FromDataArray(vtkDataArray* array, Eigen::Index rows, CellMatrix& values)
   }
   const int k = array->GetNumberOfComponents();
   values.resize(rows, k);
-  internal::AdviseHugePages(values.data(), sizeof(double) * static_cast<std::size_t>(values.size()));
+  internal::AdviseHugePagesOf(values);
   if (auto* doubles = vtkDoubleArray::FastDownCast(array))
   {
     std::copy(doubles->GetPointer(0), doubles->GetPointer(0) + values.size(), values.data());

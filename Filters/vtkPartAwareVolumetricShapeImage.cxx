@@ -124,7 +124,7 @@ int vtkPartAwareVolumetricShapeImage::RequestData(
   reaches->SetNumberOfComponents(pairs);
   reaches->SetNumberOfTuples(nf);
   partaware::internal::AdviseHugePages(
-    reaches->GetPointer(0), sizeof(double) * static_cast<std::size_t>(vsi.reaches.size()));
+    reaches->GetPointer(0), sizeof(double) * static_cast<std::size_t>(reaches->GetNumberOfValues()));
   std::copy(vsi.reaches.data(), vsi.reaches.data() + vsi.reaches.size(), reaches->GetPointer(0));
   vtkNew<vtkUnsignedCharArray> rayCast, outside;
   rayCast->SetName("VolumetricShapeImageRayCast");

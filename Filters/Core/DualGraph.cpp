@@ -15,62 +15,39 @@ DualGraph BuildDualGraph(const TriangleMesh& mesh)
 {
   const int nf = mesh.NumberOfFaces();
   // (min vertex, max vertex, face) for each of the 3 edges of every face, in (a, b, face)
-  // order, groups the faces around each mesh edge: a counting sort by a, then a small sort of
-  // each vertex's bucket. O(F), no hash map, deterministic.
+  // order, groups the faces around each mesh edge (SortByKey on a: O(F), no hash map,
+  // deterministic).
   struct HalfEdge
   {
     int a, b, face;
   };
   int vertexBuckets = 0;
+  std::vector<HalfEdge> unsortedHalf(static_cast<size_t>(nf) * 3);
   for (int f = 0; f < nf; ++f)
   {
     for (int k = 0; k < 3; ++k)
     {
-      if (mesh.faces(f, k) < 0)
+      int a = mesh.faces(f, k);
+      int b = mesh.faces(f, (k + 1) % 3);
+      if (a < 0)
       {
         throw std::invalid_argument("BuildDualGraph: face " + std::to_string(f) +
           " has a negative vertex index");
       }
-      vertexBuckets = std::max(vertexBuckets, mesh.faces(f, k) + 1);
-    }
-  }
-  std::vector<int> start(static_cast<size_t>(vertexBuckets) + 1, 0);
-  for (int f = 0; f < nf; ++f)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      ++start[std::min(mesh.faces(f, k), mesh.faces(f, (k + 1) % 3)) + 1];
-    }
-  }
-  for (int v = 0; v < vertexBuckets; ++v)
-  {
-    start[v + 1] += start[v];
-  }
-  std::vector<HalfEdge> half(static_cast<size_t>(nf) * 3);
-  {
-    std::vector<int> fill(start.begin(), start.end() - 1);
-    for (int f = 0; f < nf; ++f)
-    {
-      for (int k = 0; k < 3; ++k)
+      vertexBuckets = std::max(vertexBuckets, a + 1);
+      if (a > b)
       {
-        int a = mesh.faces(f, k);
-        int b = mesh.faces(f, (k + 1) % 3);
-        if (a > b)
-        {
-          std::swap(a, b);
-        }
-        half[fill[a]++] = { a, b, f };
+        std::swap(a, b);
       }
+      unsortedHalf[3 * f + k] = { a, b, f };
     }
   }
-  for (int v = 0; v < vertexBuckets; ++v)
-  {
-    internal::SortSmallRange(half.data() + start[v], half.data() + start[v + 1],
-      [](const HalfEdge& x, const HalfEdge& y) { return std::tie(x.b, x.face) < std::tie(y.b, y.face); });
-  }
+  const std::vector<HalfEdge> half = internal::SortByKey(
+    unsortedHalf, vertexBuckets, [](const HalfEdge& h) { return h.a; },
+    [](const HalfEdge& x, const HalfEdge& y) { return std::tie(x.b, x.face) < std::tie(y.b, y.face); });
 
-  // Dual edges (i < j: the faces of a group are in increasing order), in (i, j, a, b) order:
-  // a counting sort by i, then a small sort of each face's bucket.
+  // Dual edges (i < j: the faces of a group are in increasing order), in (i, j, a, b) order
+  // (SortByKey on i).
   struct Edge
   {
     int i, j, a, b;
@@ -99,28 +76,9 @@ DualGraph BuildDualGraph(const TriangleMesh& mesh)
     }
     s = e;
   }
-  std::vector<int> first(static_cast<size_t>(nf) + 1, 0);
-  for (const Edge& e : unsorted)
-  {
-    ++first[e.i + 1];
-  }
-  for (int f = 0; f < nf; ++f)
-  {
-    first[f + 1] += first[f];
-  }
-  std::vector<Edge> dual(unsorted.size());
-  {
-    std::vector<int> fill(first.begin(), first.end() - 1);
-    for (const Edge& e : unsorted)
-    {
-      dual[fill[e.i]++] = e;
-    }
-  }
-  for (int f = 0; f < nf; ++f)
-  {
-    internal::SortSmallRange(dual.data() + first[f], dual.data() + first[f + 1],
-      [](const Edge& x, const Edge& y) { return std::tie(x.j, x.a, x.b) < std::tie(y.j, y.a, y.b); });
-  }
+  std::vector<Edge> dual = internal::SortByKey(
+    unsorted, nf, [](const Edge& e) { return e.i; },
+    [](const Edge& x, const Edge& y) { return std::tie(x.j, x.a, x.b) < std::tie(y.j, y.a, y.b); });
   // Two faces sharing two mesh edges (a fold) are still one dual edge: keep the first.
   dual.erase(std::unique(dual.begin(), dual.end(),
                [](const Edge& x, const Edge& y) { return x.i == y.i && x.j == y.j; }),

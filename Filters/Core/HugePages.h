@@ -36,5 +36,13 @@ inline void AdviseHugePages(void* data, std::size_t bytes)
 #endif
 }
 
+/// AdviseHugePages() of the storage of a dense matrix (Eigen), before its first write.
+template <typename Matrix>
+void AdviseHugePagesOf(Matrix& matrix)
+{
+  AdviseHugePages(
+    matrix.data(), sizeof(typename Matrix::Scalar) * static_cast<std::size_t>(matrix.size()));
+}
+
 } // namespace internal
 } // namespace partaware

@@ -83,8 +83,7 @@ LandmarkDistances ComputeLandmarkDistances(const DualGraph& graph, const Eigen::
   const int s = static_cast<int>(result.landmarks.size());
   const int nf = graph.numberOfFaces;
   result.distances.resize(s, nf);
-  internal::AdviseHugePages(
-    result.distances.data(), sizeof(double) * static_cast<std::size_t>(result.distances.size()));
+  internal::AdviseHugePagesOf(result.distances);
   const int threads = ThreadCount(numberOfThreads);
   const int chunk = std::max(16, 8 * threads);
   for (int begin = 0; begin < s; begin += chunk)

@@ -189,8 +189,7 @@ VolumetricShapeImages ComputeVolumetricShapeImages(const TriangleMesh& mesh,
   VolumetricShapeImages result;
   result.directions = SphereDirections(m);
   result.reaches.resize(faces, pairs);
-  internal::AdviseHugePages(
-    result.reaches.data(), sizeof(double) * static_cast<std::size_t>(result.reaches.size()));
+  internal::AdviseHugePagesOf(result.reaches);
   result.reaches.setConstant(nan);
   result.rayCast.assign(faces, 0);
   result.outside.assign(faces, 0);

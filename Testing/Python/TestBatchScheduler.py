@@ -3,8 +3,8 @@ scheduler` on a free local port (port 0, address from its scheduler file) and tw
 processes (no nanny, so one process each). While the batch runs, the worker that is computing a
 mesh is frozen and then killed (SIGSTOP, SIGKILL) once the first result is in. The scheduler
 re-runs its mesh on the other worker: every mesh has its row ok and labels byte-identical to the
-serial `partaware segment` run, the killed meshes' rows name the surviving worker. Every process the test started is
-stopped at the end, also when a check fails or the test errs."""
+serial `partaware segment` run, the killed meshes' rows name the surviving worker. Every
+process the test started is stopped at the end, also when a check fails or the test errs."""
 
 import json
 import os
