@@ -11,8 +11,10 @@
  *   k-means over-segmentation (k-means++ seeding, fixed seed, restarts) with a minimum-cut
  *   refinement of its boundaries -> merges of the weakest boundaries, splits at the cheapest
  *   cuts and swaps between them, scored by the metric's boundary strength, to exactly k
- *   parts. Extra cuts go where the metric shows a part wall (a rim, a cap, a base, a neck)
- *   rather than lengthwise through a smooth body. See partaware::SpectralSegmentation.
+ *   parts -> a snap of every cut to the concave crease next to it (a minimum cut in a band
+ *   around it). Extra cuts go where the metric shows a part wall (a rim, a cap, a base, a neck,
+ *   the join of a handle) rather than lengthwise through a smooth body. See
+ *   partaware::SpectralSegmentation.
  * - Fuzzy (Katz & Tal 2003): k representatives by max-min in the metric, fuzzy memberships,
  *   a fuzzy region between parts (FuzzyEpsilon), exact boundaries inside it by a minimum cut
  *   (Boost.Graph) with capacities from the angular term. See

@@ -7,9 +7,9 @@
 // Run mode: segments every mesh for every (metric, sigma, variant) and appends one CSV row per
 // configuration and model to RESULTS (rows already there are skipped, so a grid can grow over
 // several runs). The expensive intermediates are cached under CACHE (outside the repository):
-// the normalised geodesic / angular / VSI edge weights of every mesh (reference points and
-// VSIs with the library's defaults), the landmark distance rows of every metric and the
-// spectral embedding of every (metric, sigma).
+// the normalised geodesic / angular / VSI edge weights of every mesh (reference points, VSIs
+// and their weights with the library's defaults, so a CACHE is stale once those change), the
+// landmark distance rows of every metric and the spectral embedding of every (metric, sigma).
 //
 //   BenchSegmentationCuts run PSB_DIR CACHE RESULTS [--models 1,2,...]
 //       [--metrics NAME=A,B,C;...]   (default part-aware=0.01,0.195,0.795)
@@ -27,6 +27,7 @@
 //   lambda:X          metricStrength;  b:X lengthExponent;  q:X areaExponent
 //   swaps:N           maxSwaps;  margin:X swapMargin;  minsplit:X minSplitAreaFraction
 //   eps:X             refineEpsilon;  mpa:X minPartAreaFraction;  refine:0|1
+//   seeds:N           splitSeeds;  snap:X snapBand (0: no snap)
 //   maxparts:N        maxParts (upper bound of the automatic k)
 // Configuration name in the CSV: METRIC/sSIGMA/VARIANT.
 //
@@ -216,6 +217,10 @@ Variant ParseVariant(const std::string& text)
       t.minPartAreaFraction = x;
     else if (key == "refine")
       t.refineBoundaries = x != 0;
+    else if (key == "snap")
+      v.tuning.snapBand = std::stod(value);
+    else if (key == "seeds")
+      v.tuning.splitSeeds = std::stoi(value);
     else if (key == "maxparts")
       v.maxParts = static_cast<int>(x);
     else
@@ -412,7 +417,7 @@ int Run(int argc, char* argv[])
           mesh, geometry, graph, *caster, ReferencePointParameters());
         const VolumetricShapeImages vsi = ComputeVolumetricShapeImages(
           mesh, refs.points, *caster, VolumetricShapeImageParameters());
-        terms.vsi = NormalizeWeights(VsiWeights(vsi.reaches, graph));
+        terms.vsi = NormalizeWeights(VsiWeights(vsi.reaches, graph, geometry.centroids));
         t.resize(graph.NumberOfEdges(), 3);
         t.col(0) = terms.geodesic;
         t.col(1) = terms.angular;

@@ -1,10 +1,16 @@
 #!/usr/bin/env bash
 # Usage: TestToolPinnedLabels.sh PARTAWARE PSB_DIR
-# A regression guard: `partaware segment` with the defaults and the benchmark's k gives, on five
-# PSB meshes, the .seg files whose SHA-256 is pinned below (byte for byte, whatever the thread
-# count, on Debian 12 and 13). A change of the segmentation's results shows up here even when the
-# RI stays the same; when it is intended, its commit says why and writes the new sums (the
-# command is the loop below). Without the benchmark folder the check is left out, with a note.
+# Regression guards on PSB meshes, `partaware segment` with the defaults and the benchmark's k:
+# - pinned labels: on five meshes, the .seg files whose SHA-256 is pinned below (byte for byte,
+#   whatever the thread count, on Debian 12 and 13). A change of the segmentation's results shows
+#   up here even when the RI stays the same; when it is intended, its commit says why and writes
+#   the new sums (the command is the loop below);
+# - agreement with the humans where the place of the cut decides the score: the rand index error
+#   against all human segmentations (`partaware evaluate`) at most the bound below. Cup 24
+#   (k = 2): the humans cut off the handle, a loop joined to the body at two places, which no
+#   level set between the cup's two farthest ends can cut off (RI 0.38 when the split candidates
+#   use those two ends only; the humans' leave-one-out RI is 0.103).
+# Without the benchmark folder the checks are left out, with a note.
 tool=$1
 psb=${2:-}
 source "$(dirname "$0")/ToolTestLib.sh"
@@ -13,22 +19,40 @@ if [ -z "$psb" ] || [ ! -f "$psb/nseg-by-model.txt" ]; then
   finish
   exit $?
 fi
-# model, the benchmark's k (line MODEL of nseg-by-model.txt), SHA-256 of the .seg
+# segment MODEL THREADS: $tmp/MODEL.seg with the benchmark's k ($k); false when the mesh is absent
+segment() {
+  [ -f "$psb/off/$1.off" ] || { echo "note: $psb/off/$1.off absent"; return 1; }
+  k=$(sed -n "${1}p" "$psb/nseg-by-model.txt" | tr -d ' \r')
+  expect 0 "segment PSB $1, k $k, $2 threads" -- "$tool" segment \
+    "$psb/off/$1.off" --parts "$k" --threads "$2" --seg "$tmp/$1.seg" --quiet
+}
+# model, SHA-256 of the .seg
 while read -r model sum; do
-  [ -f "$psb/off/$model.off" ] || { echo "note: $psb/off/$model.off absent"; continue; }
-  k=$(sed -n "${model}p" "$psb/nseg-by-model.txt" | tr -d ' \r')
   for threads in 1 2; do
-    expect 0 "segment PSB $model, k $k, $threads threads" -- "$tool" segment \
-      "$psb/off/$model.off" --parts "$k" --threads $threads --seg "$tmp/$model.seg" --quiet
+    segment "$model" $threads || continue
     got=$(sha256sum <"$tmp/$model.seg" | cut -c1-64)
     [ "$got" = "$sum" ]
     ok $? "PSB $model ($threads threads): .seg SHA-256 $got, pinned $sum"
   done
 done <<'PINNED'
-1 5358e60c0c409a4a6e4bd99f1784b6f42adbcc0c0fd6be556ee79724bca91fc5
-25 550ffad8c0424ed60c559032155c19023f1020a1a18d375e4e713b2a10c9acf0
-101 c5828c947747415ebd364c9f006f2338c0ccb16e2b492b611573b7dfb4c18eed
-231 b2200c26b49d39ad632f9669c9727556ab948f7df45e5553d79aa21af6da053f
-347 2a2bbf41675547caf74b07da67f1ec52e762d009f0047eaf1fea1a4e94dae3ca
+1 70ed59791c8141d17f35476014026ce12af029052acb75ec0ae6350a23487993
+25 2e830179e7caca770d3a0d22640afc4b0fd2b35f3cac2935c5f33e8983cb20f8
+101 d1bcfe9b0559034adcf283cc5ec4feddd62e29be74154552c57b3e290ed73399
+231 55515986bf527c07407e55237977482b32896431d1f319dcc63a41395e5a9f42
+347 03fe9c18b40b3f73c60c2d846a1d78e04aabbc779e45431bcf3726949c89aef1
 PINNED
+# model, the largest rand index error allowed
+while read -r model bound; do
+  segment "$model" 2 || continue
+  parts=$(sort -u "$tmp/$model.seg" | wc -l)
+  [ "$parts" -eq "$k" ]
+  ok $? "PSB $model: $parts parts, k $k"
+  expect 0 "evaluate PSB $model" -- "$tool" evaluate "$psb/off/$model.off" "$tmp/$model.seg" \
+    "$psb"/seg/"$model"/*.seg
+  ri=$(sed -n 's/^rand index error: \([0-9.e+-]*\).*/\1/p' "$tmp/out" | head -n 1)
+  awk -v r="$ri" -v b="$bound" 'BEGIN { exit !(r != "" && r <= b) }'
+  ok $? "PSB $model: rand index error $ri, at most $bound"
+done <<'BOUNDS'
+24 0.10
+BOUNDS
 finish

@@ -27,7 +27,19 @@ int InitialClusters(int aim, const SpectralSegmentationTuning& tuning)
                        tuning.maxKMeansClusters));
 }
 
-/// Length proxy of the mesh edge under each dual edge, 0.5 (√A_i + √A_j), and its cut cost:
+/// Length proxy of the mesh edge under each dual edge: 0.5 (√A_i + √A_j).
+Eigen::VectorXd DualEdgeLengths(const DualGraph& graph, const FaceGeometry& geometry)
+{
+  Eigen::VectorXd lengths(graph.NumberOfEdges());
+  for (int e = 0; e < graph.NumberOfEdges(); ++e)
+  {
+    lengths(e) = 0.5 *
+      (std::sqrt(geometry.areas(graph.edges[e][0])) + std::sqrt(geometry.areas(graph.edges[e][1])));
+  }
+  return lengths;
+}
+
+/// The length proxy of every dual edge (DualEdgeLengths) and its cut cost:
 /// the length times the capacity 1 / (1 + metricStrength × w / median(w)). The median is the
 /// weight of ordinary surface, so a smooth cut has capacity ≈ 1 / (1 + metricStrength) on any
 /// mesh and metric, and the automatic k's threshold is scale-free.
@@ -43,12 +55,10 @@ void EdgeCutCosts(const DualGraph& graph, const FaceGeometry& geometry,
     std::nth_element(sorted.begin(), sorted.begin() + ne / 2, sorted.end());
     median = sorted[ne / 2];
   }
-  lengths.resize(ne);
+  lengths = DualEdgeLengths(graph, geometry);
   costs.resize(ne);
   for (int e = 0; e < ne; ++e)
   {
-    const int i = graph.edges[e][0], j = graph.edges[e][1];
-    lengths(e) = 0.5 * (std::sqrt(geometry.areas(i)) + std::sqrt(geometry.areas(j)));
     const double strength = median > 0.0 ? tuning.metricStrength * weights(e) / median : 0.0;
     costs(e) = lengths(e) / (1.0 + strength);
   }
@@ -544,9 +554,10 @@ private:
     return Score(cut, area0, area1);
   }
 
-  /// The best split of a connected set of faces: the level sets of d_a / (d_a + d_b) between
-  /// its two ends a, b in the metric (a farthest from the first face, b farthest from a) are
-  /// swept in order, the level with the lowest score is taken, both sides are made connected.
+  /// The best split of a connected set of faces: for every pair (x, y) of Tuning.splitSeeds
+  /// seeds (the face farthest from the first face, then farthest-point sampling in the
+  /// metric) the level sets of d_x / (d_x + d_y) are swept in order; the level with the lowest
+  /// score over all pairs is taken and both sides are made connected.
   SplitCandidate CandidateOf(const std::vector<int>& faces, bool anySize = false)
   {
     SplitCandidate best;
@@ -568,61 +579,84 @@ private:
       }
       return arg;
     };
-    const int a = argmax(paths.Distances({ 0 }));
-    const std::vector<double> da = paths.Distances({ a });
-    const int b = argmax(da);
-    const std::vector<double> db = paths.Distances({ b });
-    std::vector<double> u(n);
-    for (int i = 0; i < n; ++i)
+    std::vector<std::vector<double>> seedDistances;
+    seedDistances.push_back(paths.Distances({ argmax(paths.Distances({ 0 })) }));
+    std::vector<double> nearest = seedDistances[0];
+    while (static_cast<int>(seedDistances.size()) < std::max(2, Tuning.splitSeeds))
     {
-      const double sum = da[i] + db[i];
-      u[i] = std::isfinite(sum) && sum > 0.0 ? da[i] / sum : 0.5;
+      seedDistances.push_back(paths.Distances({ argmax(nearest) }));
+      for (int i = 0; i < n; ++i)
+      {
+        nearest[i] = std::min(nearest[i], seedDistances.back()[i]);
+      }
     }
-    std::vector<int> order(n);
-    for (int i = 0; i < n; ++i)
+    std::vector<std::pair<const std::vector<double>*, const std::vector<double>*>> ends;
+    for (size_t x = 0; x < seedDistances.size(); ++x)
     {
-      order[i] = i;
+      for (size_t y = x + 1; y < seedDistances.size(); ++y)
+      {
+        ends.push_back({ &seedDistances[x], &seedDistances[y] });
+      }
     }
-    std::sort(order.begin(), order.end(),
-      [&](int x, int y) { return u[x] < u[y] || (u[x] == u[y] && x < y); });
-    // Cut and area of the first `step + 1` faces of the order, updated face by face.
-    std::vector<char> inFirst(n, 0);
-    Cut cut;
-    double area = 0.0, total = 0.0;
+    double total = 0.0;
     for (int i = 0; i < n; ++i)
     {
       total += s.areas(i);
     }
     const double minArea = anySize ? 0.0 : MinSplitArea;
-    int bestStep = -1;
     double bestSweep = kInf;
-    for (int step = 0; step + 1 < n; ++step)
+    int bestStep = -1;
+    size_t bestEnds = 0;
+    std::vector<double> u(n);
+    std::vector<int> order(n);
+    std::vector<char> inFirst(n);
+    // faces in increasing d_x / (d_x + d_y)
+    const auto levelOrder = [&](const std::vector<double>& dx, const std::vector<double>& dy) {
+      for (int i = 0; i < n; ++i)
+      {
+        const double sum = dx[i] + dy[i];
+        u[i] = std::isfinite(sum) && sum > 0.0 ? dx[i] / sum : 0.5;
+        order[i] = i;
+      }
+      std::sort(order.begin(), order.end(),
+        [&](int x, int y) { return u[x] < u[y] || (u[x] == u[y] && x < y); });
+    };
+    for (size_t pair = 0; pair < ends.size(); ++pair)
     {
-      const int f = order[step];
-      inFirst[f] = 1;
-      area += s.areas(f);
-      for (int k = s.graph.offsets[f]; k < s.graph.offsets[f + 1]; ++k)
+      levelOrder(*ends[pair].first, *ends[pair].second);
+      // Cut and area of the first `step + 1` faces of the order, updated face by face.
+      std::fill(inFirst.begin(), inFirst.end(), 0);
+      Cut cut;
+      double area = 0.0;
+      for (int step = 0; step + 1 < n; ++step)
       {
-        const int e = s.graph.adjacentEdges[k];
-        const double sign = inFirst[s.graph.Opposite(e, f)] ? -1.0 : 1.0;
-        cut.cost += sign * s.costs(e);
-        cut.length += sign * s.lengths(e);
-      }
-      if (u[order[step + 1]] == u[f])
-      {
-        continue; // split only between distinct levels
-      }
-      if (anySize || (area > minArea && total - area > minArea))
-      {
-        Cut clamped;
-        clamped.cost = std::max(cut.cost, 0.0);
-        clamped.length = std::max(cut.length, 0.0);
-        const double floor = 1e-12 * TotalArea;
-        const double score = Score(clamped, std::max(area, floor), std::max(total - area, floor));
-        if (score < bestSweep)
+        const int f = order[step];
+        inFirst[f] = 1;
+        area += s.areas(f);
+        for (int k = s.graph.offsets[f]; k < s.graph.offsets[f + 1]; ++k)
         {
-          bestSweep = score;
-          bestStep = step;
+          const int e = s.graph.adjacentEdges[k];
+          const double sign = inFirst[s.graph.Opposite(e, f)] ? -1.0 : 1.0;
+          cut.cost += sign * s.costs(e);
+          cut.length += sign * s.lengths(e);
+        }
+        if (u[order[step + 1]] == u[f])
+        {
+          continue; // split only between distinct levels
+        }
+        if (anySize || (area > minArea && total - area > minArea))
+        {
+          Cut clamped;
+          clamped.cost = std::max(cut.cost, 0.0);
+          clamped.length = std::max(cut.length, 0.0);
+          const double floor = 1e-12 * TotalArea;
+          const double score = Score(clamped, std::max(area, floor), std::max(total - area, floor));
+          if (score < bestSweep)
+          {
+            bestSweep = score;
+            bestStep = step;
+            bestEnds = pair;
+          }
         }
       }
     }
@@ -630,6 +664,7 @@ private:
     {
       return best;
     }
+    levelOrder(*ends[bestEnds].first, *ends[bestEnds].second);
     std::vector<char> side(n, 1);
     for (int step = 0; step <= bestStep; ++step)
     {
@@ -672,6 +707,87 @@ int PartHierarchyEmbeddingDimension(
 {
   const int aim = numberOfParts > 0 ? numberOfParts : maxParts;
   return std::max(maxParts + 1, InitialClusters(aim, tuning));
+}
+
+int SnapBoundaries(const DualGraph& graph, const FaceGeometry& geometry, int k, double band,
+  const SpectralSegmentationTuning& tuning, std::vector<int>& labels)
+{
+  const int nf = graph.numberOfFaces;
+  if (static_cast<int>(labels.size()) != nf || geometry.areas.size() != nf || k < 1 ||
+    !(band >= 0.0))
+  {
+    throw std::invalid_argument("SnapBoundaries: labels and face geometry must match the dual "
+                                "graph, k >= 1 and band >= 0");
+  }
+  for (int l : labels)
+  {
+    if (l < 0 || l >= k)
+    {
+      throw std::invalid_argument("SnapBoundaries: labels must lie in [0, k)");
+    }
+  }
+  std::vector<int> boundary;
+  for (int f = 0; f < nf; ++f)
+  {
+    for (int e = graph.offsets[f]; e < graph.offsets[f + 1]; ++e)
+    {
+      if (labels[graph.Opposite(graph.adjacentEdges[e], f)] != labels[f])
+      {
+        boundary.push_back(f);
+        break;
+      }
+    }
+  }
+  if (boundary.empty() || band == 0.0)
+  {
+    return 0;
+  }
+  std::vector<double> partArea(k, 0.0);
+  for (int f = 0; f < nf; ++f)
+  {
+    partArea[labels[f]] += geometry.areas(f);
+  }
+  const Eigen::VectorXd lengths = DualEdgeLengths(graph, geometry);
+  const ShortestPaths paths(graph, lengths);
+  const std::vector<double> d = paths.Distances(boundary);
+  std::vector<bool> fuzzy(nf, false);
+  std::vector<double> reach(nf);
+  for (int f = 0; f < nf; ++f)
+  {
+    reach[f] = band * std::sqrt(partArea[labels[f]]);
+    fuzzy[f] = d[f] <= reach[f];
+  }
+  // Katz & Tal's capacity times the edge's length (over the mean length, so that the
+  // capacities do not depend on the mesh's scale), and times 1 + (distance to the boundary /
+  // the band) so that, where the surface is flat and many cuts cost the same, the cut stays
+  // where it was instead of taking any of them.
+  CutCapacityParameters cp;
+  cp.convexEta = tuning.convexEta;
+  Eigen::VectorXd capacities = BoundaryCutCapacities(geometry, graph, cp);
+  const double meanLength = lengths.size() > 0 ? lengths.mean() : 1.0;
+  for (int e = 0; e < graph.NumberOfEdges(); ++e)
+  {
+    const int i = graph.edges[e][0], j = graph.edges[e][1];
+    const double away =
+      std::min(d[i] > 0.0 ? d[i] / reach[i] : 0.0, d[j] > 0.0 ? d[j] / reach[j] : 0.0);
+    const double length = meanLength > 0.0 ? lengths(e) / meanLength : 1.0;
+    capacities(e) *= length * (1.0 + std::min(away, 1.0));
+  }
+  std::vector<int> moved = labels;
+  RefineBoundariesByMinCut(graph, capacities, moved, fuzzy);
+  const PartLabels parts = MergeSmallIslands(
+    graph, geometry.areas, moved, std::min(tuning.minPartAreaFraction, 0.25 / k));
+  if (parts.numberOfParts != k)
+  {
+    return 0; // a part would vanish or break: the cuts stay where they are
+  }
+  int changed = 0;
+  for (int f = 0; f < nf; ++f)
+  {
+    changed += parts.labels[f] != labels[f] ? 1 : 0;
+  }
+  labels = parts.labels;
+  return changed;
 }
 
 PartHierarchyResult SegmentSpectralEmbedding(const DualGraph& graph, const FaceGeometry& geometry,
@@ -755,6 +871,11 @@ PartHierarchyResult SegmentSpectralEmbedding(const DualGraph& graph, const FaceG
   }
   result.labels = state.Labels();
   result.numberOfParts = state.Count;
+  if (reached && target > 1)
+  {
+    result.snappedFaces =
+      SnapBoundaries(graph, geometry, target, tuning.snapBand, tuning, result.labels);
+  }
   if (result.numberOfParts != target)
   {
     std::vector<int> component;

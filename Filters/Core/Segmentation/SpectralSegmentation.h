@@ -60,9 +60,10 @@ struct SpectralSegmentationResult
 /// (Liu & Zhang 2004; paper §5.1): landmark distances → Gaussian affinity → normalised
 /// affinity → leading eigenvectors (Nyström) → row-normalised embedding (Ng, Jordan, Weiss)
 /// → k-means over-segmentation with a minimum-cut refinement of the ambiguous boundaries →
-/// merges, splits and swaps scored by boundary strength to exactly k edge-connected parts
-/// (SegmentSpectralEmbedding, PartHierarchy.h). Extra cuts go where the metric shows a part
-/// wall (a rim, a cap, a base, a neck), not lengthwise through a smooth body. With
+/// merges, splits and swaps scored by boundary strength to exactly k edge-connected parts,
+/// then a snap of every cut to the concave crease next to it (SegmentSpectralEmbedding,
+/// PartHierarchy.h). Extra cuts go where the metric shows a part wall (a rim, a cap, a base, a
+/// neck, the join of a handle), not lengthwise through a smooth body. With
 /// numberOfParts = 0, k is chosen from the same boundary scores.
 /// Exactly k parts whenever the mesh has at least k faces and at most k connected components;
 /// otherwise partsShortfall says why.

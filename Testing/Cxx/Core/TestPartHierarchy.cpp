@@ -210,6 +210,63 @@ TEST(PartHierarchy, RejectsMismatchedInput)
     std::invalid_argument);
 }
 
+TEST(PartHierarchy, SnapMovesACutOntoTheNearbyCrease)
+{
+  // The dumbbell's neck spans |z| <= 0.5 and meets the spheres in concave creases. A cut across
+  // the neck at z = 0.35 moves onto the crease at z = 0.5, the nearest: the whole neck joins
+  // the lower part and the upper sphere keeps nothing of it.
+  const Prepared p = Prepare(MakeDumbbell(32, 0.05));
+  const int nf = p.mesh.NumberOfFaces();
+  std::vector<int> labels(nf);
+  for (int f = 0; f < nf; ++f)
+    labels[f] = p.geometry.centroids(f, 2) < 0.35 ? 0 : 1;
+  const SpectralSegmentationTuning tuning;
+  const int changed = SnapBoundaries(p.graph, p.geometry, 2, tuning.snapBand, tuning, labels);
+  EXPECT_GT(changed, 0);
+  int wrong = 0;
+  for (int f = 0; f < nf; ++f)
+  {
+    const double z = p.geometry.centroids(f, 2);
+    if (z < 0.48)
+      wrong += labels[f] != 0;
+    else if (z > 0.52)
+      wrong += labels[f] != 1;
+  }
+  EXPECT_EQ(wrong, 0) << "faces on the wrong side of the crease at z = 0.5";
+
+  // Band 0 changes nothing.
+  std::vector<int> same(nf);
+  for (int f = 0; f < nf; ++f)
+    same[f] = p.geometry.centroids(f, 2) < 0.35 ? 0 : 1;
+  const std::vector<int> before = same;
+  EXPECT_EQ(SnapBoundaries(p.graph, p.geometry, 2, 0.0, tuning, same), 0);
+  EXPECT_EQ(same, before);
+}
+
+TEST(PartHierarchy, SnapKeepsAPartThatWouldVanishIntoTheBand)
+{
+  // A thin ring around the neck (|z| < 0.06) between the two halves lies wholly inside a band
+  // of 0.5 × √(its area): the minimum cut would give it to its neighbours, which leaves two
+  // parts, so the snap keeps the labels as they are.
+  const Prepared p = Prepare(MakeDumbbell(32, 0.05));
+  const int nf = p.mesh.NumberOfFaces();
+  std::vector<int> labels(nf);
+  for (int f = 0; f < nf; ++f)
+  {
+    const double z = p.geometry.centroids(f, 2);
+    labels[f] = z < -0.06 ? 0 : (z < 0.06 ? 1 : 2);
+  }
+  const std::vector<int> before = labels;
+  const SpectralSegmentationTuning tuning;
+  EXPECT_EQ(SnapBoundaries(p.graph, p.geometry, 3, 0.5, tuning, labels), 0);
+  EXPECT_EQ(labels, before);
+
+  std::vector<int> bad = before;
+  bad[0] = 3;
+  EXPECT_THROW(SnapBoundaries(p.graph, p.geometry, 3, tuning.snapBand, tuning, bad),
+    std::invalid_argument);
+}
+
 // PSB model 1 (skipped without the data): k = 150, 201 and 256 give exactly k parts.
 TEST(PartHierarchy, PsbModelOneWithHundredsOfParts)
 {

@@ -34,6 +34,8 @@ struct PartHierarchyResult
   /// faces made movable for the minimum cut of the k-means boundaries, and those it changed
   int fuzzyFaces = 0;
   int refinedFaces = 0;
+  /// faces the final snap of the cuts moved
+  int snappedFaces = 0;
   /// faces of degenerate k-means clusters (ClusterSpectralEmbedding)
   int outlierFaces = 0;
   /// empty when numberOfParts == targetParts, else why the mesh cannot hold targetParts
@@ -61,14 +63,20 @@ int PartHierarchyEmbeddingDimension(
 ///    depend on the mesh's scale or the metric's units.
 /// 3. Exactly k parts: while there are more, the adjacent pair with the worst (highest) score
 ///    is merged; while there are fewer, the part whose best split scores lowest is split. The
-///    split candidate of a part is the best level set of d_a / (d_a + d_b), a and b the two
-///    ends of the part in the metric (distances inside the part), with each side made
-///    connected and at least 1 % of the area (at most 1 / (2k)). When no part can be split so,
-///    the largest part is split at its best level regardless, down to single faces: k is
-///    reached whenever the mesh has at least k faces and at most k connected components.
+///    split candidate of a part is the best level set of d_x / (d_x + d_y) over the pairs
+///    (x, y) of five seeds placed by farthest-point sampling in the part's metric (distances
+///    inside the part; the first two are its two ends), with each side made connected and at
+///    least 1 % of the area (at most 1 / (2k)). Pairs off the longest axis see the cut of a
+///    handle, a fin or a cap that no level set between the two ends can make. When no part can
+///    be split so, the largest part is split at its best level regardless, down to single
+///    faces: k is reached whenever the mesh has at least k faces and at most k connected
+///    components.
 /// 4. Swap moves (at most 20): merge the worst boundary and apply the best split candidate
 ///    (of any part, or of the merged pair) while it scores below 0.9 × the merged boundary.
 ///    This replaces k-means' bisections of smooth bodies by cuts at part walls.
+/// 5. Snap (SnapBoundaries): every boundary moves to the minimum cut of Katz & Tal's
+///    capacities inside a band around it, so that a cut that wanders across flat faces
+///    follows the concave crease next to it.
 /// k = 0 chooses k: the over-segmentation of maxParts parts is merged while its worst
 /// boundary scores above tuning.autoThreshold, and the parts left (at least 2, at most
 /// maxParts) are the k of steps 3–4.
@@ -76,6 +84,19 @@ int PartHierarchyEmbeddingDimension(
 /// docs/results-segmentation.md. Deterministic and independent of the thread count.
 /// @pre weights.size() == graph.NumberOfEdges(); geometry and embedding of graph.numberOfFaces
 ///      faces; 0 <= k <= #F; maxParts >= 2 (std::invalid_argument otherwise).
+/// Step 5 of SegmentSpectralEmbedding(): the faces whose surface distance to a boundary of
+/// `labels` is at most band × √(area of their part) may change part, and the boundaries are
+/// placed by RefineBoundariesByMinCut(). A dual edge's capacity is its BoundaryCutCapacities()
+/// value (tuning.convexEta: low on concave creases) times its length, times 1 + its distance to
+/// the boundary over the band (at most 2): on flat surface, where many cuts cost the same, the
+/// cut stays where it was. The parts are then made connected (MergeSmallIslands,
+/// tuning.minPartAreaFraction). The result is kept
+/// only when it still has k parts, so that no part vanishes into the band; otherwise `labels`
+/// stays as it is. Returns the number of faces that changed part. Deterministic.
+/// @pre labels in [0, k), one per face; band >= 0 (std::invalid_argument otherwise).
+int SnapBoundaries(const DualGraph& graph, const FaceGeometry& geometry, int k, double band,
+  const SpectralSegmentationTuning& tuning, std::vector<int>& labels);
+
 PartHierarchyResult SegmentSpectralEmbedding(const DualGraph& graph, const FaceGeometry& geometry,
   const Eigen::VectorXd& weights, const SpectralEmbedding& embedding, int k, int maxParts,
   const SpectralSegmentationTuning& tuning, int numberOfThreads = 0);

@@ -58,6 +58,15 @@ struct SpectralSegmentationTuning
   /// above this threshold (chosen by split-half on the development set of the PSB,
   /// docs/results-segmentation.md).
   double autoThreshold = 0.08;
+  /// Final snap of the cuts (SnapBoundaries, PartHierarchy.h): the faces within snapBand ×
+  /// √(area of their part) of a boundary may move, to the minimum cut of Katz & Tal's
+  /// capacities; 0 = off.
+  double snapBand = 0.1;
+  /// Split candidates of a part: the level sets of d_x / (d_x + d_y) for every pair (x, y) of
+  /// this many seeds, placed by farthest-point sampling in the part's metric (>= 2). Two seeds
+  /// see only cuts across the part's longest axis; more also see a handle, a fin or a cap off
+  /// that axis.
+  int splitSeeds = 5;
 };
 
 /// Constants of FuzzySegmentation() that are not user parameters.
