@@ -50,6 +50,7 @@
 #include "PartHierarchy.h"
 #include "RayCaster.h"
 #include "ReferencePoints.h"
+#include "ResultsCsv.h"
 #include "SegIO.h"
 #include "SegmentationEvaluation.h"
 #include "SegmentationInternal.h"
@@ -69,7 +70,6 @@
 #include <map>
 #include <regex>
 #include <set>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -90,20 +90,9 @@ double Now()
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-std::vector<std::string> Split(const std::string& s, char sep)
-{
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, sep))
-  {
-    if (!item.empty())
-    {
-      out.push_back(item);
-    }
-  }
-  return out;
-}
+using bench::ReadResults;
+using bench::ResultRow;
+using bench::Split;
 
 // ---- binary cache files: int32 rows, int32 cols, then doubles row-major ----
 
@@ -229,47 +218,6 @@ int CountParts(const std::vector<int>& labels)
   return static_cast<int>(std::set<int>(labels.begin(), labels.end()).size());
 }
 
-struct ResultRow
-{
-  std::string config;
-  int model = 0;
-  int k = 0;
-  int parts = 0;
-  double ri = 0, cd = NAN, hd = 0, gce = 0, lce = 0, seconds = 0;
-};
-
-std::vector<ResultRow> ReadResults(const std::string& path)
-{
-  std::vector<ResultRow> rows;
-  std::ifstream in(path);
-  std::string line;
-  while (std::getline(in, line))
-  {
-    if (line.empty() || line.rfind("config,", 0) == 0)
-    {
-      continue;
-    }
-    const std::vector<std::string> f = Split(line, ',');
-    if (f.size() < 10)
-    {
-      continue;
-    }
-    ResultRow r;
-    r.config = f[0];
-    r.model = std::stoi(f[1]);
-    r.k = std::stoi(f[2]);
-    r.parts = std::stoi(f[3]);
-    r.ri = std::stod(f[4]);
-    r.cd = f[5] == "nan" ? NAN : std::stod(f[5]);
-    r.hd = std::stod(f[6]);
-    r.gce = std::stod(f[7]);
-    r.lce = std::stod(f[8]);
-    r.seconds = std::stod(f[9]);
-    rows.push_back(r);
-  }
-  return rows;
-}
-
 int Run(int argc, char* argv[])
 {
   if (argc < 5)
@@ -345,14 +293,8 @@ int Run(int argc, char* argv[])
   const std::vector<int> nseg = bench::ReadBenchmarkParts(psb);
   if (models.empty())
     models = bench::ListModels(psb);
-  std::set<std::pair<std::string, int>> done;
-  for (const ResultRow& r : ReadResults(resultsPath))
-    done.insert({ r.config, r.model });
-  const bool fresh = !fs::exists(resultsPath);
-  std::ofstream csv(resultsPath, std::ios::app);
-  if (fresh)
-    csv << "config,model,k,parts,ri,cd,hd,gce,lce,seconds,cpu\n";
-  csv.precision(6);
+  const std::set<std::pair<std::string, int>> done = bench::DoneResults(resultsPath);
+  std::ofstream csv = bench::AppendResults(resultsPath);
   const std::string landmarkTag = landmarks == 200 ? "" : "-l" + std::to_string(landmarks);
 
   for (int model : models)
@@ -380,11 +322,8 @@ int Run(int argc, char* argv[])
     if (humansNeeded)
     {
       const SegmentationScores s = bench::HumansLeaveOneOut(mesh, references);
-      csv << "humans," << model << "," << kHuman << "," << references.size() << ","
-          << s.randIndexError << "," << (s.hasCutDiscrepancy ? s.cutDiscrepancy : NAN) << ","
-          << s.hammingDistance << "," << s.globalConsistencyError << ","
-          << s.localConsistencyError << ",0,0\n";
-      csv.flush();
+      bench::WriteResultRow(
+        csv, "humans", model, kHuman, static_cast<int>(references.size()), s, 0, 0);
       std::fprintf(stderr, "%-48s model %3d k %2d: %zu humans, leave-one-out RI %.4f\n",
         "humans", model, kHuman, references.size(), s.randIndexError);
     }
@@ -509,12 +448,7 @@ int Run(int argc, char* argv[])
           const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
           const SegmentationScores s = EvaluateAgainstReferences(mesh, labels, references);
           const int parts = CountParts(labels);
-          csv << config << "," << model << "," << kHuman << "," << parts << ","
-              << s.randIndexError << ","
-              << (s.hasCutDiscrepancy ? s.cutDiscrepancy : NAN) << "," << s.hammingDistance
-              << "," << s.globalConsistencyError << "," << s.localConsistencyError << ","
-              << seconds << "," << cpu << "\n";
-          csv.flush();
+          bench::WriteResultRow(csv, config, model, kHuman, parts, s, seconds, cpu);
           std::fprintf(stderr, "%-48s model %3d k %2d parts %3d RI %.4f %.3f s (CPU %.3f s)\n",
             config.c_str(), model, kHuman, parts, s.randIndexError, seconds, cpu);
         }

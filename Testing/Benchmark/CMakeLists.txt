@@ -25,11 +25,12 @@ add_executable(BenchSegmentation BenchSegmentation.cpp)
 target_link_libraries(BenchSegmentation PRIVATE partaware_core partaware_evaluation
   partaware_core_metric_private partaware_core_segmentation_private)
 
-# PartAware's SDF against CGAL's sdf_values, when CGAL is installed (libcgal-dev).
+# PartAware's SDF against CGAL's sdf_values, and CGAL's SDF segmentation scored on the PSB
+# subset, when CGAL is installed (libcgal-dev).
 find_package(CGAL QUIET)
 if(CGAL_FOUND)
   add_executable(BenchShapeDiameter BenchShapeDiameter.cpp)
-  target_link_libraries(BenchShapeDiameter PRIVATE partaware_core CGAL::CGAL)
+  target_link_libraries(BenchShapeDiameter PRIVATE partaware_core partaware_evaluation CGAL::CGAL)
 endif()
 
 # Part-aware against geodesic max-min sampling near part boundaries.
