@@ -285,11 +285,6 @@ Eigen::VectorXd VsiWeights(
 Eigen::VectorXd VsiWeights(const ReachMatrix& reaches, const DualGraph& graph,
   const Points& centroids, const VsiWeightParameters& parameters)
 {
-  if (centroids.rows() != graph.numberOfFaces || centroids.cols() != 3)
-  {
-    throw std::invalid_argument("VsiWeights: expected one centroid per face (" +
-      std::to_string(graph.numberOfFaces) + "), got " + std::to_string(centroids.rows()));
-  }
   VsiWeightTuning tuning = ToTuning(parameters);
   tuning.centroids = &centroids;
   return VsiWeights(reaches, graph, tuning);
@@ -325,7 +320,9 @@ Eigen::VectorXd VsiWeights(
   }
   if (parameters.centroids && parameters.centroids->rows() != graph.numberOfFaces)
   {
-    throw std::invalid_argument("VsiWeights: expected one centroid per face");
+    throw std::invalid_argument("VsiWeights: expected one centroid per face (" +
+      std::to_string(graph.numberOfFaces) + "), got " +
+      std::to_string(parameters.centroids->rows()));
   }
   const int threads = ThreadCount(parameters.numberOfThreads);
   const int edges = graph.NumberOfEdges();

@@ -170,7 +170,7 @@ ShapeDistribution ComputeShapeDistribution(const FaceGeometry& geometry, const S
 }
 
 ShapeDistribution ComputeEmbeddingShapeDistribution(const FaceGeometry& geometry,
-  const PointMatrix& points, const std::vector<int>* componentOfFace,
+  const Eigen::Ref<const PointMatrix>& points, const std::vector<int>* componentOfFace,
   const ShapeDistributionParameters& params, const ProgressCallback& progress)
 {
   CheckParameters(geometry, params);
@@ -205,7 +205,7 @@ ShapeDistribution ComputeD2ShapeDistribution(const FaceGeometry& geometry,
   const ShapeDistributionParameters& params, const ProgressCallback& progress)
 {
   return ComputeEmbeddingShapeDistribution(
-    geometry, PointMatrix(geometry.centroids), nullptr, params, progress);
+    geometry, geometry.centroids, nullptr, params, progress);
 }
 
 double CompareHistograms(const std::vector<double>& p, const std::vector<double>& q,

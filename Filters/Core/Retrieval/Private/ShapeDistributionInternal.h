@@ -19,7 +19,7 @@ namespace partaware
 /// `componentOfFace`, pairs in different components are skipped and counted, as the graph
 /// metrics do. Throws std::invalid_argument for invalid parameters or sizes.
 ShapeDistribution ComputeEmbeddingShapeDistribution(const FaceGeometry& geometry,
-  const PointMatrix& points, const std::vector<int>* componentOfFace,
+  const Eigen::Ref<const PointMatrix>& points, const std::vector<int>* componentOfFace,
   const ShapeDistributionParameters& params, const ProgressCallback& progress = nullptr);
 
 /// Distances between two histograms of the same size (p, q normalised to sum 1):
