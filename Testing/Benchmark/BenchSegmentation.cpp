@@ -50,7 +50,6 @@
 #include "PsbSubset.h"
 #include "RayCaster.h"
 #include "ReferencePoints.h"
-#include "SegIO.h"
 #include "SegmentationEvaluation.h"
 #include "SegmentationInternal.h"
 #include "SpectralSegmentation.h"
@@ -420,10 +419,8 @@ int main(int argc, char* argv[])
     const std::string category = bench::PsbCategory(model);
     const std::string id = std::to_string(model);
     const TriangleMesh mesh = TriangulatePolygons(ReadOffFile(psb + "/off/" + id + ".off")).mesh;
-    std::vector<std::vector<int>> references;
-    for (const auto& e : fs::directory_iterator(psb + "/seg/" + id))
-      if (e.path().extension() == ".seg")
-        references.push_back(ReadSegFile(e.path().string(), mesh.NumberOfFaces()));
+    const std::vector<std::vector<int>> references =
+      bench::ReadHumanSegmentations(psb, model, mesh.NumberOfFaces());
     const int k = nseg.at(model - 1);
     if (humans)
     {

@@ -52,7 +52,6 @@
 #include "RayCaster.h"
 #include "ReferencePoints.h"
 #include "ResultsCsv.h"
-#include "SegIO.h"
 #include "SegmentationEvaluation.h"
 #include "SegmentationInternal.h"
 #include "SpectralEmbedding.h"
@@ -320,10 +319,8 @@ int Run(int argc, char* argv[])
     if (!humansNeeded && !metricsNeeded)
       continue;
     const TriangleMesh mesh = TriangulatePolygons(ReadOffFile(psb + "/off/" + id + ".off")).mesh;
-    std::vector<std::vector<int>> references;
-    for (const auto& e : fs::directory_iterator(psb + "/seg/" + id))
-      if (e.path().extension() == ".seg")
-        references.push_back(ReadSegFile(e.path().string(), mesh.NumberOfFaces()));
+    const std::vector<std::vector<int>> references =
+      bench::ReadHumanSegmentations(psb, model, mesh.NumberOfFaces());
     if (humansNeeded)
     {
       const SegmentationScores s = bench::HumansLeaveOneOut(mesh, references);

@@ -38,7 +38,6 @@
 #include "RayCaster.h"
 #include "ReferencePoints.h"
 #include "ResultsCsv.h"
-#include "SegIO.h"
 #include "SegmentationEvaluation.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -174,10 +173,8 @@ static int ScoreOnPsb(const std::string& psb, const std::string& resultsPath,
     const std::string id = std::to_string(model);
     const int k = nseg.at(model - 1);
     const TriangleMesh mesh = TriangulatePolygons(ReadOffFile(psb + "/off/" + id + ".off")).mesh;
-    std::vector<std::vector<int>> references;
-    for (const auto& e : std::filesystem::directory_iterator(psb + "/seg/" + id))
-      if (e.path().extension() == ".seg")
-        references.push_back(ReadSegFile(e.path().string(), mesh.NumberOfFaces()));
+    const std::vector<std::vector<int>> references =
+      bench::ReadHumanSegmentations(psb, model, mesh.NumberOfFaces());
 
     // The SDF, shared by every configuration; `failure` says why CGAL cannot run on the model.
     std::string failure;

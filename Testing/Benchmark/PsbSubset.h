@@ -1,8 +1,10 @@
 // The Princeton Segmentation Benchmark subset in ../shared/psb as the benchmarks read it: the
 // category of a model id, the benchmark's k per model, the models present, the sets of positions
-// the split-half protocol chooses on and scores on, and the humans' leave-one-out score.
+// the split-half protocol chooses on and scores on, the human segmentations of a model and the
+// humans' leave-one-out score.
 #pragma once
 
+#include "SegIO.h"
 #include "SegmentationEvaluation.h"
 
 #include <algorithm>
@@ -102,6 +104,22 @@ inline std::vector<int> ReadBenchmarkParts(const std::string& psb)
     nseg.push_back(k);
   }
   return nseg;
+}
+
+/// The human segmentations seg/N/*.seg of model N (in the folder's order), one label per face
+/// of its mesh of `faces` faces.
+inline std::vector<std::vector<int>> ReadHumanSegmentations(
+  const std::string& psb, int model, int faces)
+{
+  std::vector<std::vector<int>> references;
+  for (const auto& e : std::filesystem::directory_iterator(psb + "/seg/" + std::to_string(model)))
+  {
+    if (e.path().extension() == ".seg")
+    {
+      references.push_back(ReadSegFile(e.path().string(), faces));
+    }
+  }
+  return references;
 }
 
 /// Ids of the meshes off/N.off present, ascending.

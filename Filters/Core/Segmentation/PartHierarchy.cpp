@@ -873,8 +873,7 @@ PartHierarchyResult SegmentSpectralEmbedding(const DualGraph& graph, const FaceG
   result.numberOfParts = state.Count;
   if (reached && target > 1)
   {
-    result.snappedFaces =
-      SnapBoundaries(graph, geometry, target, tuning.snapBand, tuning, result.labels);
+    SnapBoundaries(graph, geometry, target, tuning.snapBand, tuning, result.labels);
   }
   if (result.numberOfParts != target)
   {

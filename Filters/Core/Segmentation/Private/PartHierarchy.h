@@ -34,8 +34,6 @@ struct PartHierarchyResult
   /// faces made movable for the minimum cut of the k-means boundaries, and those it changed
   int fuzzyFaces = 0;
   int refinedFaces = 0;
-  /// faces the final snap of the cuts moved
-  int snappedFaces = 0;
   /// faces of degenerate k-means clusters (ClusterSpectralEmbedding)
   int outlierFaces = 0;
   /// empty when numberOfParts == targetParts, else why the mesh cannot hold targetParts
