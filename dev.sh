@@ -217,9 +217,16 @@ make_root() {
   local mirror security
   mirror=$(debian_mirror debian http://deb.debian.org/debian)
   security=$(debian_mirror debian-security http://deb.debian.org/debian-security)
-  echo "dev.sh: making the Debian $release ($codename) root $r from $mirror"
   rm -rf "$r.partial"
   mkdir -p "$(dirname "$r")"
+  # a root takes 4-5 GB with its packages and build; a full disk fails deep inside dpkg instead
+  local free_gb
+  free_gb=$(($(df -Pk "$(dirname "$r")" | awk 'NR == 2 { print $4 }') / 1048576))
+  if [ "$free_gb" -lt "${PARTAWARE_ROOT_MIN_GB:-6}" ]; then
+    echo "dev.sh: making the root $r needs ${PARTAWARE_ROOT_MIN_GB:-6} GB free there; $free_gb GB free" >&2
+    exit 1
+  fi
+  echo "dev.sh: making the Debian $release ($codename) root $r from $mirror"
   if ! debootstrap --variant=minbase "$codename" "$r.partial" "$mirror" >"$r.log" 2>&1; then
     tail -n 20 "$r.log" >&2
     echo "dev.sh: debootstrap failed (log: $r.log)" >&2
