@@ -66,10 +66,11 @@ constexpr int kProgressBlocks = 16;
 
 /// Runs body(chunkBegin, chunkEnd, scratch) over [0, count) in chunks of chunkSize on `threads`
 /// threads, reporting progress from the calling thread between blocks of chunks (from
-/// progressBegin to progressEnd). body must only write data owned by its chunk (then the result
-/// does not depend on the scheduling). `scratch` is a Scratch of the running thread, default-
-/// constructed when the thread enters a block of chunks and destroyed when the block ends: the
-/// buffers a chunk needs (rays, hits) are kept there and reused by the thread's next chunks.
+/// progressBegin to progressEnd; all chunks are one block when progress is empty). body must
+/// only write data owned by its chunk (then the result does not depend on the scheduling).
+/// `scratch` is a Scratch of the running thread, default-constructed when the thread enters a
+/// block of chunks and destroyed when the block ends: the buffers a chunk needs (rays, hits)
+/// are kept there and reused by the thread's next chunks.
 /// Unlike thread_local buffers, they are freed when the loop ends, and their memory is the
 /// loop's to lose: glibc aborts the process when it cannot register a thread_local's
 /// destructor. The first exception thrown by body (std::bad_alloc among them) stops the
@@ -81,7 +82,8 @@ void ParallelChunksWithScratch(int count, int chunkSize, int threads,
   static_assert(std::is_nothrow_default_constructible<Scratch>::value,
     "a Scratch is made inside the OpenMP region, where it must not throw");
   const int chunks = (count + chunkSize - 1) / chunkSize;
-  const int blocks = std::max(1, std::min(kProgressBlocks, chunks));
+  // without a progress callback one block: no barriers, and a few chunks still run side by side
+  const int blocks = progress ? std::max(1, std::min(kProgressBlocks, chunks)) : 1;
   for (int block = 0; block < blocks; ++block)
   {
     const int first = static_cast<int>(static_cast<long long>(chunks) * block / blocks);

@@ -93,6 +93,22 @@ double WeightedMean(const double* d, const double* c, int count, double mu, doub
   return weights > 0.0 ? weighted / weights : plain / total;
 }
 
+/// x^n by repeated squaring: for a whole power (the default 128 = 2^7) a fraction of
+/// std::pow's time, equal to it within a few units in the last place.
+double WholePower(double x, unsigned n)
+{
+  double result = 1.0;
+  for (; n > 0; n >>= 1)
+  {
+    if (n & 1u)
+    {
+      result *= x;
+    }
+    x *= x;
+  }
+  return result;
+}
+
 /// The pair weights (1 - (d_k . u)^2)^p of VsiWeightParameters::crossSectionPower for the step
 /// u from centroid i to centroid j (directions: the first of each pair, SphereDirections()).
 void CrossSectionWeights(const Points& directions, const Points& centroids, int i, int j,
@@ -101,10 +117,12 @@ void CrossSectionWeights(const Points& directions, const Points& centroids, int 
   Eigen::RowVector3d u = centroids.row(j) - centroids.row(i);
   const double length = u.norm();
   const int pairs = static_cast<int>(directions.rows() / 2);
+  const bool whole = power == std::floor(power) && power <= 65536.0;
   for (int k = 0; k < pairs; ++k)
   {
     const double c = length > 0.0 ? directions.row(2 * k).dot(u) / length : 0.0;
-    w[k] = std::pow(std::max(0.0, 1.0 - c * c), power);
+    const double x = std::max(0.0, 1.0 - c * c);
+    w[k] = whole ? WholePower(x, static_cast<unsigned>(power)) : std::pow(x, power);
   }
 }
 

@@ -1,5 +1,6 @@
 #include "PartHierarchy.h"
 
+#include "Parallel.h"
 #include "SegmentationInternal.h"
 #include "SegmentationPostProcessing.h"
 #include "ShortestPaths.h"
@@ -84,7 +85,8 @@ class PartState
 {
 public:
   PartState(const DualGraph& graph, const FaceGeometry& geometry, const Eigen::VectorXd& weights,
-    const Eigen::VectorXd& costs, const Eigen::VectorXd& lengths, const SpectralSegmentationTuning& tuning)
+    const Eigen::VectorXd& costs, const Eigen::VectorXd& lengths,
+    const SpectralSegmentationTuning& tuning, int threads)
     : Graph(graph)
     , Areas(geometry.areas)
     , Weights(weights)
@@ -92,6 +94,7 @@ public:
     , Lengths(lengths)
     , Tuning(tuning)
     , Local(graph.numberOfFaces, -1)
+    , Threads(threads)
   {
     TotalArea = 0.0;
     for (int f = 0; f < graph.numberOfFaces; ++f)
@@ -135,9 +138,23 @@ public:
     {
       return 0.0;
     }
-    return cut.cost / cut.length *
-      std::pow(cut.length / std::sqrt(smaller), Tuning.lengthExponent) /
-      std::pow(smaller / TotalArea, Tuning.areaExponent);
+    return cut.cost / cut.length * Power(cut.length / std::sqrt(smaller), Tuning.lengthExponent) /
+      Power(smaller / TotalArea, Tuning.areaExponent);
+  }
+
+  /// x^e, with square roots for the default exponents 1/2 and 1/4 (a split sweep scores every
+  /// level of ten seed pairs, and std::pow is most of a score's time)
+  static double Power(double x, double e)
+  {
+    if (e == 0.5)
+    {
+      return std::sqrt(x);
+    }
+    if (e == 0.25)
+    {
+      return std::sqrt(std::sqrt(x));
+    }
+    return std::pow(x, e);
   }
 
   /// Adjacent pairs (a < b) and their cuts, in increasing (a, b) order.
@@ -223,6 +240,7 @@ public:
   /// The alive part whose split candidate scores lowest; -1 if none.
   int BestCandidate()
   {
+    FillCandidates();
     int best = -1;
     for (int r = 0; r < static_cast<int>(Members.size()); ++r)
     {
@@ -256,7 +274,7 @@ public:
     {
       return false;
     }
-    SplitCandidate c = CandidateOf(Members[best], /*anySize=*/true);
+    SplitCandidate c = CandidateOf(Members[best], Local, /*anySize=*/true);
     if (!c.Valid())
     {
       c.moved = { LastInBreadthFirstOrder(Members[best]) }; // a leaf: the rest stays connected
@@ -299,14 +317,16 @@ public:
     int swaps = 0;
     for (; swaps < maxSwaps; ++swaps)
     {
-      int a, b;
+      int a = -1, b = -1;
       double worst;
       if (!WorstBoundary(a, b, worst))
       {
         break;
       }
       // The best split once a and b are merged: of another part, or of the merged pair.
-      const SplitCandidate merged = CandidateOf(Union(a, b));
+      SplitCandidate merged;
+      const std::vector<int> both = Union(a, b);
+      FillCandidates(&both, &merged);
       int best = -1;
       double bestScore = kInf;
       for (int r = 0; r < static_cast<int>(Members.size()); ++r)
@@ -365,7 +385,7 @@ private:
   {
     if (!Cached[r])
     {
-      Cache[r] = CandidateOf(Members[r]);
+      Cache[r] = CandidateOf(Members[r], Local);
       Cached[r] = 1;
     }
     return Cache[r];
@@ -410,12 +430,13 @@ private:
     Eigen::VectorXd areas;
   };
 
-  SubGraph Build(const std::vector<int>& faces)
+  /// `local`: #F entries of -1 (scratch; left as it was found).
+  SubGraph Build(const std::vector<int>& faces, std::vector<int>& local) const
   {
     const int n = static_cast<int>(faces.size());
     for (int i = 0; i < n; ++i)
     {
-      Local[faces[i]] = i;
+      local[faces[i]] = i;
     }
     SubGraph s;
     s.graph.numberOfFaces = n;
@@ -426,7 +447,7 @@ private:
       for (int k = Graph.offsets[f]; k < Graph.offsets[f + 1]; ++k)
       {
         const int e = Graph.adjacentEdges[k];
-        const int j = Local[Graph.Opposite(e, f)];
+        const int j = local[Graph.Opposite(e, f)];
         if (j > i)
         {
           s.graph.edges.push_back({ i, j });
@@ -449,7 +470,7 @@ private:
     for (int i = 0; i < n; ++i)
     {
       s.areas(i) = Areas(faces[i]);
-      Local[faces[i]] = -1;
+      local[faces[i]] = -1;
     }
     return s;
   }
@@ -554,20 +575,31 @@ private:
     return Score(cut, area0, area1);
   }
 
-  /// The best split of a connected set of faces: for every pair (x, y) of Tuning.splitSeeds
-  /// seeds (the face farthest from the first face, then farthest-point sampling in the
-  /// metric) the level sets of d_x / (d_x + d_y) are swept in order; the level with the lowest
-  /// score over all pairs is taken and both sides are made connected.
-  SplitCandidate CandidateOf(const std::vector<int>& faces, bool anySize = false)
+  /// A part prepared for its split sweeps: its sub-graph, the distances from its seeds and the
+  /// seed pairs.
+  struct Prepared
   {
-    SplitCandidate best;
+    SubGraph s;
+    std::vector<std::vector<double>> seedDistances;
+    std::vector<std::pair<int, int>> pairs;
+    double total = 0.0;
+  };
+
+  /// The best level of one seed pair's sweep: its score and the step (-1: none).
+  struct Sweep
+  {
+    double score = kInf;
+    int step = -1;
+  };
+
+  /// Step 1 of CandidateOf(): the sub-graph of `faces` (n >= 2) and its seeds (the face farthest
+  /// from the first face, then farthest-point sampling in the metric).
+  Prepared Prepare(const std::vector<int>& faces, std::vector<int>& local) const
+  {
+    Prepared p;
+    p.s = Build(faces, local);
     const int n = static_cast<int>(faces.size());
-    if (n < 2)
-    {
-      return best;
-    }
-    const SubGraph s = Build(faces);
-    const ShortestPaths paths(s.graph, s.weights);
+    const ShortestPaths paths(p.s.graph, p.s.weights);
     const auto argmax = [](const std::vector<double>& d) {
       int arg = 0;
       for (int i = 1; i < static_cast<int>(d.size()); ++i)
@@ -579,99 +611,128 @@ private:
       }
       return arg;
     };
-    std::vector<std::vector<double>> seedDistances;
-    seedDistances.push_back(paths.Distances({ argmax(paths.Distances({ 0 })) }));
-    std::vector<double> nearest = seedDistances[0];
-    while (static_cast<int>(seedDistances.size()) < std::max(2, Tuning.splitSeeds))
+    p.seedDistances.push_back(paths.Distances({ argmax(paths.Distances({ 0 })) }));
+    std::vector<double> nearest = p.seedDistances[0];
+    while (static_cast<int>(p.seedDistances.size()) < std::max(2, Tuning.splitSeeds))
     {
-      seedDistances.push_back(paths.Distances({ argmax(nearest) }));
+      p.seedDistances.push_back(paths.Distances({ argmax(nearest) }));
       for (int i = 0; i < n; ++i)
       {
-        nearest[i] = std::min(nearest[i], seedDistances.back()[i]);
+        nearest[i] = std::min(nearest[i], p.seedDistances.back()[i]);
       }
     }
-    std::vector<std::pair<const std::vector<double>*, const std::vector<double>*>> ends;
-    for (size_t x = 0; x < seedDistances.size(); ++x)
+    const int seeds = static_cast<int>(p.seedDistances.size());
+    for (int x = 0; x < seeds; ++x)
     {
-      for (size_t y = x + 1; y < seedDistances.size(); ++y)
+      for (int y = x + 1; y < seeds; ++y)
       {
-        ends.push_back({ &seedDistances[x], &seedDistances[y] });
+        p.pairs.emplace_back(x, y);
       }
     }
-    double total = 0.0;
     for (int i = 0; i < n; ++i)
     {
-      total += s.areas(i);
+      p.total += p.s.areas(i);
     }
-    const double minArea = anySize ? 0.0 : MinSplitArea;
-    double bestSweep = kInf;
-    int bestStep = -1;
-    size_t bestEnds = 0;
-    std::vector<double> u(n);
-    std::vector<int> order(n);
-    std::vector<char> inFirst(n);
-    // faces in increasing d_x / (d_x + d_y)
-    const auto levelOrder = [&](const std::vector<double>& dx, const std::vector<double>& dy) {
-      for (int i = 0; i < n; ++i)
-      {
-        const double sum = dx[i] + dy[i];
-        u[i] = std::isfinite(sum) && sum > 0.0 ? dx[i] / sum : 0.5;
-        order[i] = i;
-      }
-      std::sort(order.begin(), order.end(),
-        [&](int x, int y) { return u[x] < u[y] || (u[x] == u[y] && x < y); });
-    };
-    for (size_t pair = 0; pair < ends.size(); ++pair)
+    return p;
+  }
+
+  /// The faces of a prepared part in increasing d_x / (d_x + d_y) for seed pair `pair`; u gets
+  /// the levels.
+  static void LevelOrder(
+    const Prepared& p, int pair, std::vector<double>& u, std::vector<int>& order)
+  {
+    const std::vector<double>& dx = p.seedDistances[p.pairs[pair].first];
+    const std::vector<double>& dy = p.seedDistances[p.pairs[pair].second];
+    const int n = static_cast<int>(dx.size());
+    u.resize(n);
+    order.resize(n);
+    for (int i = 0; i < n; ++i)
     {
-      levelOrder(*ends[pair].first, *ends[pair].second);
-      // Cut and area of the first `step + 1` faces of the order, updated face by face.
-      std::fill(inFirst.begin(), inFirst.end(), 0);
-      Cut cut;
-      double area = 0.0;
-      for (int step = 0; step + 1 < n; ++step)
+      const double sum = dx[i] + dy[i];
+      u[i] = std::isfinite(sum) && sum > 0.0 ? dx[i] / sum : 0.5;
+      order[i] = i;
+    }
+    std::sort(order.begin(), order.end(),
+      [&](int a, int b) { return u[a] < u[b] || (u[a] == u[b] && a < b); });
+  }
+
+  /// Step 2: the level sets of one seed pair swept in order; the first level with the lowest
+  /// score (pieces above MinSplitArea unless anySize).
+  Sweep SweepPair(const Prepared& p, int pair, bool anySize) const
+  {
+    const SubGraph& s = p.s;
+    const int n = s.graph.numberOfFaces;
+    std::vector<double> u;
+    std::vector<int> order;
+    LevelOrder(p, pair, u, order);
+    const double minArea = anySize ? 0.0 : MinSplitArea;
+    // Cut and area of the first `step + 1` faces of the order, updated face by face.
+    std::vector<char> inFirst(n, 0);
+    Cut cut;
+    double area = 0.0;
+    Sweep best;
+    for (int step = 0; step + 1 < n; ++step)
+    {
+      const int f = order[step];
+      inFirst[f] = 1;
+      area += s.areas(f);
+      for (int k = s.graph.offsets[f]; k < s.graph.offsets[f + 1]; ++k)
       {
-        const int f = order[step];
-        inFirst[f] = 1;
-        area += s.areas(f);
-        for (int k = s.graph.offsets[f]; k < s.graph.offsets[f + 1]; ++k)
+        const int e = s.graph.adjacentEdges[k];
+        const double sign = inFirst[s.graph.Opposite(e, f)] ? -1.0 : 1.0;
+        cut.cost += sign * s.costs(e);
+        cut.length += sign * s.lengths(e);
+      }
+      if (u[order[step + 1]] == u[f])
+      {
+        continue; // split only between distinct levels
+      }
+      if (anySize || (area > minArea && p.total - area > minArea))
+      {
+        Cut clamped;
+        clamped.cost = std::max(cut.cost, 0.0);
+        clamped.length = std::max(cut.length, 0.0);
+        const double floor = 1e-12 * TotalArea;
+        const double score = Score(clamped, std::max(area, floor), std::max(p.total - area, floor));
+        if (score < best.score)
         {
-          const int e = s.graph.adjacentEdges[k];
-          const double sign = inFirst[s.graph.Opposite(e, f)] ? -1.0 : 1.0;
-          cut.cost += sign * s.costs(e);
-          cut.length += sign * s.lengths(e);
-        }
-        if (u[order[step + 1]] == u[f])
-        {
-          continue; // split only between distinct levels
-        }
-        if (anySize || (area > minArea && total - area > minArea))
-        {
-          Cut clamped;
-          clamped.cost = std::max(cut.cost, 0.0);
-          clamped.length = std::max(cut.length, 0.0);
-          const double floor = 1e-12 * TotalArea;
-          const double score = Score(clamped, std::max(area, floor), std::max(total - area, floor));
-          if (score < bestSweep)
-          {
-            bestSweep = score;
-            bestStep = step;
-            bestEnds = pair;
-          }
+          best.score = score;
+          best.step = step;
         }
       }
     }
-    if (bestStep < 0)
+    return best;
+  }
+
+  /// Step 3: the best level over all pairs (the first pair of the lowest score), both sides
+  /// made connected, as the faces that move.
+  SplitCandidate Finish(const Prepared& p, const std::vector<int>& faces,
+    const std::vector<Sweep>& sweeps, bool anySize) const
+  {
+    SplitCandidate best;
+    int bestPair = -1;
+    for (int pair = 0; pair < static_cast<int>(sweeps.size()); ++pair)
+    {
+      if (sweeps[pair].step >= 0 && (bestPair < 0 || sweeps[pair].score < sweeps[bestPair].score))
+      {
+        bestPair = pair;
+      }
+    }
+    if (bestPair < 0)
     {
       return best;
     }
-    levelOrder(*ends[bestEnds].first, *ends[bestEnds].second);
+    const int n = static_cast<int>(faces.size());
+    std::vector<double> u;
+    std::vector<int> order;
+    LevelOrder(p, bestPair, u, order);
     std::vector<char> side(n, 1);
-    for (int step = 0; step <= bestStep; ++step)
+    for (int step = 0; step <= sweeps[bestPair].step; ++step)
     {
       side[order[step]] = 0;
     }
-    ConnectSides(s, side);
-    best.score = SplitScore(s, side, anySize);
+    ConnectSides(p.s, side);
+    best.score = SplitScore(p.s, side, anySize);
     if (best.score < kInf)
     {
       for (int i = 0; i < n; ++i)
@@ -683,6 +744,26 @@ private:
       }
     }
     return best;
+  }
+
+  /// The best split of a connected set of faces: for every pair (x, y) of Tuning.splitSeeds
+  /// seeds (the face farthest from the first face, then farthest-point sampling in the
+  /// metric) the level sets of d_x / (d_x + d_y) are swept in order; the level with the lowest
+  /// score over all pairs is taken and both sides are made connected.
+  SplitCandidate CandidateOf(
+    const std::vector<int>& faces, std::vector<int>& local, bool anySize = false) const
+  {
+    if (faces.size() < 2)
+    {
+      return SplitCandidate();
+    }
+    const Prepared p = Prepare(faces, local);
+    std::vector<Sweep> sweeps;
+    for (int pair = 0; pair < static_cast<int>(p.pairs.size()); ++pair)
+    {
+      sweeps.push_back(SweepPair(p, pair, anySize));
+    }
+    return Finish(p, faces, sweeps, anySize);
   }
 
   const DualGraph& Graph;
@@ -698,6 +779,96 @@ private:
   std::vector<SplitCandidate> Cache;
   std::vector<char> Cached;
   std::vector<int> Local;
+  int Threads = 1;
+
+  /// Per-thread scratch of FillCandidates(): the local ids of Build().
+  struct CandidateScratch
+  {
+    std::vector<int> local;
+  };
+
+  /// Computes, in parallel, the split candidates of the alive parts that have none cached, and
+  /// the candidate of `extra` faces into *extraOut when given: the parts are prepared side by
+  /// side, then the sweeps of all their seed pairs, then each part's best level is applied.
+  /// Each candidate depends only on its part's faces, so the result does not depend on the
+  /// thread count.
+  void FillCandidates(const std::vector<int>* extra = nullptr, SplitCandidate* extraOut = nullptr)
+  {
+    std::vector<const std::vector<int>*> jobFaces;
+    std::vector<int> todo;
+    for (int r = 0; r < static_cast<int>(Members.size()); ++r)
+    {
+      if (Alive[r] && !Cached[r])
+      {
+        todo.push_back(r);
+        jobFaces.push_back(&Members[r]);
+      }
+    }
+    if (extra)
+    {
+      jobFaces.push_back(extra);
+    }
+    const int jobs = static_cast<int>(jobFaces.size());
+    if (jobs == 0)
+    {
+      return;
+    }
+    const int nf = Graph.numberOfFaces;
+    std::vector<Prepared> prepared(jobs);
+    internal::ParallelChunksWithScratch<CandidateScratch>(jobs, 1, std::min(Threads, jobs),
+      ProgressCallback(), 0.0, 1.0, [&](int begin, int end, CandidateScratch& scratch) {
+        if (scratch.local.empty())
+        {
+          scratch.local.assign(nf, -1);
+        }
+        for (int j = begin; j < end; ++j)
+        {
+          if (jobFaces[j]->size() >= 2)
+          {
+            prepared[j] = Prepare(*jobFaces[j], scratch.local);
+          }
+        }
+      });
+    std::vector<std::pair<int, int>> units; // (job, pair)
+    std::vector<std::vector<Sweep>> sweeps(jobs);
+    for (int j = 0; j < jobs; ++j)
+    {
+      sweeps[j].resize(prepared[j].pairs.size());
+      for (int pair = 0; pair < static_cast<int>(prepared[j].pairs.size()); ++pair)
+      {
+        units.emplace_back(j, pair);
+      }
+    }
+    internal::ParallelChunks(static_cast<int>(units.size()), 1,
+      std::min(Threads, std::max(1, static_cast<int>(units.size()))), ProgressCallback(), 0.0, 1.0,
+      [&](int begin, int end) {
+        for (int u = begin; u < end; ++u)
+        {
+          const auto [j, pair] = units[u];
+          sweeps[j][pair] = SweepPair(prepared[j], pair, false);
+        }
+      });
+    std::vector<SplitCandidate> out(jobs);
+    internal::ParallelChunks(jobs, 1, std::min(Threads, jobs), ProgressCallback(),
+      0.0, 1.0, [&](int begin, int end) {
+        for (int j = begin; j < end; ++j)
+        {
+          if (jobFaces[j]->size() >= 2)
+          {
+            out[j] = Finish(prepared[j], *jobFaces[j], sweeps[j], false);
+          }
+        }
+      });
+    for (size_t t = 0; t < todo.size(); ++t)
+    {
+      Cache[todo[t]] = std::move(out[t]);
+      Cached[todo[t]] = 1;
+    }
+    if (extra)
+    {
+      *extraOut = std::move(out.back());
+    }
+  }
 };
 
 } // namespace
@@ -837,7 +1008,8 @@ PartHierarchyResult SegmentSpectralEmbedding(const DualGraph& graph, const FaceG
   }
   Eigen::VectorXd lengths, costs;
   EdgeCutCosts(graph, geometry, weights, tuning, lengths, costs);
-  PartState state(graph, geometry, weights, costs, lengths, tuning);
+  PartState state(graph, geometry, weights, costs, lengths, tuning,
+    internal::ThreadCount(numberOfThreads));
   state.Reset(MergeSmallIslands(
     graph, geometry.areas, labels, std::min(tuning.minPartAreaFraction, 0.25 / aim)));
 
@@ -845,9 +1017,20 @@ PartHierarchyResult SegmentSpectralEmbedding(const DualGraph& graph, const FaceG
   int target = k;
   if (k == 0)
   {
+    if (tuning.recordMergeScores)
+    {
+      PartState copy = state;
+      int a = -1, b = -1;
+      double worst;
+      while (copy.Count >= 2 && copy.WorstBoundary(a, b, worst))
+      {
+        result.mergeScores.emplace_back(copy.Count, worst);
+        copy.Merge(a, b);
+      }
+    }
     while (state.Count > 2)
     {
-      int a, b;
+      int a = -1, b = -1;
       double worst;
       if (!state.WorstBoundary(a, b, worst) ||
         (state.Count <= maxParts && worst <= tuning.autoThreshold))

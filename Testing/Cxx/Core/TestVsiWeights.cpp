@@ -252,6 +252,34 @@ TEST(VsiWeights, CrossSectionCountsThePairsAcrossTheStep)
   EXPECT_THROW(VsiWeights(m, TwoFaceGraph(), Points(3, 3), p), std::invalid_argument);
 }
 
+TEST(VsiWeights, CrossSectionWeightsFollowTheirPowerWholeOrNot)
+{
+  // Three pairs, a step along neither: diff = sum_k w_k d_k / sum_k w_k with
+  // w_k = (1 - (d_k . u)^2)^p, for an odd whole power (computed by repeated squaring) and a
+  // fractional one (std::pow).
+  const Points directions = SphereDirections(6);
+  const Eigen::RowVector3d u = Eigen::RowVector3d(1.0, 2.0, 2.0) / 3.0;
+  Points centroids(2, 3);
+  centroids.row(0) = Eigen::RowVector3d(-4.0, 0.5, 7.0);
+  centroids.row(1) = centroids.row(0) + 0.01 * u;
+  const ReachMatrix m = Rows({ { 0.0, 0.0, 0.0 }, { 4.0, 1.0, 2.0 } }); // d = (16, 1, 4)
+  const double d[3] = { 16.0, 1.0, 4.0 };
+  for (const double power : { 3.0, 2.5, 7.0 })
+  {
+    double sum = 0.0, weights = 0.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      const double c = directions.row(2 * k).dot(u);
+      const double w = std::pow(1.0 - c * c, power);
+      sum += w * d[k];
+      weights += w;
+    }
+    VsiWeightParameters p;
+    p.crossSectionPower = power;
+    EXPECT_NEAR(VsiWeights(m, TwoFaceGraph(), centroids, p)[0], sum / weights, 1e-12) << power;
+  }
+}
+
 TEST(MedianFilterReaches, RemovesSpikesKeepsSteps)
 {
   // A path of 6 faces 0-1-2-3-4-5. Pair 0: a step between faces 2 and 3 (1 | 3); pair 1: a

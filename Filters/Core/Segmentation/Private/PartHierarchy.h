@@ -38,6 +38,10 @@ struct PartHierarchyResult
   int outlierFaces = 0;
   /// empty when numberOfParts == targetParts, else why the mesh cannot hold targetParts
   std::string shortfall;
+  /// Automatic k with tuning.recordMergeScores only: (count, score of the worst boundary) at
+  /// every count of the over-segmentation's merges down to 2 parts, whatever the threshold
+  /// stops at; what the benchmark's analysis of the threshold reads.
+  std::vector<std::pair<int, double>> mergeScores;
 };
 
 /// Eigenpairs SegmentSpectralEmbedding() uses for numberOfParts (0 = automatic) and maxParts.

@@ -67,6 +67,8 @@ struct SpectralSegmentationTuning
   /// see only cuts across the part's longest axis; more also see a handle, a fin or a cap off
   /// that axis.
   int splitSeeds = 5;
+  /// Automatic k: also record the merge scores (PartHierarchyResult::mergeScores).
+  bool recordMergeScores = false;
 };
 
 /// Constants of FuzzySegmentation() that are not user parameters.
