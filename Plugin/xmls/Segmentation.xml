@@ -38,7 +38,7 @@
         <Documentation>Upper bound of the automatic number of parts.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="NumberOfLandmarks" label="Number Of Landmarks"
-                         command="SetNumberOfLandmarks" number_of_elements="1" default_values="200">
+                         command="SetNumberOfLandmarks" number_of_elements="1" default_values="150">
         <IntRangeDomain name="range" min="1" max="100000"/>
         <Documentation>Landmark faces of the Nystrom approximation: more is closer to the exact
         spectral embedding and costs memory (landmarks x faces).</Documentation>

@@ -17,6 +17,10 @@
 //       [--variants NAME=SPEC;...]   (default lib=hier; "none": no segmentation, e.g. with
 //                                     --humans alone)
 //       [--landmarks S] [--no-row-cache] [--no-embedding-cache]
+//       [--rays N] [--recentring N] [--vsi-subset CELL]
+//                                    (reference points and VSIs other than the library's
+//                                     defaults: the edge weights of a CACHE are made with one
+//                                     setting, so each setting needs a CACHE of its own)
 //       [--humans]                   (also rows "humans": HumansLeaveOneOut of every model)
 //
 // A variant SPEC is "hier" (SegmentSpectralEmbedding, PartHierarchy.h, with the library's
@@ -29,6 +33,10 @@
 //   eps:X             refineEpsilon;  mpa:X minPartAreaFraction;  refine:0|1
 //   seeds:N           splitSeeds;  snap:X snapBand (0: no snap)
 //   maxparts:N        maxParts (upper bound of the automatic k)
+//   k:N               N parts instead of the benchmark's k (the RI of every k, for the
+//                     analysis of an automatic k)
+//   scores:1          with auto:1, appends to RESULTS.scores the worst boundary score at
+//                     every count of the automatic k's merges (CONFIG,MODEL,COUNT:SCORE,...)
 // Configuration name in the CSV: METRIC/sSIGMA/VARIANT.
 //
 // Report mode: reads RESULTS and prints markdown tables.
@@ -151,6 +159,7 @@ struct Variant
 {
   std::string name;
   bool automatic = false;
+  int fixedK = 0;
   SpectralSegmentationTuning tuning;
   int maxParts = SpectralSegmentationParameters().maxParts;
 };
@@ -209,6 +218,10 @@ Variant ParseVariant(const std::string& text)
       v.tuning.snapBand = std::stod(value);
     else if (key == "seeds")
       v.tuning.splitSeeds = std::stoi(value);
+    else if (key == "k")
+      v.fixedK = static_cast<int>(x);
+    else if (key == "scores")
+      t.recordMergeScores = x != 0;
     else if (key == "maxparts")
       v.maxParts = static_cast<int>(x);
     else
@@ -237,6 +250,8 @@ int Run(int argc, char* argv[])
   int landmarks = SpectralSegmentationParameters().numberOfLandmarks;
   bool rowCache = true;
   bool embeddingCache = true;
+  ReferencePointParameters referenceParameters;
+  VolumetricShapeImageParameters vsiParameters;
   bool humans = false;
   bool noVariants = false;
   for (int i = 5; i < argc; ++i)
@@ -279,6 +294,12 @@ int Run(int argc, char* argv[])
     }
     else if (a == "--landmarks")
       landmarks = std::stoi(next());
+    else if (a == "--rays")
+      referenceParameters.numberOfRays = std::stoi(next());
+    else if (a == "--recentring")
+      referenceParameters.recentringPasses = std::stoi(next());
+    else if (a == "--vsi-subset")
+      vsiParameters.subsetCellSize = std::stod(next());
     else if (a == "--no-row-cache")
       rowCache = false;
     else if (a == "--no-embedding-cache")
@@ -350,9 +371,9 @@ int Run(int argc, char* argv[])
         terms = SurfaceEdgeWeights(mesh, geometry, graph);
         const auto caster = CreateRayCaster("embree", mesh);
         const ReferencePoints refs = ComputeReferencePoints(
-          mesh, geometry, graph, *caster, ReferencePointParameters());
-        const VolumetricShapeImages vsi = ComputeVolumetricShapeImages(
-          mesh, refs.points, *caster, VolumetricShapeImageParameters());
+          mesh, geometry, graph, *caster, referenceParameters);
+        const VolumetricShapeImages vsi =
+          ComputeVolumetricShapeImages(mesh, refs.points, *caster, vsiParameters);
         terms.vsi = NormalizeWeights(VsiWeights(vsi.reaches, graph, geometry.centroids));
         t.resize(graph.NumberOfEdges(), 3);
         t.col(0) = terms.geodesic;
@@ -441,13 +462,23 @@ int Run(int argc, char* argv[])
             continue;
           SpectralSegmentationTuning tuning = v.tuning;
           tuning.sigmaScale = sigma;
-          const int k = v.automatic ? 0 : kHuman;
+          const int k =
+            v.automatic ? 0 : (v.fixedK > 0 ? std::min(v.fixedK, graph.numberOfFaces) : kHuman);
           const double t0 = Now();
           const std::clock_t c0 = std::clock();
-          const std::vector<int> labels =
-            SegmentSpectralEmbedding(graph, geometry, w, embedding, k, v.maxParts, tuning).labels;
+          const PartHierarchyResult hr =
+            SegmentSpectralEmbedding(graph, geometry, w, embedding, k, v.maxParts, tuning);
+          const std::vector<int>& labels = hr.labels;
           const double seconds = Now() - t0;
           const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+          if (!hr.mergeScores.empty())
+          {
+            std::ofstream sc(resultsPath + ".scores", std::ios::app);
+            sc << config << ',' << model;
+            for (const auto& [c, x] : hr.mergeScores)
+              sc << ',' << c << ':' << x;
+            sc << '\n';
+          }
           const SegmentationScores s = EvaluateAgainstReferences(mesh, labels, references);
           const int parts = CountParts(labels);
           bench::WriteResultRow(csv, config, model, kHuman, parts, s, seconds, cpu);

@@ -344,7 +344,7 @@ broken = os.path.join(os.environ.get("TMPDIR", "/tmp"), "partaware-broken-%d.xml
 with open(os.path.join(SOURCE, "Plugin", "xmls", "Segmentation.xml"), encoding="utf-8") as f:
     text = f.read()
 for old, new in (('command="SetMaxParts"', 'command="SetMaximumParts"'),
-                 ('default_values="200"', 'default_values="150"'),
+                 ('default_values="150"', 'default_values="200"'),
                  ('min="0" max="256"', 'min="1" max="256"'),
                  ('text="Fuzzy"', 'text="Fuzzy Logic"'),
                  ('<Entry value="1" text="Fuzzy"/>', ''),

@@ -35,11 +35,11 @@ while read -r model sum; do
     ok $? "PSB $model ($threads threads): .seg SHA-256 $got, pinned $sum"
   done
 done <<'PINNED'
-1 70ed59791c8141d17f35476014026ce12af029052acb75ec0ae6350a23487993
+1 145dfce19145bf42d87590aaeb0978ed0efd3544265f6b9eef9e9a981ac3520e
 25 2e830179e7caca770d3a0d22640afc4b0fd2b35f3cac2935c5f33e8983cb20f8
 101 d1bcfe9b0559034adcf283cc5ec4feddd62e29be74154552c57b3e290ed73399
-231 55515986bf527c07407e55237977482b32896431d1f319dcc63a41395e5a9f42
-347 03fe9c18b40b3f73c60c2d846a1d78e04aabbc779e45431bcf3726949c89aef1
+231 9bf7d8fa594b2e205caa5c9aae3e7caf47fee70aee111ede25a586a8fdb1fc2b
+347 d7446dcae7c29debb175ef5bee26da340d99cca1e39d740b1a28d111f0dbd3c9
 PINNED
 # model, the largest rand index error allowed
 while read -r model bound; do

@@ -33,7 +33,7 @@ struct SegmentationParameters
   int maxParts = 10;
   /// farthest-point landmark faces: the Nyström sample, or the candidate representatives.
   /// Memory O(numberOfLandmarks · #F).
-  int numberOfLandmarks = 200;
+  int numberOfLandmarks = 150;
   /// 0 = OpenMP default; results do not depend on it
   int numberOfThreads = 0;
 };

@@ -38,6 +38,11 @@ TEST(FuzzySegmentation, DumbbellSplitsAtTheNeckWithAFuzzyRegionAroundIt)
   const int nf = p.mesh.NumberOfFaces();
   FuzzySegmentationParameters params;
   params.numberOfParts = 2;
+  // The representatives are landmark faces, so where the memberships are equal (the band's
+  // middle) moves with the landmark sample: with 200 landmarks the two sit within 0.06 of the
+  // bells' poles and the band's middle is the neck's (150: 0.15 apart, and 2 of the 64 faces of
+  // the neck's middle fall outside the band).
+  params.numberOfLandmarks = 200;
   const FuzzySegmentationResult r = FuzzySegmentation(p.graph, p.geometry, p.weights, params);
   ASSERT_EQ(r.clusterCount, 2);
   EXPECT_EQ(r.numberOfParts, 2);
