@@ -3,12 +3,14 @@
 // them, the dumbbell's creases kept, the impossible cases explained; a PSB mesh with k in the
 // hundreds.
 #include "DualGraph.h"
+#include "Landmarks.h"
 #include "Mesh.h"
 #include "OffIO.h"
 #include "PartAwareMetric.h"
 #include "PartHierarchy.h"
 #include "SegmentationInternal.h"
 #include "SegmentationEvaluation.h"
+#include "SpectralEmbedding.h"
 #include "SpectralSegmentation.h"
 #include "TestMeshes.h"
 #include "TestSegmentationHelpers.h"
@@ -184,6 +186,63 @@ TEST(PartHierarchy, AutomaticKOnSimpleShapes)
     EXPECT_LE(r.numberOfParts, 3);
     test::ExpectSplitAtNeck(p, r.labels, 0.0);
   }
+}
+
+TEST(PartHierarchy, AutomaticKStopsAtTheFirstCountWhoseWorstBoundaryPassesTheThreshold)
+{
+  // The recorded merge scores (count, worst boundary score) run from the over-segmentation down
+  // to 2 parts, one merge at a time, and the k chosen is the first count within maxParts whose
+  // worst boundary scores at most the threshold (2 when none does); recording changes nothing.
+  const Prepared p = Prepare(MakeDumbbell(32, 0.1));
+  SpectralSegmentationTuning tuning;
+  const int maxParts = 6;
+  const SpectralEmbedding embedding =
+    ComputeSpectralEmbedding(ComputeLandmarkDistances(p.graph, p.weights, 120), tuning.sigmaScale,
+      PartHierarchyEmbeddingDimension(0, maxParts, tuning));
+  // thresholds at and just below every recorded score within maxParts, where the choice flips
+  tuning.recordMergeScores = true;
+  std::vector<double> thresholds = { 0.0, 1e3 };
+  for (const auto& [count, worst] :
+    SegmentSpectralEmbedding(p.graph, p.geometry, p.weights, embedding, 0, maxParts, tuning)
+      .mergeScores)
+  {
+    if (count > 2 && count <= maxParts)
+    {
+      thresholds.push_back(worst);
+      thresholds.push_back(std::nextafter(worst, 0.0));
+    }
+  }
+  ASSERT_GE(thresholds.size(), 6u);
+  std::set<int> chosen;
+  for (const double threshold : thresholds)
+  {
+    tuning.autoThreshold = threshold;
+    tuning.recordMergeScores = false;
+    const PartHierarchyResult plain =
+      SegmentSpectralEmbedding(p.graph, p.geometry, p.weights, embedding, 0, maxParts, tuning);
+    EXPECT_TRUE(plain.mergeScores.empty());
+    tuning.recordMergeScores = true;
+    const PartHierarchyResult r =
+      SegmentSpectralEmbedding(p.graph, p.geometry, p.weights, embedding, 0, maxParts, tuning);
+    EXPECT_EQ(r.labels, plain.labels);
+    ASSERT_GE(r.mergeScores.size(), 2u) << threshold;
+    for (size_t i = 1; i < r.mergeScores.size(); ++i)
+      EXPECT_EQ(r.mergeScores[i].first, r.mergeScores[i - 1].first - 1);
+    EXPECT_EQ(r.mergeScores.back().first, 2);
+    int expected = 2;
+    for (const auto& [count, worst] : r.mergeScores)
+    {
+      if (count > 2 && count <= maxParts && worst <= threshold)
+      {
+        expected = count;
+        break;
+      }
+    }
+    EXPECT_EQ(r.targetParts, expected) << "threshold " << threshold;
+    EXPECT_EQ(r.numberOfParts, expected);
+    chosen.insert(r.targetParts);
+  }
+  EXPECT_GE(chosen.size(), 3u); // the thresholds reach several k
 }
 
 TEST(PartHierarchy, DeterministicAndIndependentOfThreadCount)
