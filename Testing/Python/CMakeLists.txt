@@ -11,6 +11,8 @@ endfunction()
 
 partaware_add_python_test(TestPythonDistancePipeline)
 partaware_add_python_test(TestPythonMeshReader)
+# Testing/Benchmark/automatic_k.py on a hand-made grid
+partaware_add_python_test(TestAutomaticKScript)
 
 # The examples run as tests (in a scratch folder): their exit codes and outputs are checked.
 function(partaware_add_example_test test program)

@@ -1,0 +1,67 @@
+"""Testing/Benchmark/automatic_k.py on a hand-made grid of two meshes, where every number it
+prints follows from the rule by hand: the RI at the benchmark's k, the threshold rule's choice
+on each half and its score on the other, and the meshes a threshold can give k exactly."""
+import os
+import subprocess
+import sys
+import tempfile
+
+SCRIPT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Benchmark", "automatic_k.py")
+
+# model 1 (position 1, k 3) and model 7 (position 7, k 4): RI of every fixed k, and the worst
+# boundary score at every count of the merges (count: score)
+RI = {1: {2: 0.3, 3: 0.1, 4: 0.2, 5: 0.25, 6: 0.3}, 7: {2: 0.4, 3: 0.25, 4: 0.12, 5: 0.2, 6: 0.3}}
+K = {1: 3, 7: 4}
+SCORES = {1: [(6, 0.2), (5, 0.15), (4, 0.09), (3, 0.05), (2, 0.01)],
+          7: [(6, 0.3), (5, 0.2), (4, 0.1), (3, 0.08), (2, 0.02)]}
+
+failures = []
+
+
+def check(condition, message):
+    if not condition:
+        failures.append(message)
+
+
+with tempfile.TemporaryDirectory() as tmp:
+    grid = os.path.join(tmp, "grid.csv")
+    with open(grid, "w") as f:
+        f.write("config,model,k,parts,ri,cd,hd,gce,lce,seconds,cpu\n")
+        for m, row in RI.items():
+            for k, ri in row.items():
+                f.write(f"part-aware/s0.3/k{k},{m},{K[m]},{k},{ri},0,0,0,0,0,0\n")
+            f.write(f"part-aware/s0.3/a,{m},{K[m]},5,0.5,0,0,0,0,0,0\n")
+    with open(grid + ".scores", "w") as f:
+        for m, seq in SCORES.items():
+            f.write(f"part-aware/s0.3/a,{m}," + ",".join(f"{c}:{s}" for c, s in seq) + "\n")
+    out = subprocess.run([sys.executable, SCRIPT, grid, grid + ".scores"], capture_output=True,
+                         text=True)
+    check(out.returncode == 0, f"exit {out.returncode}: {out.stderr}")
+    text = out.stdout
+    print(text)
+    # the RI at the benchmark's k, and at k - 1 / k + 1
+    check("| 1-6 | 1 | 0.1000 (1) | 0.5000 | 0 |" in text, "model 1 at its k 3: RI 0.1")
+    check("| 7-12 | 1 | 0.1200 (1) | 0.5000 | 0 |" in text, "model 7 at its k 4: RI 0.12")
+    check(" 0.3000 (1) | 0.2000 (1) |" in text, "model 1 at k - 1 and k + 1: 0.3 and 0.2")
+    # positions 1-6: the first threshold of the grid (0.02 * 1.1^i) at or above 0.05 and below
+    # 0.09 picks k 3 (RI 0.1); on model 7 that threshold stops nowhere above 2 parts (RI 0.4)
+    check("chosen on 1-6: tau 0.0519 (0.1000); on 7-12: 0.4000" in text,
+          "the choice of 1-6 and its score on 7-12")
+    # positions 7-12: thresholds in [0.1, 0.2) pick k 4 (RI 0.12); model 1 then stops at 4 too
+    # (its scores 0.09 <= tau), RI 0.2
+    check("chosen on 7-12: tau 0.1011 (0.1200); on 1-6: 0.2000" in text,
+          "the choice of 7-12 and its score on 1-6")
+    check("exactly the benchmark's k on 2 of the 2 meshes" in text,
+          "both meshes have a threshold that gives their k")
+    # the largest threshold of the grid stops at the first count: 6 parts, or 4 with
+    # maxParts 4 (model 1: RI 0.2; model 7: 0.12)
+    check("| 0.3173 | 0.3000 | 0.3000 |" in text, "tau 0.3173: 6 parts on both meshes")
+    capped = subprocess.run([sys.executable, SCRIPT, grid, grid + ".scores", "--max-parts", "4"],
+                            capture_output=True, text=True).stdout
+    check("| 0.3173 | 0.2000 | 0.1200 |" in capped, "tau 0.3173, maxParts 4: 4 parts on both")
+
+if failures:
+    for f in failures:
+        print("FAIL:", f)
+    sys.exit(1)
+print("all checks passed")
