@@ -380,13 +380,12 @@ private:
     return faces;
   }
 
-  /// The best split of part r (cached until r changes).
+  /// The best split of part r (cached until r changes; FillCandidates() computes it).
   const SplitCandidate& Candidate(int r)
   {
     if (!Cached[r])
     {
-      Cache[r] = CandidateOf(Members[r], Local);
-      Cached[r] = 1;
+      FillCandidates();
     }
     return Cache[r];
   }
