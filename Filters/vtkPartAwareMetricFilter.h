@@ -153,9 +153,11 @@ protected:
   int VsiWeighting = CLIPPED;
   double VsiCrossSectionPower; // the core's default (VsiWeightParameters)
 
-private:
-  /// The name of input array `idx` (a cell array), "" with `error` set when it is not one.
+  /// The name of input array `idx` (a cell array: 0 the VSIs, 1 the shape diameters), "" with
+  /// `error` set when it is not one.
   std::string CellArrayName(int idx, vtkPolyData* input, std::string& error);
+
+private:
 
   std::unique_ptr<partaware::vtk::GraphCache> Cache;
 };

@@ -58,6 +58,28 @@ int vtkPartAwareSegmentation::RequestData(
                                          << " (at most " << partaware::kMaxLandmarks
                                          << ", and few enough for 512 MB of distances).");
   }
+  // The automatic k reads the thickness changes between parts from the shape diameters
+  // (vtkPartAwareReferencePoints), when the input has them.
+  Eigen::VectorXd diameters;
+  if (this->Method == SPECTRAL && this->NumberOfParts == 0)
+  {
+    std::string error;
+    const std::string name = this->CellArrayName(1, input, error);
+    partaware::vtk::CellMatrix values;
+    if (error.empty() && !name.empty() &&
+      partaware::vtk::FromDataArray(
+        cache->Input().polyData->GetCellData()->GetArray(name.c_str()), nf, values) &&
+      values.cols() == 1)
+    {
+      diameters = values.col(0);
+    }
+    else
+    {
+      vtkWarningMacro("The input has no cell array '"
+        << name << "' of shape diameters: the automatic number of parts sees concave creases "
+        << "but not changes of thickness. Run vtkPartAwareReferencePoints upstream.");
+    }
+  }
   this->UpdateProgress(0.02);
   std::vector<int> labels;
   Eigen::MatrixXd memberships;
@@ -76,7 +98,7 @@ int vtkPartAwareSegmentation::RequestData(
           partaware::SpectralSegmentationParameters p;
           common(p);
           partaware::SpectralSegmentationResult r = partaware::SpectralSegmentation(
-            cache->Graph(), cache->Geometry(), cache->BlendedWeights(), p, progress);
+            cache->Graph(), cache->Geometry(), cache->BlendedWeights(), p, progress, diameters);
           labels = std::move(r.labels);
           this->NumberOfPartsFound = r.numberOfParts;
           shortfall = std::move(r.partsShortfall);

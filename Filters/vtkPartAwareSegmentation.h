@@ -19,9 +19,13 @@
  *   a fuzzy region between parts (FuzzyEpsilon), exact boundaries inside it by a minimum cut
  *   (Boost.Graph) with capacities from the angular term. See
  *   partaware::FuzzySegmentationParameters.
- * NumberOfParts = 0 picks the number automatically within [2, MaxParts] (spectral: the
- * over-segmentation is merged while its weakest boundary is weak; fuzzy: Katz & Tal's
- * representative distance drop). Every part is edge-connected. Spectral gives exactly
+ * NumberOfParts = 0 picks the number automatically within [2, MaxParts]. Spectral: the larger
+ * of the count left when the over-segmentation is merged while its weakest boundary is weak and
+ * the count up to which every wall between two parts is a thickness change or a concave crease;
+ * the output is the segmentation into that many parts. The thickness comes from the input's
+ * shape diameters (input array 1, default "ShapeDiameter" of vtkPartAwareReferencePoints; a
+ * warning when absent). Fuzzy: Katz & Tal's representative distance drop. Every part is
+ * edge-connected. Spectral gives exactly
  * NumberOfParts parts whenever the mesh has that many faces and at most that many connected
  * components, and warns with the reason otherwise; fuzzy merges stray islands and parts
  * smaller than 0.5 % of the area into a neighbour.

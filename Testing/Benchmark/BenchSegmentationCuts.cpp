@@ -22,21 +22,26 @@
 //                                     defaults: the edge weights of a CACHE are made with one
 //                                     setting, so each setting needs a CACHE of its own)
 //       [--humans]                   (also rows "humans": HumansLeaveOneOut of every model)
+//       [--labels DIR]               (also writes the labels of every run to
+//                                     DIR/CONFIG/MODEL.seg, "/" in CONFIG as "+")
 //
 // A variant SPEC is "hier" (SegmentSpectralEmbedding, PartHierarchy.h, with the library's
 // constants) followed by KEY:VALUE settings of SpectralSegmentationTuning
 // (SegmentationInternal.h) and of the parameters:
-//   auto:1            automatic k instead of the benchmark's;  tau:X autoThreshold
+//   auto:1            automatic k instead of the benchmark's;  tau:X autoThreshold;
+//                     wall:X autoWallStrength
 //   over:X            overSegmentation;  maxkm:N maxKMeansClusters
 //   lambda:X          metricStrength;  b:X lengthExponent;  q:X areaExponent
 //   swaps:N           maxSwaps;  margin:X swapMargin;  minsplit:X minSplitAreaFraction
 //   eps:X             refineEpsilon;  mpa:X minPartAreaFraction;  refine:0|1
 //   seeds:N           splitSeeds;  snap:X snapBand (0: no snap)
 //   maxparts:N        maxParts (upper bound of the automatic k)
+//   kmseed:N          seed of the k-means++ initialisations
 //   k:N               N parts instead of the benchmark's k (the RI of every k, for the
 //                     analysis of an automatic k)
 //   scores:1          with auto:1, appends to RESULTS.scores the worst boundary score at
-//                     every count of the automatic k's merges (CONFIG,MODEL,COUNT:SCORE,...)
+//                     every count of the automatic k's merges (CONFIG,MODEL,COUNT:SCORE,...),
+//                     and to RESULTS.walls the weakest part wall of every count it tried
 // Configuration name in the CSV: METRIC/sSIGMA/VARIANT.
 //
 // Report mode: reads RESULTS and prints markdown tables.
@@ -192,6 +197,8 @@ Variant ParseVariant(const std::string& text)
       v.automatic = x != 0;
     else if (key == "tau")
       t.autoThreshold = x;
+    else if (key == "wall")
+      t.autoWallStrength = x;
     else if (key == "over")
       t.overSegmentation = x;
     else if (key == "maxkm")
@@ -224,6 +231,8 @@ Variant ParseVariant(const std::string& text)
       t.recordMergeScores = x != 0;
     else if (key == "maxparts")
       v.maxParts = static_cast<int>(x);
+    else if (key == "kmseed")
+      t.seed = static_cast<unsigned>(x);
     else
       throw std::invalid_argument("unknown variant key " + key);
   }
@@ -254,6 +263,7 @@ int Run(int argc, char* argv[])
   VolumetricShapeImageParameters vsiParameters;
   bool humans = false;
   bool noVariants = false;
+  std::string labelsDir;
   for (int i = 5; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -306,6 +316,8 @@ int Run(int argc, char* argv[])
       embeddingCache = false;
     else if (a == "--humans")
       humans = true;
+    else if (a == "--labels")
+      labelsDir = next();
     else
       throw std::invalid_argument("unknown argument " + a);
   }
@@ -355,31 +367,45 @@ int Run(int argc, char* argv[])
     const FaceGeometry geometry = ComputeFaceGeometry(mesh);
     const DualGraph graph = BuildDualGraph(mesh);
 
-    // Edge weight terms (cached).
+    // Edge weight terms and shape diameters (cached).
     EdgeWeightSet terms;
+    Eigen::VectorXd diameters;
     {
-      Eigen::MatrixXd t;
+      Eigen::MatrixXd t, d;
       const std::string path = cache + "/terms/" + id + ".bin";
-      if (ReadMatrix(path, t) && t.rows() == graph.NumberOfEdges() && t.cols() == 3)
+      const std::string sdfPath = cache + "/sdf/" + id + ".bin";
+      const bool haveTerms =
+        ReadMatrix(path, t) && t.rows() == graph.NumberOfEdges() && t.cols() == 3;
+      const bool haveSdf = ReadMatrix(sdfPath, d) && d.rows() == graph.numberOfFaces && d.cols() == 1;
+      if (haveTerms)
       {
         terms.geodesic = t.col(0);
         terms.angular = t.col(1);
         terms.vsi = t.col(2);
       }
-      else
+      if (haveSdf)
       {
-        terms = SurfaceEdgeWeights(mesh, geometry, graph);
+        diameters = d.col(0);
+      }
+      if (!haveTerms || !haveSdf)
+      {
         const auto caster = CreateRayCaster("embree", mesh);
         const ReferencePoints refs = ComputeReferencePoints(
           mesh, geometry, graph, *caster, referenceParameters);
-        const VolumetricShapeImages vsi =
-          ComputeVolumetricShapeImages(mesh, refs.points, *caster, vsiParameters);
-        terms.vsi = NormalizeWeights(VsiWeights(vsi.reaches, graph, geometry.centroids));
-        t.resize(graph.NumberOfEdges(), 3);
-        t.col(0) = terms.geodesic;
-        t.col(1) = terms.angular;
-        t.col(2) = terms.vsi;
-        WriteMatrix(path, t);
+        diameters = refs.diameters;
+        WriteMatrix(sdfPath, Eigen::MatrixXd(diameters));
+        if (!haveTerms)
+        {
+          terms = SurfaceEdgeWeights(mesh, geometry, graph);
+          const VolumetricShapeImages vsi =
+            ComputeVolumetricShapeImages(mesh, refs.points, *caster, vsiParameters);
+          terms.vsi = NormalizeWeights(VsiWeights(vsi.reaches, graph, geometry.centroids));
+          t.resize(graph.NumberOfEdges(), 3);
+          t.col(0) = terms.geodesic;
+          t.col(1) = terms.angular;
+          t.col(2) = terms.vsi;
+          WriteMatrix(path, t);
+        }
       }
     }
 
@@ -467,7 +493,7 @@ int Run(int argc, char* argv[])
           const double t0 = Now();
           const std::clock_t c0 = std::clock();
           const PartHierarchyResult hr =
-            SegmentSpectralEmbedding(graph, geometry, w, embedding, k, v.maxParts, tuning);
+            SegmentSpectralEmbedding(graph, geometry, w, embedding, k, v.maxParts, tuning, 0, diameters);
           const std::vector<int>& labels = hr.labels;
           const double seconds = Now() - t0;
           const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
@@ -478,6 +504,21 @@ int Run(int argc, char* argv[])
             for (const auto& [c, x] : hr.mergeScores)
               sc << ',' << c << ':' << x;
             sc << '\n';
+            std::ofstream ws(resultsPath + ".walls", std::ios::app);
+            ws << config << ',' << model;
+            for (const auto& [c, x] : hr.wallStrengths)
+              ws << ',' << c << ':' << x;
+            ws << '\n';
+          }
+          if (!labelsDir.empty())
+          {
+            std::string leaf = config;
+            std::replace(leaf.begin(), leaf.end(), '/', '+');
+            const std::string dir = labelsDir + "/" + leaf;
+            std::filesystem::create_directories(dir);
+            std::ofstream lf(dir + "/" + id + ".seg");
+            for (int l : labels)
+              lf << l << '\n';
           }
           const SegmentationScores s = EvaluateAgainstReferences(mesh, labels, references);
           const int parts = CountParts(labels);

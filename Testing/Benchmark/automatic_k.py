@@ -12,7 +12,13 @@ count of the over-segmentation's merges), and prints, per set of positions (PsbS
   - for how many meshes some threshold picks the benchmark's k exactly, and the spread of those
     thresholds.
 
-  automatic_k.py GRID.csv GRID.csv.scores [--auto NAME] [--max-parts 10]
+  - with --walls (RESULTS.walls of the automatic variant run with wall:-1e9, so that the
+    weakest wall of every count up to maxParts is recorded): the library's rule, the larger of
+    the threshold rule's count and the wall count (the last c before the first count whose
+    weakest wall is below theta), for a grid of (tau, theta), each half's choice scored on the
+    other half.
+
+  automatic_k.py GRID.csv GRID.csv.scores [--walls GRID.csv.walls] [--auto NAME] [--max-parts 10]
 
 The grid (CACHE as for BenchSegmentationCuts; the command of docs/results-segmentation.md):
   BenchSegmentationCuts run ../shared/psb CACHE grid.csv --variants "a=hier,auto:1,scores:1;k2=hier,k:2;...;k16=hier,k:16"
@@ -33,6 +39,7 @@ def main():
     ap.add_argument("scores")
     ap.add_argument("--auto", default="a", help="name of the automatic variant")
     ap.add_argument("--max-parts", type=int, default=10)
+    ap.add_argument("--walls", help="RESULTS.walls: the weakest part wall of every count")
     args = ap.parse_args()
 
     ri = {}  # model -> {k: RI}
@@ -48,12 +55,16 @@ def main():
             auto[model] = (int(row[3]), float(row[4]))
         elif variant.startswith("k") and variant[1:].isdigit():
             ri.setdefault(model, {})[int(variant[1:])] = float(row[4])
-    merges = {}
-    for line in open(args.scores):
-        fields = line.strip().split(",")
-        if fields[0].split("/")[-1] != args.auto:
-            continue
-        merges[int(fields[1])] = [(int(c), float(s)) for c, s in (f.split(":") for f in fields[2:])]
+    def pairs(path):
+        out = {}
+        for line in open(path):
+            fields = line.strip().split(",")
+            if fields[0].split("/")[-1] == args.auto:
+                out[int(fields[1])] = [(int(c), float(s))
+                                       for c, s in (f.split(":") for f in fields[2:])]
+        return out
+
+    merges = pairs(args.scores)
 
     models = sorted(m for m in ri if m in merges)
     if not models:
@@ -106,6 +117,31 @@ def main():
     for a, b in ((names[0], names[1]), (names[1], names[0])):
         i = min(range(len(taus)), key=lambda j: table[a][j])
         print(f"\nchosen on {a}: tau {taus[i]:g} ({table[a][i]:.4f}); on {b}: {table[b][i]:.4f}")
+
+    if args.walls:
+        walls = pairs(args.walls)
+
+        def wall_k(m, theta):
+            k = 2
+            for count, weakest in walls.get(m, []):
+                if count > args.max_parts or weakest < theta:
+                    break
+                k = count
+            return k
+
+        combos = [(t, th) for t in (0.04, 0.05, 0.06, 0.07, 0.08)
+                  for th in (0.15, 0.2, 0.25, 0.3, 0.35, 0.4)]
+        both = {name: [mean([fixed(m, max(threshold_k(m, t), wall_k(m, th))) for m in ms])
+                       for t, th in combos] for name, ms in halves.items()}
+        print("\nThe larger of the threshold rule's count and the wall count:\n")
+        print("| tau | wall | " + " | ".join(halves) + " |")
+        print("|---|---|" + "---|" * len(halves))
+        for i, (t, th) in enumerate(combos):
+            print(f"| {t:g} | {th:g} | " + " | ".join(f"{both[n][i]:.4f}" for n in halves) + " |")
+        for a, b in ((names[0], names[1]), (names[1], names[0])):
+            i = min(range(len(combos)), key=lambda j: both[a][j])
+            t, th = combos[i]
+            print(f"chosen on {a}: tau {t:g}, wall {th:g} ({both[a][i]:.4f}); on {b}: {both[b][i]:.4f}")
 
     reachable, spans = 0, []
     for m in models:

@@ -10,6 +10,8 @@
 
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
+#include <vtkDataObject.h>
+#include <vtkDoubleArray.h>
 #include <vtkPolyData.h>
 
 #include <gtest/gtest.h>
@@ -199,4 +201,63 @@ TEST(PartAwareSegmentation, ProgressEventsAndAbort)
     EXPECT_LT(watch.highestBelowEnd, 0.9);
     EXPECT_EQ(seg->GetOutput()->GetNumberOfCells(), 0);
   }
+}
+
+TEST(PartAwareSegmentation, AutomaticKReadsTheShapeDiametersOfTheInput)
+{
+  // Without NumberOfParts the spectral method chooses k from the boundary scores and from the
+  // part walls, whose thickness term reads the input's shape diameters (the "ShapeDiameter"
+  // array of vtkPartAwareReferencePoints, or the array set as input array 1). The result is
+  // the segmentation into the k found. Diameters that grow steeply along a direction oblique to
+  // the T make every wall between two parts strong (their mean log diameters differ unless
+  // their centres have the same height along it), so k rises to MaxParts; without the array
+  // the filter warns and the walls see the creases only.
+  TShapeVsi p;
+  p.vsi->Update();
+  const auto run = [&](vtkPolyData* input, int parts, const char* diameters, std::string& warnings) {
+    vtkNew<vtkPartAwareSegmentation> seg;
+    seg->SetInputData(input);
+    seg->SetNumberOfParts(parts);
+    seg->SetMaxParts(5);
+    seg->SetNumberOfLandmarks(100);
+    if (diameters)
+      seg->SetInputArrayToProcess(1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_CELLS, diameters);
+    EventCatcher events(seg);
+    seg->Update();
+    EXPECT_FALSE(events.HasError()) << events.errors;
+    warnings = events.warnings;
+    return std::make_pair(seg->GetNumberOfPartsFound(), Labels(seg->GetOutput()));
+  };
+  vtkNew<vtkPolyData> steep;
+  steep->ShallowCopy(p.vsi->GetOutput());
+  vtkNew<vtkDoubleArray> height;
+  height->SetName("Steep");
+  for (vtkIdType f = 0; f < steep->GetNumberOfCells(); ++f)
+  {
+    double b[6];
+    steep->GetCellBounds(f, b);
+    const double x = 0.5 * (b[0] + b[1]), y = 0.5 * (b[2] + b[3]), z = 0.5 * (b[4] + b[5]);
+    height->InsertNextValue(std::exp(3.0 * (x + 1.7 * y + 2.9 * z)));
+  }
+  steep->GetCellData()->AddArray(height);
+  std::string warnings;
+  const auto withSdf = run(p.vsi->GetOutput(), 0, nullptr, warnings);
+  EXPECT_TRUE(warnings.empty()) << warnings;
+  std::string ignored;
+  EXPECT_EQ(run(p.vsi->GetOutput(), withSdf.first, nullptr, ignored).second, withSdf.second);
+  const auto withSteep = run(steep, 0, "Steep", warnings);
+  EXPECT_TRUE(warnings.empty()) << warnings;
+  EXPECT_EQ(withSteep.first, 5);
+  vtkNew<vtkPolyData> bare;
+  bare->ShallowCopy(steep);
+  vtkNew<vtkCellData> none;
+  none->PassData(steep->GetCellData());
+  none->RemoveArray("ShapeDiameter");
+  none->RemoveArray("Steep");
+  bare->GetCellData()->ShallowCopy(none);
+  const auto without = run(bare, 0, nullptr, warnings);
+  EXPECT_NE(warnings.find("ShapeDiameter"), std::string::npos) << warnings;
+  EXPECT_LT(without.first, 5);
+  std::printf("  automatic k on the T: %d with its diameters, %d with steep ones, %d without\n",
+    withSdf.first, withSteep.first, without.first);
 }

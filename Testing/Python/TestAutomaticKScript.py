@@ -1,6 +1,7 @@
 """Testing/Benchmark/automatic_k.py on a hand-made grid of two meshes, where every number it
 prints follows from the rule by hand: the RI at the benchmark's k, the threshold rule's choice
-on each half and its score on the other, and the meshes a threshold can give k exactly."""
+on each half and its score on the other, the meshes a threshold can give k exactly, and the
+choice of the larger of the threshold's and the part walls' counts."""
 import os
 import subprocess
 import sys
@@ -14,6 +15,8 @@ RI = {1: {2: 0.3, 3: 0.1, 4: 0.2, 5: 0.25, 6: 0.3}, 7: {2: 0.4, 3: 0.25, 4: 0.12
 K = {1: 3, 7: 4}
 SCORES = {1: [(6, 0.2), (5, 0.15), (4, 0.09), (3, 0.05), (2, 0.01)],
           7: [(6, 0.3), (5, 0.2), (4, 0.1), (3, 0.08), (2, 0.02)]}
+# the weakest part wall of the segmentation into every count (count: strength)
+WALLS = {1: [(3, 0.38), (4, 0.32), (5, 0.1), (6, 0.7)], 7: [(3, 0.4), (4, 0.3), (5, 0.05), (6, 0.5)]}
 
 failures = []
 
@@ -31,11 +34,19 @@ with tempfile.TemporaryDirectory() as tmp:
             for k, ri in row.items():
                 f.write(f"part-aware/s0.3/k{k},{m},{K[m]},{k},{ri},0,0,0,0,0,0\n")
             f.write(f"part-aware/s0.3/a,{m},{K[m]},5,0.5,0,0,0,0,0,0\n")
-    with open(grid + ".scores", "w") as f:
-        for m, seq in SCORES.items():
-            f.write(f"part-aware/s0.3/a,{m}," + ",".join(f"{c}:{s}" for c, s in seq) + "\n")
-    out = subprocess.run([sys.executable, SCRIPT, grid, grid + ".scores"], capture_output=True,
-                         text=True)
+
+    def write_pairs(path, table):
+        with open(path, "w") as f:
+            for m, seq in table.items():
+                f.write(f"part-aware/s0.3/a,{m}," + ",".join(f"{c}:{s}" for c, s in seq) + "\n")
+
+    def run(*options):
+        return subprocess.run([sys.executable, SCRIPT, grid, grid + ".scores", *options],
+                              capture_output=True, text=True)
+
+    write_pairs(grid + ".scores", SCORES)
+    write_pairs(grid + ".walls", WALLS)
+    out = run()
     check(out.returncode == 0, f"exit {out.returncode}: {out.stderr}")
     text = out.stdout
     print(text)
@@ -56,8 +67,21 @@ with tempfile.TemporaryDirectory() as tmp:
     # the largest threshold of the grid stops at the first count: 6 parts, or 4 with
     # maxParts 4 (model 1: RI 0.2; model 7: 0.12)
     check("| 0.3173 | 0.3000 | 0.3000 |" in text, "tau 0.3173: 6 parts on both meshes")
-    capped = subprocess.run([sys.executable, SCRIPT, grid, grid + ".scores", "--max-parts", "4"],
-                            capture_output=True, text=True).stdout
+    walled = run("--walls", grid + ".walls").stdout
+    print(walled)
+    # the threshold counts are at most 3 (model 1: 2 at tau 0.04, 3 above; model 7: 3 at tau
+    # 0.08, 2 below), so the wall count decides where it is 4: walls up to 0.3 stop both
+    # meshes before 5 (k 4: RI 0.2 and 0.12; model 7's wall of 0.3 itself passes), walls from
+    # 0.35 before 4 (k 3: RI 0.1 and 0.25)
+    check("| 0.04 | 0.3 | 0.2000 | 0.1200 |" in walled, "tau 0.04, wall 0.3: k 4 on both")
+    check("| 0.08 | 0.35 | 0.1000 | 0.2500 |" in walled, "tau 0.08, wall 0.35: k 3 on both")
+    # wall 0.4 stops model 1 before 3 parts, where the threshold count 3 (tau 0.05) wins
+    check("| 0.05 | 0.4 | 0.1000 | 0.2500 |" in walled, "tau 0.05, wall 0.4: the larger count")
+    check("chosen on 1-6: tau 0.04, wall 0.35 (0.1000); on 7-12: 0.2500" in walled,
+          "the walls' choice of 1-6 and its score on 7-12")
+    check("chosen on 7-12: tau 0.04, wall 0.15 (0.1200); on 1-6: 0.2000" in walled,
+          "the walls' choice of 7-12 and its score on 1-6")
+    capped = run("--max-parts", "4").stdout
     check("| 0.3173 | 0.2000 | 0.1200 |" in capped, "tau 0.3173, maxParts 4: 4 parts on both")
 
 if failures:

@@ -960,7 +960,71 @@ int SnapBoundaries(const DualGraph& graph, const FaceGeometry& geometry, int k, 
   return changed;
 }
 
-PartHierarchyResult SegmentSpectralEmbedding(const DualGraph& graph, const FaceGeometry& geometry,
+double WeakestPartWall(const DualGraph& graph, const FaceGeometry& geometry,
+  const Eigen::VectorXd& shapeDiameters, const std::vector<int>& labels)
+{
+  const int nf = graph.numberOfFaces;
+  if (static_cast<int>(labels.size()) != nf || geometry.areas.size() != nf ||
+    (shapeDiameters.size() != 0 && shapeDiameters.size() != nf))
+  {
+    throw std::invalid_argument("WeakestPartWall: the labels, face geometry and shape "
+                                "diameters (if any) must match the dual graph");
+  }
+  int parts = 0;
+  for (int l : labels)
+  {
+    if (l < 0)
+    {
+      throw std::invalid_argument("WeakestPartWall: labels must be >= 0");
+    }
+    parts = std::max(parts, l + 1);
+  }
+  // Area-weighted mean log diameter of every part, over the faces with a diameter.
+  std::vector<double> logSum(parts, 0.0), area(parts, 0.0);
+  if (shapeDiameters.size() == nf)
+  {
+    for (int f = 0; f < nf; ++f)
+    {
+      const double d = shapeDiameters(f);
+      if (d > 0.0 && std::isfinite(d))
+      {
+        logSum[labels[f]] += geometry.areas(f) * std::log(d);
+        area[labels[f]] += geometry.areas(f);
+      }
+    }
+  }
+  const auto meanLog = [&](int p) { return area[p] > 0.0 ? logSum[p] / area[p] : 0.0; };
+  // Length-weighted mean signed bend of every boundary (concave > 0), in edge order.
+  const Eigen::VectorXd lengths = DualEdgeLengths(graph, geometry);
+  std::map<std::pair<int, int>, std::pair<double, double>> walls; // (a, b) -> (Σ l·bend, Σ l)
+  for (int e = 0; e < graph.NumberOfEdges(); ++e)
+  {
+    const int a = labels[graph.edges[e][0]], b = labels[graph.edges[e][1]];
+    if (a == b)
+    {
+      continue;
+    }
+    const DualEdgeBend bend = BendAtDualEdge(geometry, graph, e);
+    const double angle = std::acos(bend.cosine);
+    auto& w = walls[{ std::min(a, b), std::max(a, b) }];
+    w.first += lengths(e) * (bend.concave ? angle : -angle);
+    w.second += lengths(e);
+  }
+  double weakest = std::numeric_limits<double>::infinity();
+  for (const auto& [pair, w] : walls)
+  {
+    const double crease = w.second > 0.0 ? w.first / w.second : 0.0;
+    weakest = std::min(weakest, std::abs(meanLog(pair.first) - meanLog(pair.second)) + crease);
+  }
+  return weakest;
+}
+
+namespace
+{
+
+/// SegmentSpectralEmbedding() for k > 0; for k = 0 only the count of the threshold rule
+/// (targetParts and, with recordMergeScores, mergeScores).
+PartHierarchyResult SegmentOrCount(const DualGraph& graph, const FaceGeometry& geometry,
   const Eigen::VectorXd& weights, const SpectralEmbedding& embedding, int k, int maxParts,
   const SpectralSegmentationTuning& tuning, int numberOfThreads)
 {
@@ -1039,7 +1103,8 @@ PartHierarchyResult SegmentSpectralEmbedding(const DualGraph& graph, const FaceG
       state.Merge(a, b);
       ++result.merges;
     }
-    target = std::max(2, std::min(state.Count, maxParts));
+    result.targetParts = std::min(std::max(2, std::min(state.Count, maxParts)), nf);
+    return result;
   }
   target = std::min(target, nf);
   result.targetParts = target;
@@ -1065,6 +1130,59 @@ PartHierarchyResult SegmentSpectralEmbedding(const DualGraph& graph, const FaceG
       std::to_string(target) + ": parts are edge-connected and the mesh has " +
       std::to_string(components) + " connected components";
   }
+  return result;
+}
+
+} // namespace
+
+PartHierarchyResult SegmentSpectralEmbedding(const DualGraph& graph, const FaceGeometry& geometry,
+  const Eigen::VectorXd& weights, const SpectralEmbedding& embedding, int k, int maxParts,
+  const SpectralSegmentationTuning& tuning, int numberOfThreads,
+  const Eigen::VectorXd& shapeDiameters)
+{
+  const int nf = graph.numberOfFaces;
+  if (shapeDiameters.size() != 0 && shapeDiameters.size() != nf)
+  {
+    throw std::invalid_argument("SegmentSpectralEmbedding: " +
+      std::to_string(shapeDiameters.size()) + " shape diameters for " + std::to_string(nf) +
+      " faces (give one per face, or none)");
+  }
+  if (k != 0)
+  {
+    return SegmentOrCount(graph, geometry, weights, embedding, k, maxParts, tuning,
+      numberOfThreads);
+  }
+  // Automatic k: the larger of two counts.
+  // - The threshold rule on the boundary scores of the over-segmentation.
+  const PartHierarchyResult counted =
+    SegmentOrCount(graph, geometry, weights, embedding, 0, maxParts, tuning, numberOfThreads);
+  // - The part walls of the segmentations into 3, 4, ... parts: the last count before the
+  //   first one with a wall that is neither a thickness change nor a concave crease.
+  std::map<int, PartHierarchyResult> atCount;
+  std::vector<std::pair<int, double>> wallStrengths;
+  int walled = std::min(2, nf);
+  for (int c = 3; c <= std::min(maxParts, nf); ++c)
+  {
+    PartHierarchyResult r =
+      SegmentOrCount(graph, geometry, weights, embedding, c, maxParts, tuning, numberOfThreads);
+    const double weakest = WeakestPartWall(graph, geometry, shapeDiameters, r.labels);
+    wallStrengths.emplace_back(c, weakest);
+    const bool holds = r.numberOfParts == c && weakest >= tuning.autoWallStrength;
+    atCount.emplace(c, std::move(r));
+    if (!holds)
+    {
+      break;
+    }
+    walled = c;
+  }
+  const int target = std::max(counted.targetParts, walled);
+  auto found = atCount.find(target);
+  PartHierarchyResult result = found != atCount.end()
+    ? std::move(found->second)
+    : SegmentOrCount(graph, geometry, weights, embedding, target, maxParts, tuning,
+        numberOfThreads);
+  result.mergeScores = counted.mergeScores;
+  result.wallStrengths = std::move(wallStrengths);
   return result;
 }
 

@@ -44,7 +44,7 @@ void CheckTuning(const SpectralSegmentationTuning& t)
     t.maxSwaps < 0 || !(t.swapMargin >= 0.0 && t.swapMargin < 1.0) ||
     !(t.minSplitAreaFraction >= 0.0 && t.minSplitAreaFraction < 0.5) ||
     !std::isfinite(t.lengthExponent) || !std::isfinite(t.areaExponent) ||
-    !std::isfinite(t.autoThreshold))
+    !std::isfinite(t.autoThreshold) || std::isnan(t.autoWallStrength))
   {
     fail("the part hierarchy constants are out of range");
   }
@@ -173,10 +173,16 @@ EmbeddingClusters ClusterSpectralEmbedding(const Eigen::MatrixXd& vectors, int k
 SpectralSegmentationResult SpectralSegmentation(const DualGraph& graph,
   const FaceGeometry& geometry, const Eigen::VectorXd& weights,
   const SpectralSegmentationParameters& params, const SpectralSegmentationTuning& tuning,
-  const ProgressCallback& progress)
+  const ProgressCallback& progress, const Eigen::VectorXd& shapeDiameters)
 {
   CheckSegmentationInput("SpectralSegmentation", graph, geometry, weights, params);
   CheckTuning(tuning);
+  if (shapeDiameters.size() != 0 && shapeDiameters.size() != graph.numberOfFaces)
+  {
+    throw std::invalid_argument("SpectralSegmentation: " +
+      std::to_string(shapeDiameters.size()) + " shape diameters for " +
+      std::to_string(graph.numberOfFaces) + " faces (give one per face, or none)");
+  }
   const auto sub = [&](double from, double to) -> ProgressCallback {
     if (!progress)
     {
@@ -200,7 +206,7 @@ SpectralSegmentationResult SpectralSegmentation(const DualGraph& graph,
   ReportProgress(progress, 0.8);
 
   PartHierarchyResult parts = SegmentSpectralEmbedding(graph, geometry, weights, embedding,
-    params.numberOfParts, params.maxParts, tuning, params.numberOfThreads);
+    params.numberOfParts, params.maxParts, tuning, params.numberOfThreads, shapeDiameters);
   result.labels = std::move(parts.labels);
   result.numberOfParts = parts.numberOfParts;
   result.clusterCount = parts.targetParts;
@@ -214,10 +220,11 @@ SpectralSegmentationResult SpectralSegmentation(const DualGraph& graph,
 
 SpectralSegmentationResult SpectralSegmentation(const DualGraph& graph,
   const FaceGeometry& geometry, const Eigen::VectorXd& weights,
-  const SpectralSegmentationParameters& params, const ProgressCallback& progress)
+  const SpectralSegmentationParameters& params, const ProgressCallback& progress,
+  const Eigen::VectorXd& shapeDiameters)
 {
   return SpectralSegmentation(
-    graph, geometry, weights, params, SpectralSegmentationTuning(), progress);
+    graph, geometry, weights, params, SpectralSegmentationTuning(), progress, shapeDiameters);
 }
 
 } // namespace partaware

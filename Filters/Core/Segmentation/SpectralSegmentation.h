@@ -39,7 +39,7 @@ struct SpectralSegmentationResult
   std::vector<int> labels;
   /// parts found: clusterCount whenever the mesh can hold that many edge-connected parts
   int numberOfParts = 0;
-  /// k given or chosen from the boundary scores
+  /// k given, or chosen from the boundary scores and part walls
   int clusterCount = 0;
   /// leading eigenvalues of the normalised affinity (maxParts + 1 of them, or fewer)
   Eigen::VectorXd eigenvalues;
@@ -64,7 +64,9 @@ struct SpectralSegmentationResult
 /// then a snap of every cut to the concave crease next to it (SegmentSpectralEmbedding,
 /// PartHierarchy.h). Extra cuts go where the metric shows a part wall (a rim, a cap, a base, a
 /// neck, the join of a handle), not lengthwise through a smooth body. With
-/// numberOfParts = 0, k is chosen from the same boundary scores.
+/// numberOfParts = 0, k is the larger of the count the same boundary scores give and the
+/// count whose parts all meet at a thickness change or a concave crease (PartHierarchy.h); the
+/// result is then the segmentation into that many parts.
 /// Exactly k parts whenever the mesh has at least k faces and at most k connected components;
 /// otherwise partsShortfall says why.
 /// @param geometry face areas (island merging, boundary scores) and normals/centroids (cut
@@ -72,10 +74,14 @@ struct SpectralSegmentationResult
 /// @pre weights.size() == graph.NumberOfEdges(), weights finite and >= 0;
 ///      geometry of graph.numberOfFaces >= 1 faces; numberOfParts in [0, #F], maxParts >= 2,
 ///      numberOfLandmarks >= 1 (std::invalid_argument).
+/// @param shapeDiameters the shape diameter of every face (ReferencePoints::diameters) for the
+///        automatic k's thickness changes; empty: concave creases only. Faces with a diameter
+///        that is not finite and positive are left out. Unused with numberOfParts > 0.
 /// Progress: landmarks 0–0.6, embedding –0.8, parts –1.
 SpectralSegmentationResult SpectralSegmentation(const DualGraph& graph,
   const FaceGeometry& geometry, const Eigen::VectorXd& weights,
   const SpectralSegmentationParameters& params = SpectralSegmentationParameters(),
-  const ProgressCallback& progress = nullptr);
+  const ProgressCallback& progress = nullptr,
+  const Eigen::VectorXd& shapeDiameters = Eigen::VectorXd());
 
 } // namespace partaware

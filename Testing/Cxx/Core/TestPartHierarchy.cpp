@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <set>
 
@@ -191,10 +192,12 @@ TEST(PartHierarchy, AutomaticKOnSimpleShapes)
 TEST(PartHierarchy, AutomaticKStopsAtTheFirstCountWhoseWorstBoundaryPassesTheThreshold)
 {
   // The recorded merge scores (count, worst boundary score) run from the over-segmentation down
-  // to 2 parts, one merge at a time, and the k chosen is the first count within maxParts whose
-  // worst boundary scores at most the threshold (2 when none does); recording changes nothing.
+  // to 2 parts, one merge at a time, and the count of the scores is the first count within
+  // maxParts whose worst boundary scores at most the threshold (2 when none does); recording
+  // changes nothing. No part wall is strong enough here, so that count is the k.
   const Prepared p = Prepare(MakeDumbbell(32, 0.1));
   SpectralSegmentationTuning tuning;
+  tuning.autoWallStrength = std::numeric_limits<double>::infinity();
   const int maxParts = 6;
   const SpectralEmbedding embedding =
     ComputeSpectralEmbedding(ComputeLandmarkDistances(p.graph, p.weights, 120), tuning.sigmaScale,
@@ -243,6 +246,116 @@ TEST(PartHierarchy, AutomaticKStopsAtTheFirstCountWhoseWorstBoundaryPassesTheThr
     chosen.insert(r.targetParts);
   }
   EXPECT_GE(chosen.size(), 3u); // the thresholds reach several k
+}
+
+TEST(PartHierarchy, AutomaticKIsTheLargerOfTheScoreCountAndTheWallCount)
+{
+  // The wall count is the last c before the first segmentation into c = 3, 4, ... parts whose
+  // weakest wall is below the threshold; the k is the larger of it and the count of the
+  // scores; and the parts are those of the segmentation into k parts. Thresholds at and just
+  // above every recorded wall strength, where the wall count flips.
+  const Prepared p = Prepare(MakeDumbbell(32, 0.1));
+  Eigen::VectorXd diameters(p.graph.numberOfFaces);
+  for (int f = 0; f < p.graph.numberOfFaces; ++f)
+    diameters(f) = std::abs(p.geometry.centroids(f, 2)) < 0.5 ? 0.6 : 2.0; // neck, spheres
+  SpectralSegmentationTuning tuning;
+  const int maxParts = 6;
+  const SpectralEmbedding embedding =
+    ComputeSpectralEmbedding(ComputeLandmarkDistances(p.graph, p.weights, 120), tuning.sigmaScale,
+      PartHierarchyEmbeddingDimension(0, maxParts, tuning));
+  const auto run = [&](int k) {
+    return SegmentSpectralEmbedding(
+      p.graph, p.geometry, p.weights, embedding, k, maxParts, tuning, 0, diameters);
+  };
+  tuning.autoWallStrength = -std::numeric_limits<double>::infinity();
+  const std::vector<std::pair<int, double>> walls = run(0).wallStrengths;
+  ASSERT_EQ(walls.size(), static_cast<size_t>(maxParts - 2)); // every count passes
+  std::vector<double> thresholds = { -std::numeric_limits<double>::infinity(),
+    std::numeric_limits<double>::infinity() };
+  for (size_t i = 0; i < walls.size(); ++i)
+  {
+    EXPECT_EQ(walls[i].first, static_cast<int>(i) + 3);
+    EXPECT_DOUBLE_EQ(walls[i].second,
+      WeakestPartWall(p.graph, p.geometry, diameters, run(walls[i].first).labels));
+    thresholds.push_back(walls[i].second);
+    thresholds.push_back(std::nextafter(walls[i].second, 1e300));
+  }
+  std::set<int> chosen;
+  for (const double scoreThreshold : { 0.0, 1e3 })
+  {
+    tuning.autoThreshold = scoreThreshold; // 0: the scores merge down to 2; 1e3: none merges
+    tuning.autoWallStrength = std::numeric_limits<double>::infinity();
+    const int counted = run(0).targetParts;
+    for (const double wall : thresholds)
+    {
+      tuning.autoWallStrength = wall;
+      int walled = 2;
+      for (const auto& [c, strength] : walls)
+      {
+        if (strength < wall)
+          break;
+        walled = c;
+      }
+      const PartHierarchyResult r = run(0);
+      EXPECT_EQ(r.targetParts, std::max(counted, walled)) << scoreThreshold << " " << wall;
+      EXPECT_EQ(r.numberOfParts, r.targetParts);
+      EXPECT_EQ(r.labels, run(r.targetParts).labels) << scoreThreshold << " " << wall;
+      chosen.insert(r.targetParts);
+    }
+  }
+  EXPECT_EQ(*chosen.begin(), 2);
+  EXPECT_EQ(*chosen.rbegin(), maxParts);
+  EXPECT_GE(chosen.size(), 3u);
+}
+
+TEST(PartHierarchy, WeakestPartWallIsTheThicknessChangePlusTheBend)
+{
+  // A flat grid cut at x = 0.5 with diameters 1 and e^1.5 on the two sides: 1.5, whatever the
+  // diameters' scale, with faces of no diameter left out; without diameters 0.
+  {
+    const Prepared p = Prepare(test::MakeGrid(8));
+    std::vector<int> labels(p.graph.numberOfFaces);
+    Eigen::VectorXd d(p.graph.numberOfFaces);
+    for (int f = 0; f < p.graph.numberOfFaces; ++f)
+    {
+      labels[f] = p.geometry.centroids(f, 0) < 0.5 ? 0 : 1;
+      d(f) = labels[f] == 0 ? 1.0 : std::exp(1.5);
+    }
+    EXPECT_NEAR(WeakestPartWall(p.graph, p.geometry, d, labels), 1.5, 1e-12);
+    EXPECT_NEAR(WeakestPartWall(p.graph, p.geometry, 1e3 * d, labels), 1.5, 1e-12);
+    EXPECT_NEAR(WeakestPartWall(p.graph, p.geometry, Eigen::VectorXd(), labels), 0.0, 1e-12);
+    d(0) = 0.0;
+    d(1) = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_NEAR(WeakestPartWall(p.graph, p.geometry, d, labels), 1.5, 1e-12);
+    std::vector<int> one(p.graph.numberOfFaces, 0);
+    EXPECT_EQ(WeakestPartWall(p.graph, p.geometry, d, one), std::numeric_limits<double>::infinity());
+  }
+  // The L fold (a concave right angle seen from the normals): π/2 without diameters; turned
+  // inside out (a convex edge) −π/2; a third part cut across flat strip A makes the weakest 0.
+  {
+    TriangleMesh m = test::MakeLFold(6);
+    const Prepared p = Prepare(m);
+    std::vector<int> labels(p.graph.numberOfFaces), three(p.graph.numberOfFaces);
+    for (int f = 0; f < p.graph.numberOfFaces; ++f)
+    {
+      labels[f] = p.geometry.centroids(f, 2) < 1e-9 ? 0 : 1;
+      three[f] = labels[f] == 0 && p.geometry.centroids(f, 0) > 0.5 ? 2 : labels[f];
+    }
+    EXPECT_NEAR(WeakestPartWall(p.graph, p.geometry, Eigen::VectorXd(), labels), M_PI / 2, 1e-9);
+    EXPECT_NEAR(WeakestPartWall(p.graph, p.geometry, Eigen::VectorXd(), three), 0.0, 1e-9);
+    m.faces.col(1).swap(m.faces.col(2));
+    const Prepared flipped = Prepare(m);
+    EXPECT_NEAR(
+      WeakestPartWall(flipped.graph, flipped.geometry, Eigen::VectorXd(), labels), -M_PI / 2, 1e-9);
+  }
+  {
+    const Prepared p = Prepare(test::MakeGrid(4));
+    const std::vector<int> labels(p.graph.numberOfFaces, 0);
+    EXPECT_THROW(WeakestPartWall(p.graph, p.geometry, Eigen::VectorXd::Ones(3), labels),
+      std::invalid_argument);
+    EXPECT_THROW(WeakestPartWall(p.graph, p.geometry, Eigen::VectorXd(), std::vector<int>(3, 0)),
+      std::invalid_argument);
+  }
 }
 
 TEST(PartHierarchy, DeterministicAndIndependentOfThreadCount)

@@ -42,6 +42,9 @@ struct PartHierarchyResult
   /// every count of the over-segmentation's merges down to 2 parts, whatever the threshold
   /// stops at; what the benchmark's analysis of the threshold reads.
   std::vector<std::pair<int, double>> mergeScores;
+  /// Automatic k only: (c, WeakestPartWall() of the segmentation into c parts) for c = 3, 4, ...
+  /// up to the first c whose weakest wall is below tuning.autoWallStrength (or maxParts).
+  std::vector<std::pair<int, double>> wallStrengths;
 };
 
 /// Eigenpairs SegmentSpectralEmbedding() uses for numberOfParts (0 = automatic) and maxParts.
@@ -79,9 +82,16 @@ int PartHierarchyEmbeddingDimension(
 /// 5. Snap (SnapBoundaries): every boundary moves to the minimum cut of Katz & Tal's
 ///    capacities inside a band around it, so that a cut that wanders across flat faces
 ///    follows the concave crease next to it.
-/// k = 0 chooses k: the over-segmentation of maxParts parts is merged while its worst
-/// boundary scores above tuning.autoThreshold, and the parts left (at least 2, at most
-/// maxParts) are the k of steps 3–4.
+/// k = 0 chooses k as the larger of two counts, each in [2, maxParts], and returns the
+/// segmentation into that many parts (the same labels as a call with that k):
+/// - the boundary scores: the over-segmentation of maxParts parts is merged while its worst
+///   boundary scores above tuning.autoThreshold; the count left;
+/// - the part walls: the segmentations into c = 3, 4, ... parts, up to the first c whose
+///   weakest wall (WeakestPartWall()) is below tuning.autoWallStrength or that does not have
+///   c parts; the last c before it (2 if c = 3 fails).
+/// The scores see walls of the metric, which also rise along smooth bends; the walls see the
+/// thickness changes and concave creases where people cut (a fin, a limb, a handle), which
+/// the scores can rate as weak when the part is small. Up to maxParts − 1 segmentations.
 /// The constants are those of `tuning` (SegmentationInternal.h), chosen on the benchmark; see
 /// docs/results-segmentation.md. Deterministic and independent of the thread count.
 /// @pre weights.size() == graph.NumberOfEdges(); geometry and embedding of graph.numberOfFaces
@@ -99,8 +109,23 @@ int PartHierarchyEmbeddingDimension(
 int SnapBoundaries(const DualGraph& graph, const FaceGeometry& geometry, int k, double band,
   const SpectralSegmentationTuning& tuning, std::vector<int>& labels);
 
+/// @param shapeDiameters the shape diameter of every face (ReferencePoints::diameters), for
+///      the thickness term of the automatic k's part walls; empty: creases only.
 PartHierarchyResult SegmentSpectralEmbedding(const DualGraph& graph, const FaceGeometry& geometry,
   const Eigen::VectorXd& weights, const SpectralEmbedding& embedding, int k, int maxParts,
-  const SpectralSegmentationTuning& tuning, int numberOfThreads = 0);
+  const SpectralSegmentationTuning& tuning, int numberOfThreads = 0,
+  const Eigen::VectorXd& shapeDiameters = Eigen::VectorXd());
+
+/// Strength of the weakest wall between two adjacent parts of `labels` (in radians): for
+/// parts P and Q, |mean log d over P − mean log d over Q| (d the shape diameters, area-weighted,
+/// faces with d > 0; 0 without diameters) plus the mean bend along their boundary, the angle
+/// between the normals of each dual edge, positive where concave and negative where convex,
+/// weighted by the edge's length (0.5 (√A_i + √A_j)). A thickness change by a factor e, or a
+/// concave crease of one radian, scores 1; a cut across a smooth or convex region scores 0 or
+/// less. Independent of scale and position. +∞ when there is one part.
+/// @pre labels >= 0, one per face; shapeDiameters empty or one per face
+///      (std::invalid_argument otherwise).
+double WeakestPartWall(const DualGraph& graph, const FaceGeometry& geometry,
+  const Eigen::VectorXd& shapeDiameters, const std::vector<int>& labels);
 
 } // namespace partaware

@@ -54,10 +54,13 @@ struct SpectralSegmentationTuning
   /// Pieces a scored split may leave, as a fraction of the total area (at most 1 / (2k));
   /// smaller splits only when nothing else can reach k.
   double minSplitAreaFraction = 0.01;
-  /// Automatic k: the over-segmentation of maxParts is merged while its worst boundary scores
-  /// above this threshold (chosen by split-half on the development set of the PSB,
-  /// docs/results-segmentation.md).
-  double autoThreshold = 0.08;
+  /// Automatic k (SegmentSpectralEmbedding, PartHierarchy.h), the count from the boundary
+  /// scores: the over-segmentation of maxParts is merged while its worst boundary scores above
+  /// autoThreshold. The count from the part walls: the segmentations into 3, 4, ... parts
+  /// while the weakest wall (WeakestPartWall) is at least autoWallStrength. Both chosen by
+  /// split-half on the development set of the PSB (docs/results-segmentation.md).
+  double autoThreshold = 0.06;
+  double autoWallStrength = 0.25;
   /// Final snap of the cuts (SnapBoundaries, PartHierarchy.h): the faces within snapBand ×
   /// √(area of their part) of a boundary may move, to the minimum cut of Katz & Tal's
   /// capacities; 0 = off.
@@ -83,7 +86,8 @@ struct FuzzySegmentationTuning
 SpectralSegmentationResult SpectralSegmentation(const DualGraph& graph,
   const FaceGeometry& geometry, const Eigen::VectorXd& weights,
   const SpectralSegmentationParameters& params, const SpectralSegmentationTuning& tuning,
-  const ProgressCallback& progress = nullptr);
+  const ProgressCallback& progress = nullptr,
+  const Eigen::VectorXd& shapeDiameters = Eigen::VectorXd());
 
 FuzzySegmentationResult FuzzySegmentation(const DualGraph& graph, const FaceGeometry& geometry,
   const Eigen::VectorXd& weights, const FuzzySegmentationParameters& params,
