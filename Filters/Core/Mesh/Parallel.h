@@ -73,8 +73,9 @@ constexpr int kProgressBlocks = 16;
 /// are kept there and reused by the thread's next chunks.
 /// Unlike thread_local buffers, they are freed when the loop ends, and their memory is the
 /// loop's to lose: glibc aborts the process when it cannot register a thread_local's
-/// destructor. The first exception thrown by body (std::bad_alloc among them) stops the
-/// remaining chunks and is rethrown here (an exception must not leave an OpenMP region).
+/// destructor. The first exception thrown by body (std::bad_alloc among them) stops the chunks
+/// that have not started when it is caught, and is rethrown here once the running ones end (an
+/// exception must not leave an OpenMP region).
 template <typename Scratch, typename Body>
 void ParallelChunksWithScratch(int count, int chunkSize, int threads,
   const ProgressCallback& progress, double progressBegin, double progressEnd, Body&& body)

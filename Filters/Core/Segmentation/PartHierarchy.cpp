@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <iterator>
 #include <limits>
 #include <map>
@@ -1019,6 +1020,27 @@ double WeakestPartWall(const DualGraph& graph, const FaceGeometry& geometry,
   return weakest;
 }
 
+int LargerPartCount(int scores, int last, const std::function<bool(int)>& holds)
+{
+  if (scores >= last || !holds(scores + 1))
+  {
+    return scores; // the first count that fails is at most scores + 1
+  }
+  for (int c = 3; c <= scores; ++c)
+  {
+    if (!holds(c))
+    {
+      return scores;
+    }
+  }
+  int k = scores + 1;
+  while (k < last && holds(k + 1))
+  {
+    ++k;
+  }
+  return k;
+}
+
 namespace
 {
 
@@ -1159,23 +1181,33 @@ PartHierarchyResult SegmentSpectralEmbedding(const DualGraph& graph, const FaceG
   // - The part walls of the segmentations into 3, 4, ... parts: the last count before the
   //   first one with a wall that is neither a thickness change nor a concave crease.
   std::map<int, PartHierarchyResult> atCount;
+  std::map<int, bool> verdicts;
   std::vector<std::pair<int, double>> wallStrengths;
-  int walled = std::min(2, nf);
-  for (int c = 3; c <= std::min(maxParts, nf); ++c)
-  {
-    PartHierarchyResult r =
-      SegmentOrCount(graph, geometry, weights, embedding, c, maxParts, tuning, numberOfThreads);
+  const auto holds = [&](int c) {
+    const auto known = verdicts.find(c);
+    if (known != verdicts.end())
+    {
+      return known->second;
+    }
+    const PartHierarchyResult& r = atCount
+                                     .emplace(c,
+                                       SegmentOrCount(graph, geometry, weights, embedding, c,
+                                         maxParts, tuning, numberOfThreads))
+                                     .first->second;
     const double weakest = WeakestPartWall(graph, geometry, shapeDiameters, r.labels);
     wallStrengths.emplace_back(c, weakest);
-    const bool holds = r.numberOfParts == c && weakest >= tuning.autoWallStrength;
-    atCount.emplace(c, std::move(r));
-    if (!holds)
+    return verdicts[c] = r.numberOfParts == c && weakest >= tuning.autoWallStrength;
+  };
+  const int last = std::min(maxParts, nf);
+  if (tuning.recordMergeScores)
+  {
+    // every count up to the first that fails, for the benchmark's analysis of the rule
+    for (int c = 3; c <= last && holds(c); ++c)
     {
-      break;
     }
-    walled = c;
   }
-  const int target = std::max(counted.targetParts, walled);
+  const int target = LargerPartCount(counted.targetParts, last, holds);
+  std::sort(wallStrengths.begin(), wallStrengths.end());
   auto found = atCount.find(target);
   PartHierarchyResult result = found != atCount.end()
     ? std::move(found->second)

@@ -10,10 +10,12 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cstdlib>
 #include <cstring>
 #include <new>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace
@@ -160,6 +162,9 @@ TEST(Parallel, ScratchBelongsToOneThreadAndEndsWithTheLoop)
 
 TEST(Parallel, FirstExceptionOfABodyIsRethrownAndStopsTheLoop)
 {
+  // The chunks that start after the exception is caught are skipped. Each other chunk takes a
+  // millisecond, so that the second thread cannot run the remaining 996 in the microseconds the
+  // throw takes to be caught (unless that thread is held up for a second).
   std::atomic<int> ran{ 0 };
   EXPECT_THROW(partaware::internal::ParallelChunks(1000, 1, 2, partaware::ProgressCallback(), 0.0,
                  1.0,
@@ -169,7 +174,8 @@ TEST(Parallel, FirstExceptionOfABodyIsRethrownAndStopsTheLoop)
                    {
                      throw std::bad_alloc();
                    }
+                   std::this_thread::sleep_for(std::chrono::milliseconds(1));
                  }),
     std::bad_alloc);
-  EXPECT_LT(ran.load(), 1000) << "the chunks after the exception ran";
+  EXPECT_LT(ran.load(), 500) << "the chunks after the exception ran";
 }

@@ -268,6 +268,7 @@ TEST(PartHierarchy, AutomaticKIsTheLargerOfTheScoreCountAndTheWallCount)
       p.graph, p.geometry, p.weights, embedding, k, maxParts, tuning, 0, diameters);
   };
   tuning.autoWallStrength = -std::numeric_limits<double>::infinity();
+  tuning.recordMergeScores = true; // every count is tried
   const std::vector<std::pair<int, double>> walls = run(0).wallStrengths;
   ASSERT_EQ(walls.size(), static_cast<size_t>(maxParts - 2)); // every count passes
   std::vector<double> thresholds = { -std::numeric_limits<double>::infinity(),
@@ -285,6 +286,7 @@ TEST(PartHierarchy, AutomaticKIsTheLargerOfTheScoreCountAndTheWallCount)
   {
     tuning.autoThreshold = scoreThreshold; // 0: the scores merge down to 2; 1e3: none merges
     tuning.autoWallStrength = std::numeric_limits<double>::infinity();
+    tuning.recordMergeScores = false;
     const int counted = run(0).targetParts;
     for (const double wall : thresholds)
     {
@@ -296,16 +298,54 @@ TEST(PartHierarchy, AutomaticKIsTheLargerOfTheScoreCountAndTheWallCount)
           break;
         walled = c;
       }
+      // without recording, the counts are tried from the scores' count + 1 first: the same k
+      tuning.recordMergeScores = false;
       const PartHierarchyResult r = run(0);
       EXPECT_EQ(r.targetParts, std::max(counted, walled)) << scoreThreshold << " " << wall;
       EXPECT_EQ(r.numberOfParts, r.targetParts);
       EXPECT_EQ(r.labels, run(r.targetParts).labels) << scoreThreshold << " " << wall;
+      EXPECT_LE(r.wallStrengths.size(), walls.size());
+      for (const auto& tried : r.wallStrengths)
+        EXPECT_EQ(tried, walls.at(tried.first - 3));
+      tuning.recordMergeScores = true;
+      EXPECT_EQ(run(0).labels, r.labels) << scoreThreshold << " " << wall;
       chosen.insert(r.targetParts);
     }
   }
   EXPECT_EQ(*chosen.begin(), 2);
   EXPECT_EQ(*chosen.rbegin(), maxParts);
   EXPECT_GE(chosen.size(), 3u);
+}
+
+TEST(PartHierarchy, LargerPartCountIsTheDefinitionWithFewerCalls)
+{
+  // Every pattern of counts that hold, for last up to 9 and every scores' count: the result is
+  // max(scores, the last c before the first c >= 3 that fails), each count is asked at most
+  // once, and when the wall count is at most the scores' count (or the scores' count is at the
+  // bound) the counts up to the first failure are not all asked.
+  for (int last = 2; last <= 9; ++last)
+    for (int pattern = 0; pattern < (1 << std::max(0, last - 2)); ++pattern)
+      for (int scores = 2; scores <= last; ++scores)
+      {
+        const auto passes = [&](int c) { return (pattern >> (c - 3) & 1) != 0; };
+        int walled = 2;
+        for (int c = 3; c <= last && passes(c); ++c)
+          walled = c;
+        std::map<int, int> asked;
+        const int k = LargerPartCount(scores, last, [&](int c) {
+          EXPECT_GE(c, 3);
+          EXPECT_LE(c, last);
+          ++asked[c];
+          return passes(c);
+        });
+        SCOPED_TRACE("last " + std::to_string(last) + " pattern " + std::to_string(pattern) +
+          " scores " + std::to_string(scores));
+        EXPECT_EQ(k, std::max(scores, walled));
+        for (const auto& [c, n] : asked)
+          EXPECT_EQ(n, 1) << c;
+        if (scores == last || !passes(scores + 1))
+          EXPECT_LE(asked.size(), 1u);
+      }
 }
 
 TEST(PartHierarchy, WeakestPartWallIsTheThicknessChangePlusTheBend)

@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -42,8 +43,9 @@ struct PartHierarchyResult
   /// every count of the over-segmentation's merges down to 2 parts, whatever the threshold
   /// stops at; what the benchmark's analysis of the threshold reads.
   std::vector<std::pair<int, double>> mergeScores;
-  /// Automatic k only: (c, WeakestPartWall() of the segmentation into c parts) for c = 3, 4, ...
-  /// up to the first c whose weakest wall is below tuning.autoWallStrength (or maxParts).
+  /// Automatic k: (c, WeakestPartWall() of the segmentation into c parts) for the counts c it
+  /// tried, in increasing c; with tuning.recordMergeScores every c = 3, 4, ... up to the first
+  /// whose weakest wall is below tuning.autoWallStrength (or maxParts).
   std::vector<std::pair<int, double>> wallStrengths;
 };
 
@@ -91,7 +93,9 @@ int PartHierarchyEmbeddingDimension(
 ///   c parts; the last c before it (2 if c = 3 fails).
 /// The scores see walls of the metric, which also rise along smooth bends; the walls see the
 /// thickness changes and concave creases where people cut (a fin, a limb, a handle), which
-/// the scores can rate as weak when the part is small. Up to maxParts − 1 segmentations.
+/// the scores can rate as weak when the part is small. The counts are tried from the scores'
+/// count + 1 first, so that a wall count at or below the scores' costs one segmentation; at
+/// most maxParts − 1 segmentations.
 /// The constants are those of `tuning` (SegmentationInternal.h), chosen on the benchmark; see
 /// docs/results-segmentation.md. Deterministic and independent of the thread count.
 /// @pre weights.size() == graph.NumberOfEdges(); geometry and embedding of graph.numberOfFaces
@@ -115,6 +119,14 @@ PartHierarchyResult SegmentSpectralEmbedding(const DualGraph& graph, const FaceG
   const Eigen::VectorXd& weights, const SpectralEmbedding& embedding, int k, int maxParts,
   const SpectralSegmentationTuning& tuning, int numberOfThreads = 0,
   const Eigen::VectorXd& shapeDiameters = Eigen::VectorXd());
+
+/// The automatic k of SegmentSpectralEmbedding() from the boundary scores' count `scores` and
+/// holds(c), whether the segmentation into c parts has c parts and no weak wall:
+/// max(scores, the wall count), the wall count being the last c before the first c in
+/// [3, last] for which holds(c) is false (2 if holds(3) is, last if none is). holds is called
+/// at most once for each c, for scores + 1 first: a wall count at or below the scores' costs
+/// one call.
+int LargerPartCount(int scores, int last, const std::function<bool(int)>& holds);
 
 /// Strength of the weakest wall between two adjacent parts of `labels` (in radians): for
 /// parts P and Q, |mean log d over P − mean log d over Q| (d the shape diameters, area-weighted,
