@@ -91,9 +91,9 @@ int PartHierarchyEmbeddingDimension(
 /// - the part walls: the segmentations into c = 3, 4, ... parts, up to the first c whose
 ///   weakest wall (WeakestPartWall()) is below tuning.autoWallStrength or that does not have
 ///   c parts; the last c before it (2 if c = 3 fails).
-/// The scores see walls of the metric, which also rise along smooth bends; the walls see the
-/// thickness changes and concave creases where people cut (a fin, a limb, a handle), which
-/// the scores can rate as weak when the part is small. The counts are tried from the scores'
+/// The scores rate the metric's walls with a penalty for small parts and long boundaries; the
+/// walls see the thickness changes and concave creases where people cut (a fin, a limb, a
+/// handle), whatever the part's size. The counts are tried from the scores'
 /// count + 1 first, so that a wall count at or below the scores' costs one segmentation; at
 /// most maxParts − 1 segmentations.
 /// The constants are those of `tuning` (SegmentationInternal.h), chosen on the benchmark; see
