@@ -65,6 +65,7 @@
 #include "RayCaster.h"
 #include "ReferencePoints.h"
 #include "ResultsCsv.h"
+#include "SegIO.h"
 #include "SegmentationEvaluation.h"
 #include "SegmentationInternal.h"
 #include "SpectralEmbedding.h"
@@ -499,16 +500,17 @@ int Run(int argc, char* argv[])
           const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
           if (!hr.mergeScores.empty())
           {
-            std::ofstream sc(resultsPath + ".scores", std::ios::app);
-            sc << config << ',' << model;
-            for (const auto& [c, x] : hr.mergeScores)
-              sc << ',' << c << ':' << x;
-            sc << '\n';
-            std::ofstream ws(resultsPath + ".walls", std::ios::app);
-            ws << config << ',' << model;
-            for (const auto& [c, x] : hr.wallStrengths)
-              ws << ',' << c << ':' << x;
-            ws << '\n';
+            // one line CONFIG,MODEL,COUNT:VALUE,... per run
+            const auto append = [&](const std::string& suffix,
+                                  const std::vector<std::pair<int, double>>& values) {
+              std::ofstream out(resultsPath + suffix, std::ios::app);
+              out << config << ',' << model;
+              for (const auto& [c, x] : values)
+                out << ',' << c << ':' << x;
+              out << '\n';
+            };
+            append(".scores", hr.mergeScores);
+            append(".walls", hr.wallStrengths);
           }
           if (!labelsDir.empty())
           {
@@ -516,9 +518,7 @@ int Run(int argc, char* argv[])
             std::replace(leaf.begin(), leaf.end(), '/', '+');
             const std::string dir = labelsDir + "/" + leaf;
             std::filesystem::create_directories(dir);
-            std::ofstream lf(dir + "/" + id + ".seg");
-            for (int l : labels)
-              lf << l << '\n';
+            WriteSegFile(dir + "/" + id + ".seg", labels);
           }
           const SegmentationScores s = EvaluateAgainstReferences(mesh, labels, references);
           const int parts = CountParts(labels);

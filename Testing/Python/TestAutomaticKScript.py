@@ -26,6 +26,12 @@ def check(condition, message):
         failures.append(message)
 
 
+def expect(output, lines):
+    """Each (line, message): the line is in the output, or the message is a failure."""
+    for line, message in lines:
+        check(line in output, message)
+
+
 with tempfile.TemporaryDirectory() as tmp:
     grid = os.path.join(tmp, "grid.csv")
     with open(grid, "w") as f:
@@ -50,37 +56,42 @@ with tempfile.TemporaryDirectory() as tmp:
     check(out.returncode == 0, f"exit {out.returncode}: {out.stderr}")
     text = out.stdout
     print(text)
-    # the RI at the benchmark's k, and at k - 1 / k + 1
-    check("| 1-6 | 1 | 0.1000 (1) | 0.5000 | 0 |" in text, "model 1 at its k 3: RI 0.1")
-    check("| 7-12 | 1 | 0.1200 (1) | 0.5000 | 0 |" in text, "model 7 at its k 4: RI 0.12")
-    check(" 0.3000 (1) | 0.2000 (1) |" in text, "model 1 at k - 1 and k + 1: 0.3 and 0.2")
-    # positions 1-6: the first threshold of the grid (0.02 * 1.1^i) at or above 0.05 and below
-    # 0.09 picks k 3 (RI 0.1); on model 7 that threshold stops nowhere above 2 parts (RI 0.4)
-    check("chosen on 1-6: tau 0.0519 (0.1000); on 7-12: 0.4000" in text,
-          "the choice of 1-6 and its score on 7-12")
-    # positions 7-12: thresholds in [0.1, 0.2) pick k 4 (RI 0.12); model 1 then stops at 4 too
-    # (its scores 0.09 <= tau), RI 0.2
-    check("chosen on 7-12: tau 0.1011 (0.1200); on 1-6: 0.2000" in text,
-          "the choice of 7-12 and its score on 1-6")
-    check("exactly the benchmark's k on 2 of the 2 meshes" in text,
-          "both meshes have a threshold that gives their k")
-    # the largest threshold of the grid stops at the first count: 6 parts, or 4 with
-    # maxParts 4 (model 1: RI 0.2; model 7: 0.12)
-    check("| 0.3173 | 0.3000 | 0.3000 |" in text, "tau 0.3173: 6 parts on both meshes")
+    expect(text, [
+        # the RI at the benchmark's k, and at k - 1 / k + 1
+        ("| 1-6 | 1 | 0.1000 (1) | 0.5000 | 0 |", "model 1 at its k 3: RI 0.1"),
+        ("| 7-12 | 1 | 0.1200 (1) | 0.5000 | 0 |", "model 7 at its k 4: RI 0.12"),
+        (" 0.3000 (1) | 0.2000 (1) |", "model 1 at k - 1 and k + 1: 0.3 and 0.2"),
+        # positions 1-6: the first threshold of the grid (0.02 * 1.1^i) at or above 0.05 and
+        # below 0.09 picks k 3 (RI 0.1); on model 7 that threshold stops nowhere above 2 parts
+        # (RI 0.4)
+        ("chosen on 1-6: tau 0.0519 (0.1000); on 7-12: 0.4000",
+         "the choice of 1-6 and its score on 7-12"),
+        # positions 7-12: thresholds in [0.1, 0.2) pick k 4 (RI 0.12); model 1 then stops at 4
+        # too (its scores 0.09 <= tau), RI 0.2
+        ("chosen on 7-12: tau 0.1011 (0.1200); on 1-6: 0.2000",
+         "the choice of 7-12 and its score on 1-6"),
+        ("exactly the benchmark's k on 2 of the 2 meshes",
+         "both meshes have a threshold that gives their k"),
+        # the largest threshold of the grid stops at the first count: 6 parts, or 4 with
+        # maxParts 4 (model 1: RI 0.2; model 7: 0.12)
+        ("| 0.3173 | 0.3000 | 0.3000 |", "tau 0.3173: 6 parts on both meshes"),
+    ])
     walled = run("--walls", grid + ".walls").stdout
     print(walled)
-    # the threshold counts are at most 3 (model 1: 2 at tau 0.04, 3 above; model 7: 3 at tau
-    # 0.08, 2 below), so the wall count decides where it is 4: walls up to 0.3 stop both
-    # meshes before 5 (k 4: RI 0.2 and 0.12; model 7's wall of 0.3 itself passes), walls from
-    # 0.35 before 4 (k 3: RI 0.1 and 0.25)
-    check("| 0.04 | 0.3 | 0.2000 | 0.1200 |" in walled, "tau 0.04, wall 0.3: k 4 on both")
-    check("| 0.08 | 0.35 | 0.1000 | 0.2500 |" in walled, "tau 0.08, wall 0.35: k 3 on both")
-    # wall 0.4 stops model 1 before 3 parts, where the threshold count 3 (tau 0.05) wins
-    check("| 0.05 | 0.4 | 0.1000 | 0.2500 |" in walled, "tau 0.05, wall 0.4: the larger count")
-    check("chosen on 1-6: tau 0.04, wall 0.35 (0.1000); on 7-12: 0.2500" in walled,
-          "the walls' choice of 1-6 and its score on 7-12")
-    check("chosen on 7-12: tau 0.04, wall 0.15 (0.1200); on 1-6: 0.2000" in walled,
-          "the walls' choice of 7-12 and its score on 1-6")
+    expect(walled, [
+        # the threshold counts are at most 3 (model 1: 2 at tau 0.04, 3 above; model 7: 3 at
+        # tau 0.08, 2 below), so the wall count decides where it is 4: walls up to 0.3 stop both
+        # meshes before 5 (k 4: RI 0.2 and 0.12; model 7's wall of 0.3 itself passes), walls
+        # from 0.35 before 4 (k 3: RI 0.1 and 0.25)
+        ("| 0.04 | 0.3 | 0.2000 | 0.1200 |", "tau 0.04, wall 0.3: k 4 on both"),
+        ("| 0.08 | 0.35 | 0.1000 | 0.2500 |", "tau 0.08, wall 0.35: k 3 on both"),
+        # wall 0.4 stops model 1 before 3 parts, where the threshold count 3 (tau 0.05) wins
+        ("| 0.05 | 0.4 | 0.1000 | 0.2500 |", "tau 0.05, wall 0.4: the larger count"),
+        ("chosen on 1-6: tau 0.04, wall 0.35 (0.1000); on 7-12: 0.2500",
+         "the walls' choice of 1-6 and its score on 7-12"),
+        ("chosen on 7-12: tau 0.04, wall 0.15 (0.1200); on 1-6: 0.2000",
+         "the walls' choice of 7-12 and its score on 1-6"),
+    ])
     capped = run("--max-parts", "4").stdout
     check("| 0.3173 | 0.2000 | 0.1200 |" in capped, "tau 0.3173, maxParts 4: 4 parts on both")
 

@@ -961,16 +961,27 @@ int SnapBoundaries(const DualGraph& graph, const FaceGeometry& geometry, int k, 
   return changed;
 }
 
+void CheckShapeDiameters(
+  const std::string& caller, const Eigen::VectorXd& shapeDiameters, int numberOfFaces)
+{
+  if (shapeDiameters.size() != 0 && shapeDiameters.size() != numberOfFaces)
+  {
+    throw std::invalid_argument(caller + ": " + std::to_string(shapeDiameters.size()) +
+      " shape diameters for " + std::to_string(numberOfFaces) +
+      " faces (give one per face, or none)");
+  }
+}
+
 double WeakestPartWall(const DualGraph& graph, const FaceGeometry& geometry,
   const Eigen::VectorXd& shapeDiameters, const std::vector<int>& labels)
 {
   const int nf = graph.numberOfFaces;
-  if (static_cast<int>(labels.size()) != nf || geometry.areas.size() != nf ||
-    (shapeDiameters.size() != 0 && shapeDiameters.size() != nf))
+  if (static_cast<int>(labels.size()) != nf || geometry.areas.size() != nf)
   {
-    throw std::invalid_argument("WeakestPartWall: the labels, face geometry and shape "
-                                "diameters (if any) must match the dual graph");
+    throw std::invalid_argument(
+      "WeakestPartWall: the labels and face geometry must match the dual graph");
   }
+  CheckShapeDiameters("WeakestPartWall", shapeDiameters, nf);
   int parts = 0;
   for (int l : labels)
   {
@@ -1098,8 +1109,8 @@ PartHierarchyResult SegmentOrCount(const DualGraph& graph, const FaceGeometry& g
   state.Reset(MergeSmallIslands(
     graph, geometry.areas, labels, std::min(tuning.minPartAreaFraction, 0.25 / aim)));
 
-  // 2. Automatic k: merge while the worst boundary scores above the threshold.
-  int target = k;
+  // 2. Automatic k, the boundary scores' count: merge while the worst boundary scores above
+  //    the threshold.
   if (k == 0)
   {
     if (tuning.recordMergeScores)
@@ -1128,7 +1139,7 @@ PartHierarchyResult SegmentOrCount(const DualGraph& graph, const FaceGeometry& g
     result.targetParts = std::min(std::max(2, std::min(state.Count, maxParts)), nf);
     return result;
   }
-  target = std::min(target, nf);
+  const int target = k;
   result.targetParts = target;
   state.MinSplitArea = std::min(tuning.minSplitAreaFraction, 0.5 / target) * state.TotalArea;
 
@@ -1163,12 +1174,7 @@ PartHierarchyResult SegmentSpectralEmbedding(const DualGraph& graph, const FaceG
   const Eigen::VectorXd& shapeDiameters)
 {
   const int nf = graph.numberOfFaces;
-  if (shapeDiameters.size() != 0 && shapeDiameters.size() != nf)
-  {
-    throw std::invalid_argument("SegmentSpectralEmbedding: " +
-      std::to_string(shapeDiameters.size()) + " shape diameters for " + std::to_string(nf) +
-      " faces (give one per face, or none)");
-  }
+  CheckShapeDiameters("SegmentSpectralEmbedding", shapeDiameters, nf);
   if (k != 0)
   {
     return SegmentOrCount(graph, geometry, weights, embedding, k, maxParts, tuning,

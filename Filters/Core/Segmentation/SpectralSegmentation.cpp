@@ -177,12 +177,7 @@ SpectralSegmentationResult SpectralSegmentation(const DualGraph& graph,
 {
   CheckSegmentationInput("SpectralSegmentation", graph, geometry, weights, params);
   CheckTuning(tuning);
-  if (shapeDiameters.size() != 0 && shapeDiameters.size() != graph.numberOfFaces)
-  {
-    throw std::invalid_argument("SpectralSegmentation: " +
-      std::to_string(shapeDiameters.size()) + " shape diameters for " +
-      std::to_string(graph.numberOfFaces) + " faces (give one per face, or none)");
-  }
+  CheckShapeDiameters("SpectralSegmentation", shapeDiameters, graph.numberOfFaces);
   const auto sub = [&](double from, double to) -> ProgressCallback {
     if (!progress)
     {

@@ -128,6 +128,11 @@ PartHierarchyResult SegmentSpectralEmbedding(const DualGraph& graph, const FaceG
 /// one call.
 int LargerPartCount(int scores, int last, const std::function<bool(int)>& holds);
 
+/// Throws std::invalid_argument, naming `caller`, unless shapeDiameters is empty or has one
+/// value per face.
+void CheckShapeDiameters(
+  const std::string& caller, const Eigen::VectorXd& shapeDiameters, int numberOfFaces);
+
 /// Strength of the weakest wall between two adjacent parts of `labels` (in radians): for
 /// parts P and Q, |mean log d over P − mean log d over Q| (d the shape diameters, area-weighted,
 /// faces with d > 0; 0 without diameters) plus the mean bend along their boundary, the angle
